@@ -1,0 +1,105 @@
+// The course's lighting formula on the GPU, term for term the twin of `src/lighting.rs`:
+//
+//     I     = Ka·Ia + (Ip / d) · ( Kd·max(N·L, 0) + Ks·max(V·R, 0)^n )
+//     pixel = clamp(I ⊙ C, 0, 1)
+#define_import_path phong_lab::lighting
+
+// Same values as TOUCHING_DISTANCE and MIN_ATTENUATION_DENOMINATOR in src/lighting.rs.
+const TOUCHING_DISTANCE: f32 = 1e-6;
+const MIN_ATTENUATION_DENOMINATOR: f32 = 1e-4;
+
+// Mirrors `GpuPhongLight` in src/material/lights.rs.
+struct PhongLight {
+    // xyz: world position; w: 1.0 when the light is on, 0.0 when off.
+    position: vec4<f32>,
+    // rgb: the light's colour; w: its intensity (Ip = colour × intensity).
+    color: vec4<f32>,
+    // rgb: Ia, the ambient light colour (kept when the light is off).
+    ambient: vec4<f32>,
+    // xyz: kc, kl, kq of 1 / (kc + kl·d + kq·d²); every attenuation mode is one of these.
+    attenuation: vec4<f32>,
+}
+
+struct PhongLights {
+    count: u32,
+    lights: array<PhongLight, #{MAX_PHONG_LIGHTS}>,
+}
+
+struct SurfaceCoefficients {
+    color: vec3<f32>,
+    ka: f32,
+    kd: f32,
+    ks: f32,
+    shininess: f32,
+}
+
+// max(V·R, 0)^n with 0^0 = 1 and no NaN: pow(0, n) is undefined in WGSL.
+fn specular_power(v_dot_r: f32, shininess: f32) -> f32 {
+    if shininess <= 0.0 {
+        return 1.0;
+    }
+    if v_dot_r <= 0.0 {
+        return 0.0;
+    }
+    return pow(v_dot_r, shininess);
+}
+
+fn direction_or(v: vec3<f32>, fallback: vec3<f32>) -> vec3<f32> {
+    let len = length(v);
+    if len > 0.0 {
+        return v / len;
+    }
+    return fallback;
+}
+
+// One light's contribution to I (before the object colour).
+fn light_intensity(
+    surface: SurfaceCoefficients,
+    light: PhongLight,
+    position: vec3<f32>,
+    n: vec3<f32>,
+    v: vec3<f32>,
+) -> vec3<f32> {
+    let to_light = light.position.xyz - position;
+    let distance = length(to_light);
+    var l = n;
+    if distance >= TOUCHING_DISTANCE {
+        l = to_light / distance;
+    }
+    let n_dot_l = dot(n, l);
+    let r = 2.0 * n_dot_l * n - l; // reflect(-L, N)
+    let v_dot_r = dot(v, r);
+    let k = light.attenuation.xyz;
+    let denominator = k.x + k.y * distance + k.z * distance * distance;
+    let attenuation = 1.0 / max(denominator, MIN_ATTENUATION_DENOMINATOR);
+    let lit = light.color.rgb * light.color.w * light.position.w * attenuation;
+    let ambient = surface.ka * light.ambient.rgb;
+    let diffuse = lit * surface.kd * max(n_dot_l, 0.0);
+    let specular = lit * surface.ks * specular_power(v_dot_r, surface.shininess);
+    return ambient + diffuse + specular;
+}
+
+// clamp(I ⊙ C, 0, 1) summed over every light. `normal` need not be unit length.
+fn shade(
+    surface: SurfaceCoefficients,
+    lights: PhongLights,
+    position: vec3<f32>,
+    normal: vec3<f32>,
+    view_direction: vec3<f32>,
+) -> vec3<f32> {
+    let n = direction_or(normal, vec3(0.0, 0.0, 1.0));
+    let v = direction_or(view_direction, n);
+    var intensity = vec3(0.0);
+    for (var i = 0u; i < min(lights.count, #{MAX_PHONG_LIGHTS}u); i += 1u) {
+        intensity += light_intensity(surface, lights.lights[i], position, n, v);
+    }
+    return clamp(intensity * surface.color, vec3(0.0), vec3(1.0));
+}
+
+// The render targets store sRGB-encoded bytes. Writing the sRGB decoding of the value makes the
+// target hold round(255 · value): the person sees the formula's value, not its gamma twin.
+fn for_srgb_target(value: vec3<f32>) -> vec4<f32> {
+    let c = clamp(value, vec3(0.0), vec3(1.0));
+    let linear = select(pow((c + 0.055) / 1.055, vec3(2.4)), c / 12.92, c <= vec3(0.04045));
+    return vec4(linear, 1.0);
+}

@@ -1,0 +1,53 @@
+//! The app's plugins, composed; the window and the headless harness both start from here.
+
+use bevy::{
+    prelude::*,
+    window::{ExitCondition, WindowResolution},
+};
+
+use crate::{input, material, scenes};
+
+/// The order of each frame's work: input is read before the simulation moves anything, and
+/// what is shown (markers, overlays) is updated last.
+#[derive(SystemSet, Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum AppSet {
+    Input,
+    Simulation,
+    Presentation,
+}
+
+/// Everything phong-lab adds to a Bevy app that already has `DefaultPlugins` (with or without
+/// a window).
+pub struct PhongLabPlugin;
+
+impl Plugin for PhongLabPlugin {
+    fn build(&self, app: &mut App) {
+        app.configure_sets(
+            Update,
+            (AppSet::Input, AppSet::Simulation, AppSet::Presentation).chain(),
+        );
+        // The formula's black is the background's black.
+        app.insert_resource(ClearColor(Color::BLACK));
+        material::plugin(app);
+        scenes::plugin(app);
+        input::plugin(app);
+    }
+}
+
+/// The windowed app, opening on `scene`.
+pub fn window_app(scene: scenes::Scene) -> App {
+    let mut app = App::new();
+    app.add_plugins(DefaultPlugins.set(WindowPlugin {
+        primary_window: Some(Window {
+            title: "phong-lab".into(),
+            resolution: WindowResolution::new(1280, 720),
+            ..default()
+        }),
+        exit_condition: ExitCondition::OnPrimaryClosed,
+        ..default()
+    }))
+    .add_plugins(PhongLabPlugin)
+    .insert_state(scene)
+    .insert_resource(scenes::probe::ProbeSettings::windowed());
+    app
+}

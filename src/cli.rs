@@ -1,0 +1,222 @@
+//! The command line: `phong-lab [--scene NAME]` opens the window; `phong-lab render ...` renders
+//! one image headless.
+
+use std::path::PathBuf;
+
+use bevy::math::Vec3;
+use clap::{Args, Parser, Subcommand, ValueEnum};
+
+use crate::{lighting::Attenuation, scenes::Scene};
+
+#[derive(Parser, Debug)]
+#[command(
+    name = "phong-lab",
+    version,
+    about = "The lighting labs of the course as interactive scenes lit by its Phong formula"
+)]
+pub struct Cli {
+    #[command(subcommand)]
+    pub command: Option<Command>,
+    /// The scene the window opens on.
+    #[arg(long, value_name = "NAME", value_parser = parse_scene, default_value = "probe")]
+    pub scene: Scene,
+}
+
+#[derive(Subcommand, Debug)]
+pub enum Command {
+    /// Render one image headless (no window needed) and write it as PNG.
+    Render(RenderArgs),
+}
+
+#[derive(Args, Debug, Clone, PartialEq)]
+pub struct RenderArgs {
+    #[arg(long, value_name = "NAME", value_parser = parse_scene, default_value = "probe")]
+    pub scene: Scene,
+    #[arg(long, value_name = "W", value_parser = parse_size)]
+    pub width: u32,
+    #[arg(long, value_name = "H", value_parser = parse_size)]
+    pub height: u32,
+    #[arg(long, value_name = "FILE.png")]
+    pub out: PathBuf,
+    /// Camera position, looking at the origin, up +Y.
+    #[arg(long, value_name = "X,Y,Z", value_parser = parse_position, default_value = "0,0,5")]
+    pub camera: Vec3,
+    /// Vertical field of view in degrees (perspective).
+    #[arg(long, value_name = "DEG", value_parser = parse_fov, default_value = "45")]
+    pub fov: f32,
+    #[arg(long, value_name = "X,Y,Z", value_parser = parse_position, default_value = "0,0,5")]
+    pub light_pos: Vec3,
+    /// Light colour, each channel 0..1.
+    #[arg(long, value_name = "R,G,B", value_parser = parse_color, default_value = "1,1,1")]
+    pub light_color: Vec3,
+    #[arg(long, value_name = "F", value_parser = parse_non_negative, default_value = "1")]
+    pub light_intensity: f32,
+    /// Switch the light off: only the ambient term remains.
+    #[arg(long)]
+    pub light_off: bool,
+    /// Object colour, each channel 0..1.
+    #[arg(long, value_name = "R,G,B", value_parser = parse_color, default_value = "1,0.5,0.3")]
+    pub object_color: Vec3,
+    #[arg(long, value_name = "F", value_parser = parse_non_negative, default_value = "0.3")]
+    pub ka: f32,
+    #[arg(long, value_name = "F", value_parser = parse_non_negative, default_value = "1")]
+    pub kd: f32,
+    #[arg(long, value_name = "F", value_parser = parse_non_negative, default_value = "1")]
+    pub ks: f32,
+    #[arg(long, value_name = "F", value_parser = parse_non_negative, default_value = "128")]
+    pub shininess: f32,
+    #[arg(long, value_enum, default_value = "inverse-distance")]
+    pub attenuation: AttenuationMode,
+    /// Constants of 1/(kc + kl·d + kq·d²), for `--attenuation quadratic`.
+    #[arg(long, value_name = "KC,KL,KQ", value_parser = parse_quadratic, default_value = "1,0.09,0.032")]
+    pub quadratic: Vec3,
+}
+
+#[derive(ValueEnum, Debug, Clone, Copy, PartialEq, Eq)]
+pub enum AttenuationMode {
+    None,
+    InverseDistance,
+    Quadratic,
+}
+
+impl RenderArgs {
+    pub fn attenuation(&self) -> Attenuation {
+        match self.attenuation {
+            AttenuationMode::None => Attenuation::None,
+            AttenuationMode::InverseDistance => Attenuation::InverseDistance,
+            AttenuationMode::Quadratic => Attenuation::Quadratic {
+                constant: self.quadratic.x,
+                linear: self.quadratic.y,
+                quadratic: self.quadratic.z,
+            },
+        }
+    }
+}
+
+fn parse_scene(s: &str) -> Result<Scene, String> {
+    Scene::from_name(s).ok_or_else(|| {
+        let names: Vec<&str> = Scene::ALL.iter().map(|scene| scene.name()).collect();
+        format!("unknown scene; the scenes are {}", names.join(", "))
+    })
+}
+
+fn parse_size(s: &str) -> Result<u32, String> {
+    let value: u32 = s.parse().map_err(|_| "expected a whole number of pixels".to_string())?;
+    if (1..=8192).contains(&value) {
+        Ok(value)
+    } else {
+        Err("must be between 1 and 8192 pixels".into())
+    }
+}
+
+fn parse_number(s: &str) -> Result<f32, String> {
+    let value: f32 = s.trim().parse().map_err(|_| format!("'{}' is not a number", s.trim()))?;
+    if value.is_finite() {
+        Ok(value)
+    } else {
+        Err("must be a finite number".into())
+    }
+}
+
+fn parse_non_negative(s: &str) -> Result<f32, String> {
+    let value = parse_number(s)?;
+    if value >= 0.0 {
+        Ok(value)
+    } else {
+        Err("must not be negative".into())
+    }
+}
+
+fn parse_fov(s: &str) -> Result<f32, String> {
+    let value = parse_number(s)?;
+    if value > 0.0 && value < 180.0 {
+        Ok(value)
+    } else {
+        Err("must be between 0 and 180 degrees, exclusive".into())
+    }
+}
+
+fn parse_triple(s: &str) -> Result<Vec3, String> {
+    let parts: Vec<&str> = s.split(',').collect();
+    if parts.len() != 3 {
+        return Err("expected three comma-separated numbers, like 0,0,5".into());
+    }
+    Ok(Vec3::new(
+        parse_number(parts[0])?,
+        parse_number(parts[1])?,
+        parse_number(parts[2])?,
+    ))
+}
+
+fn parse_position(s: &str) -> Result<Vec3, String> {
+    parse_triple(s)
+}
+
+fn parse_color(s: &str) -> Result<Vec3, String> {
+    let color = parse_triple(s)?;
+    if color.cmpge(Vec3::ZERO).all() && color.cmple(Vec3::ONE).all() {
+        Ok(color)
+    } else {
+        Err("each channel must be between 0 and 1".into())
+    }
+}
+
+fn parse_quadratic(s: &str) -> Result<Vec3, String> {
+    let k = parse_triple(s)?;
+    if k.cmplt(Vec3::ZERO).any() {
+        Err("the constants must not be negative".into())
+    } else if k == Vec3::ZERO {
+        Err("the constants must not all be zero".into())
+    } else {
+        Ok(k)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn parse(args: &[&str]) -> Result<Cli, clap::Error> {
+        Cli::try_parse_from(std::iter::once("phong-lab").chain(args.iter().copied()))
+    }
+
+    #[test]
+    fn render_defaults_match_the_contract() {
+        let cli = parse(&["render", "--width", "64", "--height", "32", "--out", "x.png"]).unwrap();
+        let Some(Command::Render(args)) = cli.command else {
+            panic!("expected render");
+        };
+        assert_eq!(args.camera, Vec3::new(0.0, 0.0, 5.0));
+        assert_eq!(args.fov, 45.0);
+        assert_eq!(args.light_pos, Vec3::new(0.0, 0.0, 5.0));
+        assert_eq!(args.light_color, Vec3::ONE);
+        assert_eq!(args.light_intensity, 1.0);
+        assert!(!args.light_off);
+        assert_eq!(args.object_color, Vec3::new(1.0, 0.5, 0.3));
+        assert_eq!((args.ka, args.kd, args.ks, args.shininess), (0.3, 1.0, 1.0, 128.0));
+        assert_eq!(args.attenuation(), Attenuation::InverseDistance);
+        assert_eq!(args.quadratic, Vec3::new(1.0, 0.09, 0.032));
+    }
+
+    #[test]
+    fn bad_arguments_name_the_argument() {
+        let base = ["render", "--width", "64", "--height", "32", "--out", "x.png"];
+        for (extra, name) in [
+            (["--fov", "200"], "--fov"),
+            (["--camera", "1,2"], "--camera"),
+            (["--light-color", "2,0,0"], "--light-color"),
+            (["--ka", "-1"], "--ka"),
+            (["--attenuation", "linear"], "--attenuation"),
+            (["--quadratic", "0,0,0"], "--quadratic"),
+            (["--scene", "moon"], "--scene"),
+        ] {
+            let args: Vec<&str> = base.iter().copied().chain(extra).collect();
+            let error = parse(&args).unwrap_err().to_string();
+            let first_line = error.lines().next().unwrap();
+            assert!(first_line.contains(name), "{first_line}");
+        }
+        let error = parse(&["render", "--width", "0", "--height", "32", "--out", "x.png"]);
+        let error = error.unwrap_err().to_string();
+        assert!(error.lines().next().unwrap().contains("--width"), "{error}");
+    }
+}

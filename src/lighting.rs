@@ -1,0 +1,371 @@
+//! The course's lighting formula on the CPU: the one implementation that the tests, the render
+//! references and the inspector share. `shaders/phong_lighting.wgsl` is its GPU twin and must
+//! stay term-for-term identical (the render-parity tests hold them together).
+//!
+//! ```text
+//! I     = Ka·Ia + (Ip / d) · ( Kd·max(N·L, 0) + Ks·max(V·R, 0)^n )
+//! pixel = clamp(I ⊙ C, 0, 1)
+//! ```
+//!
+//! Colours here are the formula's values (0..1 per channel), shown on screen as
+//! `round(255 · value)`: they are not sRGB-decoded anywhere.
+
+use bevy::math::Vec3;
+use serde::Serialize;
+
+/// Below this distance the light is taken to touch the surface: `L` falls back to `N`, so the
+/// point is lit head-on instead of producing a NaN direction.
+pub const TOUCHING_DISTANCE: f32 = 1e-6;
+
+/// The attenuation denominator (`d` for the lecture's `Ip/d`) never drops below this, so a
+/// light on the surface gives a very bright but finite value, never Inf.
+pub const MIN_ATTENUATION_DENOMINATOR: f32 = 1e-4;
+
+/// How the point light's `Ip` falls off with the distance `d`.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Default)]
+#[serde(rename_all = "kebab-case", tag = "mode")]
+pub enum Attenuation {
+    /// `Ip` as it is: the lecture's shader listings.
+    None,
+    /// `Ip / d`: the lecture's formula, the default.
+    #[default]
+    InverseDistance,
+    /// `Ip / (kc + kl·d + kq·d²)`.
+    Quadratic {
+        constant: f32,
+        linear: f32,
+        quadratic: f32,
+    },
+}
+
+impl Attenuation {
+    /// The quadratic falloff's usual constants (range ≈ 50 units).
+    pub const DEFAULT_QUADRATIC: Attenuation = Attenuation::Quadratic {
+        constant: 1.0,
+        linear: 0.09,
+        quadratic: 0.032,
+    };
+
+    /// `(kc, kl, kq)` of `1 / (kc + kl·d + kq·d²)`: every mode is one of these, which is how
+    /// the shader evaluates all three with one expression.
+    pub fn coefficients(self) -> Vec3 {
+        match self {
+            Attenuation::None => Vec3::new(1.0, 0.0, 0.0),
+            Attenuation::InverseDistance => Vec3::new(0.0, 1.0, 0.0),
+            Attenuation::Quadratic {
+                constant,
+                linear,
+                quadratic,
+            } => Vec3::new(constant, linear, quadratic),
+        }
+    }
+
+    /// The factor that multiplies `Ip` at distance `d`.
+    pub fn factor(self, distance: f32) -> f32 {
+        let k = self.coefficients();
+        let denominator = k.x + k.y * distance + k.z * distance * distance;
+        1.0 / denominator.max(MIN_ATTENUATION_DENOMINATOR)
+    }
+}
+
+/// A surface's material: the formula's `C`, `Ka`, `Kd`, `Ks` and `n`.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct SurfaceCoefficients {
+    pub color: Vec3,
+    pub ka: f32,
+    pub kd: f32,
+    pub ks: f32,
+    pub shininess: f32,
+}
+
+impl Default for SurfaceCoefficients {
+    /// The lecture's Phong listing: objectColor (1, 0.5, 0.3), ambient 0.3, shininess 128.
+    fn default() -> Self {
+        Self {
+            color: Vec3::new(1.0, 0.5, 0.3),
+            ka: 0.3,
+            kd: 1.0,
+            ks: 1.0,
+            shininess: 128.0,
+        }
+    }
+}
+
+/// One point light as the formula sees it.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct LightSample {
+    pub position: Vec3,
+    /// `Ip`: the light's colour times its intensity; zero when the light is off.
+    pub radiance: Vec3,
+    /// `Ia`: by default the light's colour (not times the intensity), kept when it is off.
+    pub ambient: Vec3,
+    pub attenuation: Attenuation,
+}
+
+impl LightSample {
+    /// A light as the course sets it up: `Ia` = its colour, `Ip` = colour × intensity when on.
+    pub fn new(position: Vec3, color: Vec3, intensity: f32, on: bool) -> Self {
+        Self {
+            position,
+            radiance: if on { color * intensity } else { Vec3::ZERO },
+            ambient: color,
+            attenuation: Attenuation::default(),
+        }
+    }
+
+    pub fn with_attenuation(mut self, attenuation: Attenuation) -> Self {
+        self.attenuation = attenuation;
+        self
+    }
+}
+
+/// Everything the formula computed at one point for one light: the vectors, the dot products
+/// and each term, for tests and the inspector.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct PhongTerms {
+    pub n: Vec3,
+    pub l: Vec3,
+    pub v: Vec3,
+    pub r: Vec3,
+    pub distance: f32,
+    pub n_dot_l: f32,
+    pub v_dot_r: f32,
+    /// The factor on `Ip`: `1/d` by default.
+    pub attenuation: f32,
+    /// `Ka·Ia`
+    pub ambient: Vec3,
+    /// `Ip·att·Kd·max(N·L, 0)`
+    pub diffuse: Vec3,
+    /// `Ip·att·Ks·max(V·R, 0)^n`
+    pub specular: Vec3,
+}
+
+impl PhongTerms {
+    /// `I`, before the object colour: ambient + diffuse + specular.
+    pub fn intensity(&self) -> Vec3 {
+        self.ambient + self.diffuse + self.specular
+    }
+}
+
+/// `max(V·R, 0)^n`, with `0^0 = 1` (as `pow` on the CPU) and no NaN for any `n ≥ 0`.
+pub fn specular_power(v_dot_r: f32, shininess: f32) -> f32 {
+    if shininess <= 0.0 {
+        1.0
+    } else if v_dot_r <= 0.0 {
+        0.0
+    } else {
+        v_dot_r.powf(shininess)
+    }
+}
+
+/// Normalizes `v`, or returns `fallback` when `v` has no direction.
+fn direction_or(v: Vec3, fallback: Vec3) -> Vec3 {
+    v.try_normalize().unwrap_or(fallback)
+}
+
+/// The formula for one light at a surface point.
+///
+/// `normal` need not be unit length (it is normalized, as the shader renormalizes interpolated
+/// normals); `view_direction` points from the surface towards the viewer.
+pub fn phong_terms(
+    surface: &SurfaceCoefficients,
+    light: &LightSample,
+    position: Vec3,
+    normal: Vec3,
+    view_direction: Vec3,
+) -> PhongTerms {
+    let n = direction_or(normal, Vec3::Z);
+    let v = direction_or(view_direction, n);
+    let to_light = light.position - position;
+    let distance = to_light.length();
+    let l = if distance < TOUCHING_DISTANCE {
+        n
+    } else {
+        to_light / distance
+    };
+    // reflect(-L, N) = -L + 2(N·L)N
+    let n_dot_l = n.dot(l);
+    let r = 2.0 * n_dot_l * n - l;
+    let v_dot_r = v.dot(r);
+    let attenuation = light.attenuation.factor(distance);
+    let lit = light.radiance * attenuation;
+    PhongTerms {
+        n,
+        l,
+        v,
+        r,
+        distance,
+        n_dot_l,
+        v_dot_r,
+        attenuation,
+        ambient: surface.ka * light.ambient,
+        diffuse: lit * surface.kd * n_dot_l.max(0.0),
+        specular: lit * surface.ks * specular_power(v_dot_r, surface.shininess),
+    }
+}
+
+/// `I` summed over every light, before the object colour.
+pub fn total_intensity(
+    surface: &SurfaceCoefficients,
+    lights: &[LightSample],
+    position: Vec3,
+    normal: Vec3,
+    view_direction: Vec3,
+) -> Vec3 {
+    lights
+        .iter()
+        .map(|light| phong_terms(surface, light, position, normal, view_direction).intensity())
+        .sum()
+}
+
+/// The displayed colour: `clamp(I ⊙ C, 0, 1)`.
+pub fn shade(
+    surface: &SurfaceCoefficients,
+    lights: &[LightSample],
+    position: Vec3,
+    normal: Vec3,
+    view_direction: Vec3,
+) -> Vec3 {
+    let intensity = total_intensity(surface, lights, position, normal, view_direction);
+    (intensity * surface.color).clamp(Vec3::ZERO, Vec3::ONE)
+}
+
+/// The 8-bit pixel the person sees for a formula value: `round(255 · clamp(value))`.
+pub fn to_8bit(color: Vec3) -> [u8; 3] {
+    let c = color.clamp(Vec3::ZERO, Vec3::ONE) * 255.0;
+    [c.x.round() as u8, c.y.round() as u8, c.z.round() as u8]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const WHITE: Vec3 = Vec3::ONE;
+
+    fn full_diffuse_only(color: Vec3) -> SurfaceCoefficients {
+        SurfaceCoefficients {
+            color,
+            ka: 0.0,
+            kd: 1.0,
+            ks: 0.0,
+            shininess: 128.0,
+        }
+    }
+
+    /// A light at distance 1 straight above the point: N·L = 1 and 1/d = 1.
+    fn head_on(color: Vec3) -> LightSample {
+        LightSample::new(Vec3::Y, color, 1.0, true)
+    }
+
+    fn shade_head_on(surface: SurfaceCoefficients, light_color: Vec3) -> [u8; 3] {
+        to_8bit(shade(&surface, &[head_on(light_color)], Vec3::ZERO, Vec3::Y, Vec3::Y))
+    }
+
+    #[test]
+    fn lecture_colour_mixing_examples() {
+        let red = Vec3::new(1.0, 0.0, 0.0);
+        let blue = Vec3::new(0.0, 0.0, 1.0);
+        let yellow = Vec3::new(1.0, 1.0, 0.0);
+        let cyan = Vec3::new(0.0, 1.0, 1.0);
+        // white light × red material = red
+        assert_eq!(shade_head_on(full_diffuse_only(red), WHITE), [255, 0, 0]);
+        // red light × white material = red
+        assert_eq!(shade_head_on(full_diffuse_only(WHITE), red), [255, 0, 0]);
+        // red light × blue material = black
+        assert_eq!(shade_head_on(full_diffuse_only(blue), red), [0, 0, 0]);
+        // yellow light × cyan material = green
+        assert_eq!(shade_head_on(full_diffuse_only(cyan), yellow), [0, 255, 0]);
+        // (0.8, 0.5, 0.2) material under white light keeps its colour
+        let orange = Vec3::new(0.8, 0.5, 0.2);
+        assert_eq!(shade_head_on(full_diffuse_only(orange), WHITE), [204, 128, 51]);
+    }
+
+    #[test]
+    fn ambient_listing_is_ka_times_light_colour_times_object_colour() {
+        // The handout's first listing: ambientLight = 0.5, result = ambient * objectColor.
+        let surface = SurfaceCoefficients {
+            color: Vec3::new(1.0, 0.5, 0.3),
+            ka: 0.5,
+            kd: 0.0,
+            ks: 0.0,
+            shininess: 128.0,
+        };
+        let light = LightSample::new(Vec3::new(0.0, 0.0, 5.0), WHITE, 1.0, true);
+        let c = shade(&surface, &[light], Vec3::ZERO, -Vec3::Z, Vec3::Z);
+        assert!((c - Vec3::new(0.5, 0.25, 0.15)).abs().max_element() < 1e-6);
+    }
+
+    #[test]
+    fn hand_computed_point_with_all_three_terms() {
+        // Point (0,0,1) on the unit sphere, N = +z, light at (3,0,5): to light (3,0,4), d = 5,
+        // L = (0.6, 0, 0.8), N·L = 0.8, R = 2·0.8·N − L = (−0.6, 0, 0.8).
+        // Camera at (0,0,5): V = +z, V·R = 0.8, 0.8^2 = 0.64 with n = 2.
+        let surface = SurfaceCoefficients {
+            color: Vec3::ONE,
+            ka: 0.3,
+            kd: 1.0,
+            ks: 1.0,
+            shininess: 2.0,
+        };
+        let light = LightSample::new(Vec3::new(3.0, 0.0, 5.0), WHITE, 5.0, true);
+        let t = phong_terms(&surface, &light, Vec3::Z, Vec3::Z, Vec3::new(0.0, 0.0, 4.0));
+        assert!((t.distance - 5.0).abs() < 1e-6);
+        assert!((t.l - Vec3::new(0.6, 0.0, 0.8)).length() < 1e-6);
+        assert!((t.r - Vec3::new(-0.6, 0.0, 0.8)).length() < 1e-6);
+        assert!((t.n_dot_l - 0.8).abs() < 1e-6);
+        assert!((t.v_dot_r - 0.8).abs() < 1e-6);
+        assert!((t.attenuation - 0.2).abs() < 1e-7);
+        // Ip/d = 5/5 = 1: I = 0.3 + 0.8 + 0.64
+        assert!((t.ambient - Vec3::splat(0.3)).length() < 1e-6);
+        assert!((t.diffuse - Vec3::splat(0.8)).length() < 1e-6);
+        assert!((t.specular - Vec3::splat(0.64)).length() < 1e-5);
+        assert!((t.intensity() - Vec3::splat(1.74)).length() < 1e-5);
+    }
+
+    #[test]
+    fn attenuation_modes() {
+        assert_eq!(Attenuation::None.factor(7.0), 1.0);
+        assert!((Attenuation::InverseDistance.factor(4.0) - 0.25).abs() < 1e-7);
+        let q = Attenuation::DEFAULT_QUADRATIC.factor(2.0);
+        assert!((q - 1.0 / (1.0 + 0.18 + 0.128)).abs() < 1e-6);
+        // At the light, the factor is large but finite.
+        let at_light = Attenuation::InverseDistance.factor(0.0);
+        assert!(at_light.is_finite() && at_light > 1000.0);
+    }
+
+    #[test]
+    fn light_off_leaves_only_the_ambient_term() {
+        let surface = SurfaceCoefficients::default();
+        let on = LightSample::new(Vec3::new(0.0, 0.0, 5.0), Vec3::new(1.0, 1.0, 0.0), 3.0, true);
+        let off = LightSample { radiance: Vec3::ZERO, ..on };
+        let t = phong_terms(&surface, &off, Vec3::Z, Vec3::Z, Vec3::Z);
+        assert_eq!(t.diffuse, Vec3::ZERO);
+        assert_eq!(t.specular, Vec3::ZERO);
+        // Ia is the light's colour, not times its intensity.
+        assert_eq!(t.ambient, 0.3 * Vec3::new(1.0, 1.0, 0.0));
+    }
+
+    #[test]
+    fn no_nan_with_light_on_the_surface_or_zero_shininess() {
+        let surface = SurfaceCoefficients {
+            shininess: 0.0,
+            ..SurfaceCoefficients::default()
+        };
+        let light = LightSample::new(Vec3::Z, WHITE, 1.0, true);
+        for normal in [Vec3::Z, Vec3::ZERO, Vec3::new(0.0, 1.0, 1.0)] {
+            let t = phong_terms(&surface, &light, Vec3::Z, normal, Vec3::Z);
+            for v in [t.l, t.r, t.ambient, t.diffuse, t.specular] {
+                assert!(v.is_finite(), "{t:?}");
+            }
+            assert!(shade(&surface, &[light], Vec3::Z, normal, Vec3::Z).is_finite());
+        }
+        assert_eq!(specular_power(0.0, 0.0), 1.0);
+        assert_eq!(specular_power(-0.5, 128.0), 0.0);
+    }
+
+    #[test]
+    fn eight_bit_rounding() {
+        assert_eq!(to_8bit(Vec3::new(0.5, 1.5, -1.0)), [128, 255, 0]);
+        assert_eq!(to_8bit(Vec3::splat(1.0 / 255.0)), [1, 1, 1]);
+    }
+}

@@ -1,0 +1,177 @@
+//! Light entities and the one GPU buffer that carries them to every Phong material.
+
+use bevy::{
+    asset::uuid_handle,
+    prelude::*,
+    render::{render_resource::ShaderType, storage::ShaderBuffer},
+    transform::TransformSystems,
+};
+use serde::Serialize;
+
+use super::MAX_PHONG_LIGHTS;
+use crate::lighting::{Attenuation, LightSample};
+
+/// A point light of the course's formula. Put it on an entity with a [`Transform`]; its world
+/// position, colour and state reach the shader on the frame they change.
+#[derive(Component, Clone, Debug, PartialEq, Serialize)]
+#[require(Transform)]
+pub struct PhongLight {
+    /// The light's colour, 0..1 per channel.
+    pub color: Vec3,
+    /// `Ip = color × intensity`.
+    pub intensity: f32,
+    /// When off, only the ambient term remains.
+    pub on: bool,
+    /// `Ia`; `None` means the light's colour (not times the intensity), as in the lecture.
+    pub ambient: Option<Vec3>,
+    pub attenuation: Attenuation,
+}
+
+impl Default for PhongLight {
+    fn default() -> Self {
+        Self {
+            color: Vec3::ONE,
+            intensity: 1.0,
+            on: true,
+            ambient: None,
+            attenuation: Attenuation::default(),
+        }
+    }
+}
+
+impl PhongLight {
+    pub fn ambient_color(&self) -> Vec3 {
+        self.ambient.unwrap_or(self.color)
+    }
+
+    /// `Ip`: zero when the light is off.
+    pub fn radiance(&self) -> Vec3 {
+        if self.on {
+            self.color * self.intensity
+        } else {
+            Vec3::ZERO
+        }
+    }
+
+    /// The light as the CPU formula takes it, at a world position.
+    pub fn sample(&self, position: Vec3) -> LightSample {
+        LightSample {
+            position,
+            radiance: self.radiance(),
+            ambient: self.ambient_color(),
+            attenuation: self.attenuation,
+        }
+    }
+}
+
+/// Where a light sits in the GPU light array; assigned when the light appears, freed when it
+/// goes, so a light's marker can keep reading its slot.
+#[derive(Component, Clone, Copy, Debug, PartialEq, Eq)]
+pub struct LightSlot(pub u32);
+
+/// One light as the shader reads it (see `PhongLight` in `shaders/phong_lighting.wgsl`).
+#[derive(ShaderType, Clone, Copy, Debug, Default, PartialEq)]
+pub struct GpuPhongLight {
+    /// xyz: world position; w: 1 when on.
+    pub position: Vec4,
+    /// rgb: colour; w: intensity.
+    pub color: Vec4,
+    /// rgb: `Ia`.
+    pub ambient: Vec4,
+    /// xyz: `kc, kl, kq`.
+    pub attenuation: Vec4,
+}
+
+impl GpuPhongLight {
+    pub fn new(light: &PhongLight, position: Vec3) -> Self {
+        Self {
+            position: position.extend(if light.on { 1.0 } else { 0.0 }),
+            color: light.color.extend(light.intensity),
+            ambient: light.ambient_color().extend(0.0),
+            attenuation: light.attenuation.coefficients().extend(0.0),
+        }
+    }
+}
+
+/// The whole light buffer: a fixed-size array, so updates rewrite the same GPU buffer in place
+/// and no bind group is ever rebuilt. Unused slots are all zero and contribute nothing.
+#[derive(ShaderType, Clone, Copy, Debug, Default, PartialEq)]
+pub struct GpuPhongLights {
+    pub count: u32,
+    pub lights: [GpuPhongLight; MAX_PHONG_LIGHTS as usize],
+}
+
+/// The light buffer every [`PhongMaterial`](super::PhongMaterial) binds.
+pub const PHONG_LIGHTS_BUFFER: Handle<ShaderBuffer> =
+    uuid_handle!("5d0f8d3e-6c3a-4a55-9a57-0f1f3c2b9e11");
+
+pub(super) fn plugin(app: &mut App) {
+    app.world_mut()
+        .resource_mut::<Assets<ShaderBuffer>>()
+        .insert(&PHONG_LIGHTS_BUFFER, ShaderBuffer::from(GpuPhongLights::default()))
+        .expect("the light buffer's fixed handle is free at start-up");
+    app.init_resource::<FreeLightSlots>()
+        .add_observer(assign_light_slot)
+        .add_observer(free_light_slot)
+        .add_systems(
+            PostUpdate,
+            upload_lights.after(TransformSystems::Propagate),
+        );
+}
+
+#[derive(Resource)]
+struct FreeLightSlots(Vec<u32>);
+
+impl Default for FreeLightSlots {
+    fn default() -> Self {
+        // Popped from the end: the lowest slot first.
+        Self((0..MAX_PHONG_LIGHTS).rev().collect())
+    }
+}
+
+fn assign_light_slot(add: On<Add, PhongLight>, mut free: ResMut<FreeLightSlots>, mut commands: Commands) {
+    match free.0.pop() {
+        Some(slot) => {
+            commands.entity(add.entity).insert(LightSlot(slot));
+        }
+        None => warn!(
+            "more than {MAX_PHONG_LIGHTS} PhongLights: light {} is ignored by the shader",
+            add.entity
+        ),
+    }
+}
+
+fn free_light_slot(
+    remove: On<Remove, PhongLight>,
+    slots: Query<&LightSlot>,
+    mut free: ResMut<FreeLightSlots>,
+    mut commands: Commands,
+) {
+    if let Ok(slot) = slots.get(remove.entity) {
+        free.0.push(slot.0);
+        free.0.sort_unstable_by(|a, b| b.cmp(a));
+        if let Ok(mut entity) = commands.get_entity(remove.entity) {
+            entity.remove::<LightSlot>();
+        }
+    }
+}
+
+/// Rewrites the light buffer when (and only when) some light changed.
+fn upload_lights(
+    lights: Query<(&PhongLight, &GlobalTransform, &LightSlot)>,
+    mut uploaded: Local<Option<GpuPhongLights>>,
+    mut buffers: ResMut<Assets<ShaderBuffer>>,
+) {
+    let mut data = GpuPhongLights::default();
+    for (light, transform, slot) in &lights {
+        data.lights[slot.0 as usize] = GpuPhongLight::new(light, transform.translation());
+        data.count = data.count.max(slot.0 + 1);
+    }
+    if uploaded.as_ref() == Some(&data) {
+        return;
+    }
+    if let Some(mut buffer) = buffers.get_mut(&PHONG_LIGHTS_BUFFER) {
+        buffer.set_data(data);
+        *uploaded = Some(data);
+    }
+}

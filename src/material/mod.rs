@@ -1,0 +1,73 @@
+//! The course's Phong formula as a Bevy [`Material`]: [`PhongMaterial`] for lit objects,
+//! [`PhongLight`] entities for the lights, and an unlit marker drawn at each light.
+//!
+//! The WGSL lives in `shaders/` at the top of the repository and is embedded in the binary, so
+//! the app finds it from any working directory; run from the source tree, edits to it reload.
+
+mod lights;
+mod marker;
+mod phong;
+
+use bevy::{
+    asset::io::embedded::EmbeddedAssetRegistry,
+    prelude::*,
+    shader::ShaderDefVal,
+};
+use std::path::{Path, PathBuf};
+
+pub use lights::{GpuPhongLight, GpuPhongLights, LightSlot, PHONG_LIGHTS_BUFFER, PhongLight};
+pub use marker::{LIGHT_OFF_MARKER_COLOR, LightMarker, LightMarkerMaterial};
+pub use phong::PhongMaterial;
+
+/// The most lights the shader sums over; lights beyond it are ignored with a warning.
+pub const MAX_PHONG_LIGHTS: u32 = 8;
+
+/// The `embedded://` asset paths of the project's shaders.
+pub const PHONG_SHADER_PATH: &str = "embedded://phong_lab/shaders/phong.wgsl";
+pub const LIGHTING_SHADER_PATH: &str = "embedded://phong_lab/shaders/phong_lighting.wgsl";
+pub const MARKER_SHADER_PATH: &str = "embedded://phong_lab/shaders/light_marker.wgsl";
+
+/// Keeps the shader library (`#import phong_lab::lighting`) loaded for the app's lifetime.
+#[derive(Resource)]
+pub struct PhongShaders {
+    pub lighting: Handle<Shader>,
+    pub phong: Handle<Shader>,
+    pub marker: Handle<Shader>,
+}
+
+/// Adds the materials, the light buffer and the shaders.
+pub fn plugin(app: &mut App) {
+    embed_shader(app, "phong_lighting.wgsl", include_bytes!("../../shaders/phong_lighting.wgsl"));
+    embed_shader(app, "phong.wgsl", include_bytes!("../../shaders/phong.wgsl"));
+    embed_shader(app, "light_marker.wgsl", include_bytes!("../../shaders/light_marker.wgsl"));
+    let asset_server = app.world().resource::<AssetServer>();
+    let shaders = PhongShaders {
+        lighting: asset_server.load(LIGHTING_SHADER_PATH),
+        phong: asset_server.load(PHONG_SHADER_PATH),
+        marker: asset_server.load(MARKER_SHADER_PATH),
+    };
+    app.insert_resource(shaders);
+    app.add_plugins((
+        MaterialPlugin::<PhongMaterial>::default(),
+        MaterialPlugin::<LightMarkerMaterial>::default(),
+    ));
+    lights::plugin(app);
+    marker::plugin(app);
+}
+
+/// Registers `shaders/NAME` under `embedded://phong_lab/shaders/NAME`, watched at its source
+/// path so that saving the file reloads it while the app runs from the source tree.
+fn embed_shader(app: &mut App, name: &str, source: &'static [u8]) {
+    let source_path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("shaders")
+        .join(name);
+    let asset_path = Path::new("phong_lab/shaders").join(name);
+    app.world_mut()
+        .resource_mut::<EmbeddedAssetRegistry>()
+        .insert_asset(source_path, &asset_path, source);
+}
+
+/// The shader defs both materials compile with.
+fn shader_defs() -> Vec<ShaderDefVal> {
+    vec![ShaderDefVal::UInt("MAX_PHONG_LIGHTS".into(), MAX_PHONG_LIGHTS)]
+}

@@ -1,0 +1,113 @@
+use bevy::{
+    mesh::MeshVertexBufferLayoutRef,
+    pbr::{MaterialPipeline, MaterialPipelineKey},
+    prelude::*,
+    render::{
+        render_resource::{AsBindGroup, RenderPipelineDescriptor, SpecializedMeshPipelineError},
+        storage::ShaderBuffer,
+    },
+    shader::ShaderRef,
+};
+
+use super::{PHONG_LIGHTS_BUFFER, PHONG_SHADER_PATH, shader_defs};
+use crate::lighting::SurfaceCoefficients;
+
+/// A surface lit by the course's formula: object colour `C`, `Ka`, `Kd`, `Ks`, shininess `n`.
+///
+/// Colours are the formula's values, 0..1 per channel; a channel of 0.5 shows as 128 on screen.
+/// Lights come from [`PhongLight`](super::PhongLight) entities, shared by every material through
+/// one GPU buffer, so moving or recolouring a light never touches the materials.
+#[derive(Asset, TypePath, AsBindGroup, Debug, Clone)]
+pub struct PhongMaterial {
+    /// `C`, the object's colour (alpha unused).
+    #[uniform(0)]
+    pub color: Vec4,
+    #[uniform(0)]
+    pub ka: f32,
+    #[uniform(0)]
+    pub kd: f32,
+    #[uniform(0)]
+    pub ks: f32,
+    /// `n`; 0 is allowed (the specular term is then `Ks` everywhere, as `x^0 = 1`).
+    #[uniform(0)]
+    pub shininess: f32,
+    /// The shared light buffer; leave it at its default.
+    #[storage(1, read_only)]
+    pub lights: Handle<ShaderBuffer>,
+}
+
+impl Default for PhongMaterial {
+    fn default() -> Self {
+        Self::from(SurfaceCoefficients::default())
+    }
+}
+
+impl From<SurfaceCoefficients> for PhongMaterial {
+    fn from(s: SurfaceCoefficients) -> Self {
+        Self {
+            color: s.color.extend(1.0),
+            ka: s.ka,
+            kd: s.kd,
+            ks: s.ks,
+            shininess: s.shininess,
+            lights: PHONG_LIGHTS_BUFFER,
+        }
+    }
+}
+
+impl PhongMaterial {
+    /// The lecture's defaults (Ka 0.3, Kd 1, Ks 1, n 128) with the given object colour.
+    pub fn with_color(color: Vec3) -> Self {
+        Self::from(SurfaceCoefficients {
+            color,
+            ..default()
+        })
+    }
+
+    /// The material's coefficients as the CPU formula takes them.
+    pub fn coefficients(&self) -> SurfaceCoefficients {
+        SurfaceCoefficients {
+            color: self.color.truncate(),
+            ka: self.ka,
+            kd: self.kd,
+            ks: self.ks,
+            shininess: self.shininess,
+        }
+    }
+}
+
+impl Material for PhongMaterial {
+    fn vertex_shader() -> ShaderRef {
+        PHONG_SHADER_PATH.into()
+    }
+
+    fn fragment_shader() -> ShaderRef {
+        PHONG_SHADER_PATH.into()
+    }
+
+    // No shadows and no prepass: the course's formula has neither.
+    fn enable_prepass() -> bool {
+        false
+    }
+
+    fn enable_shadows() -> bool {
+        false
+    }
+
+    fn specialize(
+        _pipeline: &MaterialPipeline,
+        descriptor: &mut RenderPipelineDescriptor,
+        layout: &MeshVertexBufferLayoutRef,
+        _key: MaterialPipelineKey<Self>,
+    ) -> Result<(), SpecializedMeshPipelineError> {
+        descriptor.vertex.buffers = vec![layout.0.get_layout(&[
+            Mesh::ATTRIBUTE_POSITION.at_shader_location(0),
+            Mesh::ATTRIBUTE_NORMAL.at_shader_location(1),
+        ])?];
+        descriptor.vertex.shader_defs.extend(shader_defs());
+        if let Some(fragment) = descriptor.fragment.as_mut() {
+            fragment.shader_defs.extend(shader_defs());
+        }
+        Ok(())
+    }
+}

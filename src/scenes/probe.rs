@@ -1,0 +1,112 @@
+//! The probe: one smooth unit sphere at the origin and one light, as in the lecture's listings.
+
+use bevy::prelude::*;
+
+use super::{Scene, formula_camera};
+use crate::{
+    lighting::SurfaceCoefficients,
+    material::{LightMarker, PhongLight, PhongMaterial},
+};
+
+/// A UV sphere this fine has interpolated normals within a fraction of a degree of the true
+/// sphere's, which the render-parity tests rely on.
+pub const PROBE_SPHERE_SECTORS: u32 = 128;
+pub const PROBE_SPHERE_STACKS: u32 = 64;
+
+/// Everything the probe scene is made of; `phong-lab render --scene probe` fills it from its
+/// arguments.
+#[derive(Resource, Clone, Debug, PartialEq)]
+pub struct ProbeSettings {
+    /// The camera looks at the origin from here, up +Y.
+    pub camera_position: Vec3,
+    /// Vertical field of view, degrees.
+    pub fov_degrees: f32,
+    pub light_position: Vec3,
+    pub light: PhongLight,
+    pub surface: SurfaceCoefficients,
+    pub show_marker: bool,
+}
+
+impl Default for ProbeSettings {
+    /// The lecture's listing: light and camera at (0, 0, 5), white light, colour (1, 0.5, 0.3).
+    fn default() -> Self {
+        Self {
+            camera_position: Vec3::new(0.0, 0.0, 5.0),
+            fov_degrees: 45.0,
+            light_position: Vec3::new(0.0, 0.0, 5.0),
+            light: PhongLight::default(),
+            surface: SurfaceCoefficients::default(),
+            show_marker: false,
+        }
+    }
+}
+
+impl ProbeSettings {
+    /// In a window the light is moved off the camera so its marker can be seen.
+    pub fn windowed() -> Self {
+        Self {
+            light_position: Vec3::new(1.6, 1.2, 3.0),
+            light: PhongLight {
+                intensity: 3.0,
+                ..default()
+            },
+            show_marker: true,
+            ..default()
+        }
+    }
+
+    /// The camera's transform: at `camera_position`, looking at the origin, up +Y (or −Z when
+    /// looking straight down or up, where +Y gives no direction).
+    pub fn camera_transform(&self) -> Transform {
+        let forward = -self.camera_position.normalize_or_zero();
+        let up = if forward.cross(Vec3::Y).length_squared() < 1e-8 {
+            Vec3::NEG_Z
+        } else {
+            Vec3::Y
+        };
+        Transform::from_translation(self.camera_position).looking_at(Vec3::ZERO, up)
+    }
+}
+
+pub(super) fn plugin(app: &mut App) {
+    app.init_resource::<ProbeSettings>()
+        .add_systems(OnEnter(Scene::Probe), spawn_probe);
+}
+
+fn spawn_probe(
+    settings: Res<ProbeSettings>,
+    mut meshes: ResMut<Assets<Mesh>>,
+    mut materials: ResMut<Assets<PhongMaterial>>,
+    mut commands: Commands,
+) {
+    let scope = DespawnOnExit(Scene::Probe);
+    commands.spawn((
+        Name::new("probe camera"),
+        formula_camera(),
+        Projection::Perspective(PerspectiveProjection {
+            fov: settings.fov_degrees.to_radians(),
+            ..default()
+        }),
+        settings.camera_transform(),
+        scope.clone(),
+    ));
+    let sphere = Sphere::new(1.0)
+        .mesh()
+        .uv(PROBE_SPHERE_SECTORS, PROBE_SPHERE_STACKS);
+    commands.spawn((
+        Name::new("probe sphere"),
+        Mesh3d(meshes.add(sphere)),
+        MeshMaterial3d(materials.add(PhongMaterial::from(settings.surface))),
+        Transform::IDENTITY,
+        scope.clone(),
+    ));
+    let mut light = commands.spawn((
+        Name::new("light"),
+        settings.light.clone(),
+        Transform::from_translation(settings.light_position),
+        scope,
+    ));
+    if settings.show_marker {
+        light.insert(LightMarker::default());
+    }
+}

@@ -1,0 +1,130 @@
+//! Shared by the integration tests: a ray-cast reference of the probe built on the library's
+//! CPU formula, and pixel comparisons.
+#![allow(dead_code)]
+
+use bevy::math::Vec3;
+use phong_lab::{
+    lighting::{shade, to_8bit},
+    scenes::probe::ProbeSettings,
+};
+
+/// The reference colour of each pixel whose ray hits the probe's perfect unit sphere, with that
+/// point's N·V; `None` where the ray misses (background).
+pub struct Reference {
+    pub width: u32,
+    pub height: u32,
+    pub pixels: Vec<Option<([u8; 3], f32)>>,
+}
+
+/// Ray-casts the probe as `phong-lab render --scene probe` sets it up: a perspective camera
+/// with a vertical field of view, aspect = width / height, sampling at pixel centres.
+pub fn probe_reference(settings: &ProbeSettings, width: u32, height: u32) -> Reference {
+    let lights = [settings.light.sample(settings.light_position)];
+    let mut pixels = Vec::with_capacity((width * height) as usize);
+    for y in 0..height {
+        for x in 0..width {
+            let (origin, direction) = pixel_ray(settings, width, height, x, y);
+            pixels.push(hit_unit_sphere(origin, direction).map(|point| {
+                let normal = point;
+                let view = (origin - point).normalize();
+                let color = shade(&settings.surface, &lights, point, normal, view);
+                (to_8bit(color), normal.dot(view))
+            }));
+        }
+    }
+    Reference {
+        width,
+        height,
+        pixels,
+    }
+}
+
+/// The ray through the centre of pixel (x, y) of the probe's perspective camera.
+pub fn pixel_ray(settings: &ProbeSettings, width: u32, height: u32, x: u32, y: u32) -> (Vec3, Vec3) {
+    let camera = settings.camera_transform();
+    let tan_half = (settings.fov_degrees.to_radians() / 2.0).tan();
+    let aspect = width as f32 / height as f32;
+    let ndc_x = (x as f32 + 0.5) / width as f32 * 2.0 - 1.0;
+    let ndc_y = 1.0 - (y as f32 + 0.5) / height as f32 * 2.0;
+    let local = Vec3::new(ndc_x * tan_half * aspect, ndc_y * tan_half, -1.0);
+    (camera.translation, (camera.rotation * local).normalize())
+}
+
+/// The pixel a world point falls on, for the probe's camera.
+pub fn project(settings: &ProbeSettings, width: u32, height: u32, point: Vec3) -> (u32, u32) {
+    let camera = settings.camera_transform();
+    let local = camera.rotation.inverse() * (point - camera.translation);
+    let tan_half = (settings.fov_degrees.to_radians() / 2.0).tan();
+    let aspect = width as f32 / height as f32;
+    let ndc_x = local.x / (-local.z * tan_half * aspect);
+    let ndc_y = local.y / (-local.z * tan_half);
+    let x = (ndc_x + 1.0) / 2.0 * width as f32;
+    let y = (1.0 - ndc_y) / 2.0 * height as f32;
+    (x as u32, y as u32)
+}
+
+/// The nearest intersection of a ray with the unit sphere at the origin.
+fn hit_unit_sphere(origin: Vec3, direction: Vec3) -> Option<Vec3> {
+    let b = origin.dot(direction);
+    let c = origin.length_squared() - 1.0;
+    let discriminant = b * b - c;
+    if discriminant < 0.0 {
+        return None;
+    }
+    let t = -b - discriminant.sqrt();
+    (t > 0.0).then(|| origin + t * direction)
+}
+
+/// How a render compares with a reference on the pixels whose N·V is above a threshold.
+#[derive(Debug)]
+pub struct Comparison {
+    pub compared: usize,
+    pub within_tolerance: usize,
+    pub max_difference: u8,
+    pub worst_pixel: (u32, u32),
+}
+
+impl Comparison {
+    pub fn fraction_within(&self) -> f64 {
+        self.within_tolerance as f64 / self.compared.max(1) as f64
+    }
+}
+
+pub fn compare(
+    reference: &Reference,
+    rendered: &image::RgbImage,
+    min_n_dot_v: f32,
+    tolerance: u8,
+) -> Comparison {
+    assert_eq!(rendered.dimensions(), (reference.width, reference.height));
+    let mut result = Comparison {
+        compared: 0,
+        within_tolerance: 0,
+        max_difference: 0,
+        worst_pixel: (0, 0),
+    };
+    for (index, pixel) in reference.pixels.iter().enumerate() {
+        let Some((expected, n_dot_v)) = pixel else {
+            continue;
+        };
+        if *n_dot_v <= min_n_dot_v {
+            continue;
+        }
+        let x = index as u32 % reference.width;
+        let y = index as u32 / reference.width;
+        let got = rendered.get_pixel(x, y).0;
+        let difference = (0..3)
+            .map(|c| got[c].abs_diff(expected[c]))
+            .max()
+            .unwrap();
+        result.compared += 1;
+        if difference <= tolerance {
+            result.within_tolerance += 1;
+        }
+        if difference > result.max_difference {
+            result.max_difference = difference;
+            result.worst_pixel = (x, y);
+        }
+    }
+    result
+}

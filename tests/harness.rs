@@ -1,0 +1,193 @@
+//! The headless harness in-process: fixed time steps, keys through the keyboard's message
+//! path, and a non-uniformly sheared box checked against the CPU formula. One render app per
+//! process (lavapipe), so this is one test with named steps.
+
+mod common;
+
+use bevy::{
+    input::keyboard::Key,
+    prelude::*,
+    render::storage::ShaderBuffer,
+};
+use common::{pixel_ray, project};
+use phong_lab::{
+    PhongLabPlugin,
+    headless::{FRAME_TIME, HeadlessApp, KeyStroke},
+    lighting::{SurfaceCoefficients, shade, to_8bit},
+    material::{PhongLight, PhongMaterial},
+    scenes::{Scene, probe::ProbeSettings},
+};
+
+const SIZE: u32 = 128;
+
+#[derive(Resource, Default)]
+struct Seen {
+    lower_c: u32,
+    upper_c: u32,
+    shift_held_with_upper: bool,
+    deltas: Vec<std::time::Duration>,
+}
+
+fn record_input(
+    keys: Res<ButtonInput<KeyCode>>,
+    logical: Res<ButtonInput<Key>>,
+    time: Res<Time>,
+    mut seen: ResMut<Seen>,
+) {
+    if logical.just_pressed(Key::Character("c".into())) {
+        seen.lower_c += 1;
+    }
+    if logical.just_pressed(Key::Character("C".into())) {
+        seen.upper_c += 1;
+        seen.shift_held_with_upper = keys.pressed(KeyCode::ShiftLeft);
+    }
+    seen.deltas.push(time.delta());
+}
+
+fn settings() -> ProbeSettings {
+    ProbeSettings {
+        light_position: Vec3::new(2.0, 3.0, 4.0),
+        light: PhongLight {
+            intensity: 4.0,
+            ..default()
+        },
+        surface: SurfaceCoefficients {
+            color: Vec3::new(0.9, 0.7, 0.4),
+            ks: 0.5,
+            shininess: 16.0,
+            ..default()
+        },
+        ..default()
+    }
+}
+
+#[test]
+fn headless_harness() {
+    let mut harness = HeadlessApp::new(SIZE, SIZE, |app| {
+        app.add_plugins(PhongLabPlugin)
+            .insert_resource(settings())
+            .insert_state(Scene::Probe)
+            .init_resource::<Seen>()
+            .add_systems(Update, record_input);
+    });
+
+    time_steps_are_exact(&mut harness);
+    keys_reach_systems_as_a_keyboard_sends_them(&mut harness);
+    a_sheared_box_matches_the_formula(&mut harness);
+    moving_the_light_creates_no_assets_and_reaches_the_shader(&mut harness);
+}
+
+fn time_steps_are_exact(harness: &mut HeadlessApp) {
+    harness.step_frames(10);
+    let seen = harness.world().resource::<Seen>();
+    assert_eq!(seen.deltas.len(), 10);
+    assert!(seen.deltas.iter().all(|d| *d == FRAME_TIME), "{:?}", seen.deltas);
+    let elapsed = harness.world().resource::<Time>().elapsed();
+    assert_eq!(elapsed, FRAME_TIME * 10);
+}
+
+fn keys_reach_systems_as_a_keyboard_sends_them(harness: &mut HeadlessApp) {
+    harness.tap(&KeyStroke::letter('c'));
+    harness.tap(&KeyStroke::letter('C'));
+    harness.tap(&KeyStroke::letter('c'));
+    let seen = harness.world().resource::<Seen>();
+    assert_eq!((seen.lower_c, seen.upper_c), (2, 1));
+    assert!(seen.shift_held_with_upper);
+    let keys = harness.world().resource::<ButtonInput<KeyCode>>();
+    assert!(!keys.pressed(KeyCode::KeyC) && !keys.pressed(KeyCode::ShiftLeft));
+}
+
+/// Replaces the probe's sphere with a unit box under a non-uniformly scaled parent, itself
+/// rotated: its world matrix shears, so only the inverse-transpose normal matrix gives the
+/// faces their true normals.
+fn a_sheared_box_matches_the_formula(harness: &mut HeadlessApp) {
+    let world = harness.world_mut();
+    let cube = world.resource_mut::<Assets<Mesh>>().add(Cuboid::new(1.0, 1.0, 1.0));
+    let sphere = world
+        .query::<(Entity, &Name)>()
+        .iter(world)
+        .find(|(_, name)| name.as_str() == "probe sphere")
+        .map(|(entity, _)| entity)
+        .expect("the probe has its sphere");
+    let parent = world
+        .spawn((
+            Transform::from_scale(Vec3::new(1.6, 0.8, 1.0)),
+            DespawnOnExit(Scene::Probe),
+        ))
+        .id();
+    let child_transform = Transform::from_rotation(
+        Quat::from_rotation_z(0.5) * Quat::from_rotation_y(0.6) * Quat::from_rotation_x(0.3),
+    );
+    world
+        .entity_mut(sphere)
+        .insert((Mesh3d(cube), child_transform, ChildOf(parent)));
+    harness.run_until_ready().expect("the box renders");
+    let image = harness.capture().unwrap();
+    check_box_faces(harness, &image, &settings().light_position);
+}
+
+fn check_box_faces(harness: &mut HeadlessApp, image: &image::RgbaImage, light_position: &Vec3) {
+    let settings = settings();
+    let world = harness.world_mut();
+    let (transform, material) = world
+        .query::<(&GlobalTransform, &MeshMaterial3d<PhongMaterial>)>()
+        .single(world)
+        .unwrap();
+    let world_from_local = transform.to_matrix();
+    let surface = world.resource::<Assets<PhongMaterial>>().get(material).unwrap().coefficients();
+    let light = settings.light.sample(*light_position);
+    let normal_matrix = world_from_local.inverse().transpose();
+    let camera = settings.camera_position;
+    let mut faces_checked = 0;
+    for axis in [Vec3::X, Vec3::NEG_X, Vec3::Y, Vec3::NEG_Y, Vec3::Z, Vec3::NEG_Z] {
+        let centre = world_from_local.transform_point3(axis * 0.5);
+        let normal = normal_matrix.transform_vector3(axis).normalize();
+        if normal.dot((camera - centre).normalize()) < 0.3 {
+            continue;
+        }
+        faces_checked += 1;
+        let (cx, cy) = project(&settings, SIZE, SIZE, centre);
+        for y in cy - 2..=cy + 2 {
+            for x in cx - 2..=cx + 2 {
+                let (origin, direction) = pixel_ray(&settings, SIZE, SIZE, x, y);
+                let t = (centre - origin).dot(normal) / direction.dot(normal);
+                let point = origin + t * direction;
+                let view = (camera - point).normalize();
+                let expected = to_8bit(shade(&surface, &[light], point, normal, view));
+                let got = image.get_pixel(x, y).0;
+                for c in 0..3 {
+                    assert!(
+                        got[c].abs_diff(expected[c]) <= 2,
+                        "face {axis} pixel ({x},{y}): rendered {got:?}, formula {expected:?}"
+                    );
+                }
+            }
+        }
+    }
+    assert!(faces_checked >= 2, "the camera sees at least two faces");
+}
+
+fn asset_counts(world: &World) -> (usize, usize, usize) {
+    (
+        world.resource::<Assets<Mesh>>().len(),
+        world.resource::<Assets<PhongMaterial>>().len(),
+        world.resource::<Assets<ShaderBuffer>>().len(),
+    )
+}
+
+fn moving_the_light_creates_no_assets_and_reaches_the_shader(harness: &mut HeadlessApp) {
+    let before = asset_counts(harness.world());
+    let moved = Vec3::new(-3.0, -1.0, 3.0);
+    for step in 0..30 {
+        let world = harness.world_mut();
+        let mut light = world
+            .query_filtered::<&mut Transform, With<PhongLight>>()
+            .single_mut(world)
+            .unwrap();
+        light.translation = settings().light_position.lerp(moved, (step + 1) as f32 / 30.0);
+        harness.step();
+    }
+    assert_eq!(asset_counts(harness.world()), before);
+    let image = harness.capture().unwrap();
+    check_box_faces(harness, &image, &moved);
+}

@@ -1,0 +1,331 @@
+//! `phong-lab render` end to end: each test runs the real binary (one render app per process,
+//! as lavapipe requires) and checks the PNG against the CPU formula.
+
+mod common;
+
+use std::{path::PathBuf, process::Command};
+
+use bevy::math::Vec3;
+use common::{compare, probe_reference};
+use phong_lab::{
+    lighting::{Attenuation, SurfaceCoefficients, to_8bit},
+    material::PhongLight,
+    scenes::probe::ProbeSettings,
+};
+
+const SIZE: u32 = 160;
+
+fn out_path(name: &str) -> PathBuf {
+    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("render-tests");
+    std::fs::create_dir_all(&dir).unwrap();
+    dir.join(format!("{name}.png"))
+}
+
+fn csv(v: Vec3) -> String {
+    format!("{},{},{}", v.x, v.y, v.z)
+}
+
+/// The command-line arguments that set the probe up as `settings` says.
+fn probe_args(settings: &ProbeSettings) -> Vec<String> {
+    let s = &settings.surface;
+    let light = &settings.light;
+    let mut args = vec![
+        format!("--camera={}", csv(settings.camera_position)),
+        format!("--fov={}", settings.fov_degrees),
+        format!("--light-pos={}", csv(settings.light_position)),
+        format!("--light-color={}", csv(light.color)),
+        format!("--light-intensity={}", light.intensity),
+        format!("--object-color={}", csv(s.color)),
+        format!("--ka={}", s.ka),
+        format!("--kd={}", s.kd),
+        format!("--ks={}", s.ks),
+        format!("--shininess={}", s.shininess),
+    ];
+    if !light.on {
+        args.push("--light-off".into());
+    }
+    match light.attenuation {
+        Attenuation::None => args.push("--attenuation=none".into()),
+        Attenuation::InverseDistance => args.push("--attenuation=inverse-distance".into()),
+        Attenuation::Quadratic {
+            constant,
+            linear,
+            quadratic,
+        } => {
+            args.push("--attenuation=quadratic".into());
+            args.push(format!("--quadratic={constant},{linear},{quadratic}"));
+        }
+    }
+    args
+}
+
+fn render(name: &str, extra: &[String], width: u32, height: u32) -> image::RgbImage {
+    let out = out_path(name);
+    let output = Command::new(env!("CARGO_BIN_EXE_phong-lab"))
+        .args(["render", "--scene", "probe"])
+        .args(["--width", &width.to_string(), "--height", &height.to_string()])
+        .arg("--out")
+        .arg(&out)
+        .args(extra)
+        .output()
+        .expect("the phong-lab binary runs");
+    assert!(
+        output.status.success(),
+        "render {name} failed: {}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    image::open(&out).expect("the PNG opens").into_rgb8()
+}
+
+/// Renders the probe and holds it to the bar: on the pixels with N·V > 0.3, 99.5%
+/// within 2/255 of the ray-cast reference in every channel and none beyond 16/255.
+fn assert_probe_matches(name: &str, settings: ProbeSettings) {
+    let rendered = render(name, &probe_args(&settings), SIZE, SIZE);
+    let reference = probe_reference(&settings, SIZE, SIZE);
+    let result = compare(&reference, &rendered, 0.3, 2);
+    assert!(result.compared > 1000, "{name}: too few sphere pixels: {result:?}");
+    assert!(
+        result.fraction_within() >= 0.995 && result.max_difference <= 16,
+        "{name}: {:.4} within 2/255, max difference {} at {:?} (image {})",
+        result.fraction_within(),
+        result.max_difference,
+        result.worst_pixel,
+        out_path(name).display()
+    );
+}
+
+fn light(color: Vec3, intensity: f32, attenuation: Attenuation) -> PhongLight {
+    PhongLight {
+        color,
+        intensity,
+        attenuation,
+        ..PhongLight::default()
+    }
+}
+
+#[test]
+fn parity_lecture_defaults() {
+    assert_probe_matches("defaults", ProbeSettings::default());
+}
+
+#[test]
+fn parity_no_attenuation() {
+    assert_probe_matches(
+        "attenuation-none",
+        ProbeSettings {
+            light: light(Vec3::ONE, 1.0, Attenuation::None),
+            ..ProbeSettings::default()
+        },
+    );
+}
+
+#[test]
+fn parity_quadratic_attenuation() {
+    assert_probe_matches(
+        "attenuation-quadratic",
+        ProbeSettings {
+            light_position: Vec3::new(2.0, 1.0, 3.0),
+            light: light(Vec3::ONE, 2.0, Attenuation::DEFAULT_QUADRATIC),
+            ..ProbeSettings::default()
+        },
+    );
+}
+
+#[test]
+fn parity_light_off_is_ambient_only() {
+    let settings = ProbeSettings {
+        light_position: Vec3::new(2.0, 2.0, 2.0),
+        light: PhongLight {
+            on: false,
+            ..light(Vec3::new(1.0, 1.0, 0.0), 4.0, Attenuation::InverseDistance)
+        },
+        ..ProbeSettings::default()
+    };
+    assert_probe_matches("light-off", settings.clone());
+    // Ambient only: Ka·Ia·C = 0.3 · (1,1,0) · (1,0.5,0.3) everywhere on the sphere.
+    let rendered = render("light-off", &probe_args(&settings), SIZE, SIZE);
+    let expected = to_8bit(0.3 * Vec3::new(1.0, 1.0, 0.0) * Vec3::new(1.0, 0.5, 0.3));
+    for (x, y) in [(SIZE / 2, SIZE / 2), (SIZE / 2 + 20, SIZE / 2 - 15)] {
+        let got = rendered.get_pixel(x, y).0;
+        for c in 0..3 {
+            assert!(got[c].abs_diff(expected[c]) <= 1, "{got:?} vs {expected:?}");
+        }
+    }
+}
+
+#[test]
+fn parity_coloured_light() {
+    assert_probe_matches(
+        "coloured-light",
+        ProbeSettings {
+            light_position: Vec3::new(-2.0, 1.5, 3.0),
+            light: light(Vec3::new(1.0, 0.0, 1.0), 3.0, Attenuation::InverseDistance),
+            surface: SurfaceCoefficients {
+                color: Vec3::new(0.6, 0.9, 1.0),
+                ..SurfaceCoefficients::default()
+            },
+            ..ProbeSettings::default()
+        },
+    );
+}
+
+#[test]
+fn parity_low_shininess() {
+    assert_probe_matches(
+        "shininess-2",
+        ProbeSettings {
+            light_position: Vec3::new(1.5, 1.5, 3.0),
+            light: light(Vec3::ONE, 2.0, Attenuation::InverseDistance),
+            surface: SurfaceCoefficients {
+                shininess: 2.0,
+                ks: 0.5,
+                ..SurfaceCoefficients::default()
+            },
+            ..ProbeSettings::default()
+        },
+    );
+}
+
+#[test]
+fn parity_high_shininess() {
+    assert_probe_matches(
+        "shininess-512",
+        ProbeSettings {
+            light_position: Vec3::new(1.0, 2.0, 4.0),
+            light: light(Vec3::ONE, 4.0, Attenuation::InverseDistance),
+            surface: SurfaceCoefficients {
+                shininess: 512.0,
+                ..SurfaceCoefficients::default()
+            },
+            ..ProbeSettings::default()
+        },
+    );
+}
+
+#[test]
+fn parity_zero_shininess() {
+    assert_probe_matches(
+        "shininess-0",
+        ProbeSettings {
+            light: light(Vec3::ONE, 1.0, Attenuation::InverseDistance),
+            surface: SurfaceCoefficients {
+                shininess: 0.0,
+                ks: 0.2,
+                ..SurfaceCoefficients::default()
+            },
+            ..ProbeSettings::default()
+        },
+    );
+}
+
+#[test]
+fn parity_light_beside() {
+    assert_probe_matches(
+        "light-beside",
+        ProbeSettings {
+            light_position: Vec3::new(4.0, 0.0, 0.0),
+            light: light(Vec3::ONE, 4.0, Attenuation::InverseDistance),
+            ..ProbeSettings::default()
+        },
+    );
+}
+
+#[test]
+fn parity_light_behind() {
+    assert_probe_matches(
+        "light-behind",
+        ProbeSettings {
+            light_position: Vec3::new(0.5, 0.5, -4.0),
+            light: light(Vec3::new(0.0, 1.0, 1.0), 4.0, Attenuation::InverseDistance),
+            ..ProbeSettings::default()
+        },
+    );
+}
+
+#[test]
+fn parity_other_camera_and_fov() {
+    assert_probe_matches(
+        "camera-above",
+        ProbeSettings {
+            camera_position: Vec3::new(2.0, 3.0, 3.0),
+            fov_degrees: 30.0,
+            light_position: Vec3::new(-1.0, 3.0, 2.0),
+            light: light(Vec3::new(1.0, 1.0, 0.0), 3.0, Attenuation::InverseDistance),
+            ..ProbeSettings::default()
+        },
+    );
+}
+
+#[test]
+fn parity_light_touching_the_surface() {
+    // Not a NaN-black or white-hot pixel where the formula says otherwise.
+    assert_probe_matches(
+        "light-touching",
+        ProbeSettings {
+            light_position: Vec3::new(0.0, 0.6, 0.8),
+            light: light(Vec3::ONE, 0.2, Attenuation::InverseDistance),
+            ..ProbeSettings::default()
+        },
+    );
+}
+
+#[test]
+fn colour_mixing_reaches_the_screen_unchanged() {
+    // Light at (0,0,2): at the sphere's front N·L = 1; no attenuation, no ambient, no specular.
+    let full_diffuse = |light: &str, object: &str, name: &str| {
+        let args: Vec<String> = [
+            "--light-pos=0,0,2",
+            "--attenuation=none",
+            "--ka=0",
+            "--ks=0",
+            &format!("--light-color={light}"),
+            &format!("--object-color={object}"),
+        ]
+        .map(String::from)
+        .to_vec();
+        render(name, &args, 64, 64).get_pixel(32, 32).0
+    };
+    assert_eq!(full_diffuse("1,1,1", "1,0,0", "white-on-red"), [255, 0, 0]);
+    assert_eq!(full_diffuse("1,1,0", "0,1,1", "yellow-on-cyan"), [0, 255, 0]);
+    // A mid value shows as round(255·v) = 102, not its gamma-encoded twin (170).
+    assert_eq!(full_diffuse("1,1,1", "0.4,0.4,0.4", "mid-grey"), [102, 102, 102]);
+}
+
+#[test]
+fn the_background_is_black_and_the_image_has_the_requested_size() {
+    let image = render("size", &[], 90, 50);
+    assert_eq!(image.dimensions(), (90, 50));
+    assert_eq!(image.get_pixel(0, 0).0, [0, 0, 0]);
+}
+
+#[test]
+fn bad_arguments_get_one_line_and_exit_status_2() {
+    for (args, name) in [
+        (vec!["--width", "abc", "--height", "8", "--out", "x.png"], "--width"),
+        (vec!["--width", "8", "--height", "8", "--out", "x.png", "--fov", "0"], "--fov"),
+        (
+            vec!["--width", "8", "--height", "8", "--out", "x.png", "--light-color", "1,1"],
+            "--light-color",
+        ),
+        (
+            vec!["--width", "8", "--height", "8", "--out", "/no/such/dir/x.png"],
+            "--out",
+        ),
+        (
+            vec!["--width", "8", "--height", "8", "--out", "x.png", "--camera", "0,0,0"],
+            "--camera",
+        ),
+        (vec!["--width", "8", "--height", "8", "--out", "x.png", "--bogus"], "--bogus"),
+    ] {
+        let output = Command::new(env!("CARGO_BIN_EXE_phong-lab"))
+            .arg("render")
+            .args(&args)
+            .output()
+            .unwrap();
+        let stderr = String::from_utf8_lossy(&output.stderr);
+        assert_eq!(output.status.code(), Some(2), "{args:?}: {stderr}");
+        assert_eq!(stderr.trim_end().lines().count(), 1, "{args:?}: {stderr}");
+        assert!(stderr.contains(name), "{args:?}: {stderr}");
+        assert!(!stderr.contains("panicked"), "{stderr}");
+    }
+}
