@@ -4,7 +4,7 @@
     mesh_view_bindings::view,
     view_transformations::position_world_to_clip,
 }
-#import phong_lab::lighting::{PhongLights, SurfaceCoefficients, shade, for_srgb_target}
+#import phong_lab::lighting::{PhongLights, SurfaceCoefficients, shade, for_target}
 
 // Mirrors the `#[uniform(0)]` fields of `PhongMaterial`.
 struct PhongMaterial {
@@ -64,5 +64,5 @@ fn fragment(in: VertexOutput) -> @location(0) vec4<f32> {
     let color = shade(
         surface(), lights, in.world_position, in.world_normal, view_direction(in.world_position)
     );
-    return for_srgb_target(color);
+    return for_target(color);
 }

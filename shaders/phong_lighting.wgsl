@@ -96,10 +96,15 @@ fn shade(
     return clamp(intensity * surface.color, vec3(0.0), vec3(1.0));
 }
 
-// The render targets store sRGB-encoded bytes. Writing the sRGB decoding of the value makes the
-// target hold round(255 · value): the person sees the formula's value, not its gamma twin.
-fn for_srgb_target(value: vec3<f32>) -> vec4<f32> {
+// What to write so that the target holds round(255 · value): the person sees the formula's
+// value, not its gamma twin. An sRGB target (a window's swapchain) encodes what it is given,
+// so it gets the sRGB decoding of the value; a plain unorm target stores it as it is.
+fn for_target(value: vec3<f32>) -> vec4<f32> {
     let c = clamp(value, vec3(0.0), vec3(1.0));
-    let linear = select(pow((c + 0.055) / 1.055, vec3(2.4)), c / 12.92, c <= vec3(0.04045));
-    return vec4(linear, 1.0);
+#ifdef SRGB_TARGET
+    let stored = select(pow((c + 0.055) / 1.055, vec3(2.4)), c / 12.92, c <= vec3(0.04045));
+    return vec4(stored, 1.0);
+#else
+    return vec4(c, 1.0);
+#endif
 }

@@ -39,36 +39,36 @@ pub struct RenderArgs {
     #[arg(long, value_name = "FILE.png")]
     pub out: PathBuf,
     /// Camera position, looking at the origin, up +Y.
-    #[arg(long, value_name = "X,Y,Z", value_parser = parse_position, default_value = "0,0,5")]
+    #[arg(long, value_name = "X,Y,Z", value_parser = parse_position, allow_hyphen_values = true, default_value = "0,0,5")]
     pub camera: Vec3,
     /// Vertical field of view in degrees (perspective).
-    #[arg(long, value_name = "DEG", value_parser = parse_fov, default_value = "45")]
+    #[arg(long, value_name = "DEG", value_parser = parse_fov, allow_hyphen_values = true, default_value = "45")]
     pub fov: f32,
-    #[arg(long, value_name = "X,Y,Z", value_parser = parse_position, default_value = "0,0,5")]
+    #[arg(long, value_name = "X,Y,Z", value_parser = parse_position, allow_hyphen_values = true, default_value = "0,0,5")]
     pub light_pos: Vec3,
     /// Light colour, each channel 0..1.
-    #[arg(long, value_name = "R,G,B", value_parser = parse_color, default_value = "1,1,1")]
+    #[arg(long, value_name = "R,G,B", value_parser = parse_color, allow_hyphen_values = true, default_value = "1,1,1")]
     pub light_color: Vec3,
-    #[arg(long, value_name = "F", value_parser = parse_non_negative, default_value = "1")]
+    #[arg(long, value_name = "F", value_parser = parse_non_negative, allow_hyphen_values = true, default_value = "1")]
     pub light_intensity: f32,
     /// Switch the light off: only the ambient term remains.
     #[arg(long)]
     pub light_off: bool,
     /// Object colour, each channel 0..1.
-    #[arg(long, value_name = "R,G,B", value_parser = parse_color, default_value = "1,0.5,0.3")]
+    #[arg(long, value_name = "R,G,B", value_parser = parse_color, allow_hyphen_values = true, default_value = "1,0.5,0.3")]
     pub object_color: Vec3,
-    #[arg(long, value_name = "F", value_parser = parse_non_negative, default_value = "0.3")]
+    #[arg(long, value_name = "F", value_parser = parse_non_negative, allow_hyphen_values = true, default_value = "0.3")]
     pub ka: f32,
-    #[arg(long, value_name = "F", value_parser = parse_non_negative, default_value = "1")]
+    #[arg(long, value_name = "F", value_parser = parse_non_negative, allow_hyphen_values = true, default_value = "1")]
     pub kd: f32,
-    #[arg(long, value_name = "F", value_parser = parse_non_negative, default_value = "1")]
+    #[arg(long, value_name = "F", value_parser = parse_non_negative, allow_hyphen_values = true, default_value = "1")]
     pub ks: f32,
-    #[arg(long, value_name = "F", value_parser = parse_non_negative, default_value = "128")]
+    #[arg(long, value_name = "F", value_parser = parse_non_negative, allow_hyphen_values = true, default_value = "128")]
     pub shininess: f32,
     #[arg(long, value_enum, default_value = "inverse-distance")]
     pub attenuation: AttenuationMode,
     /// Constants of 1/(kc + kl·d + kq·d²), for `--attenuation quadratic`.
-    #[arg(long, value_name = "KC,KL,KQ", value_parser = parse_quadratic, default_value = "1,0.09,0.032")]
+    #[arg(long, value_name = "KC,KL,KQ", value_parser = parse_quadratic, allow_hyphen_values = true, default_value = "1,0.09,0.032")]
     pub quadratic: Vec3,
 }
 

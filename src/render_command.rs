@@ -2,6 +2,8 @@
 
 use std::path::Path;
 
+use bevy::prelude::*;
+
 use crate::{
     PhongLabPlugin,
     cli::RenderArgs,

@@ -5,9 +5,13 @@
 mod common;
 
 use bevy::{
+    camera::RenderTarget,
     input::keyboard::Key,
     prelude::*,
-    render::storage::ShaderBuffer,
+    render::{
+        render_resource::{TextureFormat, TextureUsages},
+        storage::ShaderBuffer,
+    },
 };
 use common::{pixel_ray, project};
 use phong_lab::{
@@ -15,7 +19,7 @@ use phong_lab::{
     headless::{FRAME_TIME, HeadlessApp, KeyStroke},
     lighting::{SurfaceCoefficients, shade, to_8bit},
     material::{PhongLight, PhongMaterial},
-    scenes::{Scene, probe::ProbeSettings},
+    scenes::{Scene, formula_camera, probe::ProbeSettings},
 };
 
 const SIZE: u32 = 128;
@@ -73,8 +77,10 @@ fn headless_harness() {
 
     time_steps_are_exact(&mut harness);
     keys_reach_systems_as_a_keyboard_sends_them(&mut harness);
+    an_srgb_target_shows_the_same_bytes(&mut harness);
     a_sheared_box_matches_the_formula(&mut harness);
     moving_the_light_creates_no_assets_and_reaches_the_shader(&mut harness);
+    a_light_touching_a_face_stays_finite(&mut harness);
 }
 
 fn time_steps_are_exact(harness: &mut HeadlessApp) {
@@ -95,6 +101,39 @@ fn keys_reach_systems_as_a_keyboard_sends_them(harness: &mut HeadlessApp) {
     assert!(seen.shift_held_with_upper);
     let keys = harness.world().resource::<ButtonInput<KeyCode>>();
     assert!(!keys.pressed(KeyCode::KeyC) && !keys.pressed(KeyCode::ShiftLeft));
+}
+
+/// A window's swapchain is sRGB: a second camera renders into an sRGB image, and its bytes
+/// must be the unorm target's (the materials compensate the encoding), not their gamma twins.
+fn an_srgb_target_shows_the_same_bytes(harness: &mut HeadlessApp) {
+    let size = UVec2::splat(SIZE);
+    let mut image = Image::new_target_texture(SIZE, SIZE, TextureFormat::Rgba8UnormSrgb, None);
+    image.texture_descriptor.usage |= TextureUsages::COPY_SRC;
+    let world = harness.world_mut();
+    let srgb = world.resource_mut::<Assets<Image>>().add(image);
+    let camera = world
+        .spawn((
+            formula_camera(),
+            Camera {
+                order: 1,
+                ..default()
+            },
+            settings().camera_transform(),
+            RenderTarget::Image(srgb.clone().into()),
+        ))
+        .id();
+    harness.run_until_ready().expect("both cameras render");
+    let unorm = harness.capture().unwrap();
+    let encoded = harness.capture_image(&srgb, size).unwrap();
+    let mut worst = 0;
+    for (a, b) in unorm.pixels().zip(encoded.pixels()) {
+        for c in 0..3 {
+            worst = worst.max(a[c].abs_diff(b[c]));
+        }
+    }
+    assert!(worst <= 2, "sRGB target differs from the unorm target by {worst}/255");
+    assert!(unorm.pixels().any(|p| p[0] > 40), "the probe is lit");
+    harness.world_mut().despawn(camera);
 }
 
 /// Replaces the probe's sphere with a unit box under a non-uniformly scaled parent, itself
@@ -123,10 +162,17 @@ fn a_sheared_box_matches_the_formula(harness: &mut HeadlessApp) {
         .insert((Mesh3d(cube), child_transform, ChildOf(parent)));
     harness.run_until_ready().expect("the box renders");
     let image = harness.capture().unwrap();
-    check_box_faces(harness, &image, &settings().light_position);
+    check_box_faces(harness, &image, &settings().light_position, None);
 }
 
-fn check_box_faces(harness: &mut HeadlessApp, image: &image::RgbaImage, light_position: &Vec3) {
+/// Every visible face's pixels around its centre against the CPU formula, except within a
+/// pixel of `skip_near` (where a light touching the face makes the value change fastest).
+fn check_box_faces(
+    harness: &mut HeadlessApp,
+    image: &image::RgbaImage,
+    light_position: &Vec3,
+    skip_near: Option<Vec3>,
+) {
     let settings = settings();
     let world = harness.world_mut();
     let (transform, material) = world
@@ -147,8 +193,12 @@ fn check_box_faces(harness: &mut HeadlessApp, image: &image::RgbaImage, light_po
         }
         faces_checked += 1;
         let (cx, cy) = project(&settings, SIZE, SIZE, centre);
+        let skip = skip_near.map(|p| project(&settings, SIZE, SIZE, p));
         for y in cy - 2..=cy + 2 {
             for x in cx - 2..=cx + 2 {
+                if skip.is_some_and(|(sx, sy)| x.abs_diff(sx) <= 1 && y.abs_diff(sy) <= 1) {
+                    continue;
+                }
                 let (origin, direction) = pixel_ray(&settings, SIZE, SIZE, x, y);
                 let t = (centre - origin).dot(normal) / direction.dot(normal);
                 let point = origin + t * direction;
@@ -189,5 +239,25 @@ fn moving_the_light_creates_no_assets_and_reaches_the_shader(harness: &mut Headl
     }
     assert_eq!(asset_counts(harness.world()), before);
     let image = harness.capture().unwrap();
-    check_box_faces(harness, &image, &moved);
+    check_box_faces(harness, &image, &moved, None);
+}
+
+/// The light on a face of the box (d → 0 there): no NaN-black or white-hot pixel where the
+/// formula says otherwise.
+fn a_light_touching_a_face_stays_finite(harness: &mut HeadlessApp) {
+    let world = harness.world_mut();
+    let world_from_local = world
+        .query_filtered::<&GlobalTransform, With<MeshMaterial3d<PhongMaterial>>>()
+        .single(world)
+        .unwrap()
+        .to_matrix();
+    let on_face = world_from_local.transform_point3(Vec3::new(0.1, 0.1, 0.5));
+    world
+        .query_filtered::<&mut Transform, With<PhongLight>>()
+        .single_mut(world)
+        .unwrap()
+        .translation = on_face;
+    harness.step();
+    let image = harness.capture().unwrap();
+    check_box_faces(harness, &image, &on_face, Some(on_face));
 }

@@ -23,6 +23,7 @@ use bevy::{
         render_resource::{TextureFormat, TextureUsages},
     },
     time::TimeUpdateStrategy,
+    asset::AssetPlugin,
     window::ExitCondition,
     winit::WinitPlugin,
 };
@@ -35,6 +36,9 @@ pub const FRAME_TIME: Duration = Duration::from_nanos(16_666_667);
 /// How many frames a scene may take to load its shaders and pipelines before rendering is
 /// declared stuck.
 pub const MAX_WARMUP_FRAMES: u32 = 600;
+
+/// The headless target's format: 8-bit RGBA holding the bytes as the person sees them.
+pub const TARGET_FORMAT: TextureFormat = TextureFormat::Rgba8Unorm;
 
 /// The image every camera of a headless app renders into.
 #[derive(Resource, Clone)]
@@ -166,6 +170,11 @@ pub fn headless_default_plugins() -> bevy::app::PluginGroupBuilder {
             synchronous_pipeline_compilation: true,
             ..default()
         })
+        // Nothing to watch: a headless run renders what it was built with.
+        .set(AssetPlugin {
+            watch_for_changes_override: Some(false),
+            ..default()
+        })
         .set(LogPlugin {
             level: bevy::log::Level::WARN,
             filter: "wgpu=error,naga=warn,bevy_render=warn".into(),
@@ -189,7 +198,9 @@ impl HeadlessApp {
         let mut app = App::new();
         app.add_plugins(headless_default_plugins())
             .insert_resource(TimeUpdateStrategy::ManualDuration(FRAME_TIME));
-        let mut image = Image::new_target_texture(width, height, TextureFormat::Rgba8UnormSrgb, None);
+        // A plain unorm target stores the shader's values byte for byte; the materials see the
+        // format in their pipeline key and write for it (see `for_target` in the WGSL).
+        let mut image = Image::new_target_texture(width, height, TARGET_FORMAT, None);
         image.texture_descriptor.usage |= TextureUsages::COPY_SRC;
         image.asset_usage = RenderAssetUsages::RENDER_WORLD;
         let target = app.world_mut().resource_mut::<Assets<Image>>().add(image);
@@ -199,6 +210,11 @@ impl HeadlessApp {
         // We drive the updates ourselves instead of calling `app.run()`.
         app.finish();
         app.cleanup();
+        // Bevy's clock gives its first update a zero delta; spending that "first update" here
+        // makes every frame we run, the first included, advance by FRAME_TIME.
+        let mut real_time = app.world_mut().resource_mut::<Time<Real>>();
+        let startup = real_time.startup();
+        real_time.update_with_instant(startup);
         Self {
             app,
             target,
@@ -282,14 +298,28 @@ impl HeadlessApp {
     pub fn capture(&mut self) -> Result<image::RgbaImage, HeadlessError> {
         readback::read_target(&mut self.app, &self.target, self.size)
     }
+
+    /// The bytes of another 8-bit RGBA render-target image of this app.
+    pub fn capture_image(
+        &mut self,
+        image: &Handle<Image>,
+        size: UVec2,
+    ) -> Result<image::RgbaImage, HeadlessError> {
+        readback::read_target(&mut self.app, image, size)
+    }
 }
 
+/// Cameras meant for the (absent) window render into the headless target instead; a camera
+/// given an image target of its own keeps it.
 fn render_cameras_to_target(
     add: On<Add, Camera>,
+    cameras: Query<&RenderTarget>,
     target: Res<HeadlessTarget>,
     mut commands: Commands,
 ) {
-    commands
-        .entity(add.entity)
-        .insert(RenderTarget::Image(target.0.clone().into()));
+    if matches!(cameras.get(add.entity), Ok(RenderTarget::Window(_)) | Err(_)) {
+        commands
+            .entity(add.entity)
+            .insert(RenderTarget::Image(target.0.clone().into()));
+    }
 }

@@ -47,6 +47,12 @@ pub fn status_in_render_world(render_world: &World, visible: &[Entity]) -> Rende
     if !errors.is_empty() {
         return RenderStatus::Failed(errors.join("; "));
     }
+    // Bevy's own pipelines (the blit into the target, for one) load their shaders
+    // asynchronously too: until they are compiled the frame does not reach the target.
+    let waiting = pipeline_cache.waiting_pipelines().count();
+    if waiting > 0 {
+        return RenderStatus::Waiting(format!("{waiting} pipelines still compiling"));
+    }
     if visible.is_empty() {
         return RenderStatus::Waiting("no visible mesh yet".into());
     }

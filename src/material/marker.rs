@@ -56,10 +56,10 @@ impl Material for LightMarkerMaterial {
         _pipeline: &MaterialPipeline,
         descriptor: &mut RenderPipelineDescriptor,
         _layout: &MeshVertexBufferLayoutRef,
-        _key: MaterialPipelineKey<Self>,
+        key: MaterialPipelineKey<Self>,
     ) -> Result<(), SpecializedMeshPipelineError> {
         if let Some(fragment) = descriptor.fragment.as_mut() {
-            fragment.shader_defs.extend(shader_defs());
+            fragment.shader_defs.extend(shader_defs(key.mesh_key.target_format()));
         }
         Ok(())
     }

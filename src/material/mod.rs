@@ -11,12 +11,13 @@ mod phong;
 use bevy::{
     asset::io::embedded::EmbeddedAssetRegistry,
     prelude::*,
+    render::render_resource::TextureFormat,
     shader::ShaderDefVal,
 };
 use std::path::{Path, PathBuf};
 
 pub use lights::{GpuPhongLight, GpuPhongLights, LightSlot, PHONG_LIGHTS_BUFFER, PhongLight};
-pub use marker::{LIGHT_OFF_MARKER_COLOR, LightMarker, LightMarkerMaterial};
+pub use marker::{LIGHT_OFF_MARKER_COLOR, LightMarker, LightMarkerMaterial, MarkerEntity};
 pub use phong::PhongMaterial;
 
 /// The most lights the shader sums over; lights beyond it are ignored with a warning.
@@ -67,7 +68,11 @@ fn embed_shader(app: &mut App, name: &str, source: &'static [u8]) {
         .insert_asset(source_path, &asset_path, source);
 }
 
-/// The shader defs both materials compile with.
-fn shader_defs() -> Vec<ShaderDefVal> {
-    vec![ShaderDefVal::UInt("MAX_PHONG_LIGHTS".into(), MAX_PHONG_LIGHTS)]
+/// The shader defs both materials compile with, for a main pass writing to `target_format`.
+fn shader_defs(target_format: TextureFormat) -> Vec<ShaderDefVal> {
+    let mut defs = vec![ShaderDefVal::UInt("MAX_PHONG_LIGHTS".into(), MAX_PHONG_LIGHTS)];
+    if target_format.is_srgb() {
+        defs.push("SRGB_TARGET".into());
+    }
+    defs
 }

@@ -98,15 +98,16 @@ impl Material for PhongMaterial {
         _pipeline: &MaterialPipeline,
         descriptor: &mut RenderPipelineDescriptor,
         layout: &MeshVertexBufferLayoutRef,
-        _key: MaterialPipelineKey<Self>,
+        key: MaterialPipelineKey<Self>,
     ) -> Result<(), SpecializedMeshPipelineError> {
+        let defs = shader_defs(key.mesh_key.target_format());
         descriptor.vertex.buffers = vec![layout.0.get_layout(&[
             Mesh::ATTRIBUTE_POSITION.at_shader_location(0),
             Mesh::ATTRIBUTE_NORMAL.at_shader_location(1),
         ])?];
-        descriptor.vertex.shader_defs.extend(shader_defs());
+        descriptor.vertex.shader_defs.extend(defs.clone());
         if let Some(fragment) = descriptor.fragment.as_mut() {
-            fragment.shader_defs.extend(shader_defs());
+            fragment.shader_defs.extend(defs);
         }
         Ok(())
     }
