@@ -101,7 +101,9 @@ fn parse_scene(s: &str) -> Result<Scene, String> {
 }
 
 fn parse_size(s: &str) -> Result<u32, String> {
-    let value: u32 = s.parse().map_err(|_| "expected a whole number of pixels".to_string())?;
+    let value: u32 = s
+        .parse()
+        .map_err(|_| "expected a whole number of pixels".to_string())?;
     if (1..=8192).contains(&value) {
         Ok(value)
     } else {
@@ -110,7 +112,10 @@ fn parse_size(s: &str) -> Result<u32, String> {
 }
 
 fn parse_number(s: &str) -> Result<f32, String> {
-    let value: f32 = s.trim().parse().map_err(|_| format!("'{}' is not a number", s.trim()))?;
+    let value: f32 = s
+        .trim()
+        .parse()
+        .map_err(|_| format!("'{}' is not a number", s.trim()))?;
     if value.is_finite() {
         Ok(value)
     } else {
@@ -182,7 +187,10 @@ mod tests {
 
     #[test]
     fn render_defaults_match_the_contract() {
-        let cli = parse(&["render", "--width", "64", "--height", "32", "--out", "x.png"]).unwrap();
+        let cli = parse(&[
+            "render", "--width", "64", "--height", "32", "--out", "x.png",
+        ])
+        .unwrap();
         let Some(Command::Render(args)) = cli.command else {
             panic!("expected render");
         };
@@ -193,14 +201,19 @@ mod tests {
         assert_eq!(args.light_intensity, 1.0);
         assert!(!args.light_off);
         assert_eq!(args.object_color, Vec3::new(1.0, 0.5, 0.3));
-        assert_eq!((args.ka, args.kd, args.ks, args.shininess), (0.3, 1.0, 1.0, 128.0));
+        assert_eq!(
+            (args.ka, args.kd, args.ks, args.shininess),
+            (0.3, 1.0, 1.0, 128.0)
+        );
         assert_eq!(args.attenuation(), Attenuation::InverseDistance);
         assert_eq!(args.quadratic, Vec3::new(1.0, 0.09, 0.032));
     }
 
     #[test]
     fn bad_arguments_name_the_argument() {
-        let base = ["render", "--width", "64", "--height", "32", "--out", "x.png"];
+        let base = [
+            "render", "--width", "64", "--height", "32", "--out", "x.png",
+        ];
         for (extra, name) in [
             (["--fov", "200"], "--fov"),
             (["--camera", "1,2"], "--camera"),

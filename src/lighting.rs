@@ -258,7 +258,13 @@ mod tests {
     }
 
     fn shade_head_on(surface: SurfaceCoefficients, light_color: Vec3) -> [u8; 3] {
-        to_8bit(shade(&surface, &[head_on(light_color)], Vec3::ZERO, Vec3::Y, Vec3::Y))
+        to_8bit(shade(
+            &surface,
+            &[head_on(light_color)],
+            Vec3::ZERO,
+            Vec3::Y,
+            Vec3::Y,
+        ))
     }
 
     #[test]
@@ -277,7 +283,10 @@ mod tests {
         assert_eq!(shade_head_on(full_diffuse_only(cyan), yellow), [0, 255, 0]);
         // (0.8, 0.5, 0.2) material under white light keeps its colour
         let orange = Vec3::new(0.8, 0.5, 0.2);
-        assert_eq!(shade_head_on(full_diffuse_only(orange), WHITE), [204, 128, 51]);
+        assert_eq!(
+            shade_head_on(full_diffuse_only(orange), WHITE),
+            [204, 128, 51]
+        );
     }
 
     #[test]
@@ -336,8 +345,16 @@ mod tests {
     #[test]
     fn light_off_leaves_only_the_ambient_term() {
         let surface = SurfaceCoefficients::default();
-        let on = LightSample::new(Vec3::new(0.0, 0.0, 5.0), Vec3::new(1.0, 1.0, 0.0), 3.0, true);
-        let off = LightSample { radiance: Vec3::ZERO, ..on };
+        let on = LightSample::new(
+            Vec3::new(0.0, 0.0, 5.0),
+            Vec3::new(1.0, 1.0, 0.0),
+            3.0,
+            true,
+        );
+        let off = LightSample {
+            radiance: Vec3::ZERO,
+            ..on
+        };
         let t = phong_terms(&surface, &off, Vec3::Z, Vec3::Z, Vec3::Z);
         assert_eq!(t.diffuse, Vec3::ZERO);
         assert_eq!(t.specular, Vec3::ZERO);

@@ -13,7 +13,10 @@ fn main() -> ExitCode {
         Err(error) if error.use_stderr() => {
             // One line naming the argument; clap's usage hint would bury it.
             let message = error.to_string();
-            eprintln!("{}", message.lines().next().unwrap_or("error: bad arguments"));
+            eprintln!(
+                "{}",
+                message.lines().next().unwrap_or("error: bad arguments")
+            );
             return ExitCode::from(2);
         }
         Err(help_or_version) => {

@@ -5,12 +5,8 @@ use std::path::Path;
 use bevy::prelude::*;
 
 use crate::{
-    PhongLabPlugin,
-    cli::RenderArgs,
-    headless::HeadlessApp,
-    lighting::SurfaceCoefficients,
-    material::PhongLight,
-    scenes::probe::ProbeSettings,
+    PhongLabPlugin, cli::RenderArgs, headless::HeadlessApp, lighting::SurfaceCoefficients,
+    material::PhongLight, scenes::probe::ProbeSettings,
 };
 
 /// What went wrong, and the exit status it gets.
@@ -110,7 +106,6 @@ pub fn run(args: &RenderArgs) -> Result<u32, RenderError> {
 fn save_png(image: &image::RgbaImage, path: &Path) -> Result<(), RenderError> {
     // Opaque output: the alpha channel carries nothing the formula computed.
     let rgb = image::DynamicImage::ImageRgba8(image.clone()).into_rgb8();
-    rgb.save(path).map_err(|e| {
-        RenderError::Failed(format!("error: could not write {}: {e}", path.display()))
-    })
+    rgb.save(path)
+        .map_err(|e| RenderError::Failed(format!("error: could not write {}: {e}", path.display())))
 }

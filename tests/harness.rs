@@ -87,7 +87,11 @@ fn time_steps_are_exact(harness: &mut HeadlessApp) {
     harness.step_frames(10);
     let seen = harness.world().resource::<Seen>();
     assert_eq!(seen.deltas.len(), 10);
-    assert!(seen.deltas.iter().all(|d| *d == FRAME_TIME), "{:?}", seen.deltas);
+    assert!(
+        seen.deltas.iter().all(|d| *d == FRAME_TIME),
+        "{:?}",
+        seen.deltas
+    );
     let elapsed = harness.world().resource::<Time>().elapsed();
     assert_eq!(elapsed, FRAME_TIME * 10);
 }
@@ -131,7 +135,10 @@ fn an_srgb_target_shows_the_same_bytes(harness: &mut HeadlessApp) {
             worst = worst.max(a[c].abs_diff(b[c]));
         }
     }
-    assert!(worst <= 2, "sRGB target differs from the unorm target by {worst}/255");
+    assert!(
+        worst <= 2,
+        "sRGB target differs from the unorm target by {worst}/255"
+    );
     assert!(unorm.pixels().any(|p| p[0] > 40), "the probe is lit");
     harness.world_mut().despawn(camera);
 }
@@ -141,7 +148,9 @@ fn an_srgb_target_shows_the_same_bytes(harness: &mut HeadlessApp) {
 /// faces their true normals.
 fn a_sheared_box_matches_the_formula(harness: &mut HeadlessApp) {
     let world = harness.world_mut();
-    let cube = world.resource_mut::<Assets<Mesh>>().add(Cuboid::new(1.0, 1.0, 1.0));
+    let cube = world
+        .resource_mut::<Assets<Mesh>>()
+        .add(Cuboid::new(1.0, 1.0, 1.0));
     let sphere = world
         .query::<(Entity, &Name)>()
         .iter(world)
@@ -180,12 +189,23 @@ fn check_box_faces(
         .single(world)
         .unwrap();
     let world_from_local = transform.to_matrix();
-    let surface = world.resource::<Assets<PhongMaterial>>().get(material).unwrap().coefficients();
+    let surface = world
+        .resource::<Assets<PhongMaterial>>()
+        .get(material)
+        .unwrap()
+        .coefficients();
     let light = settings.light.sample(*light_position);
     let normal_matrix = world_from_local.inverse().transpose();
     let camera = settings.camera_position;
     let mut faces_checked = 0;
-    for axis in [Vec3::X, Vec3::NEG_X, Vec3::Y, Vec3::NEG_Y, Vec3::Z, Vec3::NEG_Z] {
+    for axis in [
+        Vec3::X,
+        Vec3::NEG_X,
+        Vec3::Y,
+        Vec3::NEG_Y,
+        Vec3::Z,
+        Vec3::NEG_Z,
+    ] {
         let centre = world_from_local.transform_point3(axis * 0.5);
         let normal = normal_matrix.transform_vector3(axis).normalize();
         if normal.dot((camera - centre).normalize()) < 0.3 {
@@ -234,7 +254,9 @@ fn moving_the_light_creates_no_assets_and_reaches_the_shader(harness: &mut Headl
             .query_filtered::<&mut Transform, With<PhongLight>>()
             .single_mut(world)
             .unwrap();
-        light.translation = settings().light_position.lerp(moved, (step + 1) as f32 / 30.0);
+        light.translation = settings()
+            .light_position
+            .lerp(moved, (step + 1) as f32 / 30.0);
         harness.step();
     }
     assert_eq!(asset_counts(harness.world()), before);

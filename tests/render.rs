@@ -63,7 +63,12 @@ fn render(name: &str, extra: &[String], width: u32, height: u32) -> image::RgbIm
     let out = out_path(name);
     let output = Command::new(env!("CARGO_BIN_EXE_phong-lab"))
         .args(["render", "--scene", "probe"])
-        .args(["--width", &width.to_string(), "--height", &height.to_string()])
+        .args([
+            "--width",
+            &width.to_string(),
+            "--height",
+            &height.to_string(),
+        ])
         .arg("--out")
         .arg(&out)
         .args(extra)
@@ -83,7 +88,10 @@ fn assert_probe_matches(name: &str, settings: ProbeSettings) {
     let rendered = render(name, &probe_args(&settings), SIZE, SIZE);
     let reference = probe_reference(&settings, SIZE, SIZE);
     let result = compare(&reference, &rendered, 0.3, 2);
-    assert!(result.compared > 1000, "{name}: too few sphere pixels: {result:?}");
+    assert!(
+        result.compared > 1000,
+        "{name}: too few sphere pixels: {result:?}"
+    );
     assert!(
         result.fraction_within() >= 0.995 && result.max_difference <= 16,
         "{name}: {:.4} within 2/255, max difference {} at {:?} (image {})",
@@ -316,9 +324,15 @@ fn colour_mixing_reaches_the_screen_unchanged() {
         render(name, &args, 65, 65).get_pixel(32, 32).0
     };
     assert_eq!(full_diffuse("1,1,1", "1,0,0", "white-on-red"), [255, 0, 0]);
-    assert_eq!(full_diffuse("1,1,0", "0,1,1", "yellow-on-cyan"), [0, 255, 0]);
+    assert_eq!(
+        full_diffuse("1,1,0", "0,1,1", "yellow-on-cyan"),
+        [0, 255, 0]
+    );
     // A mid value shows as round(255·v) = 102, not its gamma-encoded twin (170).
-    assert_eq!(full_diffuse("1,1,1", "0.4,0.4,0.4", "mid-grey"), [102, 102, 102]);
+    assert_eq!(
+        full_diffuse("1,1,1", "0.4,0.4,0.4", "mid-grey"),
+        [102, 102, 102]
+    );
 }
 
 #[test]
@@ -331,21 +345,50 @@ fn the_background_is_black_and_the_image_has_the_requested_size() {
 #[test]
 fn bad_arguments_get_one_line_and_exit_status_2() {
     for (args, name) in [
-        (vec!["--width", "abc", "--height", "8", "--out", "x.png"], "--width"),
-        (vec!["--width", "8", "--height", "8", "--out", "x.png", "--fov", "0"], "--fov"),
         (
-            vec!["--width", "8", "--height", "8", "--out", "x.png", "--light-color", "1,1"],
+            vec!["--width", "abc", "--height", "8", "--out", "x.png"],
+            "--width",
+        ),
+        (
+            vec![
+                "--width", "8", "--height", "8", "--out", "x.png", "--fov", "0",
+            ],
+            "--fov",
+        ),
+        (
+            vec![
+                "--width",
+                "8",
+                "--height",
+                "8",
+                "--out",
+                "x.png",
+                "--light-color",
+                "1,1",
+            ],
             "--light-color",
         ),
         (
-            vec!["--width", "8", "--height", "8", "--out", "/no/such/dir/x.png"],
+            vec![
+                "--width",
+                "8",
+                "--height",
+                "8",
+                "--out",
+                "/no/such/dir/x.png",
+            ],
             "--out",
         ),
         (
-            vec!["--width", "8", "--height", "8", "--out", "x.png", "--camera", "0,0,0"],
+            vec![
+                "--width", "8", "--height", "8", "--out", "x.png", "--camera", "0,0,0",
+            ],
             "--camera",
         ),
-        (vec!["--width", "8", "--height", "8", "--out", "x.png", "--bogus"], "--bogus"),
+        (
+            vec!["--width", "8", "--height", "8", "--out", "x.png", "--bogus"],
+            "--bogus",
+        ),
     ] {
         let output = Command::new(env!("CARGO_BIN_EXE_phong-lab"))
             .arg("render")

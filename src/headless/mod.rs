@@ -9,6 +9,7 @@ mod readiness;
 use std::time::Duration;
 
 use bevy::{
+    asset::AssetPlugin,
     asset::RenderAssetUsages,
     camera::RenderTarget,
     input::{
@@ -23,7 +24,6 @@ use bevy::{
         render_resource::{TextureFormat, TextureUsages},
     },
     time::TimeUpdateStrategy,
-    asset::AssetPlugin,
     window::ExitCondition,
     winit::WinitPlugin,
 };
@@ -317,7 +317,10 @@ fn render_cameras_to_target(
     target: Res<HeadlessTarget>,
     mut commands: Commands,
 ) {
-    if matches!(cameras.get(add.entity), Ok(RenderTarget::Window(_)) | Err(_)) {
+    if matches!(
+        cameras.get(add.entity),
+        Ok(RenderTarget::Window(_)) | Err(_)
+    ) {
         commands
             .entity(add.entity)
             .insert(RenderTarget::Image(target.0.clone().into()));

@@ -14,7 +14,7 @@ use crate::lighting::{Attenuation, LightSample};
 /// A point light of the course's formula. Put it on an entity with a [`Transform`]; its world
 /// position, colour and state reach the shader on the frame they change.
 #[derive(Component, Clone, Debug, PartialEq, Serialize)]
-#[require(Transform)]
+#[require(Transform, Visibility)]
 pub struct PhongLight {
     /// The light's colour, 0..1 per channel.
     pub color: Vec3,
@@ -108,15 +108,15 @@ pub const PHONG_LIGHTS_BUFFER: Handle<ShaderBuffer> =
 pub(super) fn plugin(app: &mut App) {
     app.world_mut()
         .resource_mut::<Assets<ShaderBuffer>>()
-        .insert(&PHONG_LIGHTS_BUFFER, ShaderBuffer::from(GpuPhongLights::default()))
+        .insert(
+            &PHONG_LIGHTS_BUFFER,
+            ShaderBuffer::from(GpuPhongLights::default()),
+        )
         .expect("the light buffer's fixed handle is free at start-up");
     app.init_resource::<FreeLightSlots>()
         .add_observer(assign_light_slot)
         .add_observer(free_light_slot)
-        .add_systems(
-            PostUpdate,
-            upload_lights.after(TransformSystems::Propagate),
-        );
+        .add_systems(PostUpdate, upload_lights.after(TransformSystems::Propagate));
 }
 
 #[derive(Resource)]
@@ -129,7 +129,11 @@ impl Default for FreeLightSlots {
     }
 }
 
-fn assign_light_slot(add: On<Add, PhongLight>, mut free: ResMut<FreeLightSlots>, mut commands: Commands) {
+fn assign_light_slot(
+    add: On<Add, PhongLight>,
+    mut free: ResMut<FreeLightSlots>,
+    mut commands: Commands,
+) {
     match free.0.pop() {
         Some(slot) => {
             commands.entity(add.entity).insert(LightSlot(slot));

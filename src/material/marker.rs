@@ -59,7 +59,9 @@ impl Material for LightMarkerMaterial {
         key: MaterialPipelineKey<Self>,
     ) -> Result<(), SpecializedMeshPipelineError> {
         if let Some(fragment) = descriptor.fragment.as_mut() {
-            fragment.shader_defs.extend(shader_defs(key.mesh_key.target_format()));
+            fragment
+                .shader_defs
+                .extend(shader_defs(key.mesh_key.target_format()));
         }
         Ok(())
     }

@@ -9,9 +9,7 @@ mod marker;
 mod phong;
 
 use bevy::{
-    asset::io::embedded::EmbeddedAssetRegistry,
-    prelude::*,
-    render::render_resource::TextureFormat,
+    asset::io::embedded::EmbeddedAssetRegistry, prelude::*, render::render_resource::TextureFormat,
     shader::ShaderDefVal,
 };
 use std::path::{Path, PathBuf};
@@ -38,9 +36,21 @@ pub struct PhongShaders {
 
 /// Adds the materials, the light buffer and the shaders.
 pub fn plugin(app: &mut App) {
-    embed_shader(app, "phong_lighting.wgsl", include_bytes!("../../shaders/phong_lighting.wgsl"));
-    embed_shader(app, "phong.wgsl", include_bytes!("../../shaders/phong.wgsl"));
-    embed_shader(app, "light_marker.wgsl", include_bytes!("../../shaders/light_marker.wgsl"));
+    embed_shader(
+        app,
+        "phong_lighting.wgsl",
+        include_bytes!("../../shaders/phong_lighting.wgsl"),
+    );
+    embed_shader(
+        app,
+        "phong.wgsl",
+        include_bytes!("../../shaders/phong.wgsl"),
+    );
+    embed_shader(
+        app,
+        "light_marker.wgsl",
+        include_bytes!("../../shaders/light_marker.wgsl"),
+    );
     let asset_server = app.world().resource::<AssetServer>();
     let shaders = PhongShaders {
         lighting: asset_server.load(LIGHTING_SHADER_PATH),
@@ -70,7 +80,10 @@ fn embed_shader(app: &mut App, name: &str, source: &'static [u8]) {
 
 /// The shader defs both materials compile with, for a main pass writing to `target_format`.
 fn shader_defs(target_format: TextureFormat) -> Vec<ShaderDefVal> {
-    let mut defs = vec![ShaderDefVal::UInt("MAX_PHONG_LIGHTS".into(), MAX_PHONG_LIGHTS)];
+    let mut defs = vec![ShaderDefVal::UInt(
+        "MAX_PHONG_LIGHTS".into(),
+        MAX_PHONG_LIGHTS,
+    )];
     if target_format.is_srgb() {
         defs.push("SRGB_TARGET".into());
     }

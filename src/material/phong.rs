@@ -58,10 +58,7 @@ impl From<SurfaceCoefficients> for PhongMaterial {
 impl PhongMaterial {
     /// The lecture's defaults (Ka 0.3, Kd 1, Ks 1, n 128) with the given object colour.
     pub fn with_color(color: Vec3) -> Self {
-        Self::from(SurfaceCoefficients {
-            color,
-            ..default()
-        })
+        Self::from(SurfaceCoefficients { color, ..default() })
     }
 
     /// The material's coefficients as the CPU formula takes them.

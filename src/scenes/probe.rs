@@ -45,7 +45,7 @@ impl ProbeSettings {
     /// In a window the light is moved off the camera so its marker can be seen.
     pub fn windowed() -> Self {
         Self {
-            light_position: Vec3::new(1.6, 1.2, 3.0),
+            light_position: Vec3::new(1.0, 0.7, 3.0),
             light: PhongLight {
                 intensity: 3.0,
                 ..default()
@@ -107,6 +107,6 @@ fn spawn_probe(
         scope,
     ));
     if settings.show_marker {
-        light.insert(LightMarker::default());
+        light.insert(LightMarker { radius: 0.04 });
     }
 }

@@ -40,7 +40,13 @@ pub fn probe_reference(settings: &ProbeSettings, width: u32, height: u32) -> Ref
 }
 
 /// The ray through the centre of pixel (x, y) of the probe's perspective camera.
-pub fn pixel_ray(settings: &ProbeSettings, width: u32, height: u32, x: u32, y: u32) -> (Vec3, Vec3) {
+pub fn pixel_ray(
+    settings: &ProbeSettings,
+    width: u32,
+    height: u32,
+    x: u32,
+    y: u32,
+) -> (Vec3, Vec3) {
     let camera = settings.camera_transform();
     let tan_half = (settings.fov_degrees.to_radians() / 2.0).tan();
     let aspect = width as f32 / height as f32;
@@ -113,10 +119,7 @@ pub fn compare(
         let x = index as u32 % reference.width;
         let y = index as u32 / reference.width;
         let got = rendered.get_pixel(x, y).0;
-        let difference = (0..3)
-            .map(|c| got[c].abs_diff(expected[c]))
-            .max()
-            .unwrap();
+        let difference = (0..3).map(|c| got[c].abs_diff(expected[c])).max().unwrap();
         result.compared += 1;
         if difference <= tolerance {
             result.within_tolerance += 1;
