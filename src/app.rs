@@ -5,7 +5,7 @@ use bevy::{
     window::{ExitCondition, WindowResolution},
 };
 
-use crate::{input, material, scenes};
+use crate::{input, material, scenes, ui};
 
 /// The order of each frame's work: input is read before the simulation moves anything, and
 /// what is shown (markers, overlays) is updated last.
@@ -47,6 +47,7 @@ pub fn window_app(scene: scenes::Scene) -> App {
         ..default()
     }))
     .add_plugins(PhongLabPlugin)
+    .add_plugins(ui::plugin)
     .insert_state(scene)
     .insert_resource(scenes::probe::ProbeSettings::windowed());
     app

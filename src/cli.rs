@@ -6,7 +6,11 @@ use std::path::PathBuf;
 use bevy::math::Vec3;
 use clap::{Args, Parser, Subcommand, ValueEnum};
 
-use crate::{lighting::Attenuation, scenes::Scene};
+use crate::{
+    input::script::{ScriptStep, parse_script},
+    lighting::Attenuation,
+    scenes::Scene,
+};
 
 #[derive(Parser, Debug)]
 #[command(
@@ -18,7 +22,7 @@ pub struct Cli {
     #[command(subcommand)]
     pub command: Option<Command>,
     /// The scene the window opens on.
-    #[arg(long, value_name = "NAME", value_parser = parse_scene, default_value = "probe")]
+    #[arg(long, value_name = "NAME", value_parser = parse_scene, default_value = "solar")]
     pub scene: Scene,
 }
 
@@ -38,38 +42,66 @@ pub struct RenderArgs {
     pub height: u32,
     #[arg(long, value_name = "FILE.png")]
     pub out: PathBuf,
-    /// Camera position, looking at the origin, up +Y.
-    #[arg(long, value_name = "X,Y,Z", value_parser = parse_position, allow_hyphen_values = true, default_value = "0,0,5")]
-    pub camera: Vec3,
-    /// Vertical field of view in degrees (perspective).
-    #[arg(long, value_name = "DEG", value_parser = parse_fov, allow_hyphen_values = true, default_value = "45")]
-    pub fov: f32,
-    #[arg(long, value_name = "X,Y,Z", value_parser = parse_position, allow_hyphen_values = true, default_value = "0,0,5")]
-    pub light_pos: Vec3,
-    /// Light colour, each channel 0..1.
-    #[arg(long, value_name = "R,G,B", value_parser = parse_color, allow_hyphen_values = true, default_value = "1,1,1")]
-    pub light_color: Vec3,
-    #[arg(long, value_name = "F", value_parser = parse_non_negative, allow_hyphen_values = true, default_value = "1")]
-    pub light_intensity: f32,
+    /// Keys to press first, space-separated: a letter (C is Shift+c) is pressed for one frame,
+    /// wait=N runs N frames; names: Space Backspace Up Down Left Right Plus Minus Esc Tab F1..F12.
+    #[arg(long, value_name = "SCRIPT", value_parser = parse_keys, allow_hyphen_values = true)]
+    pub keys: Option<Vec<ScriptStep>>,
+    /// Write the scene's state after the last frame as JSON.
+    #[arg(long, value_name = "FILE.json")]
+    pub state: Option<PathBuf>,
+    #[command(flatten)]
+    pub probe: ProbeArgs,
+}
+
+/// The probe scene's set-up (they apply to `--scene probe` only).
+#[derive(Args, Debug, Clone, PartialEq, Default)]
+pub struct ProbeArgs {
+    /// Camera position, looking at the origin, up +Y [default: 0,0,5].
+    #[arg(long, value_name = "X,Y,Z", value_parser = parse_position, allow_hyphen_values = true)]
+    pub camera: Option<Vec3>,
+    /// Vertical field of view in degrees (perspective) [default: 45].
+    #[arg(long, value_name = "DEG", value_parser = parse_fov, allow_hyphen_values = true)]
+    pub fov: Option<f32>,
+    /// [default: 0,0,5]
+    #[arg(long, value_name = "X,Y,Z", value_parser = parse_position, allow_hyphen_values = true)]
+    pub light_pos: Option<Vec3>,
+    /// Light colour, each channel 0..1 [default: 1,1,1].
+    #[arg(long, value_name = "R,G,B", value_parser = parse_color, allow_hyphen_values = true)]
+    pub light_color: Option<Vec3>,
+    /// [default: 1]
+    #[arg(long, value_name = "F", value_parser = parse_non_negative, allow_hyphen_values = true)]
+    pub light_intensity: Option<f32>,
     /// Switch the light off: only the ambient term remains.
     #[arg(long)]
     pub light_off: bool,
-    /// Object colour, each channel 0..1.
-    #[arg(long, value_name = "R,G,B", value_parser = parse_color, allow_hyphen_values = true, default_value = "1,0.5,0.3")]
-    pub object_color: Vec3,
-    #[arg(long, value_name = "F", value_parser = parse_non_negative, allow_hyphen_values = true, default_value = "0.3")]
-    pub ka: f32,
-    #[arg(long, value_name = "F", value_parser = parse_non_negative, allow_hyphen_values = true, default_value = "1")]
-    pub kd: f32,
-    #[arg(long, value_name = "F", value_parser = parse_non_negative, allow_hyphen_values = true, default_value = "1")]
-    pub ks: f32,
-    #[arg(long, value_name = "F", value_parser = parse_non_negative, allow_hyphen_values = true, default_value = "128")]
-    pub shininess: f32,
-    #[arg(long, value_enum, default_value = "inverse-distance")]
-    pub attenuation: AttenuationMode,
-    /// Constants of 1/(kc + kl·d + kq·d²), for `--attenuation quadratic`.
-    #[arg(long, value_name = "KC,KL,KQ", value_parser = parse_quadratic, allow_hyphen_values = true, default_value = "1,0.09,0.032")]
-    pub quadratic: Vec3,
+    /// Object colour, each channel 0..1 [default: 1,0.5,0.3].
+    #[arg(long, value_name = "R,G,B", value_parser = parse_color, allow_hyphen_values = true)]
+    pub object_color: Option<Vec3>,
+    /// [default: 0.3]
+    #[arg(long, value_name = "F", value_parser = parse_non_negative, allow_hyphen_values = true)]
+    pub ka: Option<f32>,
+    /// [default: 1]
+    #[arg(long, value_name = "F", value_parser = parse_non_negative, allow_hyphen_values = true)]
+    pub kd: Option<f32>,
+    /// [default: 1]
+    #[arg(long, value_name = "F", value_parser = parse_non_negative, allow_hyphen_values = true)]
+    pub ks: Option<f32>,
+    /// [default: 128]
+    #[arg(long, value_name = "F", value_parser = parse_non_negative, allow_hyphen_values = true)]
+    pub shininess: Option<f32>,
+    /// [default: inverse-distance]
+    #[arg(long, value_enum)]
+    pub attenuation: Option<AttenuationMode>,
+    /// Constants of 1/(kc + kl·d + kq·d²), for `--attenuation quadratic` [default: 1,0.09,0.032].
+    #[arg(long, value_name = "KC,KL,KQ", value_parser = parse_quadratic, allow_hyphen_values = true)]
+    pub quadratic: Option<Vec3>,
+}
+
+impl ProbeArgs {
+    /// Whether any of the probe's options was given.
+    pub fn any_given(&self) -> bool {
+        *self != ProbeArgs::default()
+    }
 }
 
 #[derive(ValueEnum, Debug, Clone, Copy, PartialEq, Eq)]
@@ -79,18 +111,25 @@ pub enum AttenuationMode {
     Quadratic,
 }
 
-impl RenderArgs {
+impl ProbeArgs {
     pub fn attenuation(&self) -> Attenuation {
-        match self.attenuation {
+        let k = self
+            .quadratic
+            .unwrap_or(Attenuation::DEFAULT_QUADRATIC.coefficients());
+        match self.attenuation.unwrap_or(AttenuationMode::InverseDistance) {
             AttenuationMode::None => Attenuation::None,
             AttenuationMode::InverseDistance => Attenuation::InverseDistance,
             AttenuationMode::Quadratic => Attenuation::Quadratic {
-                constant: self.quadratic.x,
-                linear: self.quadratic.y,
-                quadratic: self.quadratic.z,
+                constant: k.x,
+                linear: k.y,
+                quadratic: k.z,
             },
         }
     }
+}
+
+fn parse_keys(s: &str) -> Result<Vec<ScriptStep>, String> {
+    parse_script(s)
 }
 
 fn parse_scene(s: &str) -> Result<Scene, String> {
@@ -180,6 +219,7 @@ fn parse_quadratic(s: &str) -> Result<Vec3, String> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::scenes::probe::ProbeSettings;
 
     fn parse(args: &[&str]) -> Result<Cli, clap::Error> {
         Cli::try_parse_from(std::iter::once("phong-lab").chain(args.iter().copied()))
@@ -194,19 +234,29 @@ mod tests {
         let Some(Command::Render(args)) = cli.command else {
             panic!("expected render");
         };
-        assert_eq!(args.camera, Vec3::new(0.0, 0.0, 5.0));
-        assert_eq!(args.fov, 45.0);
-        assert_eq!(args.light_pos, Vec3::new(0.0, 0.0, 5.0));
-        assert_eq!(args.light_color, Vec3::ONE);
-        assert_eq!(args.light_intensity, 1.0);
-        assert!(!args.light_off);
-        assert_eq!(args.object_color, Vec3::new(1.0, 0.5, 0.3));
-        assert_eq!(
-            (args.ka, args.kd, args.ks, args.shininess),
-            (0.3, 1.0, 1.0, 128.0)
-        );
-        assert_eq!(args.attenuation(), Attenuation::InverseDistance);
-        assert_eq!(args.quadratic, Vec3::new(1.0, 0.09, 0.032));
+        assert_eq!(args.scene, Scene::Probe);
+        let probe = ProbeSettings::from(&args.probe);
+        assert_eq!(probe.camera_position, Vec3::new(0.0, 0.0, 5.0));
+        assert_eq!(probe.fov_degrees, 45.0);
+        assert_eq!(probe.light_position, Vec3::new(0.0, 0.0, 5.0));
+        assert_eq!(probe.light.color, Vec3::ONE);
+        assert_eq!(probe.light.intensity, 1.0);
+        assert!(probe.light.on);
+        let s = probe.surface;
+        assert_eq!(s.color, Vec3::new(1.0, 0.5, 0.3));
+        assert_eq!((s.ka, s.kd, s.ks, s.shininess), (0.3, 1.0, 1.0, 128.0));
+        assert_eq!(probe.light.attenuation, Attenuation::InverseDistance);
+        let quadratic = [
+            "render",
+            "--width=8",
+            "--height=8",
+            "--out=x.png",
+            "--attenuation=quadratic",
+        ];
+        let Some(Command::Render(args)) = parse(&quadratic).unwrap().command else {
+            panic!("expected render");
+        };
+        assert_eq!(args.probe.attenuation(), Attenuation::DEFAULT_QUADRATIC);
     }
 
     #[test]
@@ -222,6 +272,7 @@ mod tests {
             (["--attenuation", "linear"], "--attenuation"),
             (["--quadratic", "0,0,0"], "--quadratic"),
             (["--scene", "moon"], "--scene"),
+            (["--keys", "c Ctrl"], "--keys"),
         ] {
             let args: Vec<&str> = base.iter().copied().chain(extra).collect();
             let error = parse(&args).unwrap_err().to_string();

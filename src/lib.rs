@@ -15,5 +15,6 @@ pub mod lighting;
 pub mod material;
 pub mod render_command;
 pub mod scenes;
+pub mod ui;
 
 pub use app::{AppSet, PhongLabPlugin};

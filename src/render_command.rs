@@ -5,8 +5,12 @@ use std::path::Path;
 use bevy::prelude::*;
 
 use crate::{
-    PhongLabPlugin, cli::RenderArgs, headless::HeadlessApp, lighting::SurfaceCoefficients,
-    material::PhongLight, scenes::probe::ProbeSettings,
+    PhongLabPlugin,
+    cli::{ProbeArgs, RenderArgs},
+    headless::{HeadlessApp, HeadlessError},
+    lighting::SurfaceCoefficients,
+    material::PhongLight,
+    scenes::{Scene, probe::ProbeSettings, report::scene_report},
 };
 
 /// What went wrong, and the exit status it gets.
@@ -29,25 +33,27 @@ impl RenderError {
     }
 }
 
-impl From<&RenderArgs> for ProbeSettings {
-    fn from(args: &RenderArgs) -> Self {
+impl From<&ProbeArgs> for ProbeSettings {
+    fn from(args: &ProbeArgs) -> Self {
+        let defaults = ProbeSettings::default();
+        let surface = defaults.surface;
         ProbeSettings {
-            camera_position: args.camera,
-            fov_degrees: args.fov,
-            light_position: args.light_pos,
+            camera_position: args.camera.unwrap_or(defaults.camera_position),
+            fov_degrees: args.fov.unwrap_or(defaults.fov_degrees),
+            light_position: args.light_pos.unwrap_or(defaults.light_position),
             light: PhongLight {
-                color: args.light_color,
-                intensity: args.light_intensity,
+                color: args.light_color.unwrap_or(defaults.light.color),
+                intensity: args.light_intensity.unwrap_or(defaults.light.intensity),
                 on: !args.light_off,
                 ambient: None,
                 attenuation: args.attenuation(),
             },
             surface: SurfaceCoefficients {
-                color: args.object_color,
-                ka: args.ka,
-                kd: args.kd,
-                ks: args.ks,
-                shininess: args.shininess,
+                color: args.object_color.unwrap_or(surface.color),
+                ka: args.ka.unwrap_or(surface.ka),
+                kd: args.kd.unwrap_or(surface.kd),
+                ks: args.ks.unwrap_or(surface.ks),
+                shininess: args.shininess.unwrap_or(surface.shininess),
             },
             show_marker: false,
         }
@@ -56,7 +62,17 @@ impl From<&RenderArgs> for ProbeSettings {
 
 /// Checks what can be checked before any rendering, so a mistake costs nothing.
 fn validate(args: &RenderArgs) -> Result<(), RenderError> {
-    if args.camera.length() < 1e-4 {
+    if args.scene != Scene::Probe && args.probe.any_given() {
+        return Err(RenderError::BadArgument(format!(
+            "error: the camera, light and material options set up --scene probe; --scene {} sets up its own",
+            args.scene.name()
+        )));
+    }
+    if args
+        .probe
+        .camera
+        .is_some_and(|camera| camera.length() < 1e-4)
+    {
         return Err(RenderError::BadArgument(
             "error: invalid value for '--camera': the camera must not be at the origin it looks at"
                 .into(),
@@ -71,6 +87,17 @@ fn validate(args: &RenderArgs) -> Result<(), RenderError> {
             directory.display()
         )));
     }
+    if let Some(state) = &args.state {
+        let directory = state.parent().filter(|p| !p.as_os_str().is_empty());
+        if let Some(directory) = directory
+            && !directory.is_dir()
+        {
+            return Err(RenderError::BadArgument(format!(
+                "error: invalid value for '--state': the folder {} does not exist",
+                directory.display()
+            )));
+        }
+    }
     let is_png = args
         .out
         .extension()
@@ -83,23 +110,32 @@ fn validate(args: &RenderArgs) -> Result<(), RenderError> {
     Ok(())
 }
 
-/// Renders the scene and writes the PNG; returns how many frames were run.
+/// Renders the scene and writes the PNG (and the state); returns how many frames were run.
+///
+/// The key script plays from the first frame; the image is of the first frame after it that
+/// shows the whole scene (usually the script's last), and the state is of that same frame.
 pub fn run(args: &RenderArgs) -> Result<u32, RenderError> {
     validate(args)?;
-    let settings = ProbeSettings::from(args);
+    let settings = ProbeSettings::from(&args.probe);
     let scene = args.scene;
     let mut harness = HeadlessApp::new(args.width, args.height, |app| {
         app.add_plugins(PhongLabPlugin)
             .insert_resource(settings)
             .insert_state(scene);
     });
-    harness
-        .run_until_ready()
-        .map_err(|e| RenderError::Failed(format!("error: {e}")))?;
-    let image = harness
-        .capture()
-        .map_err(|e| RenderError::Failed(format!("error: {e}")))?;
+    let failed = |e: HeadlessError| RenderError::Failed(format!("error: {e}"));
+    harness.run_script(args.keys.as_deref().unwrap_or_default());
+    harness.finish_frame().map_err(failed)?;
+    let image = harness.capture().map_err(failed)?;
     save_png(&image, &args.out)?;
+    if let Some(path) = &args.state {
+        let frames = harness.frames();
+        let report = scene_report(harness.world_mut(), frames);
+        let text = serde_json::to_string_pretty(&report).expect("the report is plain JSON");
+        std::fs::write(path, text + "\n").map_err(|e| {
+            RenderError::Failed(format!("error: could not write {}: {e}", path.display()))
+        })?;
+    }
     Ok(harness.frames())
 }
 

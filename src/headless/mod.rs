@@ -12,22 +12,22 @@ use bevy::{
     asset::AssetPlugin,
     asset::RenderAssetUsages,
     camera::RenderTarget,
-    input::{
-        ButtonState,
-        keyboard::{Key, KeyboardInput},
-    },
+    input::ButtonState,
     log::LogPlugin,
     prelude::*,
     render::{
         RenderPlugin,
         pipelined_rendering::PipelinedRenderingPlugin,
         render_resource::{TextureFormat, TextureUsages},
+        settings::WgpuSettings,
     },
     time::TimeUpdateStrategy,
     window::ExitCondition,
     winit::WinitPlugin,
 };
 
+pub use crate::input::keyboard::{KeyStroke, send_key};
+use crate::input::script::ScriptStep;
 pub use readiness::RenderStatus;
 
 /// Every frame of a headless app advances time by 1/60 s (to the nanosecond).
@@ -52,107 +52,6 @@ pub enum HeadlessError {
     NotReady { frames: u32, waiting: String },
     #[error("reading back the rendered image failed: {0}")]
     Readback(String),
-}
-
-/// A key as a keyboard reports it: the physical key, the character it types, and whether
-/// Shift is held for it.
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub struct KeyStroke {
-    pub key_code: KeyCode,
-    pub logical_key: Key,
-    pub shift: bool,
-}
-
-impl KeyStroke {
-    /// A letter key: `'c'` is c, `'C'` is Shift+c.
-    pub fn letter(c: char) -> Self {
-        let lower = c.to_ascii_lowercase();
-        let key_code = match lower {
-            'a'..='z' => LETTER_CODES[(lower as u8 - b'a') as usize],
-            _ => panic!("KeyStroke::letter takes a letter, got {c:?}"),
-        };
-        Self {
-            key_code,
-            logical_key: Key::Character(c.to_string().into()),
-            shift: c.is_ascii_uppercase(),
-        }
-    }
-
-    /// A key that types no character (`Escape`, `ArrowUp`, `Space`...).
-    pub fn named(key_code: KeyCode, logical_key: Key) -> Self {
-        Self {
-            key_code,
-            logical_key,
-            shift: false,
-        }
-    }
-}
-
-const LETTER_CODES: [KeyCode; 26] = [
-    KeyCode::KeyA,
-    KeyCode::KeyB,
-    KeyCode::KeyC,
-    KeyCode::KeyD,
-    KeyCode::KeyE,
-    KeyCode::KeyF,
-    KeyCode::KeyG,
-    KeyCode::KeyH,
-    KeyCode::KeyI,
-    KeyCode::KeyJ,
-    KeyCode::KeyK,
-    KeyCode::KeyL,
-    KeyCode::KeyM,
-    KeyCode::KeyN,
-    KeyCode::KeyO,
-    KeyCode::KeyP,
-    KeyCode::KeyQ,
-    KeyCode::KeyR,
-    KeyCode::KeyS,
-    KeyCode::KeyT,
-    KeyCode::KeyU,
-    KeyCode::KeyV,
-    KeyCode::KeyW,
-    KeyCode::KeyX,
-    KeyCode::KeyY,
-    KeyCode::KeyZ,
-];
-
-/// Writes the keyboard messages a real keyboard would send for `stroke` (Shift first on the
-/// way down, last on the way up), into the same input path winit feeds.
-pub fn send_key(world: &mut World, stroke: &KeyStroke, state: ButtonState) {
-    let shift = KeyboardInput {
-        key_code: KeyCode::ShiftLeft,
-        logical_key: Key::Shift,
-        state,
-        text: None,
-        repeat: false,
-        window: Entity::PLACEHOLDER,
-    };
-    let key = KeyboardInput {
-        key_code: stroke.key_code,
-        logical_key: stroke.logical_key.clone(),
-        state,
-        text: match (&stroke.logical_key, state) {
-            (Key::Character(c), ButtonState::Pressed) => Some(c.clone()),
-            _ => None,
-        },
-        repeat: false,
-        window: Entity::PLACEHOLDER,
-    };
-    let mut messages = world.resource_mut::<Messages<KeyboardInput>>();
-    match (stroke.shift, state) {
-        (false, _) => {
-            messages.write(key);
-        }
-        (true, ButtonState::Pressed) => {
-            messages.write(shift);
-            messages.write(key);
-        }
-        (true, ButtonState::Released) => {
-            messages.write(key);
-            messages.write(shift);
-        }
-    }
 }
 
 /// The plugins of a headless render app: Bevy's defaults without a window or winit, with
@@ -184,19 +83,64 @@ pub fn headless_default_plugins() -> bevy::app::PluginGroupBuilder {
         .disable::<PipelinedRenderingPlugin>()
 }
 
-/// A headless app rendering into a `width × height` image.
+/// The plugins of a headless app that renders nothing (no GPU needed): for tests of the
+/// simulation and input, many of which may run in one process.
+pub fn simulation_default_plugins() -> bevy::app::PluginGroupBuilder {
+    DefaultPlugins
+        .set(WindowPlugin {
+            primary_window: None,
+            exit_condition: ExitCondition::DontExit,
+            close_when_requested: false,
+            ..default()
+        })
+        .set(RenderPlugin {
+            render_creation: WgpuSettings {
+                backends: None,
+                ..default()
+            }
+            .into(),
+            ..default()
+        })
+        .set(AssetPlugin {
+            watch_for_changes_override: Some(false),
+            ..default()
+        })
+        .disable::<LogPlugin>()
+        .disable::<WinitPlugin>()
+        .disable::<PipelinedRenderingPlugin>()
+}
+
+/// A headless app, rendering into a `width × height` image (or rendering nothing, see
+/// [`HeadlessApp::simulation`]).
 pub struct HeadlessApp {
     app: App,
     target: Handle<Image>,
     size: UVec2,
     frames: u32,
+    pending_release: Option<KeyStroke>,
 }
 
 impl HeadlessApp {
-    /// Builds the app: `configure` adds the plugins, resources and state of the scene to show.
+    /// Builds a rendering app: `configure` adds the plugins, resources and state of the scene
+    /// to show. One per process (lavapipe).
     pub fn new(width: u32, height: u32, configure: impl FnOnce(&mut App)) -> Self {
+        Self::build(headless_default_plugins(), width, height, configure)
+    }
+
+    /// Builds an app that simulates and takes input but renders nothing: no GPU, and any
+    /// number of them per process. [`HeadlessApp::capture`] has nothing to read in it.
+    pub fn simulation(configure: impl FnOnce(&mut App)) -> Self {
+        Self::build(simulation_default_plugins(), 1, 1, configure)
+    }
+
+    fn build(
+        plugins: bevy::app::PluginGroupBuilder,
+        width: u32,
+        height: u32,
+        configure: impl FnOnce(&mut App),
+    ) -> Self {
         let mut app = App::new();
-        app.add_plugins(headless_default_plugins())
+        app.add_plugins(plugins)
             .insert_resource(TimeUpdateStrategy::ManualDuration(FRAME_TIME));
         // A plain unorm target stores the shader's values byte for byte; the materials see the
         // format in their pipeline key and write for it (see `for_target` in the WGSL).
@@ -220,6 +164,7 @@ impl HeadlessApp {
             target,
             size: UVec2::new(width, height),
             frames: 0,
+            pending_release: None,
         }
     }
 
@@ -248,10 +193,39 @@ impl HeadlessApp {
         self.frames
     }
 
-    /// Runs one frame (main world, then its render), advancing time by [`FRAME_TIME`].
+    /// Runs one frame (main world, then its render), advancing time by [`FRAME_TIME`]. A key
+    /// a script pressed in the previous frame is released first.
     pub fn step(&mut self) {
+        if let Some(stroke) = self.pending_release.take() {
+            send_key(self.app.world_mut(), &stroke, ButtonState::Released);
+        }
         self.app.update();
         self.frames += 1;
+    }
+
+    /// Presses `stroke` and runs one frame; the key is released at the start of the next.
+    pub fn press_for_one_frame(&mut self, stroke: &KeyStroke) {
+        if let Some(previous) = self.pending_release.take() {
+            send_key(self.app.world_mut(), &previous, ButtonState::Released);
+        }
+        send_key(self.app.world_mut(), stroke, ButtonState::Pressed);
+        self.app.update();
+        self.frames += 1;
+        self.pending_release = Some(stroke.clone());
+    }
+
+    /// Plays a key script: each key token takes one frame, `wait=N` N frames; a key still
+    /// down at the end is released in one more frame.
+    pub fn run_script(&mut self, steps: &[ScriptStep]) {
+        for step in steps {
+            match step {
+                ScriptStep::Key(stroke) => self.press_for_one_frame(stroke),
+                ScriptStep::Wait(frames) => self.step_frames(*frames),
+            }
+        }
+        if self.pending_release.is_some() {
+            self.step();
+        }
     }
 
     pub fn step_frames(&mut self, frames: u32) {
@@ -260,17 +234,24 @@ impl HeadlessApp {
         }
     }
 
-    /// Presses `stroke` for one frame and releases it the next, as a quick tap would.
+    /// Presses `stroke` for one frame and releases it in the next, as a quick tap would.
     pub fn tap(&mut self, stroke: &KeyStroke) {
-        send_key(self.app.world_mut(), stroke, ButtonState::Pressed);
-        self.step();
-        send_key(self.app.world_mut(), stroke, ButtonState::Released);
+        self.press_for_one_frame(stroke);
         self.step();
     }
 
     /// Whether the last frame drew every visible mesh.
     pub fn render_status(&mut self) -> RenderStatus {
         readiness::render_status(&mut self.app)
+    }
+
+    /// Makes sure the last frame drew the whole scene, stepping on until one does: returns at
+    /// once when the last frame was complete. Errors as [`HeadlessApp::run_until_ready`].
+    pub fn finish_frame(&mut self) -> Result<u32, HeadlessError> {
+        if self.frames > 0 && self.render_status() == RenderStatus::Ready {
+            return Ok(0);
+        }
+        self.run_until_ready()
     }
 
     /// Steps until a frame has drawn every visible mesh, and returns how many frames that took.

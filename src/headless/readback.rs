@@ -24,7 +24,10 @@ pub(super) fn read_target(
     target: &Handle<Image>,
     size: UVec2,
 ) -> Result<image::RgbaImage, HeadlessError> {
-    let render_world = app.sub_app(RenderApp).world();
+    let render_world = app
+        .get_sub_app(RenderApp)
+        .ok_or_else(|| HeadlessError::Readback("this app renders nothing".into()))?
+        .world();
     let gpu_image = render_world
         .resource::<RenderAssets<GpuImage>>()
         .get(target)

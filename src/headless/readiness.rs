@@ -31,7 +31,10 @@ pub(super) fn render_status(app: &mut App) -> RenderStatus {
         .filter(|(_, visibility)| visibility.get())
         .map(|(entity, _)| entity)
         .collect();
-    status_in_render_world(app.sub_app(RenderApp).world(), &visible)
+    match app.get_sub_app(RenderApp) {
+        Some(render_app) => status_in_render_world(render_app.world(), &visible),
+        None => RenderStatus::Failed("this app renders nothing (no GPU backend)".into()),
+    }
 }
 
 /// Checks the render world's pipelines for the given visible main-world meshes.

@@ -3,7 +3,9 @@ use bevy::{
     pbr::{MaterialPipeline, MaterialPipelineKey},
     prelude::*,
     render::{
-        render_resource::{AsBindGroup, RenderPipelineDescriptor, SpecializedMeshPipelineError},
+        render_resource::{
+            AsBindGroup, PolygonMode, RenderPipelineDescriptor, SpecializedMeshPipelineError,
+        },
         storage::ShaderBuffer,
     },
     shader::ShaderRef,
@@ -18,6 +20,7 @@ use crate::lighting::SurfaceCoefficients;
 /// Lights come from [`PhongLight`](super::PhongLight) entities, shared by every material through
 /// one GPU buffer, so moving or recolouring a light never touches the materials.
 #[derive(Asset, TypePath, AsBindGroup, Debug, Clone)]
+#[bind_group_data(PhongMaterialKey)]
 pub struct PhongMaterial {
     /// `C`, the object's colour (alpha unused).
     #[uniform(0)]
@@ -34,6 +37,23 @@ pub struct PhongMaterial {
     /// The shared light buffer; leave it at its default.
     #[storage(1, read_only)]
     pub lights: Handle<ShaderBuffer>,
+    /// Draw the triangles' edges only (lab 15's wire models), still lit by the formula.
+    pub wireframe: bool,
+}
+
+/// What selects one of the material's pipelines.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct PhongMaterialKey {
+    pub wireframe: bool,
+}
+
+impl From<&PhongMaterial> for PhongMaterialKey {
+    fn from(material: &PhongMaterial) -> Self {
+        Self {
+            wireframe: material.wireframe,
+        }
+    }
 }
 
 impl Default for PhongMaterial {
@@ -51,6 +71,7 @@ impl From<SurfaceCoefficients> for PhongMaterial {
             ks: s.ks,
             shininess: s.shininess,
             lights: PHONG_LIGHTS_BUFFER,
+            wireframe: false,
         }
     }
 }
@@ -105,6 +126,9 @@ impl Material for PhongMaterial {
         descriptor.vertex.shader_defs.extend(defs.clone());
         if let Some(fragment) = descriptor.fragment.as_mut() {
             fragment.shader_defs.extend(defs);
+        }
+        if key.bind_group_data.wireframe {
+            descriptor.primitive.polygon_mode = PolygonMode::Line;
         }
         Ok(())
     }

@@ -1,7 +1,11 @@
 //! The scenes, one Bevy state each; every entity a scene spawns carries
 //! `DespawnOnExit(its state)`, so leaving a scene leaves nothing behind.
 
+pub mod light_rig;
 pub mod probe;
+pub mod report;
+pub mod solar;
+pub mod status;
 
 use bevy::{
     core_pipeline::tonemapping::{DebandDither, Tonemapping},
@@ -12,19 +16,37 @@ use bevy::{
 /// Which scene is shown.
 #[derive(States, Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
 pub enum Scene {
-    /// One sphere and one light: the formula on its own, for checks and references.
+    /// Labs 15 + 20: the sun, planets and moons.
     #[default]
+    Solar,
+    /// One sphere and one light: the formula on its own, for checks and references.
     Probe,
 }
 
 impl Scene {
-    pub const ALL: [Scene; 1] = [Scene::Probe];
+    /// In the order `Tab` cycles through them.
+    pub const ALL: [Scene; 2] = [Scene::Solar, Scene::Probe];
 
     /// The name used on the command line (`--scene NAME`).
     pub fn name(self) -> &'static str {
         match self {
+            Scene::Solar => "solar",
             Scene::Probe => "probe",
         }
+    }
+
+    /// The scene's title, for people.
+    pub fn title(self) -> &'static str {
+        match self {
+            Scene::Solar => "Sun, planets and moons (labs 15 + 20)",
+            Scene::Probe => "Probe: one sphere, one light",
+        }
+    }
+
+    /// The scene `Tab` switches to.
+    pub fn next(self) -> Scene {
+        let index = Self::ALL.iter().position(|s| *s == self).unwrap_or(0);
+        Self::ALL[(index + 1) % Self::ALL.len()]
     }
 
     pub fn from_name(name: &str) -> Option<Scene> {
@@ -33,8 +55,12 @@ impl Scene {
 }
 
 pub(super) fn plugin(app: &mut App) {
-    app.init_state::<Scene>();
+    app.init_state::<Scene>()
+        .init_resource::<report::SceneReports>();
+    light_rig::plugin(app);
+    status::plugin(app);
     probe::plugin(app);
+    solar::plugin(app);
 }
 
 /// A camera that shows the formula's value unchanged: no tone mapping, no dithering and no

@@ -1,0 +1,62 @@
+//! Keyboard input: the keys every scene shares, keymaps as data, scripted key presses.
+
+pub mod keyboard;
+pub mod keymap;
+pub mod script;
+
+use bevy::prelude::*;
+
+use crate::{AppSet, scenes::Scene};
+use keymap::{Binding, KeyName, Triggered};
+
+/// Keys that work in every scene (none of them clash with a scene's table).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum GlobalAction {
+    Quit,
+    NextScene,
+    ToggleHelp,
+}
+
+pub const GLOBAL_KEYS: &[Binding<GlobalAction>] = &[
+    Binding::once(KeyName::Char('q'), GlobalAction::Quit, "quit"),
+    Binding::once(KeyName::Escape, GlobalAction::Quit, "quit"),
+    Binding::once(KeyName::Tab, GlobalAction::NextScene, "next scene"),
+    Binding::once(
+        KeyName::F(1),
+        GlobalAction::ToggleHelp,
+        "show / hide this help",
+    ),
+];
+
+/// Whether the help overlay is shown.
+#[derive(Resource, Debug, Clone, Copy, PartialEq, Eq)]
+pub struct HelpVisible(pub bool);
+
+pub(super) fn plugin(app: &mut App) {
+    app.insert_resource(HelpVisible(true))
+        .add_message::<Triggered<GlobalAction>>()
+        .add_systems(
+            Update,
+            (keymap::dispatch(GLOBAL_KEYS), global_actions)
+                .chain()
+                .in_set(AppSet::Input),
+        );
+}
+
+fn global_actions(
+    mut triggered: MessageReader<Triggered<GlobalAction>>,
+    scene: Res<State<Scene>>,
+    mut next_scene: ResMut<NextState<Scene>>,
+    mut help: ResMut<HelpVisible>,
+    mut exit: MessageWriter<AppExit>,
+) {
+    for Triggered(action) in triggered.read() {
+        match action {
+            GlobalAction::Quit => {
+                exit.write(AppExit::Success);
+            }
+            GlobalAction::NextScene => next_scene.set(scene.get().next()),
+            GlobalAction::ToggleHelp => help.0 = !help.0,
+        }
+    }
+}

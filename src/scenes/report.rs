@@ -1,0 +1,70 @@
+//! The scene's state as JSON (`phong-lab render --state FILE.json`): what the keys changed,
+//! for scripts and tests to check.
+
+use bevy::{platform::collections::HashMap, prelude::*};
+use serde_json::{Value, json};
+
+use super::Scene;
+use crate::material::PhongLight;
+
+/// A scene's own part of the report.
+pub type SceneReport = fn(&mut World) -> serde_json::Map<String, Value>;
+
+/// Each scene's report, registered by the scene's plugin.
+#[derive(Resource, Default)]
+pub struct SceneReports(HashMap<Scene, SceneReport>);
+
+impl SceneReports {
+    pub fn register(&mut self, scene: Scene, report: SceneReport) {
+        self.0.insert(scene, report);
+    }
+}
+
+pub fn vec3_json(v: Vec3) -> Value {
+    json!([v.x, v.y, v.z])
+}
+
+/// The report after `frame` frames: `scene`, `frame`, `light`, `camera` and the scene's own
+/// fields.
+pub fn scene_report(world: &mut World, frame: u32) -> Value {
+    let scene = *world.resource::<State<Scene>>().get();
+    let mut report = serde_json::Map::new();
+    report.insert("scene".into(), json!(scene.name()));
+    report.insert("frame".into(), json!(frame));
+
+    let light = world
+        .query::<(&PhongLight, &GlobalTransform)>()
+        .iter(world)
+        .next()
+        .map(|(light, transform)| {
+            json!({
+                "position": vec3_json(transform.translation()),
+                "color": vec3_json(light.color),
+                "on": light.on,
+                "intensity": light.intensity,
+            })
+        });
+    report.insert("light".into(), light.unwrap_or(Value::Null));
+
+    let camera = world
+        .query_filtered::<(&GlobalTransform, &Projection), With<Camera3d>>()
+        .iter(world)
+        .next()
+        .map(|(transform, projection)| {
+            json!({
+                "position": vec3_json(transform.translation()),
+                "forward": vec3_json(transform.forward().as_vec3()),
+                "projection": match projection {
+                    Projection::Orthographic(_) => "orthographic",
+                    _ => "perspective",
+                },
+            })
+        });
+    report.insert("camera".into(), camera.unwrap_or(Value::Null));
+
+    let scene_report = world.resource::<SceneReports>().0.get(&scene).copied();
+    if let Some(scene_report) = scene_report {
+        report.extend(scene_report(world));
+    }
+    Value::Object(report)
+}

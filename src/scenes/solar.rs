@@ -1,0 +1,535 @@
+//! Labs 15 + 20: the sun, three planets on circular orbits (the xz plane and that plane tilted
+//! ±45° about z), a moon about each planet, every orbit drawn, lit by one light in front.
+//!
+//! The hierarchy is lab 15's lesson: a moon is a child of its planet's pivot, a planet of its
+//! orbit's pivot, the orbits of one group that `z` turns, and all of it of one root that the
+//! arrows, `+`/`-` and `y` move; moving or turning a parent carries its children.
+
+use std::f32::consts::{FRAC_PI_2, FRAC_PI_4, TAU};
+
+use bevy::{camera::ScalingMode, prelude::*, transform::TransformSystems};
+use serde_json::{Value, json};
+
+use super::{
+    Scene, formula_camera,
+    light_rig::{LightRig, RevolutionAxis, Sign},
+    report::{SceneReports, vec3_json},
+    status::StatusLines,
+};
+use crate::{
+    AppSet,
+    input::keymap::{Binding, KeyName, Triggered, add_keymap},
+    lighting::SurfaceCoefficients,
+    material::{LightMarker, PhongLight, PhongMaterial},
+};
+
+/// Lab 15's step for one key press (or auto-repeat): degrees for rotations, units for moves.
+pub const ROTATION_STEP_DEG: f32 = 5.0;
+pub const MOVE_STEP: f32 = 0.5;
+
+pub const SUN_RADIUS: f32 = 1.2;
+pub const PLANET_ORBIT_RADIUS: f32 = 5.0;
+pub const PLANET_RADIUS: f32 = 0.45;
+pub const MOON_ORBIT_RADIUS: f32 = 1.1;
+pub const MOON_RADIUS: f32 = 0.2;
+/// Revolutions while animating, degrees per second.
+pub const PLANET_DEG_PER_S: f32 = 30.0;
+pub const MOON_DEG_PER_S: f32 = 120.0;
+
+pub const CAMERA_START: Vec3 = Vec3::new(0.0, 4.0, 16.0);
+/// In front of the scene, between it and the camera.
+pub const LIGHT_START: Vec3 = Vec3::new(2.0, 2.5, 8.0);
+pub const LIGHT_INTENSITY: f32 = 8.0;
+/// The orthographic view's height, in world units: the whole system fits.
+pub const ORTHOGRAPHIC_HEIGHT: f32 = 14.0;
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum SolarAction {
+    CycleColor(Sign),
+    RevolveLight(Sign),
+    StopLight,
+    Orthographic,
+    Perspective,
+    Solid,
+    Wireframe,
+    RotateAll(Sign),
+    RotateOrbits(Sign),
+    MoveZ(Sign),
+    MoveY(Sign),
+    MoveX(Sign),
+    ToggleAnimation,
+}
+
+use KeyName::Char;
+use Sign::{Minus, Plus};
+use SolarAction as A;
+
+/// The solar scene's keys (labs 15 + 20), as `labs.md` §7 gives them.
+pub const SOLAR_KEYS: &[Binding<SolarAction>] = &[
+    Binding::repeats(
+        Char('c'),
+        A::CycleColor(Plus),
+        "light colour: next / previous",
+    ),
+    Binding::repeats(
+        Char('C'),
+        A::CycleColor(Minus),
+        "light colour: next / previous",
+    ),
+    Binding::once(
+        Char('r'),
+        A::RevolveLight(Plus),
+        "light revolves about the sun's y axis + / − (again: stop)",
+    ),
+    Binding::once(
+        Char('R'),
+        A::RevolveLight(Minus),
+        "light revolves about the sun's y axis + / − (again: stop)",
+    ),
+    Binding::once(Char('s'), A::StopLight, "stop the light's revolution"),
+    Binding::once(Char('S'), A::StopLight, "stop the light's revolution"),
+    Binding::once(
+        Char('p'),
+        A::Orthographic,
+        "orthographic / perspective projection",
+    ),
+    Binding::once(
+        Char('P'),
+        A::Perspective,
+        "orthographic / perspective projection",
+    ),
+    Binding::once(Char('m'), A::Solid, "solid / wireframe"),
+    Binding::once(Char('M'), A::Wireframe, "solid / wireframe"),
+    Binding::repeats(
+        Char('y'),
+        A::RotateAll(Plus),
+        "rotate everything about the sun's y axis + / −",
+    ),
+    Binding::repeats(
+        Char('Y'),
+        A::RotateAll(Minus),
+        "rotate everything about the sun's y axis + / −",
+    ),
+    Binding::repeats(
+        Char('z'),
+        A::RotateOrbits(Plus),
+        "rotate planets, moons and orbits about z + / −",
+    ),
+    Binding::repeats(
+        Char('Z'),
+        A::RotateOrbits(Minus),
+        "rotate planets, moons and orbits about z + / −",
+    ),
+    Binding::repeats(
+        Char('+'),
+        A::MoveZ(Plus),
+        "move everything forward / back (z)",
+    ),
+    Binding::repeats(
+        Char('-'),
+        A::MoveZ(Minus),
+        "move everything forward / back (z)",
+    ),
+    Binding::repeats(KeyName::Up, A::MoveY(Plus), "move everything up / down"),
+    Binding::repeats(KeyName::Down, A::MoveY(Minus), "move everything up / down"),
+    Binding::repeats(
+        KeyName::Left,
+        A::MoveX(Minus),
+        "move everything left / right",
+    ),
+    Binding::repeats(
+        KeyName::Right,
+        A::MoveX(Plus),
+        "move everything left / right",
+    ),
+    Binding::once(
+        KeyName::Space,
+        A::ToggleAnimation,
+        "planets and moons revolve / stand still",
+    ),
+];
+
+/// The state the keys change that is not in a transform.
+#[derive(Resource, Debug, Clone, PartialEq)]
+pub struct SolarState {
+    /// The planets and moons revolve (lab 20 starts with them still).
+    pub animating: bool,
+    pub wireframe: bool,
+    pub orthographic: bool,
+}
+
+impl Default for SolarState {
+    fn default() -> Self {
+        Self {
+            animating: false,
+            wireframe: false,
+            orthographic: false,
+        }
+    }
+}
+
+/// The root of everything the keys move: the sun and the orbits.
+#[derive(Component)]
+pub struct SolarRoot;
+
+/// Turned about z by `z` / `Z`: all three orbits with their planets and moons.
+#[derive(Component)]
+pub struct OrbitGroup;
+
+/// An orbit's plane; its pivot child turns about the plane's y axis.
+#[derive(Component)]
+pub struct OrbitPlane {
+    pub radius: f32,
+}
+
+/// Turns about its local y axis while animating, carrying the body at `radius` on its x axis.
+#[derive(Component)]
+pub struct Revolution {
+    pub deg_per_s: f32,
+}
+
+/// A body listed in `--state` as `{ name, position }`.
+#[derive(Component)]
+pub struct Body;
+
+#[derive(Component)]
+pub struct SolarCamera;
+
+pub(super) fn plugin(app: &mut App) {
+    add_keymap(app, Scene::Solar, SOLAR_KEYS);
+    app.add_systems(OnEnter(Scene::Solar), spawn_solar_system)
+        .add_systems(
+            Update,
+            (
+                apply_actions.in_set(AppSet::Simulation),
+                revolve_bodies.in_set(AppSet::Simulation),
+                status
+                    .in_set(AppSet::Presentation)
+                    .after(super::status::light_status),
+            )
+                .chain()
+                .run_if(in_state(Scene::Solar)),
+        )
+        .add_systems(
+            PostUpdate,
+            draw_orbits
+                .after(TransformSystems::Propagate)
+                .run_if(in_state(Scene::Solar)),
+        );
+    app.world_mut()
+        .resource_mut::<SceneReports>()
+        .register(Scene::Solar, report);
+}
+
+fn spawn_solar_system(
+    mut meshes: ResMut<Assets<Mesh>>,
+    mut materials: ResMut<Assets<PhongMaterial>>,
+    mut commands: Commands,
+) {
+    commands.insert_resource(SolarState::default());
+    let scope = DespawnOnExit(Scene::Solar);
+    let sphere = |radius: f32| Sphere::new(radius).mesh().uv(48, 24);
+    let mut material = |color: Vec3, shininess: f32| {
+        materials.add(PhongMaterial::from(SurfaceCoefficients {
+            color,
+            shininess,
+            ks: 0.6,
+            ..default()
+        }))
+    };
+
+    commands.spawn((
+        Name::new("solar camera"),
+        SolarCamera,
+        formula_camera(),
+        Projection::Perspective(PerspectiveProjection::default()),
+        Transform::from_translation(CAMERA_START).looking_at(Vec3::ZERO, Vec3::Y),
+        scope.clone(),
+    ));
+
+    let root = commands
+        .spawn((
+            Name::new("solar system"),
+            SolarRoot,
+            Transform::IDENTITY,
+            Visibility::default(),
+            scope.clone(),
+        ))
+        .id();
+    let sun = commands
+        .spawn((
+            Name::new("sun"),
+            Body,
+            Mesh3d(meshes.add(sphere(SUN_RADIUS))),
+            MeshMaterial3d(material(Vec3::new(1.0, 0.75, 0.2), 32.0)),
+            ChildOf(root),
+        ))
+        .id();
+    let orbits = commands
+        .spawn((
+            Name::new("orbits"),
+            OrbitGroup,
+            Transform::IDENTITY,
+            Visibility::default(),
+            ChildOf(root),
+        ))
+        .id();
+
+    let planet_mesh = meshes.add(sphere(PLANET_RADIUS));
+    let moon_mesh = meshes.add(sphere(MOON_RADIUS));
+    let planets = [
+        ("planet-1", "moon-1", 0.0, Vec3::new(0.2, 0.5, 1.0)),
+        ("planet-2", "moon-2", FRAC_PI_4, Vec3::new(0.3, 0.9, 0.35)),
+        ("planet-3", "moon-3", -FRAC_PI_4, Vec3::new(0.95, 0.3, 0.3)),
+    ];
+    let moon_material = material(Vec3::new(0.8, 0.8, 0.85), 16.0);
+    for (index, (planet_name, moon_name, tilt, color)) in planets.into_iter().enumerate() {
+        let plane = commands
+            .spawn((
+                Name::new(format!("{planet_name} orbit")),
+                OrbitPlane {
+                    radius: PLANET_ORBIT_RADIUS,
+                },
+                Transform::from_rotation(Quat::from_rotation_z(tilt)),
+                Visibility::default(),
+                ChildOf(orbits),
+            ))
+            .id();
+        // A third of a turn apart, so no two planets meet where the planes cross.
+        let phase = index as f32 * TAU / 3.0;
+        let pivot = commands
+            .spawn((
+                Revolution {
+                    deg_per_s: PLANET_DEG_PER_S,
+                },
+                Transform::from_rotation(Quat::from_rotation_y(phase)),
+                Visibility::default(),
+                ChildOf(plane),
+            ))
+            .id();
+        let planet = commands
+            .spawn((
+                Name::new(planet_name),
+                Body,
+                Mesh3d(planet_mesh.clone()),
+                MeshMaterial3d(material(color, 64.0)),
+                Transform::from_xyz(PLANET_ORBIT_RADIUS, 0.0, 0.0),
+                ChildOf(pivot),
+            ))
+            .id();
+        let moon_plane = commands
+            .spawn((
+                OrbitPlane {
+                    radius: MOON_ORBIT_RADIUS,
+                },
+                Transform::IDENTITY,
+                Visibility::default(),
+                ChildOf(planet),
+            ))
+            .id();
+        let moon_pivot = commands
+            .spawn((
+                Revolution {
+                    deg_per_s: MOON_DEG_PER_S,
+                },
+                Transform::IDENTITY,
+                Visibility::default(),
+                ChildOf(moon_plane),
+            ))
+            .id();
+        commands.spawn((
+            Name::new(moon_name),
+            Body,
+            Mesh3d(moon_mesh.clone()),
+            MeshMaterial3d(moon_material.clone()),
+            Transform::from_xyz(MOON_ORBIT_RADIUS, 0.0, 0.0),
+            ChildOf(moon_pivot),
+        ));
+    }
+
+    commands.spawn((
+        Name::new("light"),
+        PhongLight {
+            intensity: LIGHT_INTENSITY,
+            ..default()
+        },
+        LightRig::new(RevolutionAxis::Entity(sun)),
+        LightMarker::default(),
+        Transform::from_translation(LIGHT_START),
+        scope,
+    ));
+}
+
+#[allow(clippy::too_many_arguments)]
+fn apply_actions(
+    mut triggered: MessageReader<Triggered<SolarAction>>,
+    mut state: ResMut<SolarState>,
+    mut lights: Query<(&mut PhongLight, &mut LightRig)>,
+    mut root: Query<&mut Transform, (With<SolarRoot>, Without<OrbitGroup>)>,
+    mut orbits: Query<&mut Transform, (With<OrbitGroup>, Without<SolarRoot>)>,
+    mut camera: Query<&mut Projection, With<SolarCamera>>,
+    bodies: Query<&MeshMaterial3d<PhongMaterial>>,
+    mut materials: ResMut<Assets<PhongMaterial>>,
+) {
+    let step = ROTATION_STEP_DEG.to_radians();
+    for Triggered(action) in triggered.read() {
+        match *action {
+            A::CycleColor(sign) => {
+                for (mut light, mut rig) in &mut lights {
+                    rig.cycle_color(&mut light, sign);
+                }
+            }
+            A::RevolveLight(sign) => {
+                for (_, mut rig) in &mut lights {
+                    rig.toggle_revolution(sign);
+                }
+            }
+            A::StopLight => {
+                for (_, mut rig) in &mut lights {
+                    rig.revolving = None;
+                }
+            }
+            A::Orthographic | A::Perspective => {
+                state.orthographic = *action == A::Orthographic;
+                for mut projection in &mut camera {
+                    *projection = if state.orthographic {
+                        Projection::Orthographic(OrthographicProjection {
+                            scaling_mode: ScalingMode::FixedVertical {
+                                viewport_height: ORTHOGRAPHIC_HEIGHT,
+                            },
+                            ..OrthographicProjection::default_3d()
+                        })
+                    } else {
+                        Projection::Perspective(PerspectiveProjection::default())
+                    };
+                }
+            }
+            A::Solid | A::Wireframe => {
+                let wireframe = *action == A::Wireframe;
+                if state.wireframe != wireframe {
+                    state.wireframe = wireframe;
+                    set_wireframe(&bodies, &mut materials, wireframe);
+                }
+            }
+            A::RotateAll(sign) => {
+                for mut transform in &mut root {
+                    // About the sun's own y axis: the sun sits at the root's origin.
+                    transform.rotate_local_y(sign.value() * step);
+                }
+            }
+            A::RotateOrbits(sign) => {
+                for mut transform in &mut orbits {
+                    transform.rotate_local_z(sign.value() * step);
+                }
+            }
+            A::MoveZ(sign) => move_root(&mut root, Vec3::Z * sign.value()),
+            A::MoveY(sign) => move_root(&mut root, Vec3::Y * sign.value()),
+            A::MoveX(sign) => move_root(&mut root, Vec3::X * sign.value()),
+            A::ToggleAnimation => state.animating = !state.animating,
+        }
+    }
+}
+
+fn move_root(
+    root: &mut Query<&mut Transform, (With<SolarRoot>, Without<OrbitGroup>)>,
+    direction: Vec3,
+) {
+    for mut transform in root.iter_mut() {
+        transform.translation += direction * MOVE_STEP;
+    }
+}
+
+/// Switches every material of the scene's bodies; the pipeline for each mode is compiled once
+/// and cached.
+fn set_wireframe(
+    bodies: &Query<&MeshMaterial3d<PhongMaterial>>,
+    materials: &mut Assets<PhongMaterial>,
+    wireframe: bool,
+) {
+    let mut seen = Vec::new();
+    for handle in bodies {
+        if seen.contains(&handle.id()) {
+            continue;
+        }
+        seen.push(handle.id());
+        if let Some(mut material) = materials.get_mut(handle) {
+            material.wireframe = wireframe;
+        }
+    }
+}
+
+fn revolve_bodies(
+    time: Res<Time>,
+    state: Res<SolarState>,
+    mut pivots: Query<(&Revolution, &mut Transform)>,
+) {
+    if !state.animating {
+        return;
+    }
+    for (revolution, mut transform) in &mut pivots {
+        transform.rotate_local_y(revolution.deg_per_s.to_radians() * time.delta_secs());
+    }
+}
+
+/// Every orbit as a circle in its plane (the plane's xz), following the hierarchy.
+fn draw_orbits(planes: Query<(&OrbitPlane, &GlobalTransform)>, mut gizmos: Gizmos) {
+    for (plane, transform) in &planes {
+        let (_, rotation, translation) = transform.to_scale_rotation_translation();
+        // A gizmo circle lies in its isometry's xy plane; the orbit lies in the plane's xz.
+        let isometry = Isometry3d::new(translation, rotation * Quat::from_rotation_x(FRAC_PI_2));
+        gizmos
+            .circle(isometry, plane.radius, Color::srgb(0.45, 0.45, 0.5))
+            .resolution(96);
+    }
+}
+
+fn status(state: Res<SolarState>, mut lines: ResMut<StatusLines>) {
+    lines.push(
+        "planets and moons",
+        if state.animating {
+            "revolving"
+        } else {
+            "still"
+        },
+    );
+    lines.push(
+        "projection",
+        if state.orthographic {
+            "orthographic"
+        } else {
+            "perspective"
+        },
+    );
+    lines.push(
+        "models",
+        if state.wireframe {
+            "wireframe"
+        } else {
+            "solid"
+        },
+    );
+}
+
+/// The scene's part of `--state`: `wireframe`, `animating` and every body's world position.
+fn report(world: &mut World) -> serde_json::Map<String, Value> {
+    let state = world.resource::<SolarState>().clone();
+    let mut bodies: Vec<(String, Vec3)> = world
+        .query_filtered::<(&Name, &GlobalTransform), With<Body>>()
+        .iter(world)
+        .map(|(name, transform)| (name.to_string(), transform.translation()))
+        .collect();
+    bodies.sort_by(|a, b| a.0.cmp(&b.0));
+    let mut map = serde_json::Map::new();
+    map.insert("wireframe".into(), json!(state.wireframe));
+    map.insert("animating".into(), json!(state.animating));
+    map.insert(
+        "bodies".into(),
+        Value::Array(
+            bodies
+                .into_iter()
+                .map(|(name, position)| json!({ "name": name, "position": vec3_json(position) }))
+                .collect(),
+        ),
+    );
+    map
+}
