@@ -7,11 +7,15 @@ use bevy::{
 
 use crate::{input, material, scenes, ui};
 
-/// The order of each frame's work: input is read before the simulation moves anything, and
-/// what is shown (markers, overlays) is updated last.
+/// The order of each frame's work: keys become actions, actions change the scene's state,
+/// the simulation moves things over time, and what is shown (overlays) is updated last.
 #[derive(SystemSet, Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum AppSet {
+    /// Devices and scripts → `Triggered` actions.
     Input,
+    /// Actions → state (a key press takes effect in the frame it arrives).
+    Control,
+    /// Motion over time.
     Simulation,
     Presentation,
 }
@@ -24,7 +28,13 @@ impl Plugin for PhongLabPlugin {
     fn build(&self, app: &mut App) {
         app.configure_sets(
             Update,
-            (AppSet::Input, AppSet::Simulation, AppSet::Presentation).chain(),
+            (
+                AppSet::Input,
+                AppSet::Control,
+                AppSet::Simulation,
+                AppSet::Presentation,
+            )
+                .chain(),
         );
         // The formula's black is the background's black.
         app.insert_resource(ClearColor(Color::BLACK));

@@ -7,7 +7,7 @@ use bevy::math::Vec3;
 use clap::{Args, Parser, Subcommand, ValueEnum};
 
 use crate::{
-    input::script::{ScriptStep, parse_script},
+    input::script::{KeyScript, parse_script},
     lighting::Attenuation,
     scenes::Scene,
 };
@@ -45,7 +45,7 @@ pub struct RenderArgs {
     /// Keys to press first, space-separated: a letter (C is Shift+c) is pressed for one frame,
     /// wait=N runs N frames; names: Space Backspace Up Down Left Right Plus Minus Esc Tab F1..F12.
     #[arg(long, value_name = "SCRIPT", value_parser = parse_keys, allow_hyphen_values = true)]
-    pub keys: Option<Vec<ScriptStep>>,
+    pub keys: Option<KeyScript>,
     /// Write the scene's state after the last frame as JSON.
     #[arg(long, value_name = "FILE.json")]
     pub state: Option<PathBuf>,
@@ -128,8 +128,8 @@ impl ProbeArgs {
     }
 }
 
-fn parse_keys(s: &str) -> Result<Vec<ScriptStep>, String> {
-    parse_script(s)
+fn parse_keys(s: &str) -> Result<KeyScript, String> {
+    parse_script(s).map(KeyScript)
 }
 
 fn parse_scene(s: &str) -> Result<Scene, String> {

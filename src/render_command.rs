@@ -124,7 +124,7 @@ pub fn run(args: &RenderArgs) -> Result<u32, RenderError> {
             .insert_state(scene);
     });
     let failed = |e: HeadlessError| RenderError::Failed(format!("error: {e}"));
-    harness.run_script(args.keys.as_deref().unwrap_or_default());
+    harness.run_script(args.keys.as_ref().map_or(&[], |script| &script.0));
     harness.finish_frame().map_err(failed)?;
     let image = harness.capture().map_err(failed)?;
     save_png(&image, &args.out)?;

@@ -60,9 +60,19 @@ fn probe_args(settings: &ProbeSettings) -> Vec<String> {
 }
 
 fn render(name: &str, extra: &[String], width: u32, height: u32) -> image::RgbImage {
+    render_scene("probe", name, extra, width, height)
+}
+
+fn render_scene(
+    scene: &str,
+    name: &str,
+    extra: &[String],
+    width: u32,
+    height: u32,
+) -> image::RgbImage {
     let out = out_path(name);
     let output = Command::new(env!("CARGO_BIN_EXE_phong-lab"))
-        .args(["render", "--scene", "probe"])
+        .args(["render", "--scene", scene])
         .args([
             "--width",
             &width.to_string(),
@@ -400,5 +410,97 @@ fn bad_arguments_get_one_line_and_exit_status_2() {
         assert_eq!(stderr.trim_end().lines().count(), 1, "{args:?}: {stderr}");
         assert!(stderr.contains(name), "{args:?}: {stderr}");
         assert!(!stderr.contains("panicked"), "{stderr}");
+    }
+}
+
+/// Renders the solar scene after a key script; returns the image and the `--state` JSON.
+fn render_solar(name: &str, keys: &str) -> (image::RgbImage, serde_json::Value) {
+    let state = out_path(name).with_extension("json");
+    let args = [
+        format!("--keys={keys}"),
+        format!("--state={}", state.display()),
+    ];
+    let image = render_scene("solar", name, &args, 320, 200);
+    let json = std::fs::read_to_string(&state).expect("the state file is written");
+    (
+        image,
+        serde_json::from_str(&json).expect("the state is JSON"),
+    )
+}
+
+fn json_vec3(value: &serde_json::Value) -> Vec3 {
+    let a = value.as_array().expect("[x, y, z]");
+    Vec3::new(
+        a[0].as_f64().unwrap() as f32,
+        a[1].as_f64().unwrap() as f32,
+        a[2].as_f64().unwrap() as f32,
+    )
+}
+
+fn solar_camera(state: &serde_json::Value) -> bevy::transform::components::Transform {
+    let position = json_vec3(&state["camera"]["position"]);
+    let forward = json_vec3(&state["camera"]["forward"]);
+    bevy::transform::components::Transform::from_translation(position).looking_to(forward, Vec3::Y)
+}
+
+fn body_position(state: &serde_json::Value, name: &str) -> Vec3 {
+    let bodies = state["bodies"].as_array().unwrap();
+    let body = bodies.iter().find(|b| b["name"] == name).unwrap();
+    json_vec3(&body["position"])
+}
+
+#[test]
+fn solar_marker_carries_the_light_colour_after_c() {
+    let (image, state) = render_solar("solar-c", "c");
+    assert_eq!(state["scene"], "solar");
+    assert_eq!(
+        json_vec3(&state["light"]["color"]),
+        Vec3::new(1.0, 1.0, 0.0)
+    );
+    let light = json_vec3(&state["light"]["position"]);
+    let (x, y) = common::project_with(&solar_camera(&state), 45.0, 320, 200, light);
+    for (dx, dy) in [(0, 0), (1, 0), (0, 1)] {
+        assert_eq!(
+            image.get_pixel(x + dx, y + dy).0,
+            [255, 255, 0],
+            "marker at ({x},{y})"
+        );
+    }
+}
+
+/// Which side of the sun is brighter: the one towards the light or the one away from it, at
+/// points of the visible hemisphere left and right of the centre as the camera sees them.
+fn sun_sides(image: &image::RgbImage, state: &serde_json::Value) -> (f32, f32) {
+    let camera = solar_camera(state);
+    let sun = body_position(state, "sun");
+    let light = json_vec3(&state["light"]["position"]);
+    let to_camera = (camera.translation - sun).normalize();
+    let to_light = light - sun;
+    let sideways = (to_light - to_light.dot(to_camera) * to_camera).normalize();
+    let brightness = |side: f32| {
+        let normal = (0.75 * side * sideways + 0.66 * to_camera).normalize();
+        let point = sun + phong_lab::scenes::solar::SUN_RADIUS * normal;
+        let (x, y) = common::project_with(&camera, 45.0, 320, 200, point);
+        let p = image.get_pixel(x, y).0;
+        p.iter().map(|&c| c as f32).sum::<f32>()
+    };
+    (brightness(1.0), brightness(-1.0))
+}
+
+#[test]
+fn solar_lit_side_of_the_sun_faces_the_light_after_r() {
+    for keys in ["r wait=90 s", "R wait=90 s"] {
+        let (image, state) = render_solar(&format!("solar-{}", &keys[..1]), keys);
+        let light = json_vec3(&state["light"]["position"]);
+        let start = phong_lab::scenes::solar::LIGHT_START;
+        assert!(
+            (light - start).length() > 3.0,
+            "{keys}: the light moved round: {light}"
+        );
+        let (towards, away) = sun_sides(&image, &state);
+        assert!(
+            towards > away + 60.0,
+            "{keys}: towards the light {towards}, away {away}"
+        );
     }
 }

@@ -20,6 +20,7 @@ use bevy::{
         pipelined_rendering::PipelinedRenderingPlugin,
         render_resource::{TextureFormat, TextureUsages},
         settings::WgpuSettings,
+        sync_world::SyncWorldPlugin,
     },
     time::TimeUpdateStrategy,
     window::ExitCondition,
@@ -130,7 +131,12 @@ impl HeadlessApp {
     /// Builds an app that simulates and takes input but renders nothing: no GPU, and any
     /// number of them per process. [`HeadlessApp::capture`] has nothing to read in it.
     pub fn simulation(configure: impl FnOnce(&mut App)) -> Self {
-        Self::build(simulation_default_plugins(), 1, 1, configure)
+        Self::build(simulation_default_plugins(), 1, 1, |app| {
+            // Without a renderer Bevy leaves out the entity sync its render components'
+            // hooks expect, and despawning a mesh would panic.
+            app.add_plugins(SyncWorldPlugin);
+            configure(app);
+        })
     }
 
     fn build(

@@ -37,9 +37,10 @@ pub(super) fn plugin(app: &mut App) {
         .add_message::<Triggered<GlobalAction>>()
         .add_systems(
             Update,
-            (keymap::dispatch(GLOBAL_KEYS), global_actions)
-                .chain()
-                .in_set(AppSet::Input),
+            (
+                keymap::dispatch(GLOBAL_KEYS).in_set(AppSet::Input),
+                global_actions.in_set(AppSet::Control),
+            ),
         );
 }
 

@@ -18,6 +18,10 @@ pub enum ScriptStep {
 pub const KEY_NAMES: &str =
     "Space, Backspace, Up, Down, Left, Right, Plus, Minus, Esc, Tab, F1…F12";
 
+/// A parsed key script.
+#[derive(Clone, Debug, PartialEq, Eq, Default)]
+pub struct KeyScript(pub Vec<ScriptStep>);
+
 /// Parses a script; an unknown token is an error naming it.
 pub fn parse_script(script: &str) -> Result<Vec<ScriptStep>, String> {
     script.split_whitespace().map(parse_token).collect()

@@ -73,3 +73,58 @@ pub fn formula_camera() -> impl Bundle {
         Msaa::Off,
     )
 }
+
+#[cfg(test)]
+mod tests {
+    use bevy::{ecs::resource::IsResource, prelude::*};
+
+    use super::Scene;
+    use crate::{
+        PhongLabPlugin,
+        headless::{HeadlessApp, KeyStroke},
+        material::{LightMarkerMaterial, PhongMaterial},
+    };
+
+    /// Entities (resources, which are entities too, left out) and assets.
+    fn counts(app: &mut HeadlessApp) -> (usize, usize, usize, usize) {
+        let world = app.world_mut();
+        let entities = world
+            .query_filtered::<Entity, Without<IsResource>>()
+            .iter(world)
+            .count();
+        (
+            entities,
+            world.resource::<Assets<Mesh>>().len(),
+            world.resource::<Assets<PhongMaterial>>().len(),
+            world.resource::<Assets<LightMarkerMaterial>>().len(),
+        )
+    }
+
+    #[test]
+    fn tab_cycles_the_scenes_and_leaves_nothing_behind() {
+        let mut app = HeadlessApp::simulation(|app| {
+            app.add_plugins(PhongLabPlugin).insert_state(Scene::Solar);
+        });
+        app.step_frames(5);
+        let start = counts(&mut app);
+        let tab = KeyStroke::named(KeyCode::Tab, bevy::input::keyboard::Key::Tab);
+        let mut seen = Vec::new();
+        for _ in 0..10 {
+            app.tap(&tab);
+            app.step_frames(3);
+            seen.push(*app.world().resource::<State<Scene>>().get());
+        }
+        assert_eq!(seen[0], Scene::Probe);
+        assert_eq!(seen[1], Scene::Solar);
+        assert_eq!(
+            *seen.last().unwrap(),
+            Scene::Solar,
+            "ten switches: back where it started"
+        );
+        assert_eq!(
+            counts(&mut app),
+            start,
+            "(entities, meshes, Phong materials, marker materials)"
+        );
+    }
+}

@@ -201,7 +201,7 @@ pub(super) fn plugin(app: &mut App) {
         .add_systems(
             Update,
             (
-                apply_actions.in_set(AppSet::Simulation),
+                apply_actions.in_set(AppSet::Control),
                 revolve_bodies.in_set(AppSet::Simulation),
                 status
                     .in_set(AppSet::Presentation)
@@ -533,3 +533,7 @@ fn report(world: &mut World) -> serde_json::Map<String, Value> {
     );
     map
 }
+
+#[cfg(test)]
+#[path = "solar_tests.rs"]
+mod tests;

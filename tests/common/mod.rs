@@ -58,9 +58,25 @@ pub fn pixel_ray(
 
 /// The pixel a world point falls on, for the probe's camera.
 pub fn project(settings: &ProbeSettings, width: u32, height: u32, point: Vec3) -> (u32, u32) {
-    let camera = settings.camera_transform();
+    project_with(
+        &settings.camera_transform(),
+        settings.fov_degrees,
+        width,
+        height,
+        point,
+    )
+}
+
+/// The pixel a world point falls on, for a perspective camera.
+pub fn project_with(
+    camera: &bevy::transform::components::Transform,
+    fov_degrees: f32,
+    width: u32,
+    height: u32,
+    point: Vec3,
+) -> (u32, u32) {
     let local = camera.rotation.inverse() * (point - camera.translation);
-    let tan_half = (settings.fov_degrees.to_radians() / 2.0).tan();
+    let tan_half = (fov_degrees.to_radians() / 2.0).tan();
     let aspect = width as f32 / height as f32;
     let ndc_x = local.x / (-local.z * tan_half * aspect);
     let ndc_y = local.y / (-local.z * tan_half);
