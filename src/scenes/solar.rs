@@ -149,23 +149,14 @@ pub const SOLAR_KEYS: &[Binding<SolarAction>] = &[
     ),
 ];
 
-/// The state the keys change that is not in a transform.
-#[derive(Resource, Debug, Clone, PartialEq)]
+/// The state the keys change that is not in a transform. All off at the start: lab 20's
+/// bodies stand still, solid, in perspective.
+#[derive(Resource, Debug, Clone, PartialEq, Default)]
 pub struct SolarState {
     /// The planets and moons revolve (lab 20 starts with them still).
     pub animating: bool,
     pub wireframe: bool,
     pub orthographic: bool,
-}
-
-impl Default for SolarState {
-    fn default() -> Self {
-        Self {
-            animating: false,
-            wireframe: false,
-            orthographic: false,
-        }
-    }
 }
 
 /// The root of everything the keys move: the sun and the orbits.
