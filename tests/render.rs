@@ -504,3 +504,112 @@ fn solar_lit_side_of_the_sun_faces_the_light_after_r() {
         );
     }
 }
+
+/// The crane's floor (the plane y = 0) and the lower body's front face (z = depth/2), pixel by
+/// pixel against the CPU formula; with the light off the floor is the ambient term alone.
+#[test]
+fn crane_floor_and_body_face_match_the_formula_with_the_light_on_and_off() {
+    use phong_lab::{lighting::shade, scenes::crane};
+    const W: u32 = 320;
+    const H: u32 = 200;
+    for (name, keys) in [("crane-light-on", "c"), ("crane-light-off", "m")] {
+        let state_path = out_path(name).with_extension("json");
+        let args = [
+            format!("--keys={keys}"),
+            format!("--state={}", state_path.display()),
+        ];
+        let image = render_scene("crane", name, &args, W, H);
+        let state: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(&state_path).unwrap()).unwrap();
+        let camera = solar_camera(&state);
+        let light = PhongLight {
+            color: json_vec3(&state["light"]["color"]),
+            intensity: state["light"]["intensity"].as_f64().unwrap() as f32,
+            on: state["light"]["on"].as_bool().unwrap(),
+            ..PhongLight::default()
+        }
+        .sample(json_vec3(&state["light"]["position"]));
+        let lower = json_vec3(&state["crane"]["lower_body"]);
+        let half = crane::LOWER_BODY_SIZE / 2.0;
+        let top = crane::LOWER_BODY_SIZE.y + crane::MIDDLE_BODY_SIZE.y + crane::ARM_SIZE.y;
+        let crane_min = Vec3::new(lower.x - half.x, 0.0, -half.z) - 0.15;
+        let crane_max = Vec3::new(lower.x + half.x, top, half.z) + 0.15;
+        let (mut floor_pixels, mut face_pixels) = (0, 0);
+        for y in (0..H).step_by(3) {
+            for x in (0..W).step_by(3) {
+                let (origin, direction) = camera_ray(&camera, 45.0, W, H, x, y);
+                // Which surface the ray meets first: the front face or the floor.
+                let t_face = (lower.z + half.z - origin.z) / direction.z;
+                let on_face = origin + t_face * direction;
+                let face = t_face > 0.0
+                    && (on_face.x - lower.x).abs() < half.x - 0.05
+                    && on_face.y > 0.05
+                    && on_face.y < 2.0 * half.y - 0.05;
+                let t_floor = -origin.y / direction.y;
+                let on_floor = origin + t_floor * direction;
+                let floor = !face
+                    && t_floor > 0.0
+                    && on_floor.x.abs() < crane::FLOOR_HALF_SIZE - 0.1
+                    && on_floor.z.abs() < crane::FLOOR_HALF_SIZE - 0.1
+                    // Not hidden by the crane (its box, arms upright included).
+                    && !ray_hits_box(origin, direction, crane_min, crane_max);
+                let (surface, point, normal) = match (face, floor) {
+                    (true, _) => (crane::LOWER_BODY, on_face, Vec3::Z),
+                    (_, true) => (crane::FLOOR, on_floor, Vec3::Y),
+                    _ => continue,
+                };
+                let view = (origin - point).normalize();
+                let expected = to_8bit(shade(&surface, &[light], point, normal, view));
+                let got = image.get_pixel(x, y).0;
+                for c in 0..3 {
+                    assert!(
+                        got[c].abs_diff(expected[c]) <= 2,
+                        "{name} ({x},{y}) {}: rendered {got:?}, formula {expected:?}",
+                        if face { "front face" } else { "floor" }
+                    );
+                }
+                if face {
+                    face_pixels += 1;
+                } else {
+                    floor_pixels += 1;
+                    if !light.radiance.cmpgt(Vec3::ZERO).any() {
+                        // Light off: Ka·Ia·C, the ambient term alone.
+                        let ambient = to_8bit(surface.ka * light.ambient * surface.color);
+                        assert_eq!(expected, ambient);
+                    }
+                }
+            }
+        }
+        assert!(
+            floor_pixels > 500 && face_pixels > 20,
+            "{name}: {floor_pixels} floor, {face_pixels} face pixels"
+        );
+    }
+}
+
+/// Whether a ray meets an axis-aligned box (the slab test).
+fn ray_hits_box(origin: Vec3, direction: Vec3, min: Vec3, max: Vec3) -> bool {
+    let inverse = direction.recip();
+    let t1 = (min - origin) * inverse;
+    let t2 = (max - origin) * inverse;
+    let near = t1.min(t2).max_element();
+    let far = t1.max(t2).min_element();
+    near <= far && far > 0.0
+}
+
+/// The ray through the centre of pixel (x, y) of a perspective camera.
+fn camera_ray(
+    camera: &bevy::transform::components::Transform,
+    fov_degrees: f32,
+    width: u32,
+    height: u32,
+    x: u32,
+    y: u32,
+) -> (Vec3, Vec3) {
+    let tan_half = (fov_degrees.to_radians() / 2.0).tan();
+    let aspect = width as f32 / height as f32;
+    let ndc_x = (x as f32 + 0.5) / width as f32 * 2.0 - 1.0;
+    let ndc_y = 1.0 - (y as f32 + 0.5) / height as f32 * 2.0;
+    let local = Vec3::new(ndc_x * tan_half * aspect, ndc_y * tan_half, -1.0);
+    (camera.translation, (camera.rotation * local).normalize())
+}

@@ -1,6 +1,7 @@
 //! The scenes, one Bevy state each; every entity a scene spawns carries
 //! `DespawnOnExit(its state)`, so leaving a scene leaves nothing behind.
 
+pub mod crane;
 pub mod light_rig;
 pub mod probe;
 pub mod report;
@@ -19,18 +20,21 @@ pub enum Scene {
     /// Labs 15 + 20: the sun, planets and moons.
     #[default]
     Solar,
+    /// Labs 17 + 21: the crane on a floor.
+    Crane,
     /// One sphere and one light: the formula on its own, for checks and references.
     Probe,
 }
 
 impl Scene {
     /// In the order `Tab` cycles through them.
-    pub const ALL: [Scene; 2] = [Scene::Solar, Scene::Probe];
+    pub const ALL: [Scene; 3] = [Scene::Solar, Scene::Crane, Scene::Probe];
 
     /// The name used on the command line (`--scene NAME`).
     pub fn name(self) -> &'static str {
         match self {
             Scene::Solar => "solar",
+            Scene::Crane => "crane",
             Scene::Probe => "probe",
         }
     }
@@ -39,6 +43,7 @@ impl Scene {
     pub fn title(self) -> &'static str {
         match self {
             Scene::Solar => "Sun, planets and moons (labs 15 + 20)",
+            Scene::Crane => "The crane (labs 17 + 21)",
             Scene::Probe => "Probe: one sphere, one light",
         }
     }
@@ -61,6 +66,7 @@ pub(super) fn plugin(app: &mut App) {
     status::plugin(app);
     probe::plugin(app);
     solar::plugin(app);
+    crane::plugin(app);
 }
 
 /// A camera that shows the formula's value unchanged: no tone mapping, no dithering and no
@@ -114,13 +120,14 @@ mod tests {
             app.step_frames(3);
             seen.push(*app.world().resource::<State<Scene>>().get());
         }
-        assert_eq!(seen[0], Scene::Probe);
-        assert_eq!(seen[1], Scene::Solar);
-        assert_eq!(
-            *seen.last().unwrap(),
-            Scene::Solar,
-            "ten switches: back where it started"
-        );
+        assert_eq!(&seen[..3], &[Scene::Crane, Scene::Probe, Scene::Solar]);
+        // Ten switches through three scenes end one past the start; two more come back.
+        assert_eq!(*seen.last().unwrap(), Scene::Crane);
+        for _ in 0..2 {
+            app.tap(&tab);
+            app.step_frames(3);
+        }
+        assert_eq!(*app.world().resource::<State<Scene>>().get(), Scene::Solar);
         assert_eq!(
             counts(&mut app),
             start,

@@ -1,0 +1,556 @@
+//! Labs 17 + 21: a crane on a floor — a lower body that drives along x, a middle body that
+//! turns on it, two arms that swing in opposite directions — lit by one light at the top
+//! right, with a camera that moves, turns and orbits.
+//!
+//! The hierarchy is lab 17's: the lower body carries the middle body, the middle body carries
+//! the arms' pivots, and each arm (a non-uniformly scaled unit box) hangs from its pivot at
+//! its base.
+
+use bevy::prelude::*;
+use serde_json::{Value, json};
+
+use super::{
+    Scene, formula_camera,
+    light_rig::{LightRig, RevolutionAxis, Sign},
+    report::{SceneReports, vec3_json},
+    status::StatusLines,
+};
+use crate::{
+    AppSet,
+    input::keymap::{Binding, KeyName, Triggered, add_keymap},
+    lighting::SurfaceCoefficients,
+    material::{LightMarker, PhongLight, PhongMaterial},
+};
+
+/// The floor: a slab whose top is the plane y = 0, `FLOOR_HALF_SIZE` each way from the centre.
+pub const FLOOR_HALF_SIZE: f32 = 8.0;
+pub const FLOOR_THICKNESS: f32 = 0.2;
+pub const FLOOR: SurfaceCoefficients = SurfaceCoefficients {
+    color: Vec3::new(0.55, 0.6, 0.55),
+    ka: 0.3,
+    kd: 1.0,
+    ks: 0.3,
+    shininess: 16.0,
+};
+
+pub const LOWER_BODY_SIZE: Vec3 = Vec3::new(2.4, 1.0, 1.6);
+pub const LOWER_BODY: SurfaceCoefficients = SurfaceCoefficients {
+    color: Vec3::new(0.9, 0.3, 0.2),
+    ka: 0.3,
+    kd: 1.0,
+    ks: 0.5,
+    shininess: 32.0,
+};
+pub const MIDDLE_BODY_SIZE: Vec3 = Vec3::new(1.2, 0.8, 1.0);
+pub const ARM_SIZE: Vec3 = Vec3::new(0.18, 1.6, 0.18);
+/// The arms' pivots sit on the middle body's top, this far left and right of its centre.
+pub const ARM_OFFSET_X: f32 = 0.3;
+
+pub const LOWER_BODY_SPEED: f32 = 2.0;
+pub const MIDDLE_DEG_PER_S: f32 = 60.0;
+pub const ARM_DEG_PER_S: f32 = 60.0;
+pub const ARM_LIMIT_DEG: f32 = 90.0;
+pub const CAMERA_ORBIT_DEG_PER_S: f32 = 30.0;
+pub const CAMERA_STEP: f32 = 0.5;
+pub const CAMERA_TURN_STEP_DEG: f32 = 5.0;
+
+pub const CAMERA_START: Vec3 = Vec3::new(0.0, 5.0, 13.0);
+/// The screen's centre at the start; its vertical line is the axis the camera and the light
+/// orbit.
+pub const SCREEN_CENTRE: Vec3 = Vec3::new(0.0, 1.0, 0.0);
+/// Top right of the screen as the start camera sees it.
+pub const LIGHT_START: Vec3 = Vec3::new(4.0, 4.5, 4.0);
+pub const LIGHT_INTENSITY: f32 = 7.0;
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum CraneAction {
+    ToggleLight,
+    CycleColor(Sign),
+    RevolveLight(Sign),
+    StopAll,
+    MoveLowerBody(Sign),
+    TurnMiddleBody(Sign),
+    SwingArms(Sign),
+    CameraZ(Sign),
+    CameraX(Sign),
+    CameraTurn(Sign),
+    CameraOrbit(Sign),
+    Reset,
+}
+
+use CraneAction as A;
+use KeyName::Char;
+use Sign::{Minus, Plus};
+
+/// The crane scene's keys (labs 17 + 21), as `labs.md` §7 gives them.
+pub const CRANE_KEYS: &[Binding<CraneAction>] = &[
+    Binding::once(
+        Char('m'),
+        A::ToggleLight,
+        "light on / off (ambient only when off)",
+    ),
+    Binding::once(
+        Char('M'),
+        A::ToggleLight,
+        "light on / off (ambient only when off)",
+    ),
+    Binding::repeats(
+        Char('c'),
+        A::CycleColor(Plus),
+        "light colour: next / previous",
+    ),
+    Binding::repeats(
+        Char('C'),
+        A::CycleColor(Minus),
+        "light colour: next / previous",
+    ),
+    Binding::once(
+        Char('r'),
+        A::RevolveLight(Plus),
+        "light revolves about the centre's y axis + / − (again: stop)",
+    ),
+    Binding::once(
+        Char('R'),
+        A::RevolveLight(Minus),
+        "light revolves about the centre's y axis + / − (again: stop)",
+    ),
+    Binding::once(Char('s'), A::StopAll, "stop every motion"),
+    Binding::once(Char('S'), A::StopAll, "stop every motion"),
+    Binding::once(
+        Char('b'),
+        A::MoveLowerBody(Plus),
+        "lower body moves along x + / − (again: stop)",
+    ),
+    Binding::once(
+        Char('B'),
+        A::MoveLowerBody(Minus),
+        "lower body moves along x + / − (again: stop)",
+    ),
+    Binding::once(
+        Char('n'),
+        A::TurnMiddleBody(Plus),
+        "middle body turns about y + / − (again: stop)",
+    ),
+    Binding::once(
+        Char('N'),
+        A::TurnMiddleBody(Minus),
+        "middle body turns about y + / − (again: stop)",
+    ),
+    Binding::once(
+        Char('t'),
+        A::SwingArms(Plus),
+        "arms swing about z, opposite ways, ±90° (again: stop)",
+    ),
+    Binding::once(
+        Char('T'),
+        A::SwingArms(Minus),
+        "arms swing about z, opposite ways, ±90° (again: stop)",
+    ),
+    Binding::repeats(Char('z'), A::CameraZ(Plus), "camera moves along z + / −"),
+    Binding::repeats(Char('Z'), A::CameraZ(Minus), "camera moves along z + / −"),
+    Binding::repeats(Char('x'), A::CameraX(Plus), "camera moves along x + / −"),
+    Binding::repeats(Char('X'), A::CameraX(Minus), "camera moves along x + / −"),
+    Binding::repeats(
+        Char('y'),
+        A::CameraTurn(Plus),
+        "camera turns about its own y axis + / −",
+    ),
+    Binding::repeats(
+        Char('Y'),
+        A::CameraTurn(Minus),
+        "camera turns about its own y axis + / −",
+    ),
+    Binding::once(
+        Char('a'),
+        A::CameraOrbit(Plus),
+        "camera orbits the centre's y axis + / − (again: stop)",
+    ),
+    Binding::once(
+        Char('A'),
+        A::CameraOrbit(Minus),
+        "camera orbits the centre's y axis + / − (again: stop)",
+    ),
+    Binding::once(
+        KeyName::Backspace,
+        A::Reset,
+        "reset every motion and the camera",
+    ),
+];
+
+/// The motions the keys start; each is `Some(direction)` while it runs.
+#[derive(Resource, Debug, Clone, Default, PartialEq)]
+pub struct CraneMotion {
+    pub lower_body: Option<Sign>,
+    pub middle_body: Option<Sign>,
+    /// Which way the left arm's angle is changing (the right arm's goes the other way).
+    pub arms: Option<Sign>,
+    pub camera_orbit: Option<Sign>,
+}
+
+/// The left arm's angle about z, degrees; the right arm's is its negative.
+#[derive(Resource, Debug, Clone, Copy, Default, PartialEq)]
+pub struct ArmAngle(pub f32);
+
+#[derive(Component)]
+pub struct LowerBody;
+
+#[derive(Component)]
+pub struct MiddleBody;
+
+/// An arm's pivot at its base: `side` is +1 for the left arm, −1 for the right.
+#[derive(Component)]
+pub struct ArmPivot {
+    pub side: f32,
+}
+
+#[derive(Component)]
+pub struct CraneCamera;
+
+/// The part of the scene the floor's material and size describe.
+#[derive(Component)]
+pub struct Floor;
+
+pub fn camera_start() -> Transform {
+    Transform::from_translation(CAMERA_START).looking_at(SCREEN_CENTRE, Vec3::Y)
+}
+
+fn start_light() -> PhongLight {
+    PhongLight {
+        intensity: LIGHT_INTENSITY,
+        ..default()
+    }
+}
+
+fn start_light_rig() -> LightRig {
+    LightRig::new(RevolutionAxis::Point(SCREEN_CENTRE))
+}
+
+/// `s` stops every motion: the crane's, the camera's and the light's.
+fn toggle(motion: &mut Option<Sign>, sign: Sign) {
+    *motion = if *motion == Some(sign) {
+        None
+    } else {
+        Some(sign)
+    };
+}
+
+pub(super) fn plugin(app: &mut App) {
+    add_keymap(app, Scene::Crane, CRANE_KEYS);
+    app.add_systems(OnEnter(Scene::Crane), spawn_crane)
+        .add_systems(
+            Update,
+            (
+                apply_actions.in_set(AppSet::Control),
+                move_crane.in_set(AppSet::Simulation),
+                status
+                    .in_set(AppSet::Presentation)
+                    .after(super::status::light_status),
+            )
+                .run_if(in_state(Scene::Crane)),
+        );
+    app.world_mut()
+        .resource_mut::<SceneReports>()
+        .register(Scene::Crane, report);
+}
+
+fn spawn_crane(
+    mut meshes: ResMut<Assets<Mesh>>,
+    mut materials: ResMut<Assets<PhongMaterial>>,
+    mut commands: Commands,
+) {
+    commands.insert_resource(CraneMotion::default());
+    commands.insert_resource(ArmAngle::default());
+    let scope = DespawnOnExit(Scene::Crane);
+    let unit_box = meshes.add(Cuboid::new(1.0, 1.0, 1.0));
+
+    commands.spawn((
+        Name::new("crane camera"),
+        CraneCamera,
+        formula_camera(),
+        Projection::Perspective(PerspectiveProjection::default()),
+        camera_start(),
+        scope.clone(),
+    ));
+    commands.spawn((
+        Name::new("floor"),
+        Floor,
+        Mesh3d(meshes.add(Cuboid::new(
+            2.0 * FLOOR_HALF_SIZE,
+            FLOOR_THICKNESS,
+            2.0 * FLOOR_HALF_SIZE,
+        ))),
+        MeshMaterial3d(materials.add(PhongMaterial::from(FLOOR))),
+        Transform::from_xyz(0.0, -FLOOR_THICKNESS / 2.0, 0.0),
+        scope.clone(),
+    ));
+    let lower = commands
+        .spawn((
+            Name::new("lower body"),
+            LowerBody,
+            Mesh3d(meshes.add(Cuboid::from_size(LOWER_BODY_SIZE))),
+            MeshMaterial3d(materials.add(PhongMaterial::from(LOWER_BODY))),
+            Transform::from_xyz(0.0, LOWER_BODY_SIZE.y / 2.0, 0.0),
+            scope.clone(),
+        ))
+        .id();
+    let middle = commands
+        .spawn((
+            Name::new("middle body"),
+            MiddleBody,
+            Mesh3d(meshes.add(Cuboid::from_size(MIDDLE_BODY_SIZE))),
+            MeshMaterial3d(materials.add(PhongMaterial::with_color(Vec3::new(0.95, 0.8, 0.2)))),
+            Transform::from_xyz(0.0, (LOWER_BODY_SIZE.y + MIDDLE_BODY_SIZE.y) / 2.0, 0.0),
+            ChildOf(lower),
+        ))
+        .id();
+    let arm_material = materials.add(PhongMaterial::with_color(Vec3::new(0.3, 0.5, 0.95)));
+    for (name, side) in [("left arm", 1.0), ("right arm", -1.0)] {
+        let pivot = commands
+            .spawn((
+                Name::new(format!("{name} pivot")),
+                ArmPivot { side },
+                Transform::from_xyz(-side * ARM_OFFSET_X, MIDDLE_BODY_SIZE.y / 2.0, 0.0),
+                Visibility::default(),
+                ChildOf(middle),
+            ))
+            .id();
+        // A unit box scaled into a thin arm, its base at the pivot.
+        commands.spawn((
+            Name::new(name),
+            Mesh3d(unit_box.clone()),
+            MeshMaterial3d(arm_material.clone()),
+            Transform::from_xyz(0.0, ARM_SIZE.y / 2.0, 0.0).with_scale(ARM_SIZE),
+            ChildOf(pivot),
+        ));
+    }
+    commands.spawn((
+        Name::new("light"),
+        start_light(),
+        start_light_rig(),
+        LightMarker::default(),
+        Transform::from_translation(LIGHT_START),
+        scope,
+    ));
+}
+
+#[allow(clippy::too_many_arguments, clippy::type_complexity)]
+fn apply_actions(
+    mut triggered: MessageReader<Triggered<CraneAction>>,
+    mut motion: ResMut<CraneMotion>,
+    mut arm_angle: ResMut<ArmAngle>,
+    mut lights: Query<(&mut PhongLight, &mut LightRig, &mut Transform)>,
+    mut camera: Query<&mut Transform, (With<CraneCamera>, Without<PhongLight>)>,
+    mut lower: Query<&mut Transform, (With<LowerBody>, Without<CraneCamera>, Without<PhongLight>)>,
+    mut middle: Query<
+        &mut Transform,
+        (
+            With<MiddleBody>,
+            Without<LowerBody>,
+            Without<CraneCamera>,
+            Without<PhongLight>,
+        ),
+    >,
+) {
+    for Triggered(action) in triggered.read() {
+        match *action {
+            A::ToggleLight => {
+                for (mut light, _, _) in &mut lights {
+                    light.on = !light.on;
+                }
+            }
+            A::CycleColor(sign) => {
+                for (mut light, mut rig, _) in &mut lights {
+                    rig.cycle_color(&mut light, sign);
+                }
+            }
+            A::RevolveLight(sign) => {
+                for (_, mut rig, _) in &mut lights {
+                    rig.toggle_revolution(sign);
+                }
+            }
+            A::StopAll => {
+                *motion = CraneMotion::default();
+                for (_, mut rig, _) in &mut lights {
+                    rig.revolving = None;
+                }
+            }
+            A::MoveLowerBody(sign) => toggle(&mut motion.lower_body, sign),
+            A::TurnMiddleBody(sign) => toggle(&mut motion.middle_body, sign),
+            A::SwingArms(sign) => toggle(&mut motion.arms, sign),
+            A::CameraOrbit(sign) => toggle(&mut motion.camera_orbit, sign),
+            A::CameraZ(sign) => {
+                for mut transform in &mut camera {
+                    transform.translation.z += sign.value() * CAMERA_STEP;
+                }
+            }
+            A::CameraX(sign) => {
+                for mut transform in &mut camera {
+                    transform.translation.x += sign.value() * CAMERA_STEP;
+                }
+            }
+            A::CameraTurn(sign) => {
+                for mut transform in &mut camera {
+                    transform.rotate_y(sign.value() * CAMERA_TURN_STEP_DEG.to_radians());
+                }
+            }
+            A::Reset => {
+                *motion = CraneMotion::default();
+                for (mut light, mut rig, mut transform) in &mut lights {
+                    *light = start_light();
+                    *rig = start_light_rig();
+                    *transform = Transform::from_translation(LIGHT_START);
+                }
+                *arm_angle = ArmAngle::default();
+                for mut transform in &mut camera {
+                    *transform = camera_start();
+                }
+                for mut transform in &mut lower {
+                    *transform = Transform::from_xyz(0.0, LOWER_BODY_SIZE.y / 2.0, 0.0);
+                }
+                for mut transform in &mut middle {
+                    transform.rotation = Quat::IDENTITY;
+                }
+            }
+        }
+    }
+}
+
+/// How far the lower body's centre may go along x and stay on the floor.
+pub fn lower_body_limit() -> f32 {
+    FLOOR_HALF_SIZE - LOWER_BODY_SIZE.x / 2.0
+}
+
+#[allow(clippy::type_complexity)]
+fn move_crane(
+    time: Res<Time>,
+    mut motion: ResMut<CraneMotion>,
+    mut arm_angle: ResMut<ArmAngle>,
+    mut lower: Query<&mut Transform, (With<LowerBody>, Without<MiddleBody>)>,
+    mut middle: Query<&mut Transform, (With<MiddleBody>, Without<LowerBody>)>,
+    mut pivots: Query<(&ArmPivot, &mut Transform), (Without<LowerBody>, Without<MiddleBody>)>,
+    mut camera: Query<
+        &mut Transform,
+        (
+            With<CraneCamera>,
+            Without<LowerBody>,
+            Without<MiddleBody>,
+            Without<ArmPivot>,
+        ),
+    >,
+) {
+    let dt = time.delta_secs();
+    if let Some(sign) = motion.lower_body {
+        let limit = lower_body_limit();
+        for mut transform in &mut lower {
+            let x = transform.translation.x + sign.value() * LOWER_BODY_SPEED * dt;
+            transform.translation.x = x.clamp(-limit, limit);
+            // At the floor's edge the drive stops: the crane never leaves the floor.
+            if x.abs() >= limit {
+                motion.lower_body = None;
+            }
+        }
+    }
+    if let Some(sign) = motion.middle_body {
+        for mut transform in &mut middle {
+            transform.rotate_local_y(sign.value() * MIDDLE_DEG_PER_S.to_radians() * dt);
+        }
+    }
+    if let Some(sign) = motion.arms {
+        // The swing turns back at ±90°, like a pendulum.
+        let mut angle = arm_angle.0 + sign.value() * ARM_DEG_PER_S * dt;
+        if angle.abs() >= ARM_LIMIT_DEG {
+            angle = angle.clamp(-ARM_LIMIT_DEG, ARM_LIMIT_DEG);
+            motion.arms = Some(if sign == Sign::Plus {
+                Sign::Minus
+            } else {
+                Sign::Plus
+            });
+        }
+        arm_angle.0 = angle;
+    }
+    for (pivot, mut transform) in &mut pivots {
+        transform.rotation = Quat::from_rotation_z((pivot.side * arm_angle.0).to_radians());
+    }
+    if let Some(sign) = motion.camera_orbit {
+        let angle = sign.value() * CAMERA_ORBIT_DEG_PER_S.to_radians() * dt;
+        for mut transform in &mut camera {
+            transform.rotate_around(SCREEN_CENTRE, Quat::from_rotation_y(angle));
+        }
+    }
+}
+
+fn sign_name(sign: Option<Sign>) -> &'static str {
+    match sign {
+        Some(Sign::Plus) => "+",
+        Some(Sign::Minus) => "−",
+        None => "still",
+    }
+}
+
+fn status(motion: Res<CraneMotion>, arm_angle: Res<ArmAngle>, mut lines: ResMut<StatusLines>) {
+    lines.push("lower body", sign_name(motion.lower_body));
+    lines.push("middle body", sign_name(motion.middle_body));
+    lines.push(
+        "arms",
+        format!(
+            "{} ({:+.0}° / {:+.0}°)",
+            sign_name(motion.arms),
+            arm_angle.0,
+            -arm_angle.0
+        ),
+    );
+    lines.push("camera orbit", sign_name(motion.camera_orbit));
+}
+
+fn motion_json(sign: Option<Sign>) -> Value {
+    match sign {
+        Some(Sign::Plus) => json!("+"),
+        Some(Sign::Minus) => json!("-"),
+        None => Value::Null,
+    }
+}
+
+/// The scene's part of `--state`: `crane` { `lower_body`, `middle_yaw_deg`,
+/// `arm_angles_deg`: [left, right], `moving` }.
+fn report(world: &mut World) -> serde_json::Map<String, Value> {
+    let motion = world.resource::<CraneMotion>().clone();
+    let arm_angle = world.resource::<ArmAngle>().0;
+    let lower_body = world
+        .query_filtered::<&GlobalTransform, With<LowerBody>>()
+        .iter(world)
+        .next()
+        .map(|t| t.translation())
+        .unwrap_or_default();
+    let middle_yaw = world
+        .query_filtered::<&Transform, With<MiddleBody>>()
+        .iter(world)
+        .next()
+        .map(|t| t.rotation.to_euler(EulerRot::YXZ).0.to_degrees())
+        .unwrap_or_default();
+    let light_revolving = world
+        .query::<&LightRig>()
+        .iter(world)
+        .next()
+        .and_then(|rig| rig.revolving);
+    let mut map = serde_json::Map::new();
+    map.insert(
+        "crane".into(),
+        json!({
+            "lower_body": vec3_json(lower_body),
+            "middle_yaw_deg": middle_yaw,
+            "arm_angles_deg": [arm_angle, -arm_angle],
+            "moving": {
+                "lower_body": motion_json(motion.lower_body),
+                "middle_body": motion_json(motion.middle_body),
+                "arms": motion_json(motion.arms),
+                "camera_orbit": motion_json(motion.camera_orbit),
+                "light": motion_json(light_revolving),
+            },
+        }),
+    );
+    map
+}
+
+#[cfg(test)]
+#[path = "crane_tests.rs"]
+mod tests;
