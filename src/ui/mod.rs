@@ -2,7 +2,9 @@
 //! state they change.
 
 use bevy::prelude::*;
-use bevy_egui::{EguiContexts, EguiPlugin, EguiPrimaryContextPass, egui};
+use bevy_egui::{
+    EguiContexts, EguiGlobalSettings, EguiPlugin, EguiPrimaryContextPass, PrimaryEguiContext, egui,
+};
 
 use crate::{
     input::{
@@ -15,7 +17,17 @@ use crate::{
 /// The egui overlay; only the windowed app adds it (headless renders show the scene alone).
 pub fn plugin(app: &mut App) {
     app.add_plugins(EguiPlugin::default())
+        .add_observer(attach_overlay_to_scene_camera)
         .add_systems(EguiPrimaryContextPass, help_overlay);
+    // Each scene brings its own camera, so the overlay follows whichever one is live, rather
+    // than egui's default of the app's first camera (gone with the first scene).
+    app.world_mut()
+        .resource_mut::<EguiGlobalSettings>()
+        .auto_create_primary_context = false;
+}
+
+fn attach_overlay_to_scene_camera(add: On<Add, Camera3d>, mut commands: Commands) {
+    commands.entity(add.entity).insert(PrimaryEguiContext);
 }
 
 fn help_overlay(
