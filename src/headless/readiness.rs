@@ -40,13 +40,16 @@ pub(super) fn render_status(app: &mut App) -> RenderStatus {
 /// Checks the render world's pipelines for the given visible main-world meshes.
 pub fn status_in_render_world(render_world: &World, visible: &[Entity]) -> RenderStatus {
     let pipeline_cache = render_world.resource::<PipelineCache>();
-    let errors: Vec<String> = pipeline_cache
+    let mut errors: Vec<String> = pipeline_cache
         .pipelines()
         .filter_map(|pipeline| match &pipeline.state {
             CachedPipelineState::Err(error) => Some(error.to_string()),
             _ => None,
         })
         .collect();
+    // One broken shader fails every pipeline built from it: say it once.
+    errors.sort();
+    errors.dedup();
     if !errors.is_empty() {
         return RenderStatus::Failed(errors.join("; "));
     }

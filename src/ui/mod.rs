@@ -1,5 +1,7 @@
 //! The on-screen help (bevy_egui): the active scene's keys, straight from its keymap, and the
-//! state they change.
+//! state they change; and any shader error, in the window.
+
+mod shader_errors;
 
 use bevy::prelude::*;
 use bevy_egui::{
@@ -18,7 +20,8 @@ use crate::{
 pub fn plugin(app: &mut App) {
     app.add_plugins(EguiPlugin::default())
         .add_observer(attach_overlay_to_scene_camera)
-        .add_systems(EguiPrimaryContextPass, help_overlay);
+        .add_systems(EguiPrimaryContextPass, (help_overlay, shader_error_banner));
+    shader_errors::plugin(app);
     // Each scene brings its own camera, so the overlay follows whichever one is live, rather
     // than egui's default of the app's first camera (gone with the first scene).
     app.world_mut()
@@ -28,6 +31,29 @@ pub fn plugin(app: &mut App) {
 
 fn attach_overlay_to_scene_camera(add: On<Add, Camera3d>, mut commands: Commands) {
     commands.entity(add.entity).insert(PrimaryEguiContext);
+}
+
+fn shader_error_banner(
+    mut contexts: EguiContexts,
+    errors: Res<shader_errors::PipelineErrors>,
+) -> Result {
+    let errors = errors.current();
+    if errors.is_empty() {
+        return Ok(());
+    }
+    egui::Window::new("Shader error")
+        .anchor(egui::Align2::CENTER_BOTTOM, [0.0, -8.0])
+        .resizable(false)
+        .show(contexts.ctx_mut()?, |ui| {
+            ui.colored_label(
+                egui::Color32::from_rgb(255, 110, 90),
+                "A shader failed to compile; the objects that use it are not drawn:",
+            );
+            for error in &errors {
+                ui.monospace(error);
+            }
+        });
+    Ok(())
 }
 
 fn help_overlay(
