@@ -1,4 +1,7 @@
-// PhongMaterial: the course's formula evaluated per fragment (Phong shading) in world space.
+// PhongMaterial: the course's formula in world space, in the lecture's three shading modes,
+// chosen by a shader def: SHADING_FLAT (one colour per triangle, from the face normal),
+// SHADING_GOURAUD (the formula per vertex, colours interpolated), or neither: Phong shading
+// (normals interpolated, the formula per pixel).
 #import bevy_pbr::{
     mesh_functions,
     mesh_view_bindings::view,
@@ -28,6 +31,11 @@ struct VertexOutput {
     @builtin(position) clip_position: vec4<f32>,
     @location(0) world_position: vec3<f32>,
     @location(1) world_normal: vec3<f32>,
+    // The triangle's first (provoking) vertex, where flat shading evaluates the formula.
+    @location(2) @interpolate(flat) flat_position: vec3<f32>,
+#ifdef SHADING_GOURAUD
+    @location(3) vertex_color: vec3<f32>,
+#endif
 }
 
 @vertex
@@ -42,6 +50,12 @@ fn vertex(vertex: Vertex) -> VertexOutput {
     // normals perpendicular under non-uniform scale.
     out.world_normal =
         mesh_functions::mesh_normal_local_to_world(vertex.normal, vertex.instance_index);
+    out.flat_position = world_position.xyz;
+#ifdef SHADING_GOURAUD
+    out.vertex_color = shade(
+        surface(), lights, out.world_position, out.world_normal, view_direction(out.world_position)
+    );
+#endif
     return out;
 }
 
@@ -61,8 +75,21 @@ fn surface() -> SurfaceCoefficients {
 
 @fragment
 fn fragment(in: VertexOutput) -> @location(0) vec4<f32> {
+#ifdef SHADING_GOURAUD
+    return for_target(in.vertex_color);
+#else ifdef SHADING_FLAT
+    // The triangle's plane from the screen-space derivatives of the position, turned to face
+    // the viewer (only front faces are drawn).
+    let v = view_direction(in.flat_position);
+    var face = normalize(cross(dpdx(in.world_position), dpdy(in.world_position)));
+    if dot(face, v) < 0.0 {
+        face = -face;
+    }
+    return for_target(shade(surface(), lights, in.flat_position, face, v));
+#else
     let color = shade(
         surface(), lights, in.world_position, in.world_normal, view_direction(in.world_position)
     );
     return for_target(color);
+#endif
 }

@@ -22,8 +22,16 @@ struct PhongLight {
 
 struct PhongLights {
     count: u32,
+    // x: the terms switched on (1 ambient, 2 diffuse, 4 specular); y: the specular model
+    // (0 the lecture's (V·R)^n, 1 Blinn-Phong's (N·H)^n). Mirrors `LightingOptions`.
+    options: vec4<u32>,
     lights: array<PhongLight, #{MAX_PHONG_LIGHTS}>,
 }
+
+const AMBIENT_TERM: u32 = 1u;
+const DIFFUSE_TERM: u32 = 2u;
+const SPECULAR_TERM: u32 = 4u;
+const BLINN_PHONG: u32 = 1u;
 
 struct SurfaceCoefficients {
     color: vec3<f32>,
@@ -52,10 +60,11 @@ fn direction_or(v: vec3<f32>, fallback: vec3<f32>) -> vec3<f32> {
     return fallback;
 }
 
-// One light's contribution to I (before the object colour).
+// One light's contribution to I (before the object colour), with the switched-on terms.
 fn light_intensity(
     surface: SurfaceCoefficients,
     light: PhongLight,
+    options: vec4<u32>,
     position: vec3<f32>,
     n: vec3<f32>,
     v: vec3<f32>,
@@ -68,15 +77,25 @@ fn light_intensity(
     }
     let n_dot_l = dot(n, l);
     let r = 2.0 * n_dot_l * n - l; // reflect(-L, N)
-    let v_dot_r = dot(v, r);
+    var highlight = dot(v, r);
+    if options.y == BLINN_PHONG {
+        highlight = dot(n, direction_or(l + v, n));
+    }
     let k = light.attenuation.xyz;
     let denominator = k.x + k.y * distance + k.z * distance * distance;
     let attenuation = 1.0 / max(denominator, MIN_ATTENUATION_DENOMINATOR);
     let lit = light.color.rgb * light.color.w * light.position.w * attenuation;
-    let ambient = surface.ka * light.ambient.rgb;
-    let diffuse = lit * surface.kd * max(n_dot_l, 0.0);
-    let specular = lit * surface.ks * specular_power(v_dot_r, surface.shininess);
-    return ambient + diffuse + specular;
+    var intensity = vec3(0.0);
+    if (options.x & AMBIENT_TERM) != 0u {
+        intensity += surface.ka * light.ambient.rgb;
+    }
+    if (options.x & DIFFUSE_TERM) != 0u {
+        intensity += lit * surface.kd * max(n_dot_l, 0.0);
+    }
+    if (options.x & SPECULAR_TERM) != 0u {
+        intensity += lit * surface.ks * specular_power(highlight, surface.shininess);
+    }
+    return intensity;
 }
 
 // clamp(I ⊙ C, 0, 1) summed over every light. `normal` need not be unit length.
@@ -91,7 +110,7 @@ fn shade(
     let v = direction_or(view_direction, n);
     var intensity = vec3(0.0);
     for (var i = 0u; i < min(lights.count, #{MAX_PHONG_LIGHTS}u); i += 1u) {
-        intensity += light_intensity(surface, lights.lights[i], position, n, v);
+        intensity += light_intensity(surface, lights.lights[i], lights.options, position, n, v);
     }
     return clamp(intensity * surface.color, vec3(0.0), vec3(1.0));
 }

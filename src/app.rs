@@ -44,8 +44,8 @@ impl Plugin for PhongLabPlugin {
     }
 }
 
-/// The windowed app, opening on `scene`.
-pub fn window_app(scene: scenes::Scene) -> App {
+/// The windowed app, opening on `scene` with the given shading and lighting switches.
+pub fn window_app(scene: scenes::Scene, lighting: &crate::cli::LightingArgs) -> App {
     let mut app = App::new();
     app.add_plugins(DefaultPlugins.set(WindowPlugin {
         primary_window: Some(Window {
@@ -59,6 +59,8 @@ pub fn window_app(scene: scenes::Scene) -> App {
     .add_plugins(PhongLabPlugin)
     .add_plugins(ui::plugin)
     .insert_state(scene)
-    .insert_resource(scenes::probe::ProbeSettings::windowed());
+    .insert_resource(scenes::probe::ProbeSettings::windowed())
+    .insert_resource(material::Shading(lighting.shading()))
+    .insert_resource(material::Lighting(lighting.options()));
     app
 }

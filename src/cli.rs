@@ -3,12 +3,13 @@
 
 use std::path::PathBuf;
 
-use bevy::math::Vec3;
+use bevy::math::{UVec2, Vec3};
 use clap::{Args, Parser, Subcommand, ValueEnum};
 
 use crate::{
     input::script::{KeyScript, parse_script},
-    lighting::Attenuation,
+    lighting::{Attenuation, LightingOptions, SpecularModel},
+    material::ShadingMode,
     scenes::Scene,
 };
 
@@ -24,6 +25,87 @@ pub struct Cli {
     /// The scene the window opens on.
     #[arg(long, value_name = "NAME", value_parser = parse_scene, default_value = "solar")]
     pub scene: Scene,
+    #[command(flatten)]
+    pub lighting: LightingArgs,
+}
+
+/// The lighting lab's switches, for the window and for `render`.
+#[derive(Args, Debug, Clone, PartialEq)]
+pub struct LightingArgs {
+    /// Where the formula is evaluated: per triangle, per vertex or per pixel.
+    #[arg(long, value_enum, default_value = "phong")]
+    pub shading: ShadingArg,
+    /// The terms of the formula to show, comma-separated (e.g. `specular` alone).
+    #[arg(long, value_name = "TERMS", value_parser = parse_terms, default_value = "ambient,diffuse,specular")]
+    pub terms: Terms,
+    /// The specular term: the lecture's (V·R)^n or Blinn-Phong's (N·H)^n.
+    #[arg(long, value_enum, default_value = "phong")]
+    pub specular: SpecularArg,
+}
+
+#[derive(ValueEnum, Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ShadingArg {
+    Flat,
+    Gouraud,
+    Phong,
+}
+
+#[derive(ValueEnum, Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SpecularArg {
+    Phong,
+    BlinnPhong,
+}
+
+/// Which terms are on.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Terms {
+    pub ambient: bool,
+    pub diffuse: bool,
+    pub specular: bool,
+}
+
+impl LightingArgs {
+    pub fn shading(&self) -> ShadingMode {
+        match self.shading {
+            ShadingArg::Flat => ShadingMode::Flat,
+            ShadingArg::Gouraud => ShadingMode::Gouraud,
+            ShadingArg::Phong => ShadingMode::Phong,
+        }
+    }
+
+    pub fn options(&self) -> LightingOptions {
+        LightingOptions {
+            ambient: self.terms.ambient,
+            diffuse: self.terms.diffuse,
+            specular: self.terms.specular,
+            specular_model: match self.specular {
+                SpecularArg::Phong => SpecularModel::Phong,
+                SpecularArg::BlinnPhong => SpecularModel::BlinnPhong,
+            },
+        }
+    }
+}
+
+fn parse_terms(s: &str) -> Result<Terms, String> {
+    let mut terms = Terms {
+        ambient: false,
+        diffuse: false,
+        specular: false,
+    };
+    for term in s.split(',').map(str::trim) {
+        match term {
+            "ambient" => terms.ambient = true,
+            "diffuse" => terms.diffuse = true,
+            "specular" => terms.specular = true,
+            "" => {}
+            other => {
+                return Err(format!(
+                    "unknown term '{other}'; the terms are ambient, diffuse, specular"
+                ));
+            }
+        }
+    }
+    Ok(terms)
 }
 
 #[derive(Subcommand, Debug)]
@@ -49,6 +131,8 @@ pub struct RenderArgs {
     /// Write the scene's state after the last frame as JSON.
     #[arg(long, value_name = "FILE.json")]
     pub state: Option<PathBuf>,
+    #[command(flatten)]
+    pub lighting: LightingArgs,
     #[command(flatten)]
     pub probe: ProbeArgs,
 }
@@ -95,6 +179,23 @@ pub struct ProbeArgs {
     /// Constants of 1/(kc + kl·d + kq·d²), for `--attenuation quadratic` [default: 1,0.09,0.032].
     #[arg(long, value_name = "KC,KL,KQ", value_parser = parse_quadratic, allow_hyphen_values = true)]
     pub quadratic: Option<Vec3>,
+    /// The sphere's tessellation: a UV sphere of SECTORS × STACKS [default: 128,64].
+    #[arg(long, value_name = "SECTORS,STACKS", value_parser = parse_sphere)]
+    pub sphere: Option<UVec2>,
+}
+
+fn parse_sphere(s: &str) -> Result<UVec2, String> {
+    let parts: Vec<&str> = s.split(',').collect();
+    let [sectors, stacks] = parts.as_slice() else {
+        return Err("expected SECTORS,STACKS, like 16,8".into());
+    };
+    let parse = |p: &str| p.trim().parse::<u32>().map_err(|_| format!("'{p}' is not a whole number"));
+    let (sectors, stacks) = (parse(sectors)?, parse(stacks)?);
+    if (3..=1024).contains(&sectors) && (2..=1024).contains(&stacks) {
+        Ok(UVec2::new(sectors, stacks))
+    } else {
+        Err("sectors must be 3..=1024 and stacks 2..=1024".into())
+    }
 }
 
 impl ProbeArgs {
@@ -273,6 +374,9 @@ mod tests {
             (["--quadratic", "0,0,0"], "--quadratic"),
             (["--scene", "moon"], "--scene"),
             (["--keys", "c Ctrl"], "--keys"),
+            (["--terms", "ambient,glow"], "--terms"),
+            (["--shading", "smooth"], "--shading"),
+            (["--sphere", "2,1"], "--sphere"),
         ] {
             let args: Vec<&str> = base.iter().copied().chain(extra).collect();
             let error = parse(&args).unwrap_err().to_string();

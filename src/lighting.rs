@@ -68,6 +68,36 @@ impl Attenuation {
     }
 }
 
+/// Which specular term: the lecture's `(V·R)^n` or Blinn's `(N·H)^n`, `H = normalize(L + V)`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Default)]
+#[serde(rename_all = "kebab-case")]
+pub enum SpecularModel {
+    #[default]
+    Phong,
+    BlinnPhong,
+}
+
+/// The lighting lab's switches: each term on or off, and the specular model. The default is
+/// the lecture's formula, all three terms with `(V·R)^n`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize)]
+pub struct LightingOptions {
+    pub ambient: bool,
+    pub diffuse: bool,
+    pub specular: bool,
+    pub specular_model: SpecularModel,
+}
+
+impl Default for LightingOptions {
+    fn default() -> Self {
+        Self {
+            ambient: true,
+            diffuse: true,
+            specular: true,
+            specular_model: SpecularModel::Phong,
+        }
+    }
+}
+
 /// A surface's material: the formula's `C`, `Ka`, `Kd`, `Ks` and `n`.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct SurfaceCoefficients {
@@ -127,16 +157,19 @@ pub struct PhongTerms {
     pub l: Vec3,
     pub v: Vec3,
     pub r: Vec3,
+    /// The half vector `normalize(L + V)` (Blinn-Phong).
+    pub h: Vec3,
     pub distance: f32,
     pub n_dot_l: f32,
     pub v_dot_r: f32,
+    pub n_dot_h: f32,
     /// The factor on `Ip`: `1/d` by default.
     pub attenuation: f32,
     /// `Ka·Ia`
     pub ambient: Vec3,
     /// `Ip·att·Kd·max(N·L, 0)`
     pub diffuse: Vec3,
-    /// `Ip·att·Ks·max(V·R, 0)^n`
+    /// `Ip·att·Ks·max(V·R, 0)^n` (or `max(N·H, 0)^n` for Blinn-Phong)
     pub specular: Vec3,
 }
 
@@ -144,6 +177,14 @@ impl PhongTerms {
     /// `I`, before the object colour: ambient + diffuse + specular.
     pub fn intensity(&self) -> Vec3 {
         self.ambient + self.diffuse + self.specular
+    }
+
+    /// `I` with only the switched-on terms.
+    pub fn intensity_with(&self, options: &LightingOptions) -> Vec3 {
+        let on = |enabled: bool, term: Vec3| if enabled { term } else { Vec3::ZERO };
+        on(options.ambient, self.ambient)
+            + on(options.diffuse, self.diffuse)
+            + on(options.specular, self.specular)
     }
 }
 
@@ -174,6 +215,26 @@ pub fn phong_terms(
     normal: Vec3,
     view_direction: Vec3,
 ) -> PhongTerms {
+    phong_terms_with(
+        &LightingOptions::default(),
+        surface,
+        light,
+        position,
+        normal,
+        view_direction,
+    )
+}
+
+/// [`phong_terms`] with the specular model of `options` (the term switches apply in
+/// [`PhongTerms::intensity_with`]).
+pub fn phong_terms_with(
+    options: &LightingOptions,
+    surface: &SurfaceCoefficients,
+    light: &LightSample,
+    position: Vec3,
+    normal: Vec3,
+    view_direction: Vec3,
+) -> PhongTerms {
     let n = direction_or(normal, Vec3::Z);
     let v = direction_or(view_direction, n);
     let to_light = light.position - position;
@@ -187,25 +248,34 @@ pub fn phong_terms(
     let n_dot_l = n.dot(l);
     let r = 2.0 * n_dot_l * n - l;
     let v_dot_r = v.dot(r);
+    let h = direction_or(l + v, n);
+    let n_dot_h = n.dot(h);
     let attenuation = light.attenuation.factor(distance);
     let lit = light.radiance * attenuation;
+    let highlight = match options.specular_model {
+        SpecularModel::Phong => v_dot_r,
+        SpecularModel::BlinnPhong => n_dot_h,
+    };
     PhongTerms {
         n,
         l,
         v,
         r,
+        h,
         distance,
         n_dot_l,
         v_dot_r,
+        n_dot_h,
         attenuation,
         ambient: surface.ka * light.ambient,
         diffuse: lit * surface.kd * n_dot_l.max(0.0),
-        specular: lit * surface.ks * specular_power(v_dot_r, surface.shininess),
+        specular: lit * surface.ks * specular_power(highlight, surface.shininess),
     }
 }
 
 /// `I` summed over every light, before the object colour.
 pub fn total_intensity(
+    options: &LightingOptions,
     surface: &SurfaceCoefficients,
     lights: &[LightSample],
     position: Vec3,
@@ -214,11 +284,14 @@ pub fn total_intensity(
 ) -> Vec3 {
     lights
         .iter()
-        .map(|light| phong_terms(surface, light, position, normal, view_direction).intensity())
+        .map(|light| {
+            phong_terms_with(options, surface, light, position, normal, view_direction)
+                .intensity_with(options)
+        })
         .sum()
 }
 
-/// The displayed colour: `clamp(I ⊙ C, 0, 1)`.
+/// The displayed colour: `clamp(I ⊙ C, 0, 1)`, the lecture's formula.
 pub fn shade(
     surface: &SurfaceCoefficients,
     lights: &[LightSample],
@@ -226,7 +299,26 @@ pub fn shade(
     normal: Vec3,
     view_direction: Vec3,
 ) -> Vec3 {
-    let intensity = total_intensity(surface, lights, position, normal, view_direction);
+    shade_with(
+        &LightingOptions::default(),
+        surface,
+        lights,
+        position,
+        normal,
+        view_direction,
+    )
+}
+
+/// [`shade`] with the term switches and specular model of `options`.
+pub fn shade_with(
+    options: &LightingOptions,
+    surface: &SurfaceCoefficients,
+    lights: &[LightSample],
+    position: Vec3,
+    normal: Vec3,
+    view_direction: Vec3,
+) -> Vec3 {
+    let intensity = total_intensity(options, surface, lights, position, normal, view_direction);
     (intensity * surface.color).clamp(Vec3::ZERO, Vec3::ONE)
 }
 
@@ -378,6 +470,49 @@ mod tests {
         }
         assert_eq!(specular_power(0.0, 0.0), 1.0);
         assert_eq!(specular_power(-0.5, 128.0), 0.0);
+    }
+
+    #[test]
+    fn blinn_phong_and_term_switches() {
+        // Light and viewer mirror each other about N = +z: H = N, N·H = 1, and V·R = 1 too.
+        let surface = SurfaceCoefficients {
+            color: Vec3::ONE,
+            ka: 0.2,
+            kd: 0.5,
+            ks: 0.25,
+            shininess: 8.0,
+        };
+        let light = LightSample::new(Vec3::new(1.0, 0.0, 1.0), WHITE, 2.0f32.sqrt(), true)
+            .with_attenuation(Attenuation::None);
+        let blinn = LightingOptions {
+            specular_model: SpecularModel::BlinnPhong,
+            ..LightingOptions::default()
+        };
+        let view = Vec3::new(-1.0, 0.0, 1.0);
+        let t = phong_terms_with(&blinn, &surface, &light, Vec3::ZERO, Vec3::Z, view);
+        assert!((t.h - Vec3::Z).length() < 1e-6 && (t.n_dot_h - 1.0).abs() < 1e-6);
+        assert!((t.specular.x - 0.25 * 2.0f32.sqrt()).abs() < 1e-5);
+        // Off the mirror direction Blinn's highlight is wider than Phong's for the same n.
+        let view = Vec3::new(-0.5, 0.0, 1.0);
+        let phong = phong_terms(&surface, &light, Vec3::ZERO, Vec3::Z, view);
+        let blinn_terms = phong_terms_with(&blinn, &surface, &light, Vec3::ZERO, Vec3::Z, view);
+        assert!(blinn_terms.specular.x > phong.specular.x);
+        for (ambient, diffuse, specular) in [(true, false, false), (false, true, false), (false, false, true)] {
+            let only = LightingOptions {
+                ambient,
+                diffuse,
+                specular,
+                ..LightingOptions::default()
+            };
+            let expected = if ambient {
+                phong.ambient
+            } else if diffuse {
+                phong.diffuse
+            } else {
+                phong.specular
+            };
+            assert_eq!(phong.intensity_with(&only), expected);
+        }
     }
 
     #[test]

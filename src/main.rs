@@ -33,7 +33,7 @@ fn main() -> ExitCode {
             }
         },
         None => {
-            window_app(cli.scene).run();
+            window_app(cli.scene, &cli.lighting).run();
             ExitCode::SUCCESS
         }
     }

@@ -9,7 +9,7 @@ use crate::{
     cli::{ProbeArgs, RenderArgs},
     headless::{HeadlessApp, HeadlessError},
     lighting::SurfaceCoefficients,
-    material::PhongLight,
+    material::{Lighting, PhongLight, Shading},
     scenes::{Scene, probe::ProbeSettings, report::scene_report},
 };
 
@@ -56,6 +56,7 @@ impl From<&ProbeArgs> for ProbeSettings {
                 shininess: args.shininess.unwrap_or(surface.shininess),
             },
             show_marker: false,
+            sphere: args.sphere.unwrap_or(defaults.sphere),
         }
     }
 }
@@ -121,6 +122,8 @@ pub fn run(args: &RenderArgs) -> Result<u32, RenderError> {
     let mut harness = HeadlessApp::new(args.width, args.height, |app| {
         app.add_plugins(PhongLabPlugin)
             .insert_resource(settings)
+            .insert_resource(Shading(args.lighting.shading()))
+            .insert_resource(Lighting(args.lighting.options()))
             .insert_state(scene);
     });
     let failed = |e: HeadlessError| RenderError::Failed(format!("error: {e}"));

@@ -8,7 +8,7 @@ use std::{path::PathBuf, process::Command};
 use bevy::math::Vec3;
 use common::{compare, probe_reference};
 use phong_lab::{
-    lighting::{Attenuation, SurfaceCoefficients, to_8bit},
+    lighting::{Attenuation, LightingOptions, SpecularModel, SurfaceCoefficients, to_8bit},
     material::PhongLight,
     scenes::probe::ProbeSettings,
 };
@@ -95,8 +95,19 @@ fn render_scene(
 /// Renders the probe and holds it to the bar: on the pixels with N·V > 0.3, 99.5%
 /// within 2/255 of the ray-cast reference in every channel and none beyond 16/255.
 fn assert_probe_matches(name: &str, settings: ProbeSettings) {
-    let rendered = render(name, &probe_args(&settings), SIZE, SIZE);
-    let reference = probe_reference(&settings, SIZE, SIZE);
+    assert_probe_matches_with(name, settings, &LightingOptions::default(), &[]);
+}
+
+fn assert_probe_matches_with(
+    name: &str,
+    settings: ProbeSettings,
+    options: &LightingOptions,
+    extra: &[&str],
+) {
+    let mut args = probe_args(&settings);
+    args.extend(extra.iter().map(|a| a.to_string()));
+    let rendered = render(name, &args, SIZE, SIZE);
+    let reference = common::probe_reference_with(options, &settings, SIZE, SIZE);
     let result = compare(&reference, &rendered, 0.3, 2);
     assert!(
         result.compared > 1000,
@@ -612,4 +623,229 @@ fn camera_ray(
     let ndc_y = 1.0 - (y as f32 + 0.5) / height as f32 * 2.0;
     let local = Vec3::new(ndc_x * tan_half * aspect, ndc_y * tan_half, -1.0);
     (camera.translation, (camera.rotation * local).normalize())
+}
+
+fn lit_from_the_side() -> ProbeSettings {
+    ProbeSettings {
+        light_position: Vec3::new(2.0, 1.5, 3.0),
+        light: light(Vec3::new(1.0, 1.0, 0.8), 3.0, Attenuation::InverseDistance),
+        surface: SurfaceCoefficients {
+            shininess: 24.0,
+            ks: 0.7,
+            ..SurfaceCoefficients::default()
+        },
+        ..ProbeSettings::default()
+    }
+}
+
+#[test]
+fn each_term_alone_matches_the_formula() {
+    for (terms, ambient, diffuse, specular) in [
+        ("ambient", true, false, false),
+        ("diffuse", false, true, false),
+        ("specular", false, false, true),
+        ("ambient,specular", true, false, true),
+    ] {
+        let options = LightingOptions {
+            ambient,
+            diffuse,
+            specular,
+            ..LightingOptions::default()
+        };
+        let terms_arg = format!("--terms={terms}");
+        assert_probe_matches_with(&format!("terms-{terms}"), lit_from_the_side(), &options, &[&terms_arg]);
+    }
+}
+
+#[test]
+fn blinn_phong_matches_the_formula() {
+    let options = LightingOptions {
+        specular_model: SpecularModel::BlinnPhong,
+        ..LightingOptions::default()
+    };
+    assert_probe_matches_with("blinn-phong", lit_from_the_side(), &options, &["--specular=blinn-phong"]);
+}
+
+/// The probe's 16 × 8 UV sphere as the GPU gets it: positions, normals, triangles.
+struct CoarseSphere {
+    positions: Vec<Vec3>,
+    normals: Vec<Vec3>,
+    triangles: Vec<[usize; 3]>,
+}
+
+fn coarse_sphere() -> CoarseSphere {
+    use bevy::mesh::{Indices, Mesh, VertexAttributeValues, Meshable};
+    use bevy::math::primitives::Sphere;
+    let mesh = Sphere::new(1.0).mesh().uv(16, 8);
+    let vec3s = |attribute| match mesh.attribute(attribute) {
+        Some(VertexAttributeValues::Float32x3(values)) => {
+            values.iter().map(|v| Vec3::from_array(*v)).collect::<Vec<_>>()
+        }
+        _ => panic!("the sphere has float3 positions and normals"),
+    };
+    let indices: Vec<usize> = match mesh.indices() {
+        Some(Indices::U16(i)) => i.iter().map(|&i| i as usize).collect(),
+        Some(Indices::U32(i)) => i.iter().map(|&i| i as usize).collect(),
+        None => panic!("the sphere is indexed"),
+    };
+    CoarseSphere {
+        positions: vec3s(Mesh::ATTRIBUTE_POSITION),
+        normals: vec3s(Mesh::ATTRIBUTE_NORMAL),
+        triangles: indices.chunks(3).map(|t| [t[0], t[1], t[2]]).collect(),
+    }
+}
+
+/// The nearest triangle a ray meets, with its barycentric coordinates (Möller–Trumbore).
+fn hit_triangle(sphere: &CoarseSphere, origin: Vec3, direction: Vec3) -> Option<(usize, Vec3)> {
+    let mut best: Option<(f32, usize, Vec3)> = None;
+    for (index, [a, b, c]) in sphere.triangles.iter().enumerate() {
+        let (p0, p1, p2) = (sphere.positions[*a], sphere.positions[*b], sphere.positions[*c]);
+        let (e1, e2) = (p1 - p0, p2 - p0);
+        let p = direction.cross(e2);
+        let det = e1.dot(p);
+        if det.abs() < 1e-9 {
+            continue;
+        }
+        let s = origin - p0;
+        let u = s.dot(p) / det;
+        let q = s.cross(e1);
+        let v = direction.dot(q) / det;
+        let t = e2.dot(q) / det;
+        if u < 0.0 || v < 0.0 || u + v > 1.0 || t <= 0.0 {
+            continue;
+        }
+        if best.is_none_or(|(best_t, _, _)| t < best_t) {
+            best = Some((t, index, Vec3::new(1.0 - u - v, u, v)));
+        }
+    }
+    best.map(|(_, index, barycentric)| (index, barycentric))
+}
+
+fn coarse_settings() -> ProbeSettings {
+    ProbeSettings {
+        light_position: Vec3::new(1.5, 1.5, 3.0),
+        light: light(Vec3::ONE, 3.0, Attenuation::InverseDistance),
+        sphere: bevy::math::UVec2::new(16, 8),
+        ..ProbeSettings::default()
+    }
+}
+
+fn coarse_args(settings: &ProbeSettings, shading: &str) -> Vec<String> {
+    let mut args = probe_args(settings);
+    args.push("--sphere=16,8".into());
+    args.push(format!("--shading={shading}"));
+    args
+}
+
+#[test]
+fn flat_shading_is_one_colour_per_triangle_from_its_face_normal() {
+    use phong_lab::lighting::shade;
+    let settings = coarse_settings();
+    let image = render("flat-16x8", &coarse_args(&settings, "flat"), SIZE, SIZE);
+    let sphere = coarse_sphere();
+    let lights = [settings.light.sample(settings.light_position)];
+    let camera = settings.camera_position;
+    let mut per_triangle: std::collections::HashMap<usize, Vec<[u8; 3]>> = Default::default();
+    for y in 0..SIZE {
+        for x in 0..SIZE {
+            let (origin, direction) = common::pixel_ray(&settings, SIZE, SIZE, x, y);
+            let Some((triangle, barycentric)) = hit_triangle(&sphere, origin, direction) else {
+                continue;
+            };
+            // Well inside the triangle: at its edges the rasterizer may pick the neighbour.
+            if barycentric.min_element() < 0.08 {
+                continue;
+            }
+            let [a, b, c] = sphere.triangles[triangle];
+            let (p0, p1, p2) = (sphere.positions[a], sphere.positions[b], sphere.positions[c]);
+            let view = camera - p0;
+            let mut face = (p1 - p0).cross(p2 - p0).normalize();
+            if face.dot(view) < 0.0 {
+                face = -face;
+            }
+            if face.dot(view.normalize()) < 0.3 {
+                continue;
+            }
+            let expected = to_8bit(shade(&settings.surface, &lights, p0, face, view));
+            let got = image.get_pixel(x, y).0;
+            for ch in 0..3 {
+                assert!(
+                    got[ch].abs_diff(expected[ch]) <= 2,
+                    "({x},{y}) triangle {triangle}: rendered {got:?}, formula at its face {expected:?}"
+                );
+            }
+            per_triangle.entry(triangle).or_default().push([got[0], got[1], got[2]]);
+        }
+    }
+    assert!(per_triangle.len() > 20, "{} triangles checked", per_triangle.len());
+    for (triangle, colours) in &per_triangle {
+        let first = colours[0];
+        assert!(
+            colours.iter().all(|c| (0..3).all(|ch| c[ch].abs_diff(first[ch]) <= 1)),
+            "triangle {triangle} is not one colour: {colours:?}"
+        );
+    }
+}
+
+#[test]
+fn gouraud_matches_the_vertex_formula_and_misses_a_mid_triangle_highlight() {
+    use phong_lab::lighting::shade;
+    let sphere = coarse_sphere();
+    // Put the highlight at the centre of a triangle that faces the camera: the light sits
+    // where the camera's view of that point reflects.
+    let settings = coarse_settings();
+    let camera = settings.camera_position;
+    let centre_of = |t: &[usize; 3]| {
+        ((sphere.positions[t[0]] + sphere.positions[t[1]] + sphere.positions[t[2]]) / 3.0).normalize()
+    };
+    let target = sphere
+        .triangles
+        .iter()
+        .map(centre_of)
+        .filter(|c| c.dot((camera - *c).normalize()) > 0.6 && c.dot((camera - *c).normalize()) < 0.9)
+        .next()
+        .expect("a triangle facing the camera");
+    let view = (camera - target).normalize();
+    let to_light = 2.0 * target.dot(view) * target - view;
+    let settings = ProbeSettings {
+        light_position: target + 3.0 * to_light,
+        surface: SurfaceCoefficients {
+            shininess: 128.0,
+            ..SurfaceCoefficients::default()
+        },
+        ..settings
+    };
+    let gouraud = render("gouraud-16x8", &coarse_args(&settings, "gouraud"), SIZE, SIZE);
+    let phong = render("phong-16x8", &coarse_args(&settings, "phong"), SIZE, SIZE);
+
+    // At the projected vertices the Gouraud colour is the formula at the vertex.
+    let lights = [settings.light.sample(settings.light_position)];
+    let mut checked = 0;
+    for (position, normal) in sphere.positions.iter().zip(&sphere.normals) {
+        let view = camera - *position;
+        if normal.dot(view.normalize()) < 0.5 {
+            continue;
+        }
+        let (x, y) = common::project(&settings, SIZE, SIZE, *position);
+        let expected = to_8bit(shade(&settings.surface, &lights, *position, *normal, view));
+        let got = gouraud.get_pixel(x, y).0;
+        for ch in 0..3 {
+            assert!(
+                got[ch].abs_diff(expected[ch]) <= 4,
+                "vertex {position} at ({x},{y}): rendered {got:?}, formula {expected:?}"
+            );
+        }
+        checked += 1;
+    }
+    assert!(checked >= 8, "{checked} vertices checked");
+
+    // The highlight in the middle of the triangle: Phong shows it, Gouraud cannot (its
+    // vertices are far from the mirror direction).
+    let (x, y) = common::project(&settings, SIZE, SIZE, target);
+    let sum = |p: [u8; 3]| p.iter().map(|&c| c as u32).sum::<u32>();
+    let (phong_px, gouraud_px) = (phong.get_pixel(x, y).0, gouraud.get_pixel(x, y).0);
+    assert!(
+        sum(phong_px) > sum(gouraud_px) + 150,
+        "at the highlight ({x},{y}): Phong {phong_px:?}, Gouraud {gouraud_px:?}"
+    );
 }

@@ -6,7 +6,12 @@ pub mod script;
 
 use bevy::prelude::*;
 
-use crate::{AppSet, scenes::Scene};
+use crate::{
+    AppSet,
+    lighting::SpecularModel,
+    material::{Lighting, Shading},
+    scenes::Scene,
+};
 use keymap::{Binding, KeyName, Triggered};
 
 /// Keys that work in every scene (none of them clash with a scene's table).
@@ -15,6 +20,8 @@ pub enum GlobalAction {
     Quit,
     NextScene,
     ToggleHelp,
+    NextShadingMode,
+    ToggleSpecularModel,
 }
 
 pub const GLOBAL_KEYS: &[Binding<GlobalAction>] = &[
@@ -49,6 +56,8 @@ fn global_actions(
     scene: Res<State<Scene>>,
     mut next_scene: ResMut<NextState<Scene>>,
     mut help: ResMut<HelpVisible>,
+    mut shading: ResMut<Shading>,
+    mut lighting: ResMut<Lighting>,
     mut exit: MessageWriter<AppExit>,
 ) {
     for Triggered(action) in triggered.read() {
@@ -58,6 +67,13 @@ fn global_actions(
             }
             GlobalAction::NextScene => next_scene.set(scene.get().next()),
             GlobalAction::ToggleHelp => help.0 = !help.0,
+            GlobalAction::NextShadingMode => shading.0 = shading.0.next(),
+            GlobalAction::ToggleSpecularModel => {
+                lighting.specular_model = match lighting.specular_model {
+                    SpecularModel::Phong => SpecularModel::BlinnPhong,
+                    SpecularModel::BlinnPhong => SpecularModel::Phong,
+                }
+            }
         }
     }
 }

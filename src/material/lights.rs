@@ -9,7 +9,7 @@ use bevy::{
 use serde::Serialize;
 
 use super::MAX_PHONG_LIGHTS;
-use crate::lighting::{Attenuation, LightSample};
+use crate::lighting::{Attenuation, LightSample, LightingOptions, SpecularModel};
 
 /// A point light of the course's formula. Put it on an entity with a [`Transform`]; its world
 /// position, colour and state reach the shader on the frame they change.
@@ -98,7 +98,25 @@ impl GpuPhongLight {
 #[derive(ShaderType, Clone, Copy, Debug, Default, PartialEq)]
 pub struct GpuPhongLights {
     pub count: u32,
+    /// x: terms on (1 ambient, 2 diffuse, 4 specular); y: 1 for Blinn-Phong.
+    pub options: UVec4,
     pub lights: [GpuPhongLight; MAX_PHONG_LIGHTS as usize],
+}
+
+/// The lighting lab's switches, for every Phong material at once (they travel with the
+/// lights, so switching a term touches no material).
+#[derive(Resource, Clone, Copy, Debug, Default, PartialEq, Eq, Deref, DerefMut)]
+pub struct Lighting(pub LightingOptions);
+
+fn gpu_options(options: &LightingOptions) -> UVec4 {
+    let terms = u32::from(options.ambient)
+        | (u32::from(options.diffuse) << 1)
+        | (u32::from(options.specular) << 2);
+    let model = match options.specular_model {
+        SpecularModel::Phong => 0,
+        SpecularModel::BlinnPhong => 1,
+    };
+    UVec4::new(terms, model, 0, 0)
 }
 
 /// The light buffer every [`PhongMaterial`](super::PhongMaterial) binds.
@@ -114,6 +132,7 @@ pub(super) fn plugin(app: &mut App) {
         )
         .expect("the light buffer's fixed handle is free at start-up");
     app.init_resource::<FreeLightSlots>()
+        .init_resource::<Lighting>()
         .add_observer(assign_light_slot)
         .add_observer(free_light_slot)
         .add_systems(PostUpdate, upload_lights.after(TransformSystems::Propagate));
@@ -163,10 +182,14 @@ fn free_light_slot(
 /// Rewrites the light buffer when (and only when) some light changed.
 fn upload_lights(
     lights: Query<(&PhongLight, &GlobalTransform, &LightSlot)>,
+    options: Res<Lighting>,
     mut uploaded: Local<Option<GpuPhongLights>>,
     mut buffers: ResMut<Assets<ShaderBuffer>>,
 ) {
-    let mut data = GpuPhongLights::default();
+    let mut data = GpuPhongLights {
+        options: gpu_options(&options),
+        ..default()
+    };
     for (light, transform, slot) in &lights {
         data.lights[slot.0 as usize] = GpuPhongLight::new(light, transform.translation());
         data.count = data.count.max(slot.0 + 1);

@@ -14,9 +14,11 @@ use bevy::{
 };
 use std::path::{Path, PathBuf};
 
-pub use lights::{GpuPhongLight, GpuPhongLights, LightSlot, PHONG_LIGHTS_BUFFER, PhongLight};
+pub use lights::{
+    GpuPhongLight, GpuPhongLights, LightSlot, Lighting, PHONG_LIGHTS_BUFFER, PhongLight,
+};
 pub use marker::{LIGHT_OFF_MARKER_COLOR, LightMarker, LightMarkerMaterial, MarkerEntity};
-pub use phong::PhongMaterial;
+pub use phong::{PhongMaterial, PhongMaterialKey, Shading, ShadingMode};
 
 /// The most lights the shader sums over; lights beyond it are ignored with a warning.
 pub const MAX_PHONG_LIGHTS: u32 = 8;
@@ -64,6 +66,8 @@ pub fn plugin(app: &mut App) {
     ));
     lights::plugin(app);
     marker::plugin(app);
+    app.init_resource::<Shading>()
+        .add_systems(PostUpdate, phong::apply_shading_mode);
 }
 
 /// Registers `shaders/NAME` under `embedded://phong_lab/shaders/NAME`, watched at its source

@@ -39,19 +39,73 @@ pub struct PhongMaterial {
     pub lights: Handle<ShaderBuffer>,
     /// Draw the triangles' edges only (lab 15's wire models), still lit by the formula.
     pub wireframe: bool,
+    /// Where the formula is evaluated; the app keeps it at the [`Shading`] resource's mode.
+    pub shading: ShadingMode,
 }
+
+/// The lecture's three shading modes.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, serde::Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum ShadingMode {
+    /// One colour per triangle: the formula at its first vertex, with the face normal.
+    Flat,
+    /// The formula per vertex, the colours interpolated across the triangle.
+    Gouraud,
+    /// The normals interpolated, the formula per pixel (the default).
+    #[default]
+    Phong,
+}
+
+impl ShadingMode {
+    pub const ALL: [ShadingMode; 3] = [ShadingMode::Flat, ShadingMode::Gouraud, ShadingMode::Phong];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            ShadingMode::Flat => "flat",
+            ShadingMode::Gouraud => "gouraud",
+            ShadingMode::Phong => "phong",
+        }
+    }
+
+    /// Flat → Gouraud → Phong → Flat.
+    pub fn next(self) -> ShadingMode {
+        let index = Self::ALL.iter().position(|m| *m == self).unwrap_or(0);
+        Self::ALL[(index + 1) % Self::ALL.len()]
+    }
+}
+
+/// The shading mode of every Phong material in the app.
+#[derive(Resource, Clone, Copy, Debug, Default, PartialEq, Eq, Deref, DerefMut)]
+pub struct Shading(pub ShadingMode);
 
 /// What selects one of the material's pipelines.
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub struct PhongMaterialKey {
     pub wireframe: bool,
+    pub shading: ShadingMode,
 }
 
 impl From<&PhongMaterial> for PhongMaterialKey {
     fn from(material: &PhongMaterial) -> Self {
         Self {
             wireframe: material.wireframe,
+            shading: material.shading,
+        }
+    }
+}
+
+/// Keeps every material at the app's shading mode: switching touches each material once, and
+/// the pipeline of each mode is compiled once and cached.
+pub(super) fn apply_shading_mode(shading: Res<Shading>, mut materials: ResMut<Assets<PhongMaterial>>) {
+    let stale: Vec<AssetId<PhongMaterial>> = materials
+        .iter()
+        .filter(|(_, material)| material.shading != shading.0)
+        .map(|(id, _)| id)
+        .collect();
+    for id in stale {
+        if let Some(mut material) = materials.get_mut(id) {
+            material.shading = shading.0;
         }
     }
 }
@@ -72,6 +126,7 @@ impl From<SurfaceCoefficients> for PhongMaterial {
             shininess: s.shininess,
             lights: PHONG_LIGHTS_BUFFER,
             wireframe: false,
+            shading: ShadingMode::Phong,
         }
     }
 }
@@ -118,7 +173,12 @@ impl Material for PhongMaterial {
         layout: &MeshVertexBufferLayoutRef,
         key: MaterialPipelineKey<Self>,
     ) -> Result<(), SpecializedMeshPipelineError> {
-        let defs = shader_defs(key.mesh_key.target_format());
+        let mut defs = shader_defs(key.mesh_key.target_format());
+        match key.bind_group_data.shading {
+            ShadingMode::Flat => defs.push("SHADING_FLAT".into()),
+            ShadingMode::Gouraud => defs.push("SHADING_GOURAUD".into()),
+            ShadingMode::Phong => {}
+        }
         descriptor.vertex.buffers = vec![layout.0.get_layout(&[
             Mesh::ATTRIBUTE_POSITION.at_shader_location(0),
             Mesh::ATTRIBUTE_NORMAL.at_shader_location(1),

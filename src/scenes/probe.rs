@@ -25,6 +25,8 @@ pub struct ProbeSettings {
     pub light: PhongLight,
     pub surface: SurfaceCoefficients,
     pub show_marker: bool,
+    /// The UV sphere's sectors and stacks.
+    pub sphere: UVec2,
 }
 
 impl Default for ProbeSettings {
@@ -37,6 +39,7 @@ impl Default for ProbeSettings {
             light: PhongLight::default(),
             surface: SurfaceCoefficients::default(),
             show_marker: false,
+            sphere: UVec2::new(PROBE_SPHERE_SECTORS, PROBE_SPHERE_STACKS),
         }
     }
 }
@@ -92,7 +95,7 @@ fn spawn_probe(
     ));
     let sphere = Sphere::new(1.0)
         .mesh()
-        .uv(PROBE_SPHERE_SECTORS, PROBE_SPHERE_STACKS);
+        .uv(settings.sphere.x, settings.sphere.y);
     commands.spawn((
         Name::new("probe sphere"),
         Mesh3d(meshes.add(sphere)),

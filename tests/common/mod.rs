@@ -4,7 +4,7 @@
 
 use bevy::math::Vec3;
 use phong_lab::{
-    lighting::{shade, to_8bit},
+    lighting::{LightingOptions, shade_with, to_8bit},
     scenes::probe::ProbeSettings,
 };
 
@@ -19,6 +19,16 @@ pub struct Reference {
 /// Ray-casts the probe as `phong-lab render --scene probe` sets it up: a perspective camera
 /// with a vertical field of view, aspect = width / height, sampling at pixel centres.
 pub fn probe_reference(settings: &ProbeSettings, width: u32, height: u32) -> Reference {
+    probe_reference_with(&LightingOptions::default(), settings, width, height)
+}
+
+/// [`probe_reference`] with the lighting lab's switches.
+pub fn probe_reference_with(
+    options: &LightingOptions,
+    settings: &ProbeSettings,
+    width: u32,
+    height: u32,
+) -> Reference {
     let lights = [settings.light.sample(settings.light_position)];
     let mut pixels = Vec::with_capacity((width * height) as usize);
     for y in 0..height {
@@ -27,7 +37,7 @@ pub fn probe_reference(settings: &ProbeSettings, width: u32, height: u32) -> Ref
             pixels.push(hit_unit_sphere(origin, direction).map(|point| {
                 let normal = point;
                 let view = (origin - point).normalize();
-                let color = shade(&settings.surface, &lights, point, normal, view);
+                let color = shade_with(options, &settings.surface, &lights, point, normal, view);
                 (to_8bit(color), normal.dot(view))
             }));
         }
