@@ -5,7 +5,7 @@ use bevy::{
     window::{ExitCondition, WindowResolution},
 };
 
-use crate::{input, material, scenes, ui};
+use crate::{input, lab, material, scenes, ui};
 
 /// The order of each frame's work: keys become actions, actions change the scene's state,
 /// the simulation moves things over time, and what is shown (overlays) is updated last.
@@ -41,6 +41,7 @@ impl Plugin for PhongLabPlugin {
         material::plugin(app);
         scenes::plugin(app);
         input::plugin(app);
+        lab::plugin(app);
     }
 }
 

@@ -11,6 +11,7 @@ pub mod app;
 pub mod cli;
 pub mod headless;
 pub mod input;
+pub mod lab;
 pub mod lighting;
 pub mod material;
 pub mod render_command;

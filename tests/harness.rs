@@ -17,8 +17,12 @@ use common::{pixel_ray, project};
 use phong_lab::{
     PhongLabPlugin,
     headless::{FRAME_TIME, HeadlessApp, KeyStroke},
-    lighting::{SurfaceCoefficients, shade, to_8bit},
-    material::{PhongLight, PhongMaterial},
+    lab::{
+        edits::{Edit, EditTarget, LightField, MaterialField},
+        inspector::{InspectRay, Inspection},
+    },
+    lighting::{LightingOptions, SpecularModel, SurfaceCoefficients, shade_with, to_8bit},
+    material::{Lighting, PhongLight, PhongMaterial},
     scenes::{Scene, formula_camera, probe::ProbeSettings},
 };
 
@@ -81,6 +85,117 @@ fn headless_harness() {
     a_sheared_box_matches_the_formula(&mut harness);
     moving_the_light_creates_no_assets_and_reaches_the_shader(&mut harness);
     a_light_touching_a_face_stays_finite(&mut harness);
+    panel_edits_change_the_render_as_the_formula_predicts(&mut harness);
+    the_inspector_agrees_with_the_formula_and_the_pixel(&mut harness);
+}
+
+fn light_position(harness: &mut HeadlessApp) -> Vec3 {
+    let world = harness.world_mut();
+    world
+        .query_filtered::<&GlobalTransform, With<PhongLight>>()
+        .single(world)
+        .unwrap()
+        .translation()
+}
+
+/// What the control panel sends, sent directly: the next frame shows the formula with the new
+/// numbers; Reset brings the start back.
+fn panel_edits_change_the_render_as_the_formula_predicts(harness: &mut HeadlessApp) {
+    world_move_light(harness, Vec3::new(1.5, 2.5, 3.5));
+    let before = harness.world().resource::<Assets<PhongMaterial>>().iter().next().unwrap().1.clone();
+    for edit in [
+        Edit::Material(EditTarget::All, MaterialField::Color(Vec3::new(0.3, 0.8, 0.6))),
+        Edit::Material(EditTarget::All, MaterialField::Kd(0.6)),
+        Edit::Material(EditTarget::All, MaterialField::Ks(0.9)),
+        Edit::Material(EditTarget::All, MaterialField::Shininess(40.0)),
+        Edit::Light(LightField::Color(Vec3::new(1.0, 0.9, 0.5))),
+        Edit::Light(LightField::Intensity(2.5)),
+        Edit::Options(LightingOptions {
+            specular_model: SpecularModel::BlinnPhong,
+            ..LightingOptions::default()
+        }),
+    ] {
+        harness.world_mut().write_message(edit);
+    }
+    harness.step();
+    let material = harness.world().resource::<Assets<PhongMaterial>>().iter().next().unwrap().1.clone();
+    assert_eq!(material.kd, 0.6);
+    assert_eq!(material.color.truncate(), Vec3::new(0.3, 0.8, 0.6));
+    let image = harness.capture().unwrap();
+    let position = light_position(harness);
+    check_box_faces(harness, &image, &position, None);
+
+    harness.world_mut().write_message(Edit::Reset);
+    harness.step();
+    let reset = harness.world().resource::<Assets<PhongMaterial>>().iter().next().unwrap().1.clone();
+    assert_eq!(reset.coefficients(), before.coefficients());
+    assert_eq!(harness.world().resource::<Lighting>().0, LightingOptions::default());
+    let image = harness.capture().unwrap();
+    check_box_faces(harness, &image, &position, None);
+}
+
+fn world_move_light(harness: &mut HeadlessApp, to: Vec3) {
+    let world = harness.world_mut();
+    world
+        .query_filtered::<&mut Transform, With<PhongLight>>()
+        .single_mut(world)
+        .unwrap()
+        .translation = to;
+    harness.step();
+}
+
+/// A "click" through the middle of the box's most visible face: the inspector's numbers are
+/// the CPU formula at that point, and the GPU's pixel there is within 2/255 of them.
+fn the_inspector_agrees_with_the_formula_and_the_pixel(harness: &mut HeadlessApp) {
+    let settings = settings();
+    let world = harness.world_mut();
+    let world_from_local = world
+        .query_filtered::<&GlobalTransform, With<MeshMaterial3d<PhongMaterial>>>()
+        .single(world)
+        .unwrap()
+        .to_matrix();
+    let normal_matrix = world_from_local.inverse().transpose();
+    let (centre, normal) = [Vec3::X, Vec3::NEG_X, Vec3::Y, Vec3::NEG_Y, Vec3::Z, Vec3::NEG_Z]
+        .into_iter()
+        .map(|axis| {
+            let centre = world_from_local.transform_point3(axis * 0.5);
+            (centre, normal_matrix.transform_vector3(axis).normalize())
+        })
+        .max_by(|a, b| {
+            let facing = |(c, n): &(Vec3, Vec3)| n.dot((settings.camera_position - *c).normalize());
+            facing(a).total_cmp(&facing(b))
+        })
+        .unwrap();
+    let (x, y) = project(&settings, SIZE, SIZE, centre);
+    let (origin, direction) = pixel_ray(&settings, SIZE, SIZE, x, y);
+    harness.world_mut().write_message(InspectRay {
+        ray: Ray3d::new(origin, Dir3::new(direction).unwrap()),
+        pixel: UVec2::new(x, y),
+    });
+    harness.step();
+    let image = harness.capture().unwrap();
+    let point = harness
+        .world()
+        .resource::<Inspection>()
+        .0
+        .clone()
+        .expect("the ray hits the box");
+    // The hit is on the face's plane, with the face's normal.
+    assert!((point.position - centre).dot(normal).abs() < 1e-3);
+    assert!((point.terms[0].n - normal).length() < 1e-3, "{} vs {normal}", point.terms[0].n);
+    let view = settings.camera_position - point.position;
+    let position = light_position(harness);
+    let world = harness.world_mut();
+    let light = world.query::<&PhongLight>().single(world).unwrap().sample(position);
+    let expected = shade_with(&point.options, &point.surface, &[light], point.position, normal, view);
+    assert!((point.formula - expected).abs().max_element() < 1e-3);
+    let t = &point.terms[0];
+    assert!((t.n_dot_l - t.n.dot(t.l)).abs() < 1e-5 && (t.distance - (position - point.position).length()).abs() < 1e-4);
+    let got = image.get_pixel(x, y).0;
+    let formula = point.formula_8bit();
+    for c in 0..3 {
+        assert!(got[c].abs_diff(formula[c]) <= 2, "pixel {got:?} vs inspector {formula:?}");
+    }
 }
 
 fn time_steps_are_exact(harness: &mut HeadlessApp) {
@@ -194,7 +309,12 @@ fn check_box_faces(
         .get(material)
         .unwrap()
         .coefficients();
-    let light = settings.light.sample(*light_position);
+    let light = world
+        .query::<&PhongLight>()
+        .single(world)
+        .unwrap()
+        .sample(*light_position);
+    let options = world.resource::<Lighting>().0;
     let normal_matrix = world_from_local.inverse().transpose();
     let camera = settings.camera_position;
     let mut faces_checked = 0;
@@ -223,7 +343,7 @@ fn check_box_faces(
                 let t = (centre - origin).dot(normal) / direction.dot(normal);
                 let point = origin + t * direction;
                 let view = (camera - point).normalize();
-                let expected = to_8bit(shade(&surface, &[light], point, normal, view));
+                let expected = to_8bit(shade_with(&options, &surface, &[light], point, normal, view));
                 let got = image.get_pixel(x, y).0;
                 for c in 0..3 {
                     assert!(

@@ -1,0 +1,13 @@
+//! The lighting lab: live edits of every symbol of the formula (what the control panel
+//! sends), and the formula inspector's numbers at a point. Both work without a window, so
+//! tests drive them exactly as the panel and a click do.
+
+pub mod edits;
+pub mod inspector;
+
+use bevy::prelude::*;
+
+pub(super) fn plugin(app: &mut App) {
+    edits::plugin(app);
+    inspector::plugin(app);
+}
