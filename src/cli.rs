@@ -189,7 +189,11 @@ fn parse_sphere(s: &str) -> Result<UVec2, String> {
     let [sectors, stacks] = parts.as_slice() else {
         return Err("expected SECTORS,STACKS, like 16,8".into());
     };
-    let parse = |p: &str| p.trim().parse::<u32>().map_err(|_| format!("'{p}' is not a whole number"));
+    let parse = |p: &str| {
+        p.trim()
+            .parse::<u32>()
+            .map_err(|_| format!("'{p}' is not a whole number"))
+    };
     let (sectors, stacks) = (parse(sectors)?, parse(stacks)?);
     if (3..=1024).contains(&sectors) && (2..=1024).contains(&stacks) {
         Ok(UVec2::new(sectors, stacks))

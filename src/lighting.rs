@@ -497,7 +497,11 @@ mod tests {
         let phong = phong_terms(&surface, &light, Vec3::ZERO, Vec3::Z, view);
         let blinn_terms = phong_terms_with(&blinn, &surface, &light, Vec3::ZERO, Vec3::Z, view);
         assert!(blinn_terms.specular.x > phong.specular.x);
-        for (ambient, diffuse, specular) in [(true, false, false), (false, true, false), (false, false, true)] {
+        for (ambient, diffuse, specular) in [
+            (true, false, false),
+            (false, true, false),
+            (false, false, true),
+        ] {
             let only = LightingOptions {
                 ambient,
                 diffuse,

@@ -102,9 +102,19 @@ fn light_position(harness: &mut HeadlessApp) -> Vec3 {
 /// numbers; Reset brings the start back.
 fn panel_edits_change_the_render_as_the_formula_predicts(harness: &mut HeadlessApp) {
     world_move_light(harness, Vec3::new(1.5, 2.5, 3.5));
-    let before = harness.world().resource::<Assets<PhongMaterial>>().iter().next().unwrap().1.clone();
+    let before = harness
+        .world()
+        .resource::<Assets<PhongMaterial>>()
+        .iter()
+        .next()
+        .unwrap()
+        .1
+        .clone();
     for edit in [
-        Edit::Material(EditTarget::All, MaterialField::Color(Vec3::new(0.3, 0.8, 0.6))),
+        Edit::Material(
+            EditTarget::All,
+            MaterialField::Color(Vec3::new(0.3, 0.8, 0.6)),
+        ),
         Edit::Material(EditTarget::All, MaterialField::Kd(0.6)),
         Edit::Material(EditTarget::All, MaterialField::Ks(0.9)),
         Edit::Material(EditTarget::All, MaterialField::Shininess(40.0)),
@@ -118,7 +128,14 @@ fn panel_edits_change_the_render_as_the_formula_predicts(harness: &mut HeadlessA
         harness.world_mut().write_message(edit);
     }
     harness.step();
-    let material = harness.world().resource::<Assets<PhongMaterial>>().iter().next().unwrap().1.clone();
+    let material = harness
+        .world()
+        .resource::<Assets<PhongMaterial>>()
+        .iter()
+        .next()
+        .unwrap()
+        .1
+        .clone();
     assert_eq!(material.kd, 0.6);
     assert_eq!(material.color.truncate(), Vec3::new(0.3, 0.8, 0.6));
     let image = harness.capture().unwrap();
@@ -127,9 +144,19 @@ fn panel_edits_change_the_render_as_the_formula_predicts(harness: &mut HeadlessA
 
     harness.world_mut().write_message(Edit::Reset);
     harness.step();
-    let reset = harness.world().resource::<Assets<PhongMaterial>>().iter().next().unwrap().1.clone();
+    let reset = harness
+        .world()
+        .resource::<Assets<PhongMaterial>>()
+        .iter()
+        .next()
+        .unwrap()
+        .1
+        .clone();
     assert_eq!(reset.coefficients(), before.coefficients());
-    assert_eq!(harness.world().resource::<Lighting>().0, LightingOptions::default());
+    assert_eq!(
+        harness.world().resource::<Lighting>().0,
+        LightingOptions::default()
+    );
     let image = harness.capture().unwrap();
     check_box_faces(harness, &image, &position, None);
 }
@@ -155,17 +182,24 @@ fn the_inspector_agrees_with_the_formula_and_the_pixel(harness: &mut HeadlessApp
         .unwrap()
         .to_matrix();
     let normal_matrix = world_from_local.inverse().transpose();
-    let (centre, normal) = [Vec3::X, Vec3::NEG_X, Vec3::Y, Vec3::NEG_Y, Vec3::Z, Vec3::NEG_Z]
-        .into_iter()
-        .map(|axis| {
-            let centre = world_from_local.transform_point3(axis * 0.5);
-            (centre, normal_matrix.transform_vector3(axis).normalize())
-        })
-        .max_by(|a, b| {
-            let facing = |(c, n): &(Vec3, Vec3)| n.dot((settings.camera_position - *c).normalize());
-            facing(a).total_cmp(&facing(b))
-        })
-        .unwrap();
+    let (centre, normal) = [
+        Vec3::X,
+        Vec3::NEG_X,
+        Vec3::Y,
+        Vec3::NEG_Y,
+        Vec3::Z,
+        Vec3::NEG_Z,
+    ]
+    .into_iter()
+    .map(|axis| {
+        let centre = world_from_local.transform_point3(axis * 0.5);
+        (centre, normal_matrix.transform_vector3(axis).normalize())
+    })
+    .max_by(|a, b| {
+        let facing = |(c, n): &(Vec3, Vec3)| n.dot((settings.camera_position - *c).normalize());
+        facing(a).total_cmp(&facing(b))
+    })
+    .unwrap();
     let (x, y) = project(&settings, SIZE, SIZE, centre);
     let (origin, direction) = pixel_ray(&settings, SIZE, SIZE, x, y);
     harness.world_mut().write_message(InspectRay {
@@ -182,19 +216,40 @@ fn the_inspector_agrees_with_the_formula_and_the_pixel(harness: &mut HeadlessApp
         .expect("the ray hits the box");
     // The hit is on the face's plane, with the face's normal.
     assert!((point.position - centre).dot(normal).abs() < 1e-3);
-    assert!((point.terms[0].n - normal).length() < 1e-3, "{} vs {normal}", point.terms[0].n);
+    assert!(
+        (point.terms[0].n - normal).length() < 1e-3,
+        "{} vs {normal}",
+        point.terms[0].n
+    );
     let view = settings.camera_position - point.position;
     let position = light_position(harness);
     let world = harness.world_mut();
-    let light = world.query::<&PhongLight>().single(world).unwrap().sample(position);
-    let expected = shade_with(&point.options, &point.surface, &[light], point.position, normal, view);
+    let light = world
+        .query::<&PhongLight>()
+        .single(world)
+        .unwrap()
+        .sample(position);
+    let expected = shade_with(
+        &point.options,
+        &point.surface,
+        &[light],
+        point.position,
+        normal,
+        view,
+    );
     assert!((point.formula - expected).abs().max_element() < 1e-3);
     let t = &point.terms[0];
-    assert!((t.n_dot_l - t.n.dot(t.l)).abs() < 1e-5 && (t.distance - (position - point.position).length()).abs() < 1e-4);
+    assert!(
+        (t.n_dot_l - t.n.dot(t.l)).abs() < 1e-5
+            && (t.distance - (position - point.position).length()).abs() < 1e-4
+    );
     let got = image.get_pixel(x, y).0;
     let formula = point.formula_8bit();
     for c in 0..3 {
-        assert!(got[c].abs_diff(formula[c]) <= 2, "pixel {got:?} vs inspector {formula:?}");
+        assert!(
+            got[c].abs_diff(formula[c]) <= 2,
+            "pixel {got:?} vs inspector {formula:?}"
+        );
     }
 }
 
@@ -343,7 +398,14 @@ fn check_box_faces(
                 let t = (centre - origin).dot(normal) / direction.dot(normal);
                 let point = origin + t * direction;
                 let view = (camera - point).normalize();
-                let expected = to_8bit(shade_with(&options, &surface, &[light], point, normal, view));
+                let expected = to_8bit(shade_with(
+                    &options,
+                    &surface,
+                    &[light],
+                    point,
+                    normal,
+                    view,
+                ));
                 let got = image.get_pixel(x, y).0;
                 for c in 0..3 {
                     assert!(

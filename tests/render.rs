@@ -653,7 +653,12 @@ fn each_term_alone_matches_the_formula() {
             ..LightingOptions::default()
         };
         let terms_arg = format!("--terms={terms}");
-        assert_probe_matches_with(&format!("terms-{terms}"), lit_from_the_side(), &options, &[&terms_arg]);
+        assert_probe_matches_with(
+            &format!("terms-{terms}"),
+            lit_from_the_side(),
+            &options,
+            &[&terms_arg],
+        );
     }
 }
 
@@ -663,7 +668,12 @@ fn blinn_phong_matches_the_formula() {
         specular_model: SpecularModel::BlinnPhong,
         ..LightingOptions::default()
     };
-    assert_probe_matches_with("blinn-phong", lit_from_the_side(), &options, &["--specular=blinn-phong"]);
+    assert_probe_matches_with(
+        "blinn-phong",
+        lit_from_the_side(),
+        &options,
+        &["--specular=blinn-phong"],
+    );
 }
 
 /// The probe's 16 × 8 UV sphere as the GPU gets it: positions, normals, triangles.
@@ -674,13 +684,14 @@ struct CoarseSphere {
 }
 
 fn coarse_sphere() -> CoarseSphere {
-    use bevy::mesh::{Indices, Mesh, VertexAttributeValues, Meshable};
     use bevy::math::primitives::Sphere;
+    use bevy::mesh::{Indices, Mesh, Meshable, VertexAttributeValues};
     let mesh = Sphere::new(1.0).mesh().uv(16, 8);
     let vec3s = |attribute| match mesh.attribute(attribute) {
-        Some(VertexAttributeValues::Float32x3(values)) => {
-            values.iter().map(|v| Vec3::from_array(*v)).collect::<Vec<_>>()
-        }
+        Some(VertexAttributeValues::Float32x3(values)) => values
+            .iter()
+            .map(|v| Vec3::from_array(*v))
+            .collect::<Vec<_>>(),
         _ => panic!("the sphere has float3 positions and normals"),
     };
     let indices: Vec<usize> = match mesh.indices() {
@@ -699,7 +710,11 @@ fn coarse_sphere() -> CoarseSphere {
 fn hit_triangle(sphere: &CoarseSphere, origin: Vec3, direction: Vec3) -> Option<(usize, Vec3)> {
     let mut best: Option<(f32, usize, Vec3)> = None;
     for (index, [a, b, c]) in sphere.triangles.iter().enumerate() {
-        let (p0, p1, p2) = (sphere.positions[*a], sphere.positions[*b], sphere.positions[*c]);
+        let (p0, p1, p2) = (
+            sphere.positions[*a],
+            sphere.positions[*b],
+            sphere.positions[*c],
+        );
         let (e1, e2) = (p1 - p0, p2 - p0);
         let p = direction.cross(e2);
         let det = e1.dot(p);
@@ -757,7 +772,11 @@ fn flat_shading_is_one_colour_per_triangle_from_its_face_normal() {
                 continue;
             }
             let [a, b, c] = sphere.triangles[triangle];
-            let (p0, p1, p2) = (sphere.positions[a], sphere.positions[b], sphere.positions[c]);
+            let (p0, p1, p2) = (
+                sphere.positions[a],
+                sphere.positions[b],
+                sphere.positions[c],
+            );
             let view = camera - p0;
             let mut face = (p1 - p0).cross(p2 - p0).normalize();
             if face.dot(view) < 0.0 {
@@ -774,14 +793,23 @@ fn flat_shading_is_one_colour_per_triangle_from_its_face_normal() {
                     "({x},{y}) triangle {triangle}: rendered {got:?}, formula at its face {expected:?}"
                 );
             }
-            per_triangle.entry(triangle).or_default().push([got[0], got[1], got[2]]);
+            per_triangle
+                .entry(triangle)
+                .or_default()
+                .push([got[0], got[1], got[2]]);
         }
     }
-    assert!(per_triangle.len() > 20, "{} triangles checked", per_triangle.len());
+    assert!(
+        per_triangle.len() > 20,
+        "{} triangles checked",
+        per_triangle.len()
+    );
     for (triangle, colours) in &per_triangle {
         let first = colours[0];
         assert!(
-            colours.iter().all(|c| (0..3).all(|ch| c[ch].abs_diff(first[ch]) <= 1)),
+            colours
+                .iter()
+                .all(|c| (0..3).all(|ch| c[ch].abs_diff(first[ch]) <= 1)),
             "triangle {triangle} is not one colour: {colours:?}"
         );
     }
@@ -796,13 +824,16 @@ fn gouraud_matches_the_vertex_formula_and_misses_a_mid_triangle_highlight() {
     let settings = coarse_settings();
     let camera = settings.camera_position;
     let centre_of = |t: &[usize; 3]| {
-        ((sphere.positions[t[0]] + sphere.positions[t[1]] + sphere.positions[t[2]]) / 3.0).normalize()
+        ((sphere.positions[t[0]] + sphere.positions[t[1]] + sphere.positions[t[2]]) / 3.0)
+            .normalize()
     };
     let target = sphere
         .triangles
         .iter()
         .map(centre_of)
-        .filter(|c| c.dot((camera - *c).normalize()) > 0.6 && c.dot((camera - *c).normalize()) < 0.9)
+        .filter(|c| {
+            c.dot((camera - *c).normalize()) > 0.6 && c.dot((camera - *c).normalize()) < 0.9
+        })
         .next()
         .expect("a triangle facing the camera");
     let view = (camera - target).normalize();
@@ -815,7 +846,12 @@ fn gouraud_matches_the_vertex_formula_and_misses_a_mid_triangle_highlight() {
         },
         ..settings
     };
-    let gouraud = render("gouraud-16x8", &coarse_args(&settings, "gouraud"), SIZE, SIZE);
+    let gouraud = render(
+        "gouraud-16x8",
+        &coarse_args(&settings, "gouraud"),
+        SIZE,
+        SIZE,
+    );
     let phong = render("phong-16x8", &coarse_args(&settings, "phong"), SIZE, SIZE);
 
     // At the projected vertices the Gouraud colour is the formula at the vertex.

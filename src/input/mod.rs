@@ -22,6 +22,10 @@ pub enum GlobalAction {
     ToggleHelp,
     NextShadingMode,
     ToggleSpecularModel,
+    /// The control panel (window only).
+    TogglePanel,
+    /// Save the window as a PNG (window only).
+    Screenshot,
 }
 
 pub const GLOBAL_KEYS: &[Binding<GlobalAction>] = &[
@@ -32,6 +36,26 @@ pub const GLOBAL_KEYS: &[Binding<GlobalAction>] = &[
         KeyName::F(1),
         GlobalAction::ToggleHelp,
         "show / hide this help",
+    ),
+    Binding::once(
+        KeyName::F(2),
+        GlobalAction::TogglePanel,
+        "control panel (window)",
+    ),
+    Binding::once(
+        KeyName::F(3),
+        GlobalAction::NextShadingMode,
+        "shading: flat / Gouraud / Phong (cycles)",
+    ),
+    Binding::once(
+        KeyName::F(4),
+        GlobalAction::ToggleSpecularModel,
+        "specular: Phong (V·R) ↔ Blinn-Phong (N·H)",
+    ),
+    Binding::once(
+        KeyName::F(12),
+        GlobalAction::Screenshot,
+        "save a screenshot (window)",
     ),
 ];
 
@@ -68,6 +92,8 @@ fn global_actions(
             GlobalAction::NextScene => next_scene.set(scene.get().next()),
             GlobalAction::ToggleHelp => help.0 = !help.0,
             GlobalAction::NextShadingMode => shading.0 = shading.0.next(),
+            // The window's UI handles these.
+            GlobalAction::TogglePanel | GlobalAction::Screenshot => {}
             GlobalAction::ToggleSpecularModel => {
                 lighting.specular_model = match lighting.specular_model {
                     SpecularModel::Phong => SpecularModel::BlinnPhong,

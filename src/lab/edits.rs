@@ -137,7 +137,10 @@ pub fn apply_edits(
             }
             Edit::Light(field) => {
                 for (entity, mut light) in &mut lights {
-                    originals.lights.entry(entity).or_insert_with(|| light.clone());
+                    originals
+                        .lights
+                        .entry(entity)
+                        .or_insert_with(|| light.clone());
                     field.apply(&mut light);
                 }
             }

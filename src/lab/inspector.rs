@@ -66,7 +66,10 @@ pub(super) fn plugin(app: &mut App) {
     app.add_message::<InspectRay>()
         .init_resource::<Inspection>()
         .add_systems(Update, inspect.in_set(AppSet::Presentation))
-        .add_systems(StateTransition, forget.run_if(state_changed::<crate::scenes::Scene>));
+        .add_systems(
+            StateTransition,
+            forget.run_if(state_changed::<crate::scenes::Scene>),
+        );
 }
 
 fn forget(mut inspection: ResMut<Inspection>) {

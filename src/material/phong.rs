@@ -97,7 +97,10 @@ impl From<&PhongMaterial> for PhongMaterialKey {
 
 /// Keeps every material at the app's shading mode: switching touches each material once, and
 /// the pipeline of each mode is compiled once and cached.
-pub(super) fn apply_shading_mode(shading: Res<Shading>, mut materials: ResMut<Assets<PhongMaterial>>) {
+pub(super) fn apply_shading_mode(
+    shading: Res<Shading>,
+    mut materials: ResMut<Assets<PhongMaterial>>,
+) {
     let stale: Vec<AssetId<PhongMaterial>> = materials
         .iter()
         .filter(|(_, material)| material.shading != shading.0)

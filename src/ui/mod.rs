@@ -1,6 +1,10 @@
-//! The on-screen help (bevy_egui): the active scene's keys, straight from its keymap, and the
-//! state they change; and any shader error, in the window.
+//! The window's interface (bevy_egui): the help overlay (the active scene's keys, straight from
+//! its keymap, and the state they change), the control panel, the formula inspector,
+//! screenshots, and any shader error.
 
+mod inspector;
+mod panel;
+mod screenshot;
 mod shader_errors;
 
 use bevy::prelude::*;
@@ -10,8 +14,8 @@ use bevy_egui::{
 
 use crate::{
     input::{
-        GLOBAL_KEYS, HelpVisible,
-        keymap::{Held, SceneKeymaps, help_lines},
+        GLOBAL_KEYS, GlobalAction, HelpVisible,
+        keymap::{Held, SceneKeymaps, Triggered, help_lines},
     },
     scenes::{Scene, status::StatusLines},
 };
@@ -20,7 +24,22 @@ use crate::{
 pub fn plugin(app: &mut App) {
     app.add_plugins(EguiPlugin::default())
         .add_observer(attach_overlay_to_scene_camera)
-        .add_systems(EguiPrimaryContextPass, (help_overlay, shader_error_banner));
+        .init_resource::<panel::PanelState>()
+        .init_resource::<screenshot::LastScreenshot>()
+        .add_systems(
+            Update,
+            (ui_keys, inspector::click_to_inspect).in_set(crate::AppSet::Control),
+        )
+        .add_systems(PostUpdate, inspector::draw_vectors)
+        .add_systems(
+            EguiPrimaryContextPass,
+            (
+                help_overlay,
+                shader_error_banner,
+                panel::control_panel,
+                inspector::inspector_window,
+            ),
+        );
     shader_errors::plugin(app);
     // Each scene brings its own camera, so the overlay follows whichever one is live, rather
     // than egui's default of the app's first camera (gone with the first scene).
@@ -31,6 +50,22 @@ pub fn plugin(app: &mut App) {
 
 fn attach_overlay_to_scene_camera(add: On<Add, Camera3d>, mut commands: Commands) {
     commands.entity(add.entity).insert(PrimaryEguiContext);
+}
+
+/// The window-only keys: the control panel and screenshots.
+fn ui_keys(
+    mut triggered: MessageReader<Triggered<GlobalAction>>,
+    mut panel: ResMut<panel::PanelState>,
+    mut last: ResMut<screenshot::LastScreenshot>,
+    mut commands: Commands,
+) {
+    for Triggered(action) in triggered.read() {
+        match action {
+            GlobalAction::TogglePanel => panel.open = !panel.open,
+            GlobalAction::Screenshot => screenshot::take_screenshot(&mut commands, &mut last),
+            _ => {}
+        }
+    }
 }
 
 fn shader_error_banner(

@@ -1,0 +1,151 @@
+//! The formula inspector in the window: a click on a lit object shows N, L, V, R as arrows at
+//! that point and a table of the formula's numbers next to the pixel the GPU drew there.
+
+use bevy::{
+    prelude::*,
+    render::render_resource::TextureFormat,
+    render::view::screenshot::{Screenshot, ScreenshotCaptured},
+    window::PrimaryWindow,
+};
+use bevy_egui::{EguiContexts, egui, input::EguiWantsInput};
+
+use crate::{
+    lab::inspector::{InspectRay, Inspection},
+    lighting::SpecularModel,
+    material::{Shading, ShadingMode},
+};
+
+/// A left click on the scene (not on the overlay) inspects the point under the cursor.
+pub(super) fn click_to_inspect(
+    buttons: Res<ButtonInput<MouseButton>>,
+    egui: Option<Res<EguiWantsInput>>,
+    windows: Query<&Window, With<PrimaryWindow>>,
+    cameras: Query<(&Camera, &GlobalTransform), With<Camera3d>>,
+    mut requests: MessageWriter<InspectRay>,
+    mut commands: Commands,
+) {
+    if !buttons.just_pressed(MouseButton::Left)
+        || egui.is_some_and(|egui| egui.wants_any_pointer_input())
+    {
+        return;
+    }
+    let Ok(window) = windows.single() else {
+        return;
+    };
+    let (Some(cursor), Some(physical)) =
+        (window.cursor_position(), window.physical_cursor_position())
+    else {
+        return;
+    };
+    let Some((camera, transform)) = cameras.iter().next() else {
+        return;
+    };
+    let Ok(ray) = camera.viewport_to_world(transform, cursor) else {
+        return;
+    };
+    let pixel = physical.as_uvec2();
+    requests.write(InspectRay { ray, pixel });
+    // What the GPU drew under the cursor: read from this frame's image of the window.
+    commands.spawn(Screenshot::primary_window()).observe(
+        move |captured: On<ScreenshotCaptured>, mut inspection: ResMut<Inspection>| {
+            if let Some(point) = inspection.0.as_mut().filter(|p| p.pixel == pixel) {
+                point.rendered = pixel_at(&captured.image, pixel);
+            }
+        },
+    );
+}
+
+/// The displayed bytes of one pixel of a captured window image.
+fn pixel_at(image: &Image, pixel: UVec2) -> Option<[u8; 3]> {
+    let width = image.width();
+    if pixel.x >= width || pixel.y >= image.height() {
+        return None;
+    }
+    let data = image.data.as_ref()?;
+    let i = ((pixel.y * width + pixel.x) * 4) as usize;
+    let p = data.get(i..i + 4)?;
+    Some(match image.texture_descriptor.format {
+        TextureFormat::Bgra8Unorm | TextureFormat::Bgra8UnormSrgb => [p[2], p[1], p[0]],
+        _ => [p[0], p[1], p[2]],
+    })
+}
+
+/// N (white), L (yellow), V (cyan) and R (magenta) at the inspected point.
+pub(super) fn draw_vectors(inspection: Res<Inspection>, mut gizmos: Gizmos) {
+    let Some(point) = &inspection.0 else {
+        return;
+    };
+    let Some(terms) = point.terms.first() else {
+        return;
+    };
+    let p = point.position;
+    for (vector, color) in [
+        (terms.n, Color::WHITE),
+        (terms.l, Color::srgb(1.0, 1.0, 0.0)),
+        (terms.v, Color::srgb(0.0, 1.0, 1.0)),
+        (terms.r, Color::srgb(1.0, 0.0, 1.0)),
+    ] {
+        gizmos.arrow(p, p + vector, color);
+    }
+}
+
+pub(super) fn inspector_window(
+    mut contexts: EguiContexts,
+    inspection: Res<Inspection>,
+    shading: Res<Shading>,
+) -> Result {
+    let Some(point) = &inspection.0 else {
+        return Ok(());
+    };
+    let Some(t) = point.terms.first() else {
+        return Ok(());
+    };
+    let ctx = contexts.ctx_mut()?;
+    let vec = |v: Vec3| format!("({:.3}, {:.3}, {:.3})", v.x, v.y, v.z);
+    egui::Window::new("Formula inspector")
+        .anchor(egui::Align2::LEFT_BOTTOM, [8.0, -8.0])
+        .resizable(false)
+        .show(ctx, |ui| {
+            ui.label(format!("point {}  ·  pixel ({}, {})", vec(point.position), point.pixel.x, point.pixel.y));
+            ui.label("N white · L yellow · V cyan · R magenta");
+            egui::Grid::new("inspector").striped(true).show(ui, |ui| {
+                let mut row = |label: &str, value: String| {
+                    ui.label(label);
+                    ui.monospace(value);
+                    ui.end_row();
+                };
+                row("N", vec(t.n));
+                row("L", vec(t.l));
+                row("V", vec(t.v));
+                row("R", vec(t.r));
+                row("N·L", format!("{:.4}", t.n_dot_l));
+                match point.options.specular_model {
+                    SpecularModel::Phong => row("V·R", format!("{:.4}", t.v_dot_r)),
+                    SpecularModel::BlinnPhong => row("N·H", format!("{:.4}", t.n_dot_h)),
+                }
+                row("d", format!("{:.4}", t.distance));
+                row("attenuation", format!("{:.4}", t.attenuation));
+                row("Ka·Ia", vec(t.ambient));
+                row("Ip·att·Kd·(N·L)", vec(t.diffuse));
+                row("Ip·att·Ks·(…)^n", vec(t.specular));
+                row("I", vec(point.intensity()));
+                row("clamp(I × C)", vec(point.formula));
+                let f = point.formula_8bit();
+                row("formula, 8-bit", format!("{f:?}"));
+                match (point.rendered, point.difference()) {
+                    (Some(r), Some(d)) => {
+                        row("GPU pixel", format!("{r:?}"));
+                        row("difference", format!("{d:?}"));
+                    }
+                    _ => row("GPU pixel", "reading…".into()),
+                }
+            });
+            if shading.0 != ShadingMode::Phong {
+                ui.label(format!(
+                    "The inspector evaluates the formula at this pixel (Phong shading); in {} mode the GPU does not, so they differ.",
+                    shading.0.name()
+                ));
+            }
+        });
+    Ok(())
+}
