@@ -22,7 +22,7 @@ use phong_lab::{
         inspector::{InspectRay, Inspection},
     },
     lighting::{LightingOptions, SpecularModel, SurfaceCoefficients, shade_with, to_8bit},
-    material::{Lighting, PhongLight, PhongMaterial},
+    material::{Lighting, PhongLight, PhongMaterial, PhongShaders, shader_guard::ShaderStatus},
     scenes::{Scene, formula_camera, probe::ProbeSettings},
 };
 
@@ -87,6 +87,58 @@ fn headless_harness() {
     a_light_touching_a_face_stays_finite(&mut harness);
     panel_edits_change_the_render_as_the_formula_predicts(&mut harness);
     the_inspector_agrees_with_the_formula_and_the_pixel(&mut harness);
+    a_broken_shader_edit_is_reported_and_the_last_good_one_stays(&mut harness);
+}
+
+/// What the embedded watcher does when `shaders/phong.wgsl` is saved, done directly: the app
+/// keeps running and drawing with the last good shader, reports the error, and takes up the
+/// fixed file.
+fn a_broken_shader_edit_is_reported_and_the_last_good_one_stays(harness: &mut HeadlessApp) {
+    let source = include_str!("../shaders/phong.wgsl");
+    let broken = source.replace(
+        "return for_target(color);",
+        "return for_target(colour_typo);",
+    );
+    assert_ne!(broken, source);
+    let handle = harness.world().resource::<PhongShaders>().phong.clone();
+    let path = "phong_lab/shaders/phong.wgsl";
+    let before = harness.capture().unwrap();
+    assert!(harness.world().resource::<ShaderStatus>().is_ok());
+
+    let _ = harness
+        .world_mut()
+        .resource_mut::<Assets<Shader>>()
+        .insert(handle.id(), Shader::from_wgsl(broken, path));
+    harness.step_frames(8);
+    let status = harness.world().resource::<ShaderStatus>().clone();
+    assert!(
+        status.rejected.iter().any(|e| e.contains("colour_typo")),
+        "the error is reported: {status:?}"
+    );
+    harness
+        .finish_frame()
+        .expect("the last good shader renders");
+    let during = harness.capture().unwrap();
+    assert_eq!(
+        during.as_raw(),
+        before.as_raw(),
+        "the objects stay as they were"
+    );
+
+    // A fixed edit (a comment more) is taken up, and the report clears.
+    let fixed = format!("{source}\n// fixed\n");
+    let _ = harness
+        .world_mut()
+        .resource_mut::<Assets<Shader>>()
+        .insert(handle.id(), Shader::from_wgsl(fixed.clone(), path));
+    harness.step_frames(12);
+    assert!(harness.world().resource::<ShaderStatus>().is_ok());
+    let shaders = harness.world().resource::<Assets<Shader>>();
+    assert!(
+        matches!(&shaders.get(&handle).unwrap().source, bevy::shader::Source::Wgsl(s) if *s == fixed)
+    );
+    harness.finish_frame().unwrap();
+    assert_eq!(harness.capture().unwrap().as_raw(), before.as_raw());
 }
 
 fn light_position(harness: &mut HeadlessApp) -> Vec3 {

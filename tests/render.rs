@@ -831,10 +831,7 @@ fn gouraud_matches_the_vertex_formula_and_misses_a_mid_triangle_highlight() {
         .triangles
         .iter()
         .map(centre_of)
-        .filter(|c| {
-            c.dot((camera - *c).normalize()) > 0.6 && c.dot((camera - *c).normalize()) < 0.9
-        })
-        .next()
+        .find(|c| c.dot((camera - *c).normalize()) > 0.6 && c.dot((camera - *c).normalize()) < 0.9)
         .expect("a triangle facing the camera");
     let view = (camera - target).normalize();
     let to_light = 2.0 * target.dot(view) * target - view;

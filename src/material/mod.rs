@@ -7,12 +7,13 @@
 mod lights;
 mod marker;
 mod phong;
+pub mod shader_guard;
 
 use bevy::{
     asset::io::embedded::EmbeddedAssetRegistry, prelude::*, render::render_resource::TextureFormat,
     shader::ShaderDefVal,
 };
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 pub use lights::{
     GpuPhongLight, GpuPhongLights, LightSlot, Lighting, PHONG_LIGHTS_BUFFER, PhongLight,
@@ -66,20 +67,20 @@ pub fn plugin(app: &mut App) {
     ));
     lights::plugin(app);
     marker::plugin(app);
+    shader_guard::plugin(app);
     app.init_resource::<Shading>()
         .add_systems(PostUpdate, phong::apply_shading_mode);
 }
 
-/// Registers `shaders/NAME` under `embedded://phong_lab/shaders/NAME`, watched at its source
-/// path so that saving the file reloads it while the app runs from the source tree.
+/// Registers `shaders/NAME` under `embedded://phong_lab/shaders/NAME`. Bevy's embedded watcher
+/// watches it at `shaders/NAME` below the project root (`CARGO_MANIFEST_DIR`, which
+/// `cargo run` sets), so saving the file reloads it while the app runs from the source tree.
 fn embed_shader(app: &mut App, name: &str, source: &'static [u8]) {
-    let source_path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("shaders")
-        .join(name);
+    let watched_path = Path::new("shaders").join(name);
     let asset_path = Path::new("phong_lab/shaders").join(name);
     app.world_mut()
         .resource_mut::<EmbeddedAssetRegistry>()
-        .insert_asset(source_path, &asset_path, source);
+        .insert_asset(watched_path, &asset_path, source);
 }
 
 /// The shader defs both materials compile with, for a main pass writing to `target_format`.

@@ -5,7 +5,6 @@
 mod inspector;
 mod panel;
 mod screenshot;
-mod shader_errors;
 
 use bevy::prelude::*;
 use bevy_egui::{
@@ -17,6 +16,7 @@ use crate::{
         GLOBAL_KEYS, GlobalAction, HelpVisible,
         keymap::{Held, SceneKeymaps, Triggered, help_lines},
     },
+    material::shader_guard::ShaderStatus,
     scenes::{Scene, status::StatusLines},
 };
 
@@ -40,7 +40,6 @@ pub fn plugin(app: &mut App) {
                 inspector::inspector_window,
             ),
         );
-    shader_errors::plugin(app);
     // Each scene brings its own camera, so the overlay follows whichever one is live, rather
     // than egui's default of the app's first camera (gone with the first scene).
     app.world_mut()
@@ -68,24 +67,32 @@ fn ui_keys(
     }
 }
 
-fn shader_error_banner(
-    mut contexts: EguiContexts,
-    errors: Res<shader_errors::PipelineErrors>,
-) -> Result {
-    let errors = errors.current();
-    if errors.is_empty() {
+fn shader_error_banner(mut contexts: EguiContexts, status: Res<ShaderStatus>) -> Result {
+    if status.is_ok() {
         return Ok(());
     }
     egui::Window::new("Shader error")
         .anchor(egui::Align2::CENTER_BOTTOM, [0.0, -8.0])
         .resizable(false)
         .show(contexts.ctx_mut()?, |ui| {
-            ui.colored_label(
-                egui::Color32::from_rgb(255, 110, 90),
-                "A shader failed to compile; the objects that use it are not drawn:",
-            );
-            for error in &errors {
-                ui.monospace(error);
+            let red = egui::Color32::from_rgb(255, 110, 90);
+            if !status.rejected.is_empty() {
+                ui.colored_label(
+                    red,
+                    "The shader edit does not compile; the last good version is in use:",
+                );
+                for error in &status.rejected {
+                    ui.monospace(error);
+                }
+            }
+            if !status.failing.is_empty() {
+                ui.colored_label(
+                    red,
+                    "A shader failed to compile; the objects that use it are not drawn:",
+                );
+                for error in &status.failing {
+                    ui.monospace(error);
+                }
             }
         });
     Ok(())

@@ -14,19 +14,10 @@ use crate::{
 };
 
 /// Whether the panel is open, and whether edits go to the selected object or to all.
-#[derive(Resource, Debug, Clone, Copy, PartialEq, Eq)]
+#[derive(Resource, Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub struct PanelState {
     pub open: bool,
     pub selected_only: bool,
-}
-
-impl Default for PanelState {
-    fn default() -> Self {
-        Self {
-            open: false,
-            selected_only: false,
-        }
-    }
 }
 
 #[allow(clippy::too_many_arguments)]

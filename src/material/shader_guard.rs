@@ -1,0 +1,166 @@
+//! Shader edits while the app runs (hot reload from the source tree): a WGSL change that fails
+//! to compile is reported, and the last shader that compiled goes back in use, so the objects
+//! stay on screen. Saving a fixed file takes it up again.
+
+use std::sync::{Arc, Mutex};
+
+use bevy::{
+    platform::collections::{HashMap, HashSet},
+    prelude::*,
+    render::{
+        Render, RenderApp, RenderSystems,
+        render_resource::{CachedPipelineState, PipelineCache},
+    },
+};
+
+use super::PhongShaders;
+
+/// What the render world's pipeline cache holds, shared with the main world each frame.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct PipelineReport {
+    /// The failed pipelines' errors, each once.
+    pub errors: Vec<String>,
+    /// Pipelines still compiling (or waiting for a shader).
+    pub waiting: usize,
+}
+
+#[derive(Resource, Clone, Default)]
+pub struct SharedPipelineReport(Arc<Mutex<PipelineReport>>);
+
+impl SharedPipelineReport {
+    pub fn get(&self) -> PipelineReport {
+        self.0.lock().map(|r| r.clone()).unwrap_or_default()
+    }
+}
+
+/// The project's shaders' state for people: empty when all is well.
+#[derive(Resource, Clone, Debug, Default, PartialEq)]
+pub struct ShaderStatus {
+    /// Edits that did not compile, with the error: the last good version is in use.
+    pub rejected: Vec<String>,
+    /// Errors with no good version to fall back on (the objects are not drawn).
+    pub failing: Vec<String>,
+}
+
+impl ShaderStatus {
+    pub fn is_ok(&self) -> bool {
+        self.rejected.is_empty() && self.failing.is_empty()
+    }
+}
+
+/// An edit is judged broken when its pipelines still fail this many frames after it...
+const EDIT_ERROR_FRAMES: u32 = 4;
+/// ...and good after this many frames without an error.
+const EDIT_CLEAN_FRAMES: u32 = 10;
+
+#[derive(Resource, Default)]
+struct Guard {
+    /// The last version of each shader that compiled.
+    good: HashMap<AssetId<Shader>, Shader>,
+    /// Shaders edited and not yet judged, with the frames since the edit.
+    pending: HashMap<AssetId<Shader>, u32>,
+    /// Our own restores, whose change events are not edits.
+    restoring: HashSet<AssetId<Shader>>,
+}
+
+pub(super) fn plugin(app: &mut App) {
+    let report = SharedPipelineReport::default();
+    app.insert_resource(report.clone())
+        .init_resource::<ShaderStatus>()
+        .init_resource::<Guard>()
+        .add_systems(Last, guard_shaders);
+    if let Some(render_app) = app.get_sub_app_mut(RenderApp) {
+        render_app
+            .insert_resource(report)
+            .add_systems(Render, report_pipelines.in_set(RenderSystems::Cleanup));
+    }
+}
+
+fn report_pipelines(cache: Res<PipelineCache>, shared: Res<SharedPipelineReport>) {
+    let mut errors: Vec<String> = cache
+        .pipelines()
+        .filter_map(|pipeline| match &pipeline.state {
+            CachedPipelineState::Err(error) => Some(error.to_string()),
+            _ => None,
+        })
+        .collect();
+    errors.sort();
+    errors.dedup();
+    let report = PipelineReport {
+        errors,
+        waiting: cache.waiting_pipelines().count(),
+    };
+    if let Ok(mut current) = shared.0.lock() {
+        *current = report;
+    }
+}
+
+fn guard_shaders(
+    mut events: MessageReader<AssetEvent<Shader>>,
+    ours: Res<PhongShaders>,
+    report: Res<SharedPipelineReport>,
+    mut shaders: ResMut<Assets<Shader>>,
+    mut guard: ResMut<Guard>,
+    mut status: ResMut<ShaderStatus>,
+) {
+    let ids = [ours.lighting.id(), ours.phong.id(), ours.marker.id()];
+    for event in events.read() {
+        if let AssetEvent::Modified { id } = event
+            && ids.contains(id)
+            && !guard.restoring.remove(id)
+        {
+            guard.pending.insert(*id, 0);
+        }
+    }
+    let report = report.get();
+    if guard.pending.is_empty() {
+        // The versions in use while nothing fails are good.
+        if report.errors.is_empty() {
+            for id in ids {
+                if !guard.good.contains_key(&id)
+                    && let Some(shader) = shaders.get(id)
+                {
+                    guard.good.insert(id, shader.clone());
+                }
+            }
+        }
+    } else {
+        for frames in guard.pending.values_mut() {
+            *frames += 1;
+        }
+        // The render world reports a frame or two late, and a failed pipeline stays failed
+        // until its shader changes: errors a few frames after the edit are the edit's, and
+        // a clean run of frames means it compiled.
+        let youngest = guard.pending.values().copied().min().unwrap_or(0);
+        let broken = !report.errors.is_empty() && youngest >= EDIT_ERROR_FRAMES;
+        let compiled = report.errors.is_empty() && youngest >= EDIT_CLEAN_FRAMES;
+        if broken {
+            let edited: Vec<AssetId<Shader>> = guard.pending.drain().map(|(id, _)| id).collect();
+            for id in edited {
+                if let Some(good) = guard.good.get(&id).cloned() {
+                    warn!(
+                        "{} does not compile; keeping its last good version: {:?}",
+                        good.path, report.errors
+                    );
+                    guard.restoring.insert(id);
+                    let _ = shaders.insert(id, good);
+                }
+            }
+            status.rejected = report.errors.clone();
+        } else if compiled {
+            let edited: Vec<AssetId<Shader>> = guard.pending.drain().map(|(id, _)| id).collect();
+            for id in edited {
+                if let Some(shader) = shaders.get(id) {
+                    guard.good.insert(id, shader.clone());
+                }
+            }
+            status.rejected.clear();
+        }
+    }
+    // Anything failing with nothing to fall back on (a broken shader at start-up).
+    status.failing = if guard.pending.is_empty() && status.rejected.is_empty() {
+        report.errors.clone()
+    } else {
+        Vec::new()
+    };
+}
