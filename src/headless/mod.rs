@@ -29,7 +29,7 @@ use bevy::{
 
 pub use crate::input::keyboard::{KeyStroke, send_key};
 use crate::input::script::ScriptStep;
-pub use readiness::RenderStatus;
+pub use readiness::{RenderStatus, is_transient};
 
 /// Every frame of a headless app advances time by 1/60 s (to the nanosecond).
 pub const FRAME_TIME: Duration = Duration::from_nanos(16_666_667);

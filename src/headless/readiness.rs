@@ -10,6 +10,7 @@ use bevy::{
         render_resource::{CachedPipelineState, PipelineCache},
         sync_world::MainEntity,
     },
+    shader::ShaderCacheError,
 };
 
 /// What the last frame drew.
@@ -37,13 +38,21 @@ pub(super) fn render_status(app: &mut App) -> RenderStatus {
     }
 }
 
+/// A shader still loading fails its pipeline for now; Bevy retries it.
+pub fn is_transient(error: &ShaderCacheError) -> bool {
+    matches!(
+        error,
+        ShaderCacheError::ShaderNotLoaded(_) | ShaderCacheError::ShaderImportNotYetAvailable
+    )
+}
+
 /// Checks the render world's pipelines for the given visible main-world meshes.
 pub fn status_in_render_world(render_world: &World, visible: &[Entity]) -> RenderStatus {
     let pipeline_cache = render_world.resource::<PipelineCache>();
     let mut errors: Vec<String> = pipeline_cache
         .pipelines()
         .filter_map(|pipeline| match &pipeline.state {
-            CachedPipelineState::Err(error) => Some(error.to_string()),
+            CachedPipelineState::Err(error) if !is_transient(error) => Some(error.to_string()),
             _ => None,
         })
         .collect();

@@ -14,6 +14,7 @@ use bevy::{
 };
 
 use super::PhongShaders;
+use crate::headless::is_transient;
 
 /// What the render world's pipeline cache holds, shared with the main world each frame.
 #[derive(Clone, Debug, Default, PartialEq)]
@@ -80,7 +81,7 @@ fn report_pipelines(cache: Res<PipelineCache>, shared: Res<SharedPipelineReport>
     let mut errors: Vec<String> = cache
         .pipelines()
         .filter_map(|pipeline| match &pipeline.state {
-            CachedPipelineState::Err(error) => Some(error.to_string()),
+            CachedPipelineState::Err(error) if !is_transient(error) => Some(error.to_string()),
             _ => None,
         })
         .collect();
