@@ -548,7 +548,7 @@ fn crane_floor_and_body_face_match_the_formula_with_the_light_on_and_off() {
         let (mut floor_pixels, mut face_pixels) = (0, 0);
         for y in (0..H).step_by(3) {
             for x in (0..W).step_by(3) {
-                let (origin, direction) = camera_ray(&camera, 45.0, W, H, x, y);
+                let (origin, direction) = common::camera_ray(&camera, 45.0, W, H, x, y);
                 // Which surface the ray meets first: the front face or the floor.
                 let t_face = (lower.z + half.z - origin.z) / direction.z;
                 let on_face = origin + t_face * direction;
@@ -606,23 +606,6 @@ fn ray_hits_box(origin: Vec3, direction: Vec3, min: Vec3, max: Vec3) -> bool {
     let near = t1.min(t2).max_element();
     let far = t1.max(t2).min_element();
     near <= far && far > 0.0
-}
-
-/// The ray through the centre of pixel (x, y) of a perspective camera.
-fn camera_ray(
-    camera: &bevy::transform::components::Transform,
-    fov_degrees: f32,
-    width: u32,
-    height: u32,
-    x: u32,
-    y: u32,
-) -> (Vec3, Vec3) {
-    let tan_half = (fov_degrees.to_radians() / 2.0).tan();
-    let aspect = width as f32 / height as f32;
-    let ndc_x = (x as f32 + 0.5) / width as f32 * 2.0 - 1.0;
-    let ndc_y = 1.0 - (y as f32 + 0.5) / height as f32 * 2.0;
-    let local = Vec3::new(ndc_x * tan_half * aspect, ndc_y * tan_half, -1.0);
-    (camera.translation, (camera.rotation * local).normalize())
 }
 
 fn lit_from_the_side() -> ProbeSettings {

@@ -29,7 +29,7 @@ use bevy::{
 
 pub use crate::input::keyboard::{KeyStroke, send_key};
 use crate::input::script::ScriptStep;
-pub use readiness::{RenderStatus, is_transient};
+pub use readiness::{RenderStatus, is_transient, pipeline_errors};
 
 /// Every frame of a headless app advances time by 1/60 s (to the nanosecond).
 pub const FRAME_TIME: Duration = Duration::from_nanos(16_666_667);
@@ -55,10 +55,9 @@ pub enum HeadlessError {
     Readback(String),
 }
 
-/// The plugins of a headless render app: Bevy's defaults without a window or winit, with
-/// rendering in step with the main world and pipelines compiled before the frame that needs
-/// them.
-pub fn headless_default_plugins() -> bevy::app::PluginGroupBuilder {
+/// Bevy's defaults without a window, winit or watched assets (a headless run renders what
+/// it was built with), the render world in step with the main world.
+fn windowless_default_plugins() -> bevy::app::PluginGroupBuilder {
     DefaultPlugins
         .set(WindowPlugin {
             primary_window: None,
@@ -66,13 +65,20 @@ pub fn headless_default_plugins() -> bevy::app::PluginGroupBuilder {
             close_when_requested: false,
             ..default()
         })
-        .set(RenderPlugin {
-            synchronous_pipeline_compilation: true,
-            ..default()
-        })
-        // Nothing to watch: a headless run renders what it was built with.
         .set(AssetPlugin {
             watch_for_changes_override: Some(false),
+            ..default()
+        })
+        .disable::<WinitPlugin>()
+        .disable::<PipelinedRenderingPlugin>()
+}
+
+/// The plugins of a headless render app: pipelines are compiled before the frame that needs
+/// them, and the log keeps to warnings.
+pub fn headless_default_plugins() -> bevy::app::PluginGroupBuilder {
+    windowless_default_plugins()
+        .set(RenderPlugin {
+            synchronous_pipeline_compilation: true,
             ..default()
         })
         .set(LogPlugin {
@@ -80,20 +86,12 @@ pub fn headless_default_plugins() -> bevy::app::PluginGroupBuilder {
             filter: "wgpu=error,naga=warn,bevy_render=warn".into(),
             ..default()
         })
-        .disable::<WinitPlugin>()
-        .disable::<PipelinedRenderingPlugin>()
 }
 
 /// The plugins of a headless app that renders nothing (no GPU needed): for tests of the
-/// simulation and input, many of which may run in one process.
+/// simulation and input, many of which may run in one process (so no global logger).
 pub fn simulation_default_plugins() -> bevy::app::PluginGroupBuilder {
-    DefaultPlugins
-        .set(WindowPlugin {
-            primary_window: None,
-            exit_condition: ExitCondition::DontExit,
-            close_when_requested: false,
-            ..default()
-        })
+    windowless_default_plugins()
         .set(RenderPlugin {
             render_creation: WgpuSettings {
                 backends: None,
@@ -102,13 +100,7 @@ pub fn simulation_default_plugins() -> bevy::app::PluginGroupBuilder {
             .into(),
             ..default()
         })
-        .set(AssetPlugin {
-            watch_for_changes_override: Some(false),
-            ..default()
-        })
         .disable::<LogPlugin>()
-        .disable::<WinitPlugin>()
-        .disable::<PipelinedRenderingPlugin>()
 }
 
 /// A headless app, rendering into a `width × height` image (or rendering nothing, see

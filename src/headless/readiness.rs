@@ -46,9 +46,9 @@ pub fn is_transient(error: &ShaderCacheError) -> bool {
     )
 }
 
-/// Checks the render world's pipelines for the given visible main-world meshes.
-pub fn status_in_render_world(render_world: &World, visible: &[Entity]) -> RenderStatus {
-    let pipeline_cache = render_world.resource::<PipelineCache>();
+/// The failed pipelines' errors, each once (one broken shader fails every pipeline built from
+/// it), leaving out shaders still loading.
+pub fn pipeline_errors(pipeline_cache: &PipelineCache) -> Vec<String> {
     let mut errors: Vec<String> = pipeline_cache
         .pipelines()
         .filter_map(|pipeline| match &pipeline.state {
@@ -56,9 +56,15 @@ pub fn status_in_render_world(render_world: &World, visible: &[Entity]) -> Rende
             _ => None,
         })
         .collect();
-    // One broken shader fails every pipeline built from it: say it once.
     errors.sort();
     errors.dedup();
+    errors
+}
+
+/// Checks the render world's pipelines for the given visible main-world meshes.
+pub fn status_in_render_world(render_world: &World, visible: &[Entity]) -> RenderStatus {
+    let pipeline_cache = render_world.resource::<PipelineCache>();
+    let errors = pipeline_errors(pipeline_cache);
     if !errors.is_empty() {
         return RenderStatus::Failed(errors.join("; "));
     }

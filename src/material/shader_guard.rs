@@ -7,14 +7,11 @@ use std::sync::{Arc, Mutex};
 use bevy::{
     platform::collections::{HashMap, HashSet},
     prelude::*,
-    render::{
-        Render, RenderApp, RenderSystems,
-        render_resource::{CachedPipelineState, PipelineCache},
-    },
+    render::{Render, RenderApp, RenderSystems, render_resource::PipelineCache},
 };
 
 use super::PhongShaders;
-use crate::headless::is_transient;
+use crate::headless::pipeline_errors;
 
 /// What the render world's pipeline cache holds, shared with the main world each frame.
 #[derive(Clone, Debug, Default, PartialEq)]
@@ -78,17 +75,8 @@ pub(super) fn plugin(app: &mut App) {
 }
 
 fn report_pipelines(cache: Res<PipelineCache>, shared: Res<SharedPipelineReport>) {
-    let mut errors: Vec<String> = cache
-        .pipelines()
-        .filter_map(|pipeline| match &pipeline.state {
-            CachedPipelineState::Err(error) if !is_transient(error) => Some(error.to_string()),
-            _ => None,
-        })
-        .collect();
-    errors.sort();
-    errors.dedup();
     let report = PipelineReport {
-        errors,
+        errors: pipeline_errors(&cache),
         waiting: cache.waiting_pipelines().count(),
     };
     if let Ok(mut current) = shared.0.lock() {

@@ -57,8 +57,26 @@ pub fn pixel_ray(
     x: u32,
     y: u32,
 ) -> (Vec3, Vec3) {
-    let camera = settings.camera_transform();
-    let tan_half = (settings.fov_degrees.to_radians() / 2.0).tan();
+    camera_ray(
+        &settings.camera_transform(),
+        settings.fov_degrees,
+        width,
+        height,
+        x,
+        y,
+    )
+}
+
+/// The ray through the centre of pixel (x, y) of a perspective camera.
+pub fn camera_ray(
+    camera: &bevy::transform::components::Transform,
+    fov_degrees: f32,
+    width: u32,
+    height: u32,
+    x: u32,
+    y: u32,
+) -> (Vec3, Vec3) {
+    let tan_half = (fov_degrees.to_radians() / 2.0).tan();
     let aspect = width as f32 / height as f32;
     let ndc_x = (x as f32 + 0.5) / width as f32 * 2.0 - 1.0;
     let ndc_y = 1.0 - (y as f32 + 0.5) / height as f32 * 2.0;
