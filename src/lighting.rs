@@ -520,6 +520,28 @@ mod tests {
     }
 
     #[test]
+    fn the_shader_uses_the_same_constants() {
+        let wgsl = include_str!("../shaders/phong_lighting.wgsl");
+        let constant = |name: &str| -> f32 {
+            let line = wgsl
+                .lines()
+                .find(|line| line.starts_with(&format!("const {name}: f32 = ")))
+                .unwrap_or_else(|| panic!("{name} is in the WGSL"));
+            line.rsplit("= ")
+                .next()
+                .unwrap()
+                .trim_end_matches(';')
+                .parse()
+                .unwrap()
+        };
+        assert_eq!(constant("TOUCHING_DISTANCE"), TOUCHING_DISTANCE);
+        assert_eq!(
+            constant("MIN_ATTENUATION_DENOMINATOR"),
+            MIN_ATTENUATION_DENOMINATOR
+        );
+    }
+
+    #[test]
     fn eight_bit_rounding() {
         assert_eq!(to_8bit(Vec3::new(0.5, 1.5, -1.0)), [128, 255, 0]);
         assert_eq!(to_8bit(Vec3::splat(1.0 / 255.0)), [1, 1, 1]);
