@@ -139,6 +139,7 @@ pub struct RenderArgs {
 
 /// The probe scene's set-up (they apply to `--scene probe` only).
 #[derive(Args, Debug, Clone, PartialEq, Default)]
+#[command(next_help_heading = "The probe scene (--scene probe only)")]
 pub struct ProbeArgs {
     /// Camera position, looking at the origin, up +Y [default: 0,0,5].
     #[arg(long, value_name = "X,Y,Z", value_parser = parse_position, allow_hyphen_values = true)]
