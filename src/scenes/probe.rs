@@ -45,9 +45,11 @@ impl Default for ProbeSettings {
 }
 
 impl ProbeSettings {
-    /// In a window the light is moved off the camera so its marker can be seen.
+    /// In a window the light is moved off the camera so its marker can be seen, and the sphere
+    /// is coarse enough that flat and Gouraud shading (F3) show what they do.
     pub fn windowed() -> Self {
         Self {
+            sphere: UVec2::new(32, 16),
             light_position: Vec3::new(1.0, 0.7, 3.0),
             light: PhongLight {
                 intensity: 3.0,
