@@ -591,6 +591,19 @@ fn crane_floor_and_body_face_match_the_formula_with_the_light_on_and_off() {
                 }
             }
         }
+        // The marker: the light's colour (yellow after `c`), dim grey while the light is off.
+        let (mx, my) =
+            common::project_with(&camera, 45.0, W, H, json_vec3(&state["light"]["position"]));
+        let marker = if light.radiance == Vec3::ZERO {
+            to_8bit(phong_lab::material::LIGHT_OFF_MARKER_COLOR)
+        } else {
+            to_8bit(json_vec3(&state["light"]["color"]))
+        };
+        assert_eq!(
+            image.get_pixel(mx, my).0,
+            marker,
+            "{name}: marker at ({mx},{my})"
+        );
         assert!(
             floor_pixels > 500 && face_pixels > 20,
             "{name}: {floor_pixels} floor, {face_pixels} face pixels"
