@@ -33,8 +33,29 @@ fn main() -> ExitCode {
             }
         },
         None => {
+            if let Err(message) = check_display() {
+                eprintln!("{message}");
+                return ExitCode::from(1);
+            }
             window_app(cli.scene, &cli.lighting).run();
             ExitCode::SUCCESS
         }
     }
+}
+
+/// winit panics without a display; say what to do instead.
+fn check_display() -> Result<(), String> {
+    let unix_like = cfg!(all(unix, not(target_os = "macos")));
+    let has_display = ["DISPLAY", "WAYLAND_DISPLAY"]
+        .iter()
+        .any(|name| std::env::var_os(name).is_some_and(|v| !v.is_empty()));
+    if unix_like && !has_display {
+        return Err(
+            "error: no display to open the window on (DISPLAY and WAYLAND_DISPLAY are unset); \
+                    run it in a desktop session, under `xvfb-run`, or render without a window: \
+                    phong-lab render --help"
+                .into(),
+        );
+    }
+    Ok(())
 }
