@@ -319,7 +319,12 @@ pub fn shade_with(
     view_direction: Vec3,
 ) -> Vec3 {
     let intensity = total_intensity(options, surface, lights, position, normal, view_direction);
-    (intensity * surface.color).clamp(Vec3::ZERO, Vec3::ONE)
+    displayed(intensity, surface.color)
+}
+
+/// The second line of the formula: `clamp(I ⊙ C, 0, 1)`.
+pub fn displayed(intensity: Vec3, color: Vec3) -> Vec3 {
+    (intensity * color).clamp(Vec3::ZERO, Vec3::ONE)
 }
 
 /// The 8-bit pixel the person sees for a formula value: `round(255 · clamp(value))`.

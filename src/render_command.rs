@@ -79,25 +79,9 @@ fn validate(args: &RenderArgs) -> Result<(), RenderError> {
                 .into(),
         ));
     }
-    let directory = args.out.parent().filter(|p| !p.as_os_str().is_empty());
-    if let Some(directory) = directory
-        && !directory.is_dir()
-    {
-        return Err(RenderError::BadArgument(format!(
-            "error: invalid value for '--out': the folder {} does not exist",
-            directory.display()
-        )));
-    }
+    folder_exists(&args.out, "--out")?;
     if let Some(state) = &args.state {
-        let directory = state.parent().filter(|p| !p.as_os_str().is_empty());
-        if let Some(directory) = directory
-            && !directory.is_dir()
-        {
-            return Err(RenderError::BadArgument(format!(
-                "error: invalid value for '--state': the folder {} does not exist",
-                directory.display()
-            )));
-        }
+        folder_exists(state, "--state")?;
     }
     let is_png = args
         .out
@@ -109,6 +93,17 @@ fn validate(args: &RenderArgs) -> Result<(), RenderError> {
         ));
     }
     Ok(())
+}
+
+/// The folder a file is to be written in must be there already.
+fn folder_exists(path: &Path, argument: &str) -> Result<(), RenderError> {
+    match path.parent().filter(|p| !p.as_os_str().is_empty()) {
+        Some(directory) if !directory.is_dir() => Err(RenderError::BadArgument(format!(
+            "error: invalid value for '{argument}': the folder {} does not exist",
+            directory.display()
+        ))),
+        _ => Ok(()),
+    }
 }
 
 /// Renders the scene and writes the PNG (and the state); returns how many frames were run.

@@ -8,7 +8,9 @@ use bevy::{
 
 use crate::{
     AppSet,
-    lighting::{LightingOptions, PhongTerms, SurfaceCoefficients, phong_terms_with, to_8bit},
+    lighting::{
+        LightingOptions, PhongTerms, SurfaceCoefficients, displayed, phong_terms_with, to_8bit,
+    },
     material::{Lighting, PhongLight, PhongMaterial},
 };
 
@@ -129,15 +131,16 @@ fn inspect(
             phong_terms_with(&options, &surface, &sample, hit.point, normal, view)
         })
         .collect();
-    let intensity: Vec3 = terms.iter().map(|t| t.intensity_with(&options)).sum();
-    inspection.0 = Some(InspectedPoint {
+    let mut point = InspectedPoint {
         entity,
         pixel: request.pixel,
         position: hit.point,
         surface,
         options,
         terms,
-        formula: (intensity * surface.color).clamp(Vec3::ZERO, Vec3::ONE),
+        formula: Vec3::ZERO,
         rendered: None,
-    });
+    };
+    point.formula = displayed(point.intensity(), surface.color);
+    inspection.0 = Some(point);
 }
