@@ -154,14 +154,7 @@ fn light_position(harness: &mut HeadlessApp) -> Vec3 {
 /// numbers; Reset brings the start back.
 fn panel_edits_change_the_render_as_the_formula_predicts(harness: &mut HeadlessApp) {
     world_move_light(harness, Vec3::new(1.5, 2.5, 3.5));
-    let before = harness
-        .world()
-        .resource::<Assets<PhongMaterial>>()
-        .iter()
-        .next()
-        .unwrap()
-        .1
-        .clone();
+    let before = the_material(harness);
     for edit in [
         Edit::Material(
             EditTarget::All,
@@ -180,14 +173,7 @@ fn panel_edits_change_the_render_as_the_formula_predicts(harness: &mut HeadlessA
         harness.world_mut().write_message(edit);
     }
     harness.step();
-    let material = harness
-        .world()
-        .resource::<Assets<PhongMaterial>>()
-        .iter()
-        .next()
-        .unwrap()
-        .1
-        .clone();
+    let material = the_material(harness);
     assert_eq!(material.kd, 0.6);
     assert_eq!(material.color.truncate(), Vec3::new(0.3, 0.8, 0.6));
     let image = harness.capture().unwrap();
@@ -196,14 +182,7 @@ fn panel_edits_change_the_render_as_the_formula_predicts(harness: &mut HeadlessA
 
     harness.world_mut().write_message(Edit::Reset);
     harness.step();
-    let reset = harness
-        .world()
-        .resource::<Assets<PhongMaterial>>()
-        .iter()
-        .next()
-        .unwrap()
-        .1
-        .clone();
+    let reset = the_material(harness);
     assert_eq!(reset.coefficients(), before.coefficients());
     assert_eq!(
         harness.world().resource::<Lighting>().0,
@@ -211,6 +190,13 @@ fn panel_edits_change_the_render_as_the_formula_predicts(harness: &mut HeadlessA
     );
     let image = harness.capture().unwrap();
     check_box_faces(harness, &image, &position, None);
+}
+
+/// The one Phong material of the scene (the box's).
+fn the_material(harness: &HeadlessApp) -> PhongMaterial {
+    let materials = harness.world().resource::<Assets<PhongMaterial>>();
+    assert_eq!(materials.len(), 1);
+    materials.iter().next().unwrap().1.clone()
 }
 
 fn world_move_light(harness: &mut HeadlessApp, to: Vec3) {
