@@ -10,7 +10,7 @@ use bevy::prelude::*;
 use phong_lab::{
     PhongLabPlugin,
     headless::HeadlessApp,
-    scenes::{Scene, probe::ProbeSettings},
+    scenes::{probe, probe::ProbeSettings},
 };
 
 const WIDTH: u32 = 640;
@@ -25,7 +25,7 @@ fn main() {
                 light_position: Vec3::new(2.0, 2.0, 4.0),
                 ..default()
             })
-            .insert_state(Scene::Probe);
+            .insert_state(probe::SCENE);
     });
     let built = start.elapsed();
     let warmup_frames = harness.run_until_ready().expect("the probe renders");

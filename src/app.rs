@@ -17,6 +17,7 @@ pub enum AppSet {
     Control,
     /// Motion over time.
     Simulation,
+    /// What is shown about the state: status lines, overlays.
     Presentation,
 }
 
@@ -39,14 +40,17 @@ impl Plugin for PhongLabPlugin {
         // The formula's black is the background's black.
         app.insert_resource(ClearColor(Color::BLACK));
         material::plugin(app);
-        scenes::plugin(app);
         input::plugin(app);
+        scenes::plugin(app);
         lab::plugin(app);
     }
 }
 
-/// The windowed app, opening on `scene` with the given shading and lighting switches.
-pub fn window_app(scene: scenes::Scene, lighting: &crate::cli::LightingArgs) -> App {
+/// The windowed app: Bevy's default plugins with a 1280×720 window, [`PhongLabPlugin`] and the
+/// window's interface (help overlay, control panel, inspector, screenshots), starting with
+/// `settings`. It opens on the solar scene; `app.insert_state(SCENE)` or
+/// [`open_scene`](scenes::open_scene) picks another.
+pub fn window_app(settings: material::LightingSettings) -> App {
     let mut app = App::new();
     app.add_plugins(DefaultPlugins.set(WindowPlugin {
         primary_window: Some(Window {
@@ -59,9 +63,7 @@ pub fn window_app(scene: scenes::Scene, lighting: &crate::cli::LightingArgs) -> 
     }))
     .add_plugins(PhongLabPlugin)
     .add_plugins(ui::plugin)
-    .insert_state(scene)
     .insert_resource(scenes::probe::ProbeSettings::windowed())
-    .insert_resource(material::Shading(lighting.shading()))
-    .insert_resource(material::Lighting(lighting.options()));
+    .insert_resource(settings);
     app
 }

@@ -4,13 +4,14 @@
 use std::path::PathBuf;
 
 use bevy::math::{UVec2, Vec3};
-use clap::{Args, Parser, Subcommand, ValueEnum};
+use clap::{Args, CommandFactory, FromArgMatches, Parser, Subcommand, ValueEnum};
 
 use crate::{
+    input::keys::script_key_names,
     input::script::{KeyScript, parse_script},
-    lighting::{Attenuation, LightingOptions, SpecularModel},
-    material::ShadingMode,
-    scenes::Scene,
+    lighting::{Attenuation, LightingOptions, SpecularModel, SurfaceCoefficients},
+    material::{LightingSettings, PhongLight, ShadingMode},
+    scenes::{Scene, probe::ProbeSettings},
 };
 
 #[derive(Parser, Debug)]
@@ -23,23 +24,85 @@ pub struct Cli {
     #[command(subcommand)]
     pub command: Option<Command>,
     /// The scene the window opens on.
-    #[arg(long, value_name = "NAME", value_parser = parse_scene, default_value = "solar")]
-    pub scene: Scene,
+    #[arg(long, value_name = "NAME", default_value_t = Scene::default().name().to_string())]
+    pub scene: String,
     #[command(flatten)]
     pub lighting: LightingArgs,
+}
+
+/// Parses the process's arguments; `--help` shows the library's defaults where clap's own
+/// `default_value`s cannot (options that are `None` unless given).
+pub fn parse() -> Result<Cli, clap::Error> {
+    parse_from(std::env::args_os())
+}
+
+/// [`parse`] of the given arguments (the first is the program's name).
+pub fn parse_from<I, T>(args: I) -> Result<Cli, clap::Error>
+where
+    I: IntoIterator<Item = T>,
+    T: Into<std::ffi::OsString> + Clone,
+{
+    let matches = command().try_get_matches_from(args)?;
+    Cli::from_arg_matches(&matches)
+}
+
+/// The command line, with each probe option's help ending in its default, read from
+/// [`ProbeSettings::default`] so the two cannot disagree.
+pub fn command() -> clap::Command {
+    let d = ProbeSettings::default();
+    let triple = |v: Vec3| format!("{},{},{}", v.x, v.y, v.z);
+    let k = Attenuation::DEFAULT_QUADRATIC.coefficients();
+    let defaults = [
+        ("camera", triple(d.camera_position)),
+        ("fov", d.fov_degrees.to_string()),
+        ("light_pos", triple(d.light_position)),
+        ("light_color", triple(d.light.color)),
+        ("light_intensity", d.light.intensity.to_string()),
+        ("object_color", triple(d.surface.color)),
+        ("ka", d.surface.ka.to_string()),
+        ("kd", d.surface.kd.to_string()),
+        ("ks", d.surface.ks.to_string()),
+        ("shininess", d.surface.shininess.to_string()),
+        (
+            "attenuation",
+            AttenuationMode::from(d.light.attenuation)
+                .to_possible_value()
+                .map_or_else(String::new, |v| v.get_name().to_string()),
+        ),
+        ("quadratic", triple(k)),
+        ("sphere", format!("{},{}", d.sphere.x, d.sphere.y)),
+    ];
+    Cli::command().mut_subcommand("render", |render| {
+        let render = render.mut_arg("keys", |arg| {
+            arg.help(format!(
+                "Keys to press first, space-separated: a letter (C is Shift+c) is pressed for one \
+                 frame, wait=N runs N frames; names: {}",
+                script_key_names()
+            ))
+        });
+        defaults.iter().fold(render, |render, (id, value)| {
+            render.mut_arg(*id, |arg| {
+                let help = arg.get_help().map(|h| h.to_string()).unwrap_or_default();
+                let help = format!("{help} [default: {value}]")
+                    .trim_start()
+                    .to_string();
+                arg.help(help)
+            })
+        })
+    })
 }
 
 /// The lighting lab's switches, for the window and for `render`.
 #[derive(Args, Debug, Clone, PartialEq)]
 pub struct LightingArgs {
     /// Where the formula is evaluated: per triangle, per vertex or per pixel.
-    #[arg(long, value_enum, default_value = "phong")]
+    #[arg(long, value_enum, default_value_t = ShadingMode::default().into())]
     pub shading: ShadingArg,
     /// The terms of the formula to show, comma-separated (e.g. `specular` alone).
-    #[arg(long, value_name = "TERMS", value_parser = parse_terms, default_value = "ambient,diffuse,specular")]
+    #[arg(long, value_name = "TERMS", value_parser = parse_terms, default_value_t = LightingOptions::default().into())]
     pub terms: Terms,
     /// The specular term: the lecture's (V·R)^n or Blinn-Phong's (N·H)^n.
-    #[arg(long, value_enum, default_value = "phong")]
+    #[arg(long, value_enum, default_value_t = SpecularModel::default().into())]
     pub specular: SpecularArg,
 }
 
@@ -50,10 +113,29 @@ pub enum ShadingArg {
     Phong,
 }
 
+impl From<ShadingMode> for ShadingArg {
+    fn from(mode: ShadingMode) -> Self {
+        match mode {
+            ShadingMode::Flat => ShadingArg::Flat,
+            ShadingMode::Gouraud => ShadingArg::Gouraud,
+            ShadingMode::Phong => ShadingArg::Phong,
+        }
+    }
+}
+
 #[derive(ValueEnum, Debug, Clone, Copy, PartialEq, Eq)]
 pub enum SpecularArg {
     Phong,
     BlinnPhong,
+}
+
+impl From<SpecularModel> for SpecularArg {
+    fn from(model: SpecularModel) -> Self {
+        match model {
+            SpecularModel::Phong => SpecularArg::Phong,
+            SpecularModel::BlinnPhong => SpecularArg::BlinnPhong,
+        }
+    }
 }
 
 /// Which terms are on.
@@ -64,23 +146,48 @@ pub struct Terms {
     pub specular: bool,
 }
 
-impl LightingArgs {
-    pub fn shading(&self) -> ShadingMode {
-        match self.shading {
-            ShadingArg::Flat => ShadingMode::Flat,
-            ShadingArg::Gouraud => ShadingMode::Gouraud,
-            ShadingArg::Phong => ShadingMode::Phong,
+impl From<LightingOptions> for Terms {
+    fn from(options: LightingOptions) -> Self {
+        Self {
+            ambient: options.ambient,
+            diffuse: options.diffuse,
+            specular: options.specular,
         }
     }
+}
 
-    pub fn options(&self) -> LightingOptions {
-        LightingOptions {
-            ambient: self.terms.ambient,
-            diffuse: self.terms.diffuse,
-            specular: self.terms.specular,
-            specular_model: match self.specular {
-                SpecularArg::Phong => SpecularModel::Phong,
-                SpecularArg::BlinnPhong => SpecularModel::BlinnPhong,
+impl std::fmt::Display for Terms {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let on: Vec<&str> = [
+            (self.ambient, "ambient"),
+            (self.diffuse, "diffuse"),
+            (self.specular, "specular"),
+        ]
+        .into_iter()
+        .filter(|(on, _)| *on)
+        .map(|(_, name)| name)
+        .collect();
+        f.write_str(&on.join(","))
+    }
+}
+
+impl LightingArgs {
+    /// The settings these switches ask for.
+    pub fn settings(&self) -> LightingSettings {
+        LightingSettings {
+            shading: match self.shading {
+                ShadingArg::Flat => ShadingMode::Flat,
+                ShadingArg::Gouraud => ShadingMode::Gouraud,
+                ShadingArg::Phong => ShadingMode::Phong,
+            },
+            options: LightingOptions {
+                ambient: self.terms.ambient,
+                diffuse: self.terms.diffuse,
+                specular: self.terms.specular,
+                specular_model: match self.specular {
+                    SpecularArg::Phong => SpecularModel::Phong,
+                    SpecularArg::BlinnPhong => SpecularModel::BlinnPhong,
+                },
             },
         }
     }
@@ -116,16 +223,16 @@ pub enum Command {
 
 #[derive(Args, Debug, Clone, PartialEq)]
 pub struct RenderArgs {
-    #[arg(long, value_name = "NAME", value_parser = parse_scene, default_value = "probe")]
-    pub scene: Scene,
+    /// The scene to render.
+    #[arg(long, value_name = "NAME", default_value_t = crate::scenes::probe::SCENE.name().to_string())]
+    pub scene: String,
     #[arg(long, value_name = "W", value_parser = parse_size)]
     pub width: u32,
     #[arg(long, value_name = "H", value_parser = parse_size)]
     pub height: u32,
     #[arg(long, value_name = "FILE.png")]
     pub out: PathBuf,
-    /// Keys to press first, space-separated: a letter (C is Shift+c) is pressed for one frame,
-    /// wait=N runs N frames; names: Space Backspace Up Down Left Right Plus Minus Esc Tab F1..F12.
+    /// Keys to press first (the names are filled in by `command()`).
     #[arg(long, value_name = "SCRIPT", value_parser = parse_keys, allow_hyphen_values = true)]
     pub keys: Option<KeyScript>,
     /// Write the scene's state after the last frame as JSON.
@@ -137,52 +244,83 @@ pub struct RenderArgs {
     pub probe: ProbeArgs,
 }
 
-/// The probe scene's set-up (they apply to `--scene probe` only).
+/// The probe scene's set-up (they apply to `--scene probe` only); each is `None` unless given,
+/// and `command()` writes its default into its help.
 #[derive(Args, Debug, Clone, PartialEq, Default)]
 #[command(next_help_heading = "The probe scene (--scene probe only)")]
 pub struct ProbeArgs {
-    /// Camera position, looking at the origin, up +Y [default: 0,0,5].
+    /// Camera position, looking at the origin, up +Y.
     #[arg(long, value_name = "X,Y,Z", value_parser = parse_position, allow_hyphen_values = true)]
     pub camera: Option<Vec3>,
-    /// Vertical field of view in degrees (perspective) [default: 45].
+    /// Vertical field of view in degrees (perspective).
     #[arg(long, value_name = "DEG", value_parser = parse_fov, allow_hyphen_values = true)]
     pub fov: Option<f32>,
-    /// [default: 0,0,5]
+    /// Light position.
     #[arg(long, value_name = "X,Y,Z", value_parser = parse_position, allow_hyphen_values = true)]
     pub light_pos: Option<Vec3>,
-    /// Light colour, each channel 0..1 [default: 1,1,1].
+    /// Light colour, each channel 0..1.
     #[arg(long, value_name = "R,G,B", value_parser = parse_color, allow_hyphen_values = true)]
     pub light_color: Option<Vec3>,
-    /// [default: 1]
+    /// Light intensity (Ip = colour × intensity).
     #[arg(long, value_name = "F", value_parser = parse_non_negative, allow_hyphen_values = true)]
     pub light_intensity: Option<f32>,
     /// Switch the light off: only the ambient term remains.
     #[arg(long)]
     pub light_off: bool,
-    /// Object colour, each channel 0..1 [default: 1,0.5,0.3].
+    /// Object colour, each channel 0..1.
     #[arg(long, value_name = "R,G,B", value_parser = parse_color, allow_hyphen_values = true)]
     pub object_color: Option<Vec3>,
-    /// [default: 0.3]
+    /// Ambient coefficient Ka.
     #[arg(long, value_name = "F", value_parser = parse_non_negative, allow_hyphen_values = true)]
     pub ka: Option<f32>,
-    /// [default: 1]
+    /// Diffuse coefficient Kd.
     #[arg(long, value_name = "F", value_parser = parse_non_negative, allow_hyphen_values = true)]
     pub kd: Option<f32>,
-    /// [default: 1]
+    /// Specular coefficient Ks.
     #[arg(long, value_name = "F", value_parser = parse_non_negative, allow_hyphen_values = true)]
     pub ks: Option<f32>,
-    /// [default: 128]
+    /// Shininess n.
     #[arg(long, value_name = "F", value_parser = parse_non_negative, allow_hyphen_values = true)]
     pub shininess: Option<f32>,
-    /// [default: inverse-distance]
+    /// How the light falls off with distance d.
     #[arg(long, value_enum)]
     pub attenuation: Option<AttenuationMode>,
-    /// Constants of 1/(kc + kl·d + kq·d²), for `--attenuation quadratic` [default: 1,0.09,0.032].
+    /// Constants of 1/(kc + kl·d + kq·d²), for `--attenuation quadratic`.
     #[arg(long, value_name = "KC,KL,KQ", value_parser = parse_quadratic, allow_hyphen_values = true)]
     pub quadratic: Option<Vec3>,
-    /// The sphere's tessellation: a UV sphere of SECTORS × STACKS [default: 128,64].
+    /// The sphere's tessellation: a UV sphere of SECTORS × STACKS.
     #[arg(long, value_name = "SECTORS,STACKS", value_parser = parse_sphere)]
     pub sphere: Option<UVec2>,
+}
+
+impl From<&ProbeArgs> for ProbeSettings {
+    /// The probe as the arguments set it up: every option not given keeps
+    /// [`ProbeSettings::default`]'s value.
+    fn from(args: &ProbeArgs) -> Self {
+        let defaults = ProbeSettings::default();
+        let surface = defaults.surface;
+        ProbeSettings {
+            camera_position: args.camera.unwrap_or(defaults.camera_position),
+            fov_degrees: args.fov.unwrap_or(defaults.fov_degrees),
+            light_position: args.light_pos.unwrap_or(defaults.light_position),
+            light: PhongLight {
+                color: args.light_color.unwrap_or(defaults.light.color),
+                intensity: args.light_intensity.unwrap_or(defaults.light.intensity),
+                on: !args.light_off,
+                ambient: defaults.light.ambient,
+                attenuation: args.attenuation(defaults.light.attenuation),
+            },
+            surface: SurfaceCoefficients {
+                color: args.object_color.unwrap_or(surface.color),
+                ka: args.ka.unwrap_or(surface.ka),
+                kd: args.kd.unwrap_or(surface.kd),
+                ks: args.ks.unwrap_or(surface.ks),
+                shininess: args.shininess.unwrap_or(surface.shininess),
+            },
+            show_marker: false,
+            sphere: args.sphere.unwrap_or(defaults.sphere),
+        }
+    }
 }
 
 fn parse_sphere(s: &str) -> Result<UVec2, String> {
@@ -217,12 +355,23 @@ pub enum AttenuationMode {
     Quadratic,
 }
 
+impl From<Attenuation> for AttenuationMode {
+    fn from(attenuation: Attenuation) -> Self {
+        match attenuation {
+            Attenuation::None => AttenuationMode::None,
+            Attenuation::InverseDistance => AttenuationMode::InverseDistance,
+            Attenuation::Quadratic { .. } => AttenuationMode::Quadratic,
+        }
+    }
+}
+
 impl ProbeArgs {
-    pub fn attenuation(&self) -> Attenuation {
+    /// The attenuation asked for, or `default` when `--attenuation` is not given.
+    pub fn attenuation(&self, default: Attenuation) -> Attenuation {
         let k = self
             .quadratic
             .unwrap_or(Attenuation::DEFAULT_QUADRATIC.coefficients());
-        match self.attenuation.unwrap_or(AttenuationMode::InverseDistance) {
+        match self.attenuation.unwrap_or(default.into()) {
             AttenuationMode::None => Attenuation::None,
             AttenuationMode::InverseDistance => Attenuation::InverseDistance,
             AttenuationMode::Quadratic => Attenuation::Quadratic {
@@ -236,13 +385,6 @@ impl ProbeArgs {
 
 fn parse_keys(s: &str) -> Result<KeyScript, String> {
     parse_script(s).map(KeyScript)
-}
-
-fn parse_scene(s: &str) -> Result<Scene, String> {
-    Scene::from_name(s).ok_or_else(|| {
-        let names: Vec<&str> = Scene::ALL.iter().map(|scene| scene.name()).collect();
-        format!("unknown scene; the scenes are {}", names.join(", "))
-    })
 }
 
 fn parse_size(s: &str) -> Result<u32, String> {
@@ -328,7 +470,7 @@ mod tests {
     use crate::scenes::probe::ProbeSettings;
 
     fn parse(args: &[&str]) -> Result<Cli, clap::Error> {
-        Cli::try_parse_from(std::iter::once("phong-lab").chain(args.iter().copied()))
+        parse_from(std::iter::once("phong-lab").chain(args.iter().copied()))
     }
 
     #[test]
@@ -340,7 +482,8 @@ mod tests {
         let Some(Command::Render(args)) = cli.command else {
             panic!("expected render");
         };
-        assert_eq!(args.scene, Scene::Probe);
+        assert_eq!(args.scene, "probe");
+        assert_eq!(args.lighting.settings(), LightingSettings::default());
         let probe = ProbeSettings::from(&args.probe);
         assert_eq!(probe.camera_position, Vec3::new(0.0, 0.0, 5.0));
         assert_eq!(probe.fov_degrees, 45.0);
@@ -362,7 +505,10 @@ mod tests {
         let Some(Command::Render(args)) = parse(&quadratic).unwrap().command else {
             panic!("expected render");
         };
-        assert_eq!(args.probe.attenuation(), Attenuation::DEFAULT_QUADRATIC);
+        assert_eq!(
+            ProbeSettings::from(&args.probe).light.attenuation,
+            Attenuation::DEFAULT_QUADRATIC
+        );
     }
 
     #[test]
@@ -377,7 +523,6 @@ mod tests {
             (["--ka", "-1"], "--ka"),
             (["--attenuation", "linear"], "--attenuation"),
             (["--quadratic", "0,0,0"], "--quadratic"),
-            (["--scene", "moon"], "--scene"),
             (["--keys", "c Ctrl"], "--keys"),
             (["--terms", "ambient,glow"], "--terms"),
             (["--shading", "smooth"], "--shading"),
@@ -391,5 +536,24 @@ mod tests {
         let error = parse(&["render", "--width", "0", "--height", "32", "--out", "x.png"]);
         let error = error.unwrap_err().to_string();
         assert!(error.lines().next().unwrap().contains("--width"), "{error}");
+    }
+
+    #[test]
+    fn help_shows_the_library_defaults() {
+        let mut command = command();
+        let render = command.find_subcommand_mut("render").unwrap();
+        let help = render.render_help().to_string();
+        let d = ProbeSettings::default();
+        for expected in [
+            format!("[default: {}]", d.surface.shininess),
+            format!("[default: {}]", d.fov_degrees),
+            "[default: 1,0.5,0.3]".to_string(),
+            "[default: inverse-distance]".to_string(),
+            "[default: ambient,diffuse,specular]".to_string(),
+            "[default: probe]".to_string(),
+            "Backspace".to_string(),
+        ] {
+            assert!(help.contains(&expected), "{expected} missing from:\n{help}");
+        }
     }
 }

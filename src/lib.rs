@@ -1,21 +1,59 @@
 //! phong-lab: the lighting labs of a computer-graphics course as interactive Bevy scenes, lit
-//! by the course's own Phong formula.
+//! by the course's own Phong formula,
 //!
-//! - [`lighting`]: the formula on the CPU, shared by tests, references and tools.
-//! - [`material`]: [`material::PhongMaterial`], [`material::PhongLight`] and the light markers.
-//! - [`scenes`]: one Bevy state per scene, every entity scoped to it.
+//! ```text
+//! I = Ka·Ia + (Ip / d) · ( Kd·max(N·L, 0) + Ks·max(V·R, 0)^n ),   pixel = clamp(I ⊙ C, 0, 1)
+//! ```
+//!
+//! with nothing between the formula and the screen: no tone mapping, no dithering, no gamma.
+//!
+//! Lighting a mesh with the formula takes a [`PhongMaterial`](material::PhongMaterial), a
+//! [`PhongLight`](material::PhongLight) and a camera that shows the value unchanged:
+//!
+//! ```no_run
+//! use bevy::prelude::*;
+//! use phong_lab::{PhongLabPlugin, material::{PhongLight, PhongMaterial}, scenes::formula_camera};
+//!
+//! fn setup(mut commands: Commands, mut meshes: ResMut<Assets<Mesh>>, mut materials: ResMut<Assets<PhongMaterial>>) {
+//!     commands.spawn((Mesh3d(meshes.add(Sphere::new(1.0))), MeshMaterial3d(materials.add(PhongMaterial::with_color(Vec3::new(1.0, 0.5, 0.3))))));
+//!     commands.spawn((PhongLight::default(), Transform::from_xyz(2.0, 2.0, 4.0)));
+//!     commands.spawn((formula_camera(), Transform::from_xyz(0.0, 0.0, 5.0).looking_at(Vec3::ZERO, Vec3::Y)));
+//! }
+//!
+//! App::new().add_plugins((DefaultPlugins, PhongLabPlugin)).add_systems(Startup, setup).run();
+//! ```
+//!
+//! (That sphere lives outside any scene, so it stays on screen whichever scene `Tab` shows; a
+//! scene of one's own is `examples/my_scene.rs`.)
+//!
+//! The modules, each depending only on those listed before it:
+//!
+//! - [`lighting`]: the formula on the CPU, shared by the tests, the inspector and the docs.
+//! - [`material`]: [`PhongMaterial`](material::PhongMaterial), [`PhongLight`](material::PhongLight),
+//!   the light markers and the shading settings.
+//! - [`input`]: the key table, keymaps as data, the keys every scene shares, key scripts.
+//! - [`scenes`]: the open list of scenes ([`scenes::SceneAppExt`]), the built-in ones, the
+//!   shared light keys.
+//! - [`lab`]: the lighting lab's edits and the formula inspector's numbers.
+//! - [`ui`]: the window's interface (bevy_egui).
 //! - [`headless`]: build the app without a window, step it frame by frame, read its pixels.
-//! - [`app`]: the plugins composed into the windowed app.
+//! - [`app`]: the plugins composed, and the windowed app.
+#![warn(missing_docs)]
 
 pub mod app;
+#[doc(hidden)]
+#[allow(missing_docs)]
 pub mod cli;
 pub mod headless;
 pub mod input;
 pub mod lab;
 pub mod lighting;
 pub mod material;
+#[doc(hidden)]
+#[allow(missing_docs)]
 pub mod render_command;
 pub mod scenes;
+pub mod seeded;
 pub mod ui;
 
 pub use app::{AppSet, PhongLabPlugin};

@@ -32,8 +32,11 @@ pub enum Attenuation {
     InverseDistance,
     /// `Ip / (kc + kl·d + kq·d²)`.
     Quadratic {
+        /// `kc`
         constant: f32,
+        /// `kl`
         linear: f32,
+        /// `kq`
         quadratic: f32,
     },
 }
@@ -72,8 +75,10 @@ impl Attenuation {
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Default)]
 #[serde(rename_all = "kebab-case")]
 pub enum SpecularModel {
+    /// The lecture's `Ks·max(V·R, 0)^n`, `R = reflect(-L, N)`.
     #[default]
     Phong,
+    /// Blinn-Phong's `Ks·max(N·H, 0)^n`.
     BlinnPhong,
 }
 
@@ -81,9 +86,13 @@ pub enum SpecularModel {
 /// the lecture's formula, all three terms with `(V·R)^n`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize)]
 pub struct LightingOptions {
+    /// `Ka·Ia` is shown.
     pub ambient: bool,
+    /// `Kd·max(N·L, 0)` is shown.
     pub diffuse: bool,
+    /// The specular term is shown.
     pub specular: bool,
+    /// Which specular term.
     pub specular_model: SpecularModel,
 }
 
@@ -101,10 +110,15 @@ impl Default for LightingOptions {
 /// A surface's material: the formula's `C`, `Ka`, `Kd`, `Ks` and `n`.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct SurfaceCoefficients {
+    /// `C`, the object's colour, 0..1 per channel.
     pub color: Vec3,
+    /// `Ka`, the ambient coefficient.
     pub ka: f32,
+    /// `Kd`, the diffuse coefficient.
     pub kd: f32,
+    /// `Ks`, the specular coefficient.
     pub ks: f32,
+    /// `n`, the shininess.
     pub shininess: f32,
 }
 
@@ -124,11 +138,13 @@ impl Default for SurfaceCoefficients {
 /// One point light as the formula sees it.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct LightSample {
+    /// Where the light is, in world space.
     pub position: Vec3,
     /// `Ip`: the light's colour times its intensity; zero when the light is off.
     pub radiance: Vec3,
     /// `Ia`: by default the light's colour (not times the intensity), kept when it is off.
     pub ambient: Vec3,
+    /// How `Ip` falls off with the distance `d`.
     pub attenuation: Attenuation,
 }
 
@@ -143,6 +159,7 @@ impl LightSample {
         }
     }
 
+    /// The same light with another attenuation.
     pub fn with_attenuation(mut self, attenuation: Attenuation) -> Self {
         self.attenuation = attenuation;
         self
@@ -153,15 +170,23 @@ impl LightSample {
 /// and each term, for tests and the inspector.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct PhongTerms {
+    /// `N`, the unit normal.
     pub n: Vec3,
+    /// `L`, the unit vector to the light.
     pub l: Vec3,
+    /// `V`, the unit vector to the camera.
     pub v: Vec3,
+    /// `R = reflect(-L, N)`.
     pub r: Vec3,
     /// The half vector `normalize(L + V)` (Blinn-Phong).
     pub h: Vec3,
+    /// `d`, the distance to the light.
     pub distance: f32,
+    /// `N·L`.
     pub n_dot_l: f32,
+    /// `V·R`.
     pub v_dot_r: f32,
+    /// `N·H`.
     pub n_dot_h: f32,
     /// The factor on `Ip`: `1/d` by default.
     pub attenuation: f32,

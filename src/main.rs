@@ -1,14 +1,14 @@
 use std::process::ExitCode;
 
-use clap::Parser;
 use phong_lab::{
     app::window_app,
-    cli::{Cli, Command},
+    cli::{self, Command},
     render_command,
+    scenes::open_scene,
 };
 
 fn main() -> ExitCode {
-    let cli = match Cli::try_parse() {
+    let cli = match cli::parse() {
         Ok(cli) => cli,
         Err(error) if error.use_stderr() => {
             // One line naming the argument; clap's usage hint would bury it.
@@ -37,7 +37,12 @@ fn main() -> ExitCode {
                 eprintln!("{message}");
                 return ExitCode::from(1);
             }
-            window_app(cli.scene, &cli.lighting).run();
+            let mut app = window_app(cli.lighting.settings());
+            if let Err(error) = open_scene(&mut app, &cli.scene) {
+                eprintln!("error: invalid value for '--scene': {error}");
+                return ExitCode::from(2);
+            }
+            app.run();
             ExitCode::SUCCESS
         }
     }

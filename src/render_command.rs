@@ -6,11 +6,9 @@ use bevy::prelude::*;
 
 use crate::{
     PhongLabPlugin,
-    cli::{ProbeArgs, RenderArgs},
+    cli::RenderArgs,
     headless::{HeadlessApp, HeadlessError},
-    lighting::SurfaceCoefficients,
-    material::{Lighting, PhongLight, Shading},
-    scenes::{Scene, probe::ProbeSettings, report::scene_report},
+    scenes::{open_scene, probe, probe::ProbeSettings, report::scene_report},
 };
 
 /// What went wrong, and the exit status it gets.
@@ -25,6 +23,7 @@ pub enum RenderError {
 }
 
 impl RenderError {
+    /// The process's exit status for this error.
     pub fn exit_code(&self) -> u8 {
         match self {
             RenderError::BadArgument(_) => 2,
@@ -33,40 +32,12 @@ impl RenderError {
     }
 }
 
-impl From<&ProbeArgs> for ProbeSettings {
-    fn from(args: &ProbeArgs) -> Self {
-        let defaults = ProbeSettings::default();
-        let surface = defaults.surface;
-        ProbeSettings {
-            camera_position: args.camera.unwrap_or(defaults.camera_position),
-            fov_degrees: args.fov.unwrap_or(defaults.fov_degrees),
-            light_position: args.light_pos.unwrap_or(defaults.light_position),
-            light: PhongLight {
-                color: args.light_color.unwrap_or(defaults.light.color),
-                intensity: args.light_intensity.unwrap_or(defaults.light.intensity),
-                on: !args.light_off,
-                ambient: None,
-                attenuation: args.attenuation(),
-            },
-            surface: SurfaceCoefficients {
-                color: args.object_color.unwrap_or(surface.color),
-                ka: args.ka.unwrap_or(surface.ka),
-                kd: args.kd.unwrap_or(surface.kd),
-                ks: args.ks.unwrap_or(surface.ks),
-                shininess: args.shininess.unwrap_or(surface.shininess),
-            },
-            show_marker: false,
-            sphere: args.sphere.unwrap_or(defaults.sphere),
-        }
-    }
-}
-
 /// Checks what can be checked before any rendering, so a mistake costs nothing.
 fn validate(args: &RenderArgs) -> Result<(), RenderError> {
-    if args.scene != Scene::Probe && args.probe.any_given() {
+    if args.scene != probe::SCENE.name() && args.probe.any_given() {
         return Err(RenderError::BadArgument(format!(
             "error: the camera, light and material options set up --scene probe; --scene {} sets up its own",
-            args.scene.name()
+            args.scene
         )));
     }
     if args
@@ -112,15 +83,20 @@ fn folder_exists(path: &Path, argument: &str) -> Result<(), RenderError> {
 /// shows the whole scene (usually the script's last), and the state is of that same frame.
 pub fn run(args: &RenderArgs) -> Result<u32, RenderError> {
     validate(args)?;
-    let settings = ProbeSettings::from(&args.probe);
-    let scene = args.scene;
+    let probe = ProbeSettings::from(&args.probe);
+    let mut unknown_scene = None;
     let mut harness = HeadlessApp::new(args.width, args.height, |app| {
         app.add_plugins(PhongLabPlugin)
-            .insert_resource(settings)
-            .insert_resource(Shading(args.lighting.shading()))
-            .insert_resource(Lighting(args.lighting.options()))
-            .insert_state(scene);
+            .insert_resource(probe)
+            .insert_resource(args.lighting.settings());
+        unknown_scene = open_scene(app, &args.scene).err();
     });
+    // Caught before the first frame: nothing was rendered or written.
+    if let Some(error) = unknown_scene {
+        return Err(RenderError::BadArgument(format!(
+            "error: invalid value for '--scene': {error}"
+        )));
+    }
     let failed = |e: HeadlessError| RenderError::Failed(format!("error: {e}"));
     harness.run_script(args.keys.as_ref().map_or(&[], |script| &script.0));
     harness.finish_frame().map_err(failed)?;

@@ -1,8 +1,11 @@
 //! The headless harness in-process: fixed time steps, keys through the keyboard's message
 //! path, and a non-uniformly sheared box checked against the CPU formula. One render app per
-//! process (lavapipe), so this is one test with named steps.
+//! process (lavapipe): each test runs in a process of its own (see [`isolated`]), so one
+//! failure does not hide the others.
 
 mod common;
+
+use std::process::Command;
 
 use bevy::{
     camera::RenderTarget,
@@ -22,8 +25,10 @@ use phong_lab::{
         inspector::{InspectRay, Inspection},
     },
     lighting::{LightingOptions, SpecularModel, SurfaceCoefficients, shade_with, to_8bit},
-    material::{Lighting, PhongLight, PhongMaterial, PhongShaders, shader_guard::ShaderStatus},
-    scenes::{Scene, formula_camera, probe::ProbeSettings},
+    material::{
+        LightingSettings, PhongLight, PhongMaterial, PhongShaders, shader_guard::ShaderStatus,
+    },
+    scenes::{formula_camera, probe, probe::ProbeSettings},
 };
 
 const SIZE: u32 = 128;
@@ -69,31 +74,175 @@ fn settings() -> ProbeSettings {
     }
 }
 
-#[test]
-fn headless_harness() {
-    let mut harness = HeadlessApp::new(SIZE, SIZE, |app| {
+/// Runs `body` in a process of its own: the test binary runs again with only this test
+/// (lavapipe takes one render app per process), and the test fails with that run's output.
+fn isolated(name: &str, body: impl FnOnce()) {
+    const VARIABLE: &str = "PHONG_LAB_ISOLATED_TEST";
+    if std::env::var(VARIABLE).as_deref() == Ok(name) {
+        body();
+        return;
+    }
+    let output = Command::new(std::env::current_exe().expect("the test binary's path"))
+        .args([name, "--exact", "--nocapture", "--test-threads=1"])
+        .env(VARIABLE, name)
+        .output()
+        .expect("the test binary runs again");
+    assert!(
+        output.status.success(),
+        "{name} failed:\n{}\n{}",
+        String::from_utf8_lossy(&output.stdout),
+        String::from_utf8_lossy(&output.stderr)
+    );
+}
+
+/// The probe scene with [`settings`], and a system that records the keys and time steps.
+fn harness() -> HeadlessApp {
+    HeadlessApp::new(SIZE, SIZE, |app| {
         app.add_plugins(PhongLabPlugin)
             .insert_resource(settings())
-            .insert_state(Scene::Probe)
+            .insert_state(probe::SCENE)
             .init_resource::<Seen>()
             .add_systems(Update, record_input);
-    });
+    })
+}
 
-    time_steps_are_exact(&mut harness);
-    keys_reach_systems_as_a_keyboard_sends_them(&mut harness);
-    an_srgb_target_shows_the_same_bytes(&mut harness);
-    a_sheared_box_matches_the_formula(&mut harness);
-    moving_the_light_creates_no_assets_and_reaches_the_shader(&mut harness);
-    a_light_touching_a_face_stays_finite(&mut harness);
-    panel_edits_change_the_render_as_the_formula_predicts(&mut harness);
-    the_inspector_agrees_with_the_formula_and_the_pixel(&mut harness);
-    a_broken_shader_edit_is_reported_and_the_last_good_one_stays(&mut harness);
+/// [`harness`] with the probe's sphere replaced by a unit box under a non-uniformly scaled
+/// parent, itself rotated: its world matrix shears, so only the inverse-transpose normal
+/// matrix gives the faces their true normals.
+fn sheared_box() -> HeadlessApp {
+    let mut harness = harness();
+    harness.step();
+    let world = harness.world_mut();
+    let cube = world
+        .resource_mut::<Assets<Mesh>>()
+        .add(Cuboid::new(1.0, 1.0, 1.0));
+    let sphere = world
+        .query::<(Entity, &Name)>()
+        .iter(world)
+        .find(|(_, name)| name.as_str() == "probe sphere")
+        .map(|(entity, _)| entity)
+        .expect("the probe has its sphere");
+    let parent = world
+        .spawn((
+            Transform::from_scale(Vec3::new(1.6, 0.8, 1.0)),
+            DespawnOnExit(probe::SCENE),
+        ))
+        .id();
+    let child_transform = Transform::from_rotation(
+        Quat::from_rotation_z(0.5) * Quat::from_rotation_y(0.6) * Quat::from_rotation_x(0.3),
+    );
+    world
+        .entity_mut(sphere)
+        .insert((Mesh3d(cube), child_transform, ChildOf(parent)));
+    harness.run_until_ready().expect("the box renders");
+    harness
+}
+
+/// What the formula is given in the box tests unless an edit changes it.
+fn start_inputs() -> (SurfaceCoefficients, PhongLight, LightingOptions) {
+    let settings = settings();
+    (settings.surface, settings.light, LightingOptions::default())
+}
+
+#[test]
+fn time_steps_are_exact() {
+    isolated("time_steps_are_exact", || {
+        let mut harness = harness();
+        harness.step_frames(10);
+        let seen = harness.world().resource::<Seen>();
+        assert_eq!(seen.deltas.len(), 10);
+        assert!(
+            seen.deltas.iter().all(|d| *d == FRAME_TIME),
+            "{:?}",
+            seen.deltas
+        );
+        let elapsed = harness.world().resource::<Time>().elapsed();
+        assert_eq!(elapsed, FRAME_TIME * 10);
+    });
+}
+
+#[test]
+fn keys_reach_systems_as_a_keyboard_sends_them() {
+    isolated("keys_reach_systems_as_a_keyboard_sends_them", || {
+        let mut harness = harness();
+        harness.tap(&KeyStroke::letter('c'));
+        harness.tap(&KeyStroke::letter('C'));
+        harness.tap(&KeyStroke::letter('c'));
+        let seen = harness.world().resource::<Seen>();
+        assert_eq!((seen.lower_c, seen.upper_c), (2, 1));
+        assert!(seen.shift_held_with_upper);
+        let keys = harness.world().resource::<ButtonInput<KeyCode>>();
+        assert!(!keys.pressed(KeyCode::KeyC) && !keys.pressed(KeyCode::ShiftLeft));
+    });
+}
+
+#[test]
+fn an_srgb_target_shows_the_same_bytes() {
+    isolated("an_srgb_target_shows_the_same_bytes", || {
+        an_srgb_target_shows_the_same_bytes_in(&mut harness())
+    });
+}
+
+#[test]
+fn a_sheared_box_matches_the_formula() {
+    isolated("a_sheared_box_matches_the_formula", || {
+        let mut harness = sheared_box();
+        let image = harness.capture().unwrap();
+        let (surface, light, options) = start_inputs();
+        let inputs = (&surface, &light, &options);
+        check_box_faces(
+            &mut harness,
+            &image,
+            inputs,
+            &settings().light_position,
+            None,
+        );
+    });
+}
+
+#[test]
+fn moving_the_light_creates_no_assets_and_reaches_the_shader() {
+    isolated(
+        "moving_the_light_creates_no_assets_and_reaches_the_shader",
+        || moving_the_light_creates_no_assets_and_reaches_the_shader_in(&mut sheared_box()),
+    );
+}
+
+#[test]
+fn a_light_touching_a_face_stays_finite() {
+    isolated("a_light_touching_a_face_stays_finite", || {
+        a_light_touching_a_face_stays_finite_in(&mut sheared_box())
+    });
+}
+
+#[test]
+fn panel_edits_change_the_render_as_the_formula_predicts() {
+    isolated(
+        "panel_edits_change_the_render_as_the_formula_predicts",
+        || panel_edits_change_the_render_as_the_formula_predicts_in(&mut sheared_box()),
+    );
+}
+
+#[test]
+fn the_inspector_agrees_with_the_formula_and_the_pixel() {
+    isolated(
+        "the_inspector_agrees_with_the_formula_and_the_pixel",
+        || the_inspector_agrees_with_the_formula_and_the_pixel_in(&mut sheared_box()),
+    );
+}
+
+#[test]
+fn a_broken_shader_edit_is_reported_and_the_last_good_one_stays() {
+    isolated(
+        "a_broken_shader_edit_is_reported_and_the_last_good_one_stays",
+        || a_broken_shader_edit_is_reported_and_the_last_good_one_stays_in(&mut sheared_box()),
+    );
 }
 
 /// What the embedded watcher does when `shaders/phong.wgsl` is saved, done directly: the app
 /// keeps running and drawing with the last good shader, reports the error, and takes up the
 /// fixed file.
-fn a_broken_shader_edit_is_reported_and_the_last_good_one_stays(harness: &mut HeadlessApp) {
+fn a_broken_shader_edit_is_reported_and_the_last_good_one_stays_in(harness: &mut HeadlessApp) {
     let source = include_str!("../shaders/phong.wgsl");
     let broken = source.replace(
         "return for_target(color);",
@@ -151,45 +300,69 @@ fn light_position(harness: &mut HeadlessApp) -> Vec3 {
 }
 
 /// What the control panel sends, sent directly: the next frame shows the formula with the new
-/// numbers; Reset brings the start back.
-fn panel_edits_change_the_render_as_the_formula_predicts(harness: &mut HeadlessApp) {
-    world_move_light(harness, Vec3::new(1.5, 2.5, 3.5));
-    let before = the_material(harness);
+/// numbers, each the value the edit set; Reset brings the start back.
+fn panel_edits_change_the_render_as_the_formula_predicts_in(harness: &mut HeadlessApp) {
+    let position = Vec3::new(1.5, 2.5, 3.5);
+    world_move_light(harness, position);
+    let (start_surface, start_light, _) = start_inputs();
+    let surface = SurfaceCoefficients {
+        color: Vec3::new(0.3, 0.8, 0.6),
+        kd: 0.6,
+        ks: 0.9,
+        shininess: 40.0,
+        ..start_surface
+    };
+    let light = PhongLight {
+        color: Vec3::new(1.0, 0.9, 0.5),
+        intensity: 2.5,
+        ..start_light.clone()
+    };
+    let options = LightingOptions {
+        specular_model: SpecularModel::BlinnPhong,
+        ..LightingOptions::default()
+    };
     for edit in [
-        Edit::Material(
-            EditTarget::All,
-            MaterialField::Color(Vec3::new(0.3, 0.8, 0.6)),
-        ),
-        Edit::Material(EditTarget::All, MaterialField::Kd(0.6)),
-        Edit::Material(EditTarget::All, MaterialField::Ks(0.9)),
-        Edit::Material(EditTarget::All, MaterialField::Shininess(40.0)),
-        Edit::Light(LightField::Color(Vec3::new(1.0, 0.9, 0.5))),
-        Edit::Light(LightField::Intensity(2.5)),
-        Edit::Options(LightingOptions {
-            specular_model: SpecularModel::BlinnPhong,
-            ..LightingOptions::default()
-        }),
+        Edit::Material(EditTarget::All, MaterialField::Color(surface.color)),
+        Edit::Material(EditTarget::All, MaterialField::Kd(surface.kd)),
+        Edit::Material(EditTarget::All, MaterialField::Ks(surface.ks)),
+        Edit::Material(EditTarget::All, MaterialField::Shininess(surface.shininess)),
+        Edit::Light(LightField::Color(light.color)),
+        Edit::Light(LightField::Intensity(light.intensity)),
+        Edit::Options(options),
     ] {
         harness.world_mut().write_message(edit);
     }
     harness.step();
-    let material = the_material(harness);
-    assert_eq!(material.kd, 0.6);
-    assert_eq!(material.color.truncate(), Vec3::new(0.3, 0.8, 0.6));
+    assert_eq!(the_material(harness).coefficients(), surface);
+    let world = harness.world_mut();
+    let now = world.query::<&PhongLight>().single(world).unwrap().clone();
+    assert_eq!(now, light);
+    assert_eq!(world.resource::<LightingSettings>().options, options);
     let image = harness.capture().unwrap();
-    let position = light_position(harness);
-    check_box_faces(harness, &image, &position, None);
+    check_box_faces(
+        harness,
+        &image,
+        (&surface, &light, &options),
+        &position,
+        None,
+    );
 
     harness.world_mut().write_message(Edit::Reset);
     harness.step();
-    let reset = the_material(harness);
-    assert_eq!(reset.coefficients(), before.coefficients());
+    assert_eq!(the_material(harness).coefficients(), start_surface);
     assert_eq!(
-        harness.world().resource::<Lighting>().0,
-        LightingOptions::default()
+        *harness.world().resource::<LightingSettings>(),
+        LightingSettings::default()
     );
     let image = harness.capture().unwrap();
-    check_box_faces(harness, &image, &position, None);
+    let options = LightingOptions::default();
+    check_box_faces(
+        harness,
+        &image,
+        (&start_surface, &start_light, &options),
+        &position,
+        None,
+    );
 }
 
 /// The one Phong material of the scene (the box's).
@@ -211,7 +384,7 @@ fn world_move_light(harness: &mut HeadlessApp, to: Vec3) {
 
 /// A "click" through the middle of the box's most visible face: the inspector's numbers are
 /// the CPU formula at that point, and the GPU's pixel there is within 2/255 of them.
-fn the_inspector_agrees_with_the_formula_and_the_pixel(harness: &mut HeadlessApp) {
+fn the_inspector_agrees_with_the_formula_and_the_pixel_in(harness: &mut HeadlessApp) {
     let settings = settings();
     let world = harness.world_mut();
     let world_from_local = world
@@ -291,33 +464,9 @@ fn the_inspector_agrees_with_the_formula_and_the_pixel(harness: &mut HeadlessApp
     }
 }
 
-fn time_steps_are_exact(harness: &mut HeadlessApp) {
-    harness.step_frames(10);
-    let seen = harness.world().resource::<Seen>();
-    assert_eq!(seen.deltas.len(), 10);
-    assert!(
-        seen.deltas.iter().all(|d| *d == FRAME_TIME),
-        "{:?}",
-        seen.deltas
-    );
-    let elapsed = harness.world().resource::<Time>().elapsed();
-    assert_eq!(elapsed, FRAME_TIME * 10);
-}
-
-fn keys_reach_systems_as_a_keyboard_sends_them(harness: &mut HeadlessApp) {
-    harness.tap(&KeyStroke::letter('c'));
-    harness.tap(&KeyStroke::letter('C'));
-    harness.tap(&KeyStroke::letter('c'));
-    let seen = harness.world().resource::<Seen>();
-    assert_eq!((seen.lower_c, seen.upper_c), (2, 1));
-    assert!(seen.shift_held_with_upper);
-    let keys = harness.world().resource::<ButtonInput<KeyCode>>();
-    assert!(!keys.pressed(KeyCode::KeyC) && !keys.pressed(KeyCode::ShiftLeft));
-}
-
 /// A window's swapchain is sRGB: a second camera renders into an sRGB image, and its bytes
 /// must be the unorm target's (the materials compensate the encoding), not their gamma twins.
-fn an_srgb_target_shows_the_same_bytes(harness: &mut HeadlessApp) {
+fn an_srgb_target_shows_the_same_bytes_in(harness: &mut HeadlessApp) {
     let size = UVec2::splat(SIZE);
     let mut image = Image::new_target_texture(SIZE, SIZE, TextureFormat::Rgba8UnormSrgb, None);
     image.texture_descriptor.usage |= TextureUsages::COPY_SRC;
@@ -351,63 +500,24 @@ fn an_srgb_target_shows_the_same_bytes(harness: &mut HeadlessApp) {
     harness.world_mut().despawn(camera);
 }
 
-/// Replaces the probe's sphere with a unit box under a non-uniformly scaled parent, itself
-/// rotated: its world matrix shears, so only the inverse-transpose normal matrix gives the
-/// faces their true normals.
-fn a_sheared_box_matches_the_formula(harness: &mut HeadlessApp) {
-    let world = harness.world_mut();
-    let cube = world
-        .resource_mut::<Assets<Mesh>>()
-        .add(Cuboid::new(1.0, 1.0, 1.0));
-    let sphere = world
-        .query::<(Entity, &Name)>()
-        .iter(world)
-        .find(|(_, name)| name.as_str() == "probe sphere")
-        .map(|(entity, _)| entity)
-        .expect("the probe has its sphere");
-    let parent = world
-        .spawn((
-            Transform::from_scale(Vec3::new(1.6, 0.8, 1.0)),
-            DespawnOnExit(Scene::Probe),
-        ))
-        .id();
-    let child_transform = Transform::from_rotation(
-        Quat::from_rotation_z(0.5) * Quat::from_rotation_y(0.6) * Quat::from_rotation_x(0.3),
-    );
-    world
-        .entity_mut(sphere)
-        .insert((Mesh3d(cube), child_transform, ChildOf(parent)));
-    harness.run_until_ready().expect("the box renders");
-    let image = harness.capture().unwrap();
-    check_box_faces(harness, &image, &settings().light_position, None);
-}
-
 /// Every visible face's pixels around its centre against the CPU formula, except within a
 /// pixel of `skip_near` (where a light touching the face makes the value change fastest).
+/// The formula's inputs are given (what the test set up), not read back from the world.
 fn check_box_faces(
     harness: &mut HeadlessApp,
     image: &image::RgbaImage,
+    (surface, light, options): (&SurfaceCoefficients, &PhongLight, &LightingOptions),
     light_position: &Vec3,
     skip_near: Option<Vec3>,
 ) {
     let settings = settings();
     let world = harness.world_mut();
-    let (transform, material) = world
-        .query::<(&GlobalTransform, &MeshMaterial3d<PhongMaterial>)>()
-        .single(world)
-        .unwrap();
-    let world_from_local = transform.to_matrix();
-    let surface = world
-        .resource::<Assets<PhongMaterial>>()
-        .get(material)
-        .unwrap()
-        .coefficients();
-    let light = world
-        .query::<&PhongLight>()
+    let world_from_local = world
+        .query_filtered::<&GlobalTransform, With<MeshMaterial3d<PhongMaterial>>>()
         .single(world)
         .unwrap()
-        .sample(*light_position);
-    let options = world.resource::<Lighting>().0;
+        .to_matrix();
+    let light = light.sample(*light_position);
     let normal_matrix = world_from_local.inverse().transpose();
     let camera = settings.camera_position;
     let mut faces_checked = 0;
@@ -436,14 +546,7 @@ fn check_box_faces(
                 let t = (centre - origin).dot(normal) / direction.dot(normal);
                 let point = origin + t * direction;
                 let view = (camera - point).normalize();
-                let expected = to_8bit(shade_with(
-                    &options,
-                    &surface,
-                    &[light],
-                    point,
-                    normal,
-                    view,
-                ));
+                let expected = to_8bit(shade_with(options, surface, &[light], point, normal, view));
                 let got = image.get_pixel(x, y).0;
                 for c in 0..3 {
                     assert!(
@@ -465,7 +568,7 @@ fn asset_counts(world: &World) -> (usize, usize, usize) {
     )
 }
 
-fn moving_the_light_creates_no_assets_and_reaches_the_shader(harness: &mut HeadlessApp) {
+fn moving_the_light_creates_no_assets_and_reaches_the_shader_in(harness: &mut HeadlessApp) {
     let before = asset_counts(harness.world());
     let moved = Vec3::new(-3.0, -1.0, 3.0);
     for step in 0..30 {
@@ -481,12 +584,13 @@ fn moving_the_light_creates_no_assets_and_reaches_the_shader(harness: &mut Headl
     }
     assert_eq!(asset_counts(harness.world()), before);
     let image = harness.capture().unwrap();
-    check_box_faces(harness, &image, &moved, None);
+    let (surface, light, options) = start_inputs();
+    check_box_faces(harness, &image, (&surface, &light, &options), &moved, None);
 }
 
 /// The light on a face of the box (d → 0 there): no NaN-black or white-hot pixel where the
 /// formula says otherwise.
-fn a_light_touching_a_face_stays_finite(harness: &mut HeadlessApp) {
+fn a_light_touching_a_face_stays_finite_in(harness: &mut HeadlessApp) {
     let world = harness.world_mut();
     let world_from_local = world
         .query_filtered::<&GlobalTransform, With<MeshMaterial3d<PhongMaterial>>>()
@@ -501,5 +605,7 @@ fn a_light_touching_a_face_stays_finite(harness: &mut HeadlessApp) {
         .translation = on_face;
     harness.step();
     let image = harness.capture().unwrap();
-    check_box_faces(harness, &image, &on_face, Some(on_face));
+    let (surface, light, options) = start_inputs();
+    let inputs = (&surface, &light, &options);
+    check_box_faces(harness, &image, inputs, &on_face, Some(on_face));
 }

@@ -314,11 +314,11 @@ fn light_touching_the_surface_has_no_nan_or_infinity() {
             let near_light = x.abs_diff(lx) <= 3 && y.abs_diff(ly) <= 3;
             for c in 0..3 {
                 assert!(
-                    got[c] + 2 >= expected[c],
+                    got[c].saturating_add(2) >= expected[c],
                     "({x},{y}) darker than the formula: {got:?} vs {expected:?}"
                 );
                 assert!(
-                    near_light || got[c] <= expected[c] + 2,
+                    near_light || got[c] <= expected[c].saturating_add(2),
                     "({x},{y}) brighter than the formula away from the light: {got:?} vs {expected:?}"
                 );
             }
@@ -876,5 +876,146 @@ fn gouraud_matches_the_vertex_formula_and_misses_a_mid_triangle_highlight() {
     assert!(
         sum(phong_px) > sum(gouraud_px) + 150,
         "at the highlight ({x},{y}): Phong {phong_px:?}, Gouraud {gouraud_px:?}"
+    );
+}
+
+/// The first sphere of `spheres` (centre, radius) a ray meets, with the distance along it.
+fn first_sphere_hit(
+    origin: Vec3,
+    direction: Vec3,
+    spheres: &[(Vec3, f32)],
+) -> Option<(usize, f32)> {
+    spheres
+        .iter()
+        .enumerate()
+        .filter_map(|(index, (centre, radius))| {
+            let to_centre = *centre - origin;
+            let along = to_centre.dot(direction);
+            let miss = to_centre.length_squared() - along * along;
+            let inside = radius * radius - miss;
+            (inside >= 0.0 && along - inside.sqrt() > 0.0).then(|| (index, along - inside.sqrt()))
+        })
+        .min_by(|a, b| a.1.total_cmp(&b.1))
+}
+
+/// Lab 22's scene with the snow stopped in its first frame (so every flake is where the seed
+/// put it) and the light yellow: the floor and the flakes against the CPU formula, and the
+/// marker in the light's colour.
+#[test]
+fn snow_floor_and_flakes_match_the_formula_and_the_marker_shows_the_light_colour() {
+    use phong_lab::{lighting::shade, scenes::snow};
+    const W: u32 = 640;
+    const H: u32 = 480;
+    let name = "snow";
+    let state_path = out_path(name).with_extension("json");
+    let args = [
+        "--keys=Space c".to_string(),
+        format!("--state={}", state_path.display()),
+    ];
+    let image = render_scene("snow", name, &args, W, H);
+    let state: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&state_path).unwrap()).unwrap();
+    assert_eq!(state["snow"]["falling"], false);
+    assert_eq!(
+        json_vec3(&state["light"]["color"]),
+        Vec3::new(1.0, 1.0, 0.0)
+    );
+    let camera = solar_camera(&state);
+    let light_position = json_vec3(&state["light"]["position"]);
+    let light = PhongLight {
+        color: json_vec3(&state["light"]["color"]),
+        intensity: state["light"]["intensity"].as_f64().unwrap() as f32,
+        ..PhongLight::default()
+    }
+    .sample(light_position);
+
+    // Every sphere of the scene, as the state and the seed place them; the marker too.
+    let flakes = snow::flake_layout();
+    let mut spheres: Vec<(Vec3, f32)> = flakes.iter().map(|(c, r, _)| (*c, *r)).collect();
+    let flake_count = spheres.len();
+    spheres.push((body_position(&state, "centre"), snow::CENTRE_RADIUS));
+    for spec in snow::ORBITERS {
+        spheres.push((body_position(&state, spec.name), spec.radius));
+    }
+    spheres.push((light_position, 0.12));
+
+    // Spheres a little larger than they are, so that edge pixels are left out.
+    let grown: Vec<(Vec3, f32)> = spheres.iter().map(|(c, r)| (*c, r * 1.3 + 0.02)).collect();
+    assert_eq!(
+        snow::FLAKE_MESH,
+        (16, 8),
+        "the reference mesh is the flakes' own"
+    );
+    let flake_mesh = coarse_sphere();
+    let (mut floor_pixels, mut flake_pixels) = (0, 0);
+    let mut worst_flake = 0;
+    for y in 0..H {
+        for x in 0..W {
+            let (origin, direction) = common::camera_ray(&camera, 45.0, W, H, x, y);
+            let t_floor = (snow::FLOOR_Y - origin.y) / direction.y;
+            let on_floor = origin + t_floor * direction;
+            let floor_hit = t_floor > 0.0
+                && on_floor.x.abs() < snow::FLOOR_HALF_SIZE - 0.05
+                && on_floor.z.abs() < snow::FLOOR_HALF_SIZE - 0.05;
+            let got = image.get_pixel(x, y).0;
+            match first_sphere_hit(origin, direction, &grown) {
+                None if floor_hit && y % 2 == 0 && x % 2 == 0 => {
+                    let view = (origin - on_floor).normalize();
+                    let expected = to_8bit(shade(&snow::FLOOR, &[light], on_floor, Vec3::Y, view));
+                    for c in 0..3 {
+                        assert!(
+                            got[c].abs_diff(expected[c]) <= 2,
+                            "floor ({x},{y}): rendered {got:?}, formula {expected:?}"
+                        );
+                    }
+                    floor_pixels += 1;
+                }
+                Some((index, t)) if index < flake_count && (!floor_hit || t < t_floor) => {
+                    // The flake as the GPU draws it: the 16×8 UV sphere scaled to its radius,
+                    // its normals interpolated (Phong shading).
+                    let (centre, radius) = spheres[index];
+                    let local_origin = (origin - centre) / radius;
+                    let Some((triangle, weights)) =
+                        hit_triangle(&flake_mesh, local_origin, direction)
+                    else {
+                        continue;
+                    };
+                    let [a, b, c] = flake_mesh.triangles[triangle];
+                    let local = weights.x * flake_mesh.positions[a]
+                        + weights.y * flake_mesh.positions[b]
+                        + weights.z * flake_mesh.positions[c];
+                    let normal = (weights.x * flake_mesh.normals[a]
+                        + weights.y * flake_mesh.normals[b]
+                        + weights.z * flake_mesh.normals[c])
+                        .normalize();
+                    // Well inside the flake's disc: a pixel's centre ray, not its coverage.
+                    if normal.dot(-direction) < 0.6 {
+                        continue;
+                    }
+                    let point = centre + radius * local;
+                    let view = (origin - point).normalize();
+                    let expected = to_8bit(shade(&snow::FLAKE, &[light], point, normal, view));
+                    for c in 0..3 {
+                        worst_flake = worst_flake.max(got[c].abs_diff(expected[c]));
+                    }
+                    flake_pixels += 1;
+                }
+                _ => {}
+            }
+        }
+    }
+    assert!(
+        worst_flake <= 2,
+        "a flake pixel is {worst_flake}/255 off the formula"
+    );
+    assert!(
+        floor_pixels > 5000 && flake_pixels > 100,
+        "{floor_pixels} floor, {flake_pixels} flake pixels"
+    );
+    let (mx, my) = common::project_with(&camera, 45.0, W, H, light_position);
+    assert_eq!(
+        image.get_pixel(mx, my).0,
+        [255, 255, 0],
+        "marker at ({mx},{my})"
     );
 }

@@ -27,9 +27,9 @@ use bevy::{
     winit::WinitPlugin,
 };
 
-pub use crate::input::keyboard::{KeyStroke, send_key};
+pub use crate::input::keys::{KeyStroke, send_key};
 use crate::input::script::ScriptStep;
-pub use readiness::{RenderStatus, is_transient, pipeline_errors};
+pub use readiness::RenderStatus;
 
 /// Every frame of a headless app advances time by 1/60 s (to the nanosecond).
 pub const FRAME_TIME: Duration = Duration::from_nanos(16_666_667);
@@ -45,13 +45,22 @@ pub const TARGET_FORMAT: TextureFormat = TextureFormat::Rgba8Unorm;
 #[derive(Resource, Clone)]
 pub struct HeadlessTarget(pub Handle<Image>);
 
+/// What can go wrong in a headless run.
 #[derive(Debug, thiserror::Error)]
 pub enum HeadlessError {
     #[error("a shader or pipeline failed: {0}")]
+    /// A shader or pipeline failed to compile.
     Pipeline(String),
     #[error("the scene was not ready to render after {frames} frames ({waiting})")]
-    NotReady { frames: u32, waiting: String },
+    /// The scene was still loading after [`MAX_WARMUP_FRAMES`].
+    NotReady {
+        /// How many frames were run.
+        frames: u32,
+        /// What was still loading, in words.
+        waiting: String,
+    },
     #[error("reading back the rendered image failed: {0}")]
+    /// The rendered image could not be read back.
     Readback(String),
 }
 
@@ -166,22 +175,27 @@ impl HeadlessApp {
         }
     }
 
+    /// The Bevy app inside.
     pub fn app(&self) -> &App {
         &self.app
     }
 
+    /// The Bevy app inside, to change.
     pub fn app_mut(&mut self) -> &mut App {
         &mut self.app
     }
 
+    /// The app's main world.
     pub fn world(&self) -> &World {
         self.app.world()
     }
 
+    /// The app's main world, to change.
     pub fn world_mut(&mut self) -> &mut World {
         self.app.world_mut()
     }
 
+    /// The target's size in pixels.
     pub fn size(&self) -> UVec2 {
         self.size
     }
@@ -226,6 +240,7 @@ impl HeadlessApp {
         }
     }
 
+    /// Runs `frames` frames.
     pub fn step_frames(&mut self, frames: u32) {
         for _ in 0..frames {
             self.step();

@@ -10,8 +10,9 @@ use bevy::{
         render_resource::{CachedPipelineState, PipelineCache},
         sync_world::MainEntity,
     },
-    shader::ShaderCacheError,
 };
+
+use crate::material::pipeline_errors;
 
 /// What the last frame drew.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -36,29 +37,6 @@ pub(super) fn render_status(app: &mut App) -> RenderStatus {
         Some(render_app) => status_in_render_world(render_app.world(), &visible),
         None => RenderStatus::Failed("this app renders nothing (no GPU backend)".into()),
     }
-}
-
-/// A shader still loading fails its pipeline for now; Bevy retries it.
-pub fn is_transient(error: &ShaderCacheError) -> bool {
-    matches!(
-        error,
-        ShaderCacheError::ShaderNotLoaded(_) | ShaderCacheError::ShaderImportNotYetAvailable
-    )
-}
-
-/// The failed pipelines' errors, each once (one broken shader fails every pipeline built from
-/// it), leaving out shaders still loading.
-pub fn pipeline_errors(pipeline_cache: &PipelineCache) -> Vec<String> {
-    let mut errors: Vec<String> = pipeline_cache
-        .pipelines()
-        .filter_map(|pipeline| match &pipeline.state {
-            CachedPipelineState::Err(error) if !is_transient(error) => Some(error.to_string()),
-            _ => None,
-        })
-        .collect();
-    errors.sort();
-    errors.dedup();
-    errors
 }
 
 /// Checks the render world's pipelines for the given visible main-world meshes.

@@ -1,90 +1,13 @@
-//! Keymaps as data: one table per scene (key → action, with its label). The input systems and
-//! the on-screen help are both driven from the table, so they can never disagree.
+//! Keymaps as data: tables of key → action, each row with its label. The input systems and the
+//! on-screen help are both driven from the tables, so they can never disagree.
 
 use bevy::{
-    input::{
-        ButtonState,
-        keyboard::{Key, KeyboardInput},
-    },
+    input::{ButtonState, keyboard::KeyboardInput},
     prelude::*,
 };
-use bevy_egui::input::EguiWantsInput;
-
-use crate::scenes::Scene;
 use serde::Serialize;
 
-/// A key as a keymap names it: the character it types (so `c` and `C` differ, as Shift makes
-/// them), or a named key.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize)]
-pub enum KeyName {
-    Char(char),
-    Space,
-    Backspace,
-    Tab,
-    Escape,
-    Up,
-    Down,
-    Left,
-    Right,
-    F(u8),
-}
-
-impl KeyName {
-    /// Whether a key event with this logical key is this key.
-    pub fn matches(self, key: &Key) -> bool {
-        match (self, key) {
-            (KeyName::Char(c), Key::Character(s)) => {
-                let mut chars = s.chars();
-                chars.next() == Some(c) && chars.next().is_none()
-            }
-            (KeyName::Space, Key::Space) => true,
-            (KeyName::Space, Key::Character(s)) => s.as_str() == " ",
-            (KeyName::Backspace, Key::Backspace)
-            | (KeyName::Tab, Key::Tab)
-            | (KeyName::Escape, Key::Escape)
-            | (KeyName::Up, Key::ArrowUp)
-            | (KeyName::Down, Key::ArrowDown)
-            | (KeyName::Left, Key::ArrowLeft)
-            | (KeyName::Right, Key::ArrowRight) => true,
-            (KeyName::F(n), key) => function_key(n).as_ref() == Some(key),
-            _ => false,
-        }
-    }
-
-    /// How the help overlay writes the key.
-    pub fn label(self) -> String {
-        match self {
-            KeyName::Char(c) => c.to_string(),
-            KeyName::Space => "Space".into(),
-            KeyName::Backspace => "Backspace".into(),
-            KeyName::Tab => "Tab".into(),
-            KeyName::Escape => "Esc".into(),
-            KeyName::Up => "↑".into(),
-            KeyName::Down => "↓".into(),
-            KeyName::Left => "←".into(),
-            KeyName::Right => "→".into(),
-            KeyName::F(n) => format!("F{n}"),
-        }
-    }
-}
-
-pub(crate) fn function_key(n: u8) -> Option<Key> {
-    Some(match n {
-        1 => Key::F1,
-        2 => Key::F2,
-        3 => Key::F3,
-        4 => Key::F4,
-        5 => Key::F5,
-        6 => Key::F6,
-        7 => Key::F7,
-        8 => Key::F8,
-        9 => Key::F9,
-        10 => Key::F10,
-        11 => Key::F11,
-        12 => Key::F12,
-        _ => return None,
-    })
-}
+use super::keys::KeyName;
 
 /// What holding a key down does.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
@@ -95,16 +18,21 @@ pub enum Held {
     Once,
 }
 
-/// One row of a keymap.
+/// One row of a keymap: pressing `key` triggers `action`.
 #[derive(Clone, Copy, Debug)]
 pub struct Binding<A: 'static> {
+    /// The key.
     pub key: KeyName,
+    /// What it does, sent as [`Triggered`]`(action)`.
     pub action: A,
+    /// What the help overlay says it does.
     pub label: &'static str,
+    /// Whether auto-repeat triggers it again.
     pub held: Held,
 }
 
 impl<A> Binding<A> {
+    /// A key that steps again on every auto-repeat while held.
     pub const fn repeats(key: KeyName, action: A, label: &'static str) -> Self {
         Self {
             key,
@@ -114,6 +42,7 @@ impl<A> Binding<A> {
         }
     }
 
+    /// A key that acts once per press (toggles).
     pub const fn once(key: KeyName, action: A, label: &'static str) -> Self {
         Self {
             key,
@@ -128,15 +57,23 @@ impl<A> Binding<A> {
 #[derive(Message, Clone, Copy, Debug, PartialEq)]
 pub struct Triggered<A: Send + Sync + 'static>(pub A);
 
+/// Whether something else has the keyboard (a text field of the window's interface has
+/// focus): keymaps then ignore the keys. The interface keeps it up to date.
+#[derive(Resource, Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub struct KeyboardTaken(pub bool);
+
 /// One line of the help overlay.
 #[derive(Clone, Debug, PartialEq, Eq, Serialize)]
 pub struct HelpLine {
+    /// The key or keys (`c / C`).
     pub key: String,
+    /// What they do.
     pub label: &'static str,
+    /// Whether holding them repeats.
     pub held: Held,
 }
 
-/// The help lines of a keymap: consecutive rows with the same label share a line (`c` / `C`).
+/// The help lines of a keymap: consecutive rows with the same label share a line (`c / C`).
 pub fn help_lines<A>(keymap: &[Binding<A>]) -> Vec<HelpLine> {
     let mut lines: Vec<HelpLine> = Vec::new();
     for binding in keymap {
@@ -155,13 +92,14 @@ pub fn help_lines<A>(keymap: &[Binding<A>]) -> Vec<HelpLine> {
 }
 
 /// A system that turns the keyboard's press messages into `Triggered` actions of `keymap`.
-/// Keys go to a text field instead while one has focus.
+/// Keys are ignored while [`KeyboardTaken`] says a text field has them.
 pub fn dispatch<A: Copy + Send + Sync + 'static>(
-    keymap: &'static [Binding<A>],
-) -> impl FnMut(MessageReader<KeyboardInput>, MessageWriter<Triggered<A>>, Option<Res<EguiWantsInput>>)
-{
-    move |mut keys, mut triggered, egui| {
-        if egui.is_some_and(|egui| egui.wants_keyboard_input()) {
+    keymap: &[Binding<A>],
+) -> impl FnMut(MessageReader<KeyboardInput>, MessageWriter<Triggered<A>>, Option<Res<KeyboardTaken>>)
++ use<A> {
+    let keymap = keymap.to_vec();
+    move |mut keys, mut triggered, taken| {
+        if taken.is_some_and(|taken| taken.0) {
             keys.clear();
             return;
         }
@@ -169,7 +107,7 @@ pub fn dispatch<A: Copy + Send + Sync + 'static>(
             if key.state != ButtonState::Pressed {
                 continue;
             }
-            for binding in keymap {
+            for binding in &keymap {
                 if binding.key.matches(&key.logical_key)
                     && (!key.repeat || binding.held == Held::Repeats)
                 {
@@ -180,31 +118,10 @@ pub fn dispatch<A: Copy + Send + Sync + 'static>(
     }
 }
 
-/// Every scene's help lines, for the overlay.
-#[derive(Resource, Default)]
-pub struct SceneKeymaps(pub bevy::platform::collections::HashMap<Scene, Vec<HelpLine>>);
-
-/// Adds a scene's keymap: its action messages, its dispatch system while the scene is active,
-/// and its lines in the help overlay.
-pub fn add_keymap<A: Copy + Send + Sync + 'static>(
-    app: &mut App,
-    scene: Scene,
-    keymap: &'static [Binding<A>],
-) {
-    app.add_message::<Triggered<A>>().add_systems(
-        Update,
-        dispatch(keymap)
-            .in_set(crate::AppSet::Input)
-            .run_if(in_state(scene)),
-    );
-    app.world_mut()
-        .get_resource_or_init::<SceneKeymaps>()
-        .0
-        .insert(scene, help_lines(keymap));
-}
-
 #[cfg(test)]
 mod tests {
+    use bevy::input::keyboard::Key;
+
     use super::*;
 
     #[derive(Clone, Copy, Debug, PartialEq)]
@@ -219,15 +136,6 @@ mod tests {
         Binding::repeats(KeyName::Char('C'), Test::Previous, "colour"),
         Binding::once(KeyName::Space, Test::Toggle, "toggle"),
     ];
-
-    #[test]
-    fn case_tells_lower_from_upper() {
-        assert!(KeyName::Char('c').matches(&Key::Character("c".into())));
-        assert!(!KeyName::Char('c').matches(&Key::Character("C".into())));
-        assert!(KeyName::Char('+').matches(&Key::Character("+".into())));
-        assert!(KeyName::F(1).matches(&Key::F1));
-        assert!(KeyName::Space.matches(&Key::Space));
-    }
 
     #[test]
     fn help_lines_pair_lower_and_upper_case() {
@@ -263,5 +171,25 @@ mod tests {
             .map(|t| t.0)
             .collect();
         assert_eq!(got, vec![Test::Next, Test::Next, Test::Toggle]);
+    }
+
+    #[test]
+    fn a_taken_keyboard_triggers_nothing() {
+        let mut app = App::new();
+        app.add_message::<KeyboardInput>()
+            .add_message::<Triggered<Test>>()
+            .insert_resource(KeyboardTaken(true))
+            .add_systems(Update, dispatch(KEYS));
+        app.world_mut().write_message(KeyboardInput {
+            key_code: KeyCode::KeyC,
+            logical_key: Key::Character("c".into()),
+            state: ButtonState::Pressed,
+            text: None,
+            repeat: false,
+            window: Entity::PLACEHOLDER,
+        });
+        app.update();
+        let messages = app.world().resource::<Messages<Triggered<Test>>>();
+        assert_eq!(messages.iter_current_update_messages().count(), 0);
     }
 }

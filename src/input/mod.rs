@@ -1,26 +1,30 @@
-//! Keyboard input: the keys every scene shares, keymaps as data, scripted key presses.
+//! Keyboard input: the key table, keymaps as data, the keys every scene shares, scripted key
+//! presses. Input knows nothing of scenes or of the window's interface: it turns keys into
+//! [`keymap::Triggered`] actions, and the modules above act on them.
 
-pub mod keyboard;
 pub mod keymap;
+pub mod keys;
 pub mod script;
 
 use bevy::prelude::*;
 
-use crate::{
-    AppSet,
-    lighting::SpecularModel,
-    material::{Lighting, Shading},
-    scenes::Scene,
-};
-use keymap::{Binding, KeyName, Triggered};
+use crate::AppSet;
+use keymap::{Binding, KeyboardTaken, Triggered};
+use keys::KeyName;
 
-/// Keys that work in every scene (none of them clash with a scene's table).
+/// Keys that work in every scene; a scene's keymap may not use them (checked when the scene is
+/// registered).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum GlobalAction {
+    /// Close the app.
     Quit,
+    /// `Tab`: the next scene.
     NextScene,
+    /// Show or hide the help overlay.
     ToggleHelp,
+    /// Flat → Gouraud → Phong.
     NextShadingMode,
+    /// The lecture's `(V·R)^n` ↔ Blinn-Phong's `(N·H)^n`.
     ToggleSpecularModel,
     /// The control panel (window only).
     TogglePanel,
@@ -28,6 +32,7 @@ pub enum GlobalAction {
     Screenshot,
 }
 
+/// The keys every scene shares.
 pub const GLOBAL_KEYS: &[Binding<GlobalAction>] = &[
     Binding::once(KeyName::Char('q'), GlobalAction::Quit, "quit"),
     Binding::once(KeyName::Escape, GlobalAction::Quit, "quit"),
@@ -65,6 +70,7 @@ pub struct HelpVisible(pub bool);
 
 pub(super) fn plugin(app: &mut App) {
     app.insert_resource(HelpVisible(true))
+        .init_resource::<KeyboardTaken>()
         .add_message::<Triggered<GlobalAction>>()
         .add_systems(
             Update,
@@ -75,13 +81,11 @@ pub(super) fn plugin(app: &mut App) {
         );
 }
 
+/// The global keys input handles itself; the scenes, the lab and the window's interface read
+/// the others.
 fn global_actions(
     mut triggered: MessageReader<Triggered<GlobalAction>>,
-    scene: Res<State<Scene>>,
-    mut next_scene: ResMut<NextState<Scene>>,
     mut help: ResMut<HelpVisible>,
-    mut shading: ResMut<Shading>,
-    mut lighting: ResMut<Lighting>,
     mut exit: MessageWriter<AppExit>,
 ) {
     for Triggered(action) in triggered.read() {
@@ -89,17 +93,8 @@ fn global_actions(
             GlobalAction::Quit => {
                 exit.write(AppExit::Success);
             }
-            GlobalAction::NextScene => next_scene.set(scene.get().next()),
             GlobalAction::ToggleHelp => help.0 = !help.0,
-            GlobalAction::NextShadingMode => shading.0 = shading.0.next(),
-            // The window's UI handles these.
-            GlobalAction::TogglePanel | GlobalAction::Screenshot => {}
-            GlobalAction::ToggleSpecularModel => {
-                lighting.specular_model = match lighting.specular_model {
-                    SpecularModel::Phong => SpecularModel::BlinnPhong,
-                    SpecularModel::BlinnPhong => SpecularModel::Phong,
-                }
-            }
+            _ => {}
         }
     }
 }

@@ -1,9 +1,7 @@
 //! Scripted input: `"c c r wait=60 s"` — key tokens pressed for one frame each, `wait=N`
 //! running N frames.
 
-use bevy::{input::keyboard::Key, prelude::*};
-
-use super::{keyboard::KeyStroke, keymap::function_key};
+use super::keys::{KeyName, KeyStroke, script_key_names};
 
 /// One step of a key script.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -13,10 +11,6 @@ pub enum ScriptStep {
     /// Run this many frames.
     Wait(u32),
 }
-
-/// The names a script may use for keys that type no letter.
-pub const KEY_NAMES: &str =
-    "Space, Backspace, Up, Down, Left, Right, Plus, Minus, Esc, Tab, F1…F12";
 
 /// A parsed key script.
 #[derive(Clone, Debug, PartialEq, Eq, Default)]
@@ -34,57 +28,21 @@ fn parse_token(token: &str) -> Result<ScriptStep, String> {
             .map(ScriptStep::Wait)
             .map_err(|_| format!("'{token}': wait=N takes a whole number of frames"));
     }
-    let mut chars = token.chars();
-    if let (Some(c), None) = (chars.next(), chars.next())
-        && c.is_ascii_alphabetic()
-    {
-        return Ok(ScriptStep::Key(KeyStroke::letter(c)));
-    }
-    let named =
-        |key_code, logical_key| Ok(ScriptStep::Key(KeyStroke::named(key_code, logical_key)));
-    match token {
-        "Space" => named(KeyCode::Space, Key::Space),
-        "Backspace" => named(KeyCode::Backspace, Key::Backspace),
-        "Up" => named(KeyCode::ArrowUp, Key::ArrowUp),
-        "Down" => named(KeyCode::ArrowDown, Key::ArrowDown),
-        "Left" => named(KeyCode::ArrowLeft, Key::ArrowLeft),
-        "Right" => named(KeyCode::ArrowRight, Key::ArrowRight),
-        "Plus" | "+" => named(KeyCode::NumpadAdd, Key::Character("+".into())),
-        "Minus" | "-" => named(KeyCode::Minus, Key::Character("-".into())),
-        "Esc" => named(KeyCode::Escape, Key::Escape),
-        "Tab" => named(KeyCode::Tab, Key::Tab),
-        _ => {
-            let f = token
-                .strip_prefix('F')
-                .and_then(|n| n.parse::<u8>().ok())
-                .and_then(|n| function_key(n).map(|key| (n, key)));
-            match f {
-                Some((n, key)) => named(F_CODES[n as usize - 1], key),
-                None => Err(format!(
-                    "unknown key '{token}': use a letter (C is Shift+c), wait=N, or one of {KEY_NAMES}"
-                )),
-            }
-        }
-    }
+    KeyName::from_token(token)
+        .and_then(KeyName::stroke)
+        .map(ScriptStep::Key)
+        .ok_or_else(|| {
+            format!(
+                "unknown key '{token}': use a letter (C is Shift+c), wait=N, or one of {}",
+                script_key_names()
+            )
+        })
 }
-
-const F_CODES: [KeyCode; 12] = [
-    KeyCode::F1,
-    KeyCode::F2,
-    KeyCode::F3,
-    KeyCode::F4,
-    KeyCode::F5,
-    KeyCode::F6,
-    KeyCode::F7,
-    KeyCode::F8,
-    KeyCode::F9,
-    KeyCode::F10,
-    KeyCode::F11,
-    KeyCode::F12,
-];
 
 #[cfg(test)]
 mod tests {
+    use bevy::prelude::KeyCode;
+
     use super::*;
 
     #[test]
@@ -104,8 +62,9 @@ mod tests {
 
     #[test]
     fn names_and_function_keys() {
-        let steps = parse_script("Space Backspace Up Down Left Right Plus Minus Esc Tab F1 F12");
-        assert_eq!(steps.unwrap().len(), 12);
+        let steps =
+            parse_script("Space Backspace Up Down Left Right Plus Minus + - Esc Tab F1 F12");
+        assert_eq!(steps.unwrap().len(), 14);
     }
 
     #[test]

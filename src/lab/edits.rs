@@ -1,12 +1,15 @@
-//! Edits of the materials, the light and the lighting switches, as messages: the control panel
-//! writes them, [`apply_edits`] carries them out on the next frame.
+//! Edits of the materials, the light and the lighting switches, as messages: the control
+//! panel, the lab's keys (`F3`, `F4`) and tests write them, [`apply_edits`] carries them out.
+//! It is the one writer of [`LightingSettings`].
 
 use bevy::{platform::collections::HashMap, prelude::*};
 
 use crate::{
     AppSet,
-    lighting::{Attenuation, LightingOptions},
-    material::{Lighting, PhongLight, PhongMaterial, Shading, ShadingMode},
+    input::{GlobalAction, keymap::Triggered},
+    lighting::{Attenuation, LightingOptions, SpecularModel},
+    material::{LightingSettings, PhongLight, PhongMaterial, ShadingMode},
+    scenes::Scene,
 };
 
 /// Which objects a material edit applies to.
@@ -18,33 +21,57 @@ pub enum EditTarget {
     Object(Entity),
 }
 
+/// A material's symbol of the formula, with its new value.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum MaterialField {
+    /// `C`, the object's colour.
     Color(Vec3),
+    /// `Ka`.
     Ka(f32),
+    /// `Kd`.
     Kd(f32),
+    /// `Ks`.
     Ks(f32),
+    /// `n`.
     Shininess(f32),
 }
 
+/// A light's property, with its new value.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum LightField {
+    /// The light's colour.
     Color(Vec3),
+    /// Its intensity (`Ip = colour × intensity`).
     Intensity(f32),
+    /// On or off (off leaves the ambient term).
     On(bool),
+    /// How it falls off with distance.
     Attenuation(Attenuation),
 }
 
 /// One change to the formula's inputs.
 #[derive(Message, Clone, Copy, Debug, PartialEq)]
 pub enum Edit {
+    /// A material field of all objects or of one.
     Material(EditTarget, MaterialField),
+    /// A field of every light.
     Light(LightField),
+    /// The shading mode.
     Shading(ShadingMode),
+    /// The next shading mode (`F3`).
+    NextShadingMode,
+    /// The term switches and the specular model.
     Options(LightingOptions),
-    /// Back to how the scene started: materials, light, shading and switches.
+    /// `(V·R)^n` ↔ `(N·H)^n` (`F4`).
+    ToggleSpecularModel,
+    /// Back to how the scene started: materials and light, and the settings the app started
+    /// with (a `--shading` given on the command line included).
     Reset,
 }
+
+/// The [`LightingSettings`] the app started with, which [`Edit::Reset`] returns to.
+#[derive(Resource, Clone, Copy, Debug, PartialEq, Eq)]
+pub struct StartupSettings(pub LightingSettings);
 
 /// What the objects and the light were before the first edit, for [`Edit::Reset`].
 #[derive(Resource, Default)]
@@ -57,11 +84,35 @@ pub struct Originals {
 pub(super) fn plugin(app: &mut App) {
     app.add_message::<Edit>()
         .init_resource::<Originals>()
-        .add_systems(Update, apply_edits.in_set(AppSet::Control))
+        .add_systems(PreStartup, remember_startup_settings)
+        .add_systems(
+            Update,
+            (lab_keys, apply_edits).chain().in_set(AppSet::Control),
+        )
         .add_systems(
             StateTransition,
-            forget_originals.run_if(state_changed::<crate::scenes::Scene>),
+            forget_originals.run_if(state_changed::<Scene>),
         );
+}
+
+/// The settings inserted before the app ran (from the command line) are the start-up ones.
+fn remember_startup_settings(settings: Res<LightingSettings>, mut commands: Commands) {
+    commands.insert_resource(StartupSettings(*settings));
+}
+
+/// `F3` and `F4` are edits like the panel's: one path writes the settings.
+fn lab_keys(mut triggered: MessageReader<Triggered<GlobalAction>>, mut edits: MessageWriter<Edit>) {
+    for Triggered(action) in triggered.read() {
+        match action {
+            GlobalAction::NextShadingMode => {
+                edits.write(Edit::NextShadingMode);
+            }
+            GlobalAction::ToggleSpecularModel => {
+                edits.write(Edit::ToggleSpecularModel);
+            }
+            _ => {}
+        }
+    }
 }
 
 fn forget_originals(mut originals: ResMut<Originals>) {
@@ -91,14 +142,15 @@ impl LightField {
     }
 }
 
+/// Carries out the frame's edits, in the order they were sent.
 #[allow(clippy::too_many_arguments)]
 pub fn apply_edits(
     mut edits: MessageReader<Edit>,
     mut objects: Query<(Entity, &mut MeshMaterial3d<PhongMaterial>)>,
     mut lights: Query<(Entity, &mut PhongLight)>,
     mut materials: ResMut<Assets<PhongMaterial>>,
-    mut shading: ResMut<Shading>,
-    mut lighting: ResMut<Lighting>,
+    mut settings: ResMut<LightingSettings>,
+    startup: Option<Res<StartupSettings>>,
     mut originals: ResMut<Originals>,
 ) {
     for edit in edits.read() {
@@ -144,8 +196,15 @@ pub fn apply_edits(
                     field.apply(&mut light);
                 }
             }
-            Edit::Shading(mode) => shading.0 = mode,
-            Edit::Options(options) => lighting.0 = options,
+            Edit::Shading(mode) => settings.shading = mode,
+            Edit::NextShadingMode => settings.shading = settings.shading.next(),
+            Edit::Options(options) => settings.options = options,
+            Edit::ToggleSpecularModel => {
+                settings.options.specular_model = match settings.options.specular_model {
+                    SpecularModel::Phong => SpecularModel::BlinnPhong,
+                    SpecularModel::BlinnPhong => SpecularModel::Phong,
+                }
+            }
             Edit::Reset => {
                 for (entity, handle) in std::mem::take(&mut originals.materials) {
                     if let Ok((_, mut current)) = objects.get_mut(entity) {
@@ -162,8 +221,9 @@ pub fn apply_edits(
                         *light = original;
                     }
                 }
-                shading.0 = ShadingMode::default();
-                lighting.0 = LightingOptions::default();
+                *settings = startup
+                    .as_deref()
+                    .map_or_else(LightingSettings::default, |s| s.0);
             }
         }
     }
@@ -184,5 +244,57 @@ fn remember(
             .assets
             .entry(handle.id())
             .or_insert_with(|| material.clone());
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::{
+        PhongLabPlugin,
+        headless::{HeadlessApp, KeyStroke},
+        input::keys::KeyName,
+        scenes::probe,
+    };
+
+    fn settings(app: &HeadlessApp) -> LightingSettings {
+        *app.world().resource::<LightingSettings>()
+    }
+
+    #[test]
+    fn keys_and_edits_share_one_path_and_reset_returns_to_the_start_up_settings() {
+        // As `--shading flat --specular blinn-phong` starts the app.
+        let start = LightingSettings {
+            shading: ShadingMode::Flat,
+            options: LightingOptions {
+                specular_model: SpecularModel::BlinnPhong,
+                ..LightingOptions::default()
+            },
+        };
+        let mut app = HeadlessApp::simulation(|app| {
+            app.add_plugins(PhongLabPlugin)
+                .insert_resource(start)
+                .insert_state(probe::SCENE);
+        });
+        app.step_frames(2);
+        assert_eq!(settings(&app), start);
+        app.tap(&KeyStroke::key(KeyName::F(3)));
+        assert_eq!(
+            settings(&app).shading,
+            ShadingMode::Gouraud,
+            "F3: flat → Gouraud"
+        );
+        app.tap(&KeyStroke::key(KeyName::F(4)));
+        assert_eq!(settings(&app).options.specular_model, SpecularModel::Phong);
+        app.world_mut()
+            .write_message(Edit::Options(LightingOptions {
+                ambient: false,
+                ..LightingOptions::default()
+            }));
+        app.step();
+        assert!(!settings(&app).options.ambient);
+        app.world_mut().write_message(Edit::Reset);
+        app.step();
+        assert_eq!(settings(&app), start, "not the library's defaults");
     }
 }

@@ -11,13 +11,15 @@ use crate::{
     lighting::{
         LightingOptions, PhongTerms, SurfaceCoefficients, displayed, phong_terms_with, to_8bit,
     },
-    material::{Lighting, PhongLight, PhongMaterial},
+    material::{LightingSettings, PhongLight, PhongMaterial},
+    scenes::Scene,
 };
 
 /// Asks the inspector to look at the first lit object along a ray (a click sends one through
 /// the pixel under the cursor).
 #[derive(Message, Clone, Copy, Debug, PartialEq)]
 pub struct InspectRay {
+    /// The ray, in world space.
     pub ray: Ray3d,
     /// The pixel the ray goes through, to compare with what the GPU drew there.
     pub pixel: UVec2,
@@ -26,10 +28,15 @@ pub struct InspectRay {
 /// What the inspector found at a point.
 #[derive(Clone, Debug, PartialEq)]
 pub struct InspectedPoint {
+    /// The object hit.
     pub entity: Entity,
+    /// The pixel the ray went through.
     pub pixel: UVec2,
+    /// Where the ray hit, in world space.
     pub position: Vec3,
+    /// The object's material there.
     pub surface: SurfaceCoefficients,
+    /// The lighting lab's switches the formula was evaluated with.
     pub options: LightingOptions,
     /// The formula's terms for each light (one light in the course's scenes).
     pub terms: Vec<PhongTerms>,
@@ -48,6 +55,7 @@ impl InspectedPoint {
             .sum()
     }
 
+    /// [`InspectedPoint::formula`] as 8-bit bytes, as the screen shows it.
     pub fn formula_8bit(&self) -> [u8; 3] {
         to_8bit(self.formula)
     }
@@ -68,10 +76,7 @@ pub(super) fn plugin(app: &mut App) {
     app.add_message::<InspectRay>()
         .init_resource::<Inspection>()
         .add_systems(Update, inspect.in_set(AppSet::Presentation))
-        .add_systems(
-            StateTransition,
-            forget.run_if(state_changed::<crate::scenes::Scene>),
-        );
+        .add_systems(StateTransition, forget.run_if(state_changed::<Scene>));
 }
 
 fn forget(mut inspection: ResMut<Inspection>) {
@@ -87,7 +92,7 @@ fn inspect(
     lights: Query<(&PhongLight, &GlobalTransform)>,
     cameras: Query<(&GlobalTransform, &Projection), With<Camera3d>>,
     transforms: Query<&GlobalTransform>,
-    lighting: Res<Lighting>,
+    lighting: Res<LightingSettings>,
     mut inspection: ResMut<Inspection>,
 ) {
     let Some(request) = requests.read().last().copied() else {
@@ -123,7 +128,7 @@ fn inspect(
         Projection::Orthographic(_) => camera.back().as_vec3(),
         _ => camera.translation() - hit.point,
     };
-    let options = lighting.0;
+    let options = lighting.options;
     let terms: Vec<PhongTerms> = lights
         .iter()
         .map(|(light, transform)| {

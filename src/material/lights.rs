@@ -1,14 +1,14 @@
 //! Light entities and the one GPU buffer that carries them to every Phong material.
 
 use bevy::{
-    asset::uuid_handle,
+    asset::{AssetEventSystems, uuid_handle},
     prelude::*,
     render::{render_resource::ShaderType, storage::ShaderBuffer},
     transform::TransformSystems,
 };
 use serde::Serialize;
 
-use super::MAX_PHONG_LIGHTS;
+use super::{LightingSettings, MAX_PHONG_LIGHTS};
 use crate::lighting::{Attenuation, LightSample, LightingOptions, SpecularModel};
 
 /// A point light of the course's formula. Put it on an entity with a [`Transform`]; its world
@@ -24,6 +24,7 @@ pub struct PhongLight {
     pub on: bool,
     /// `Ia`; `None` means the light's colour (not times the intensity), as in the lecture.
     pub ambient: Option<Vec3>,
+    /// How `Ip` falls off with the distance `d`.
     pub attenuation: Attenuation,
 }
 
@@ -40,6 +41,12 @@ impl Default for PhongLight {
 }
 
 impl PhongLight {
+    /// The same light with another intensity.
+    pub fn with_intensity(self, intensity: f32) -> Self {
+        Self { intensity, ..self }
+    }
+
+    /// `Ia`: the ambient colour this light gives.
     pub fn ambient_color(&self) -> Vec3 {
         self.ambient.unwrap_or(self.color)
     }
@@ -83,6 +90,7 @@ pub struct GpuPhongLight {
 }
 
 impl GpuPhongLight {
+    /// The light at a world position, packed for the shader.
     pub fn new(light: &PhongLight, position: Vec3) -> Self {
         Self {
             position: position.extend(if light.on { 1.0 } else { 0.0 }),
@@ -97,16 +105,13 @@ impl GpuPhongLight {
 /// and no bind group is ever rebuilt. Unused slots are all zero and contribute nothing.
 #[derive(ShaderType, Clone, Copy, Debug, Default, PartialEq)]
 pub struct GpuPhongLights {
+    /// How many slots are in use (the highest used slot + 1).
     pub count: u32,
     /// x: terms on (1 ambient, 2 diffuse, 4 specular); y: 1 for Blinn-Phong.
     pub options: UVec4,
+    /// The slots, [`LightSlot`] indexes them.
     pub lights: [GpuPhongLight; MAX_PHONG_LIGHTS as usize],
 }
-
-/// The lighting lab's switches, for every Phong material at once (they travel with the
-/// lights, so switching a term touches no material).
-#[derive(Resource, Clone, Copy, Debug, Default, PartialEq, Eq, Deref, DerefMut)]
-pub struct Lighting(pub LightingOptions);
 
 fn gpu_options(options: &LightingOptions) -> UVec4 {
     let terms = u32::from(options.ambient)
@@ -132,10 +137,16 @@ pub(super) fn plugin(app: &mut App) {
         )
         .expect("the light buffer's fixed handle is free at start-up");
     app.init_resource::<FreeLightSlots>()
-        .init_resource::<Lighting>()
         .add_observer(assign_light_slot)
         .add_observer(free_light_slot)
-        .add_systems(PostUpdate, upload_lights.after(TransformSystems::Propagate));
+        // Before the asset events go out, so the render world takes the new buffer this frame
+        // rather than the next.
+        .add_systems(
+            PostUpdate,
+            upload_lights
+                .after(TransformSystems::Propagate)
+                .before(AssetEventSystems),
+        );
 }
 
 #[derive(Resource)]
@@ -174,7 +185,8 @@ fn free_light_slot(
         free.0.push(slot.0);
         free.0.sort_unstable_by(|a, b| b.cmp(a));
         if let Ok(mut entity) = commands.get_entity(remove.entity) {
-            entity.remove::<LightSlot>();
+            // The entity may be despawning: then there is nothing left to remove.
+            entity.try_remove::<LightSlot>();
         }
     }
 }
@@ -182,12 +194,12 @@ fn free_light_slot(
 /// Rewrites the light buffer when (and only when) some light changed.
 fn upload_lights(
     lights: Query<(&PhongLight, &GlobalTransform, &LightSlot)>,
-    options: Res<Lighting>,
+    settings: Res<LightingSettings>,
     mut uploaded: Local<Option<GpuPhongLights>>,
     mut buffers: ResMut<Assets<ShaderBuffer>>,
 ) {
     let mut data = GpuPhongLights {
-        options: gpu_options(&options),
+        options: gpu_options(&settings.options),
         ..default()
     };
     for (light, transform, slot) in &lights {

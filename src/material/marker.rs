@@ -21,6 +21,7 @@ pub const LIGHT_OFF_MARKER_COLOR: Vec3 = Vec3::splat(0.25);
 /// without its material being touched.
 #[derive(Component, Clone, Copy, Debug)]
 pub struct LightMarker {
+    /// The marker sphere's radius.
     pub radius: f32,
 }
 
@@ -33,8 +34,10 @@ impl Default for LightMarker {
 /// The marker's material: which slot of the light buffer to show.
 #[derive(Asset, TypePath, AsBindGroup, Debug, Clone)]
 pub struct LightMarkerMaterial {
+    /// The light's slot in the light buffer.
     #[uniform(0)]
     pub light_slot: u32,
+    /// The shared light buffer.
     #[storage(1, read_only)]
     pub lights: Handle<ShaderBuffer>,
 }

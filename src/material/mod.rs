@@ -7,6 +7,8 @@
 mod lights;
 mod marker;
 mod phong;
+mod pipelines;
+mod settings;
 pub mod shader_guard;
 
 use bevy::{
@@ -15,25 +17,33 @@ use bevy::{
 };
 use std::path::Path;
 
-pub use lights::{
-    GpuPhongLight, GpuPhongLights, LightSlot, Lighting, PHONG_LIGHTS_BUFFER, PhongLight,
-};
+pub use lights::{GpuPhongLight, GpuPhongLights, LightSlot, PHONG_LIGHTS_BUFFER, PhongLight};
 pub use marker::{LIGHT_OFF_MARKER_COLOR, LightMarker, LightMarkerMaterial, MarkerEntity};
-pub use phong::{PhongMaterial, PhongMaterialKey, Shading, ShadingMode};
+pub use phong::{PhongMaterial, PhongMaterialKey};
+pub use pipelines::{is_transient, pipeline_errors};
+pub use settings::{LightingSettings, ShadingMode};
 
 /// The most lights the shader sums over; lights beyond it are ignored with a warning.
 pub const MAX_PHONG_LIGHTS: u32 = 8;
 
-/// The `embedded://` asset paths of the project's shaders.
+/// The `embedded://` asset path of `shaders/phong.wgsl`, the material's vertex and fragment
+/// shader.
 pub const PHONG_SHADER_PATH: &str = "embedded://phong_lab/shaders/phong.wgsl";
+/// The `embedded://` asset path of `shaders/phong_lighting.wgsl`, the formula in WGSL
+/// (`#import phong_lab::lighting`).
 pub const LIGHTING_SHADER_PATH: &str = "embedded://phong_lab/shaders/phong_lighting.wgsl";
+/// The `embedded://` asset path of `shaders/light_marker.wgsl`, the unlit light marker.
 pub const MARKER_SHADER_PATH: &str = "embedded://phong_lab/shaders/light_marker.wgsl";
 
-/// Keeps the shader library (`#import phong_lab::lighting`) loaded for the app's lifetime.
+/// Keeps the project's shaders loaded for the app's lifetime (the shader library
+/// `#import phong_lab::lighting` among them).
 #[derive(Resource)]
 pub struct PhongShaders {
+    /// `shaders/phong_lighting.wgsl`.
     pub lighting: Handle<Shader>,
+    /// `shaders/phong.wgsl`.
     pub phong: Handle<Shader>,
+    /// `shaders/light_marker.wgsl`.
     pub marker: Handle<Shader>,
 }
 
@@ -68,8 +78,12 @@ pub fn plugin(app: &mut App) {
     lights::plugin(app);
     marker::plugin(app);
     shader_guard::plugin(app);
-    app.init_resource::<Shading>()
-        .add_systems(PostUpdate, phong::apply_shading_mode);
+    app.init_resource::<LightingSettings>()
+        // Before the asset events go out: the new pipelines are asked for this frame.
+        .add_systems(
+            PostUpdate,
+            phong::apply_shading_mode.before(bevy::asset::AssetEventSystems),
+        );
 }
 
 /// Registers `shaders/NAME` under `embedded://phong_lab/shaders/NAME`. Bevy's embedded watcher

@@ -11,7 +11,7 @@ use bevy::{
     shader::ShaderRef,
 };
 
-use super::{PHONG_LIGHTS_BUFFER, PHONG_SHADER_PATH, shader_defs};
+use super::{LightingSettings, PHONG_LIGHTS_BUFFER, PHONG_SHADER_PATH, ShadingMode, shader_defs};
 use crate::lighting::SurfaceCoefficients;
 
 /// A surface lit by the course's formula: object colour `C`, `Ka`, `Kd`, `Ks`, shininess `n`.
@@ -25,10 +25,13 @@ pub struct PhongMaterial {
     /// `C`, the object's colour (alpha unused).
     #[uniform(0)]
     pub color: Vec4,
+    /// `Ka`.
     #[uniform(0)]
     pub ka: f32,
+    /// `Kd`.
     #[uniform(0)]
     pub kd: f32,
+    /// `Ks`.
     #[uniform(0)]
     pub ks: f32,
     /// `n`; 0 is allowed (the specular term is then `Ks` everywhere, as `x^0 = 1`).
@@ -39,50 +42,17 @@ pub struct PhongMaterial {
     pub lights: Handle<ShaderBuffer>,
     /// Draw the triangles' edges only (lab 15's wire models), still lit by the formula.
     pub wireframe: bool,
-    /// Where the formula is evaluated; the app keeps it at the [`Shading`] resource's mode.
+    /// Where the formula is evaluated; the app keeps it at [`LightingSettings`]'s mode.
     pub shading: ShadingMode,
 }
-
-/// The lecture's three shading modes.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, serde::Serialize)]
-#[serde(rename_all = "lowercase")]
-pub enum ShadingMode {
-    /// One colour per triangle: the formula at its first vertex, with the face normal.
-    Flat,
-    /// The formula per vertex, the colours interpolated across the triangle.
-    Gouraud,
-    /// The normals interpolated, the formula per pixel (the default).
-    #[default]
-    Phong,
-}
-
-impl ShadingMode {
-    pub const ALL: [ShadingMode; 3] = [ShadingMode::Flat, ShadingMode::Gouraud, ShadingMode::Phong];
-
-    pub fn name(self) -> &'static str {
-        match self {
-            ShadingMode::Flat => "flat",
-            ShadingMode::Gouraud => "gouraud",
-            ShadingMode::Phong => "phong",
-        }
-    }
-
-    /// Flat → Gouraud → Phong → Flat.
-    pub fn next(self) -> ShadingMode {
-        let index = Self::ALL.iter().position(|m| *m == self).unwrap_or(0);
-        Self::ALL[(index + 1) % Self::ALL.len()]
-    }
-}
-
-/// The shading mode of every Phong material in the app.
-#[derive(Resource, Clone, Copy, Debug, Default, PartialEq, Eq, Deref, DerefMut)]
-pub struct Shading(pub ShadingMode);
 
 /// What selects one of the material's pipelines.
 #[repr(C)]
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub struct PhongMaterialKey {
+    /// The material's [`PhongMaterial::wireframe`].
     pub wireframe: bool,
+    /// The material's [`PhongMaterial::shading`].
     pub shading: ShadingMode,
 }
 
@@ -98,17 +68,17 @@ impl From<&PhongMaterial> for PhongMaterialKey {
 /// Keeps every material at the app's shading mode: switching touches each material once, and
 /// the pipeline of each mode is compiled once and cached.
 pub(super) fn apply_shading_mode(
-    shading: Res<Shading>,
+    settings: Res<LightingSettings>,
     mut materials: ResMut<Assets<PhongMaterial>>,
 ) {
     let stale: Vec<AssetId<PhongMaterial>> = materials
         .iter()
-        .filter(|(_, material)| material.shading != shading.0)
+        .filter(|(_, material)| material.shading != settings.shading)
         .map(|(id, _)| id)
         .collect();
     for id in stale {
         if let Some(mut material) = materials.get_mut(id) {
-            material.shading = shading.0;
+            material.shading = settings.shading;
         }
     }
 }

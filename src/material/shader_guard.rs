@@ -10,8 +10,7 @@ use bevy::{
     render::{Render, RenderApp, RenderSystems, render_resource::PipelineCache},
 };
 
-use super::PhongShaders;
-use crate::headless::pipeline_errors;
+use super::{PhongShaders, pipeline_errors};
 
 /// What the render world's pipeline cache holds, shared with the main world each frame.
 #[derive(Clone, Debug, Default, PartialEq)]
@@ -22,10 +21,12 @@ pub struct PipelineReport {
     pub waiting: usize,
 }
 
+/// The render world's [`PipelineReport`], shared with the main world.
 #[derive(Resource, Clone, Default)]
 pub struct SharedPipelineReport(Arc<Mutex<PipelineReport>>);
 
 impl SharedPipelineReport {
+    /// The latest report.
     pub fn get(&self) -> PipelineReport {
         self.0.lock().map(|r| r.clone()).unwrap_or_default()
     }
@@ -41,6 +42,7 @@ pub struct ShaderStatus {
 }
 
 impl ShaderStatus {
+    /// Whether nothing is wrong.
     pub fn is_ok(&self) -> bool {
         self.rejected.is_empty() && self.failing.is_empty()
     }

@@ -10,21 +10,39 @@ use bevy::prelude::*;
 use serde_json::{Value, json};
 
 use super::{
-    Scene, formula_camera,
-    light_rig::{LightRig, RevolutionAxis, Sign},
-    report::{SceneReports, vec3_json},
+    Scene, SceneAppExt, formula_camera,
+    light_controls::{
+        LightAction, LightKeys, LightRig, RevolutionCentre, Sign, light_keys, light_status,
+    },
+    report::{motion_json, vec3_json},
     status::StatusLines,
 };
 use crate::{
     AppSet,
-    input::keymap::{Binding, KeyName, Triggered, add_keymap},
+    input::{
+        keymap::{Binding, Triggered},
+        keys::KeyName,
+    },
     lighting::SurfaceCoefficients,
     material::{LightMarker, PhongLight, PhongMaterial},
 };
 
+/// The crane scene's state (`--scene crane`).
+pub const SCENE: Scene = Scene::new("crane");
+/// Its title in the help overlay.
+pub const TITLE: &str = "The crane (labs 17 + 21)";
+/// Its light keys: `m`, `c`, `r`, and `s`, which stops every motion, not just the light's.
+pub const LIGHT_KEYS: LightKeys = LightKeys {
+    revolve: "light revolves about the centre's y axis + / − (again: stop)",
+    stop: "stop every motion (light, crane, camera)",
+    on_off: true,
+};
+
 /// The floor: a slab whose top is the plane y = 0, `FLOOR_HALF_SIZE` each way from the centre.
 pub const FLOOR_HALF_SIZE: f32 = 8.0;
+/// The floor slab's thickness, below its top face.
 pub const FLOOR_THICKNESS: f32 = 0.2;
+/// The floor's surface.
 pub const FLOOR: SurfaceCoefficients = SurfaceCoefficients {
     color: Vec3::new(0.55, 0.6, 0.55),
     ka: 0.3,
@@ -33,7 +51,9 @@ pub const FLOOR: SurfaceCoefficients = SurfaceCoefficients {
     shininess: 16.0,
 };
 
+/// The lower body's size (a box standing on the floor).
 pub const LOWER_BODY_SIZE: Vec3 = Vec3::new(2.4, 1.0, 1.6);
+/// The lower body's surface.
 pub const LOWER_BODY: SurfaceCoefficients = SurfaceCoefficients {
     color: Vec3::new(0.9, 0.3, 0.2),
     ka: 0.3,
@@ -41,40 +61,56 @@ pub const LOWER_BODY: SurfaceCoefficients = SurfaceCoefficients {
     ks: 0.5,
     shininess: 32.0,
 };
+/// The middle body's size (a box on the lower body).
 pub const MIDDLE_BODY_SIZE: Vec3 = Vec3::new(1.2, 0.8, 1.0);
+/// An arm's size (a unit box scaled to this).
 pub const ARM_SIZE: Vec3 = Vec3::new(0.18, 1.6, 0.18);
 /// The arms' pivots sit on the middle body's top, this far left and right of its centre.
 pub const ARM_OFFSET_X: f32 = 0.3;
 
+/// How fast `b` drives the lower body, units per second.
 pub const LOWER_BODY_SPEED: f32 = 2.0;
+/// How fast `n` turns the middle body, degrees per second.
 pub const MIDDLE_DEG_PER_S: f32 = 60.0;
+/// How fast `t` swings the arms, degrees per second.
 pub const ARM_DEG_PER_S: f32 = 60.0;
+/// The arms swing between −`ARM_LIMIT_DEG` and +`ARM_LIMIT_DEG`.
 pub const ARM_LIMIT_DEG: f32 = 90.0;
+/// How fast `a` orbits the camera, degrees per second.
 pub const CAMERA_ORBIT_DEG_PER_S: f32 = 30.0;
+/// How far `z` / `x` move the camera per press.
 pub const CAMERA_STEP: f32 = 0.5;
+/// How far `y` turns the camera per press, degrees.
 pub const CAMERA_TURN_STEP_DEG: f32 = 5.0;
 
+/// Where the camera starts, looking at [`SCREEN_CENTRE`].
 pub const CAMERA_START: Vec3 = Vec3::new(0.0, 5.0, 13.0);
 /// The screen's centre at the start; its vertical line is the axis the camera and the light
 /// orbit.
 pub const SCREEN_CENTRE: Vec3 = Vec3::new(0.0, 1.0, 0.0);
 /// Top right of the screen as the start camera sees it.
 pub const LIGHT_START: Vec3 = Vec3::new(4.0, 4.5, 4.0);
+/// The light's intensity at the start.
 pub const LIGHT_INTENSITY: f32 = 7.0;
 
+/// What the crane scene's own keys do (the light keys are [`LIGHT_KEYS`]).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum CraneAction {
-    ToggleLight,
-    CycleColor(Sign),
-    RevolveLight(Sign),
-    StopAll,
+    /// `b` / `B`: the lower body drives along x (again: stop).
     MoveLowerBody(Sign),
+    /// `n` / `N`: the middle body turns about y (again: stop).
     TurnMiddleBody(Sign),
+    /// `t` / `T`: the arms swing about z, opposite ways (again: stop).
     SwingArms(Sign),
+    /// `z` / `Z`: the camera moves along z.
     CameraZ(Sign),
+    /// `x` / `X`: the camera moves along x.
     CameraX(Sign),
+    /// `y` / `Y`: the camera turns about its own y axis.
     CameraTurn(Sign),
+    /// `a` / `A`: the camera orbits the centre's y axis (again: stop).
     CameraOrbit(Sign),
+    /// `Backspace`: everything back to the start.
     Reset,
 }
 
@@ -82,40 +118,9 @@ use CraneAction as A;
 use KeyName::Char;
 use Sign::{Minus, Plus};
 
-/// The crane scene's keys (labs 17 + 21), as `labs.md` §7 gives them.
+/// The crane scene's own keys (labs 17 + 21), as `labs.md` §7 gives them; the light keys come
+/// before them.
 pub const CRANE_KEYS: &[Binding<CraneAction>] = &[
-    Binding::once(
-        Char('m'),
-        A::ToggleLight,
-        "light on / off (ambient only when off)",
-    ),
-    Binding::once(
-        Char('M'),
-        A::ToggleLight,
-        "light on / off (ambient only when off)",
-    ),
-    Binding::repeats(
-        Char('c'),
-        A::CycleColor(Plus),
-        "light colour: next / previous",
-    ),
-    Binding::repeats(
-        Char('C'),
-        A::CycleColor(Minus),
-        "light colour: next / previous",
-    ),
-    Binding::once(
-        Char('r'),
-        A::RevolveLight(Plus),
-        "light revolves about the centre's y axis + / − (again: stop)",
-    ),
-    Binding::once(
-        Char('R'),
-        A::RevolveLight(Minus),
-        "light revolves about the centre's y axis + / − (again: stop)",
-    ),
-    Binding::once(Char('s'), A::StopAll, "stop every motion"),
-    Binding::once(Char('S'), A::StopAll, "stop every motion"),
     Binding::once(
         Char('b'),
         A::MoveLowerBody(Plus),
@@ -180,10 +185,13 @@ pub const CRANE_KEYS: &[Binding<CraneAction>] = &[
 /// The motions the keys start; each is `Some(direction)` while it runs.
 #[derive(Resource, Debug, Clone, Default, PartialEq)]
 pub struct CraneMotion {
+    /// `b` / `B`: the lower body drives along x.
     pub lower_body: Option<Sign>,
+    /// `n` / `N`: the middle body turns.
     pub middle_body: Option<Sign>,
     /// Which way the left arm's angle is changing (the right arm's goes the other way).
     pub arms: Option<Sign>,
+    /// `a` / `A`: the camera orbits the centre.
     pub camera_orbit: Option<Sign>,
 }
 
@@ -191,18 +199,31 @@ pub struct CraneMotion {
 #[derive(Resource, Debug, Clone, Copy, Default, PartialEq)]
 pub struct ArmAngle(pub f32);
 
+/// The lower body, which `b` drives along x.
 #[derive(Component)]
 pub struct LowerBody;
 
+/// The middle body, which `n` turns.
 #[derive(Component)]
 pub struct MiddleBody;
+
+/// A solid part of the crane (the lower and middle bodies and the two arms), for gameplay: a
+/// box of `size` in the entity's own units, centred on its origin, so that its world extent is
+/// its [`GlobalTransform`] applied to that box.
+#[derive(Component, Clone, Copy, Debug, PartialEq)]
+pub struct CranePart {
+    /// The box's size before the entity's scale.
+    pub size: Vec3,
+}
 
 /// An arm's pivot at its base: `side` is +1 for the left arm, −1 for the right.
 #[derive(Component)]
 pub struct ArmPivot {
+    /// +1 for the left arm, −1 for the right.
     pub side: f32,
 }
 
+/// The scene's camera.
 #[derive(Component)]
 pub struct CraneCamera;
 
@@ -210,6 +231,7 @@ pub struct CraneCamera;
 #[derive(Component)]
 pub struct Floor;
 
+/// The camera's start transform.
 pub fn camera_start() -> Transform {
     Transform::from_translation(CAMERA_START).looking_at(SCREEN_CENTRE, Vec3::Y)
 }
@@ -222,35 +244,37 @@ fn start_light() -> PhongLight {
 }
 
 fn start_light_rig() -> LightRig {
-    LightRig::new(RevolutionAxis::Point(SCREEN_CENTRE))
+    LightRig::about_y(RevolutionCentre::Point(SCREEN_CENTRE))
 }
 
-/// `s` stops every motion: the crane's, the camera's and the light's.
-fn toggle(motion: &mut Option<Sign>, sign: Sign) {
-    *motion = if *motion == Some(sign) {
-        None
-    } else {
-        Some(sign)
-    };
+/// Registers the scene: its keys, its systems and its part of `--state`.
+pub fn plugin(app: &mut App) {
+    app.add_scene(SCENE, TITLE)
+        .add_scene_keys(SCENE, &light_keys(LIGHT_KEYS))
+        .add_scene_keys(SCENE, CRANE_KEYS)
+        .add_scene_report(SCENE, report);
+    app.add_systems(OnEnter(SCENE), spawn_crane).add_systems(
+        Update,
+        (
+            (stop_on_s, apply_actions).in_set(AppSet::Control),
+            move_crane.in_set(AppSet::Simulation),
+            status.in_set(AppSet::Presentation).after(light_status),
+        )
+            .run_if(in_state(SCENE)),
+    );
 }
 
-pub(super) fn plugin(app: &mut App) {
-    add_keymap(app, Scene::Crane, CRANE_KEYS);
-    app.add_systems(OnEnter(Scene::Crane), spawn_crane)
-        .add_systems(
-            Update,
-            (
-                apply_actions.in_set(AppSet::Control),
-                move_crane.in_set(AppSet::Simulation),
-                status
-                    .in_set(AppSet::Presentation)
-                    .after(super::status::light_status),
-            )
-                .run_if(in_state(Scene::Crane)),
-        );
-    app.world_mut()
-        .resource_mut::<SceneReports>()
-        .register(Scene::Crane, report);
+/// `s` stops every motion: the light's (the shared light keys do that), the crane's and the
+/// camera's.
+fn stop_on_s(
+    mut triggered: MessageReader<Triggered<LightAction>>,
+    mut motion: ResMut<CraneMotion>,
+) {
+    for Triggered(action) in triggered.read() {
+        if *action == LightAction::StopRevolution {
+            *motion = CraneMotion::default();
+        }
+    }
 }
 
 fn spawn_crane(
@@ -260,7 +284,7 @@ fn spawn_crane(
 ) {
     commands.insert_resource(CraneMotion::default());
     commands.insert_resource(ArmAngle::default());
-    let scope = DespawnOnExit(Scene::Crane);
+    let scope = DespawnOnExit(SCENE);
     let unit_box = meshes.add(Cuboid::new(1.0, 1.0, 1.0));
 
     commands.spawn((
@@ -287,6 +311,9 @@ fn spawn_crane(
         .spawn((
             Name::new("lower body"),
             LowerBody,
+            CranePart {
+                size: LOWER_BODY_SIZE,
+            },
             Mesh3d(meshes.add(Cuboid::from_size(LOWER_BODY_SIZE))),
             MeshMaterial3d(materials.add(PhongMaterial::from(LOWER_BODY))),
             Transform::from_xyz(0.0, LOWER_BODY_SIZE.y / 2.0, 0.0),
@@ -297,6 +324,9 @@ fn spawn_crane(
         .spawn((
             Name::new("middle body"),
             MiddleBody,
+            CranePart {
+                size: MIDDLE_BODY_SIZE,
+            },
             Mesh3d(meshes.add(Cuboid::from_size(MIDDLE_BODY_SIZE))),
             MeshMaterial3d(materials.add(PhongMaterial::with_color(Vec3::new(0.95, 0.8, 0.2)))),
             Transform::from_xyz(0.0, (LOWER_BODY_SIZE.y + MIDDLE_BODY_SIZE.y) / 2.0, 0.0),
@@ -317,6 +347,7 @@ fn spawn_crane(
         // A unit box scaled into a thin arm, its base at the pivot.
         commands.spawn((
             Name::new(name),
+            CranePart { size: Vec3::ONE },
             Mesh3d(unit_box.clone()),
             MeshMaterial3d(arm_material.clone()),
             Transform::from_xyz(0.0, ARM_SIZE.y / 2.0, 0.0).with_scale(ARM_SIZE),
@@ -353,31 +384,10 @@ fn apply_actions(
 ) {
     for Triggered(action) in triggered.read() {
         match *action {
-            A::ToggleLight => {
-                for (mut light, _, _) in &mut lights {
-                    light.on = !light.on;
-                }
-            }
-            A::CycleColor(sign) => {
-                for (mut light, mut rig, _) in &mut lights {
-                    rig.cycle_color(&mut light, sign);
-                }
-            }
-            A::RevolveLight(sign) => {
-                for (_, mut rig, _) in &mut lights {
-                    rig.toggle_revolution(sign);
-                }
-            }
-            A::StopAll => {
-                *motion = CraneMotion::default();
-                for (_, mut rig, _) in &mut lights {
-                    rig.revolving = None;
-                }
-            }
-            A::MoveLowerBody(sign) => toggle(&mut motion.lower_body, sign),
-            A::TurnMiddleBody(sign) => toggle(&mut motion.middle_body, sign),
-            A::SwingArms(sign) => toggle(&mut motion.arms, sign),
-            A::CameraOrbit(sign) => toggle(&mut motion.camera_orbit, sign),
+            A::MoveLowerBody(sign) => Sign::toggle(&mut motion.lower_body, sign),
+            A::TurnMiddleBody(sign) => Sign::toggle(&mut motion.middle_body, sign),
+            A::SwingArms(sign) => Sign::toggle(&mut motion.arms, sign),
+            A::CameraOrbit(sign) => Sign::toggle(&mut motion.camera_orbit, sign),
             A::CameraZ(sign) => {
                 for mut transform in &mut camera {
                     transform.translation.z += sign.value() * CAMERA_STEP;
@@ -500,14 +510,6 @@ fn status(motion: Res<CraneMotion>, arm_angle: Res<ArmAngle>, mut lines: ResMut<
         ),
     );
     lines.push("camera orbit", sign_name(motion.camera_orbit));
-}
-
-fn motion_json(sign: Option<Sign>) -> Value {
-    match sign {
-        Some(Sign::Plus) => json!("+"),
-        Some(Sign::Minus) => json!("-"),
-        None => Value::Null,
-    }
 }
 
 /// The scene's part of `--state`: `crane` { `lower_body`, `middle_yaw_deg`,

@@ -13,7 +13,7 @@ use crate::{
 
 fn crane() -> HeadlessApp {
     let mut app = HeadlessApp::simulation(|app| {
-        app.add_plugins(PhongLabPlugin).insert_state(Scene::Crane);
+        app.add_plugins(PhongLabPlugin).insert_state(SCENE);
     });
     app.step_frames(2);
     app
@@ -119,7 +119,8 @@ fn r_revolves_the_light_about_the_centres_y_axis() {
     let (_, rig, after) = light(&mut app);
     assert_eq!(rig.revolving, Some(Sign::Plus));
     let angle = |p: Vec3| p.x.atan2(p.z);
-    let expected = super::super::light_rig::LIGHT_REVOLUTION_DEG_PER_S.to_radians() * seconds(60.0);
+    let expected =
+        super::super::light_controls::LIGHT_REVOLUTION_DEG_PER_S.to_radians() * seconds(60.0);
     assert!((angle(after) - angle(LIGHT_START) - expected).abs() < 1e-3);
     assert!((axis_distance(after) - axis_distance(LIGHT_START)).abs() < 1e-4);
     assert!((after.y - LIGHT_START.y).abs() < 1e-5);
@@ -245,9 +246,9 @@ fn z_x_and_y_move_and_turn_the_camera() {
     );
     keys(&mut app, "y");
     let turned = transform_of::<CraneCamera>(&mut app);
-    assert_eq!(
-        turned.translation,
-        transform_of::<CraneCamera>(&mut app).translation
+    assert!(
+        turned.rotation.angle_between(start.rotation) > 0.5 * CAMERA_TURN_STEP_DEG.to_radians(),
+        "y turns the camera"
     );
     let expected = Quat::from_rotation_y(CAMERA_TURN_STEP_DEG.to_radians()) * start.rotation;
     assert!(

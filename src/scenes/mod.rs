@@ -1,10 +1,16 @@
-//! The scenes, one Bevy state each; every entity a scene spawns carries
-//! `DespawnOnExit(its state)`, so leaving a scene leaves nothing behind.
+//! The scenes: each is registered by name ([`SceneAppExt::add_scene`]) and shown by one Bevy
+//! state, [`Scene`]; every entity a scene spawns carries `DespawnOnExit(its scene)`, so
+//! leaving a scene leaves nothing behind.
+//!
+//! The built-in scenes (solar, crane, snow, probe, in `Tab` order) are plugins that use the
+//! same public API as a scene of one's own: see `examples/my_scene.rs`.
 
 pub mod crane;
-pub mod light_rig;
+pub mod light_controls;
 pub mod probe;
+mod registry;
 pub mod report;
+pub mod snow;
 pub mod solar;
 pub mod status;
 
@@ -14,59 +20,16 @@ use bevy::{
     render::view::Msaa,
 };
 
-/// Which scene is shown.
-#[derive(States, Debug, Clone, Copy, PartialEq, Eq, Hash, Default)]
-pub enum Scene {
-    /// Labs 15 + 20: the sun, planets and moons.
-    #[default]
-    Solar,
-    /// Labs 17 + 21: the crane on a floor.
-    Crane,
-    /// One sphere and one light: the formula on its own, for checks and references.
-    Probe,
-}
-
-impl Scene {
-    /// In the order `Tab` cycles through them.
-    pub const ALL: [Scene; 3] = [Scene::Solar, Scene::Crane, Scene::Probe];
-
-    /// The name used on the command line (`--scene NAME`).
-    pub fn name(self) -> &'static str {
-        match self {
-            Scene::Solar => "solar",
-            Scene::Crane => "crane",
-            Scene::Probe => "probe",
-        }
-    }
-
-    /// The scene's title, for people.
-    pub fn title(self) -> &'static str {
-        match self {
-            Scene::Solar => "Sun, planets and moons (labs 15 + 20)",
-            Scene::Crane => "The crane (labs 17 + 21)",
-            Scene::Probe => "Probe: one sphere, one light",
-        }
-    }
-
-    /// The scene `Tab` switches to.
-    pub fn next(self) -> Scene {
-        let index = Self::ALL.iter().position(|s| *s == self).unwrap_or(0);
-        Self::ALL[(index + 1) % Self::ALL.len()]
-    }
-
-    pub fn from_name(name: &str) -> Option<Scene> {
-        Self::ALL.into_iter().find(|scene| scene.name() == name)
-    }
-}
+pub use registry::{
+    Scene, SceneAppExt, SceneInfo, SceneRegistry, SceneReport, UnknownScene, open_scene,
+};
 
 pub(super) fn plugin(app: &mut App) {
-    app.init_state::<Scene>()
-        .init_resource::<report::SceneReports>();
-    light_rig::plugin(app);
-    status::plugin(app);
-    probe::plugin(app);
-    solar::plugin(app);
-    crane::plugin(app);
+    app.init_resource::<status::StatusLines>();
+    registry::plugin(app);
+    light_controls::plugin(app);
+    // The built-in scenes, in `Tab` order.
+    app.add_plugins((solar::plugin, crane::plugin, snow::plugin, probe::plugin));
 }
 
 /// A camera that shows the formula's value unchanged: no tone mapping, no dithering and no
@@ -84,10 +47,11 @@ pub fn formula_camera() -> impl Bundle {
 mod tests {
     use bevy::{ecs::resource::IsResource, prelude::*};
 
-    use super::Scene;
+    use super::{Scene, SceneRegistry, crane, probe, snow, solar};
     use crate::{
         PhongLabPlugin,
         headless::{HeadlessApp, KeyStroke},
+        input::keys::KeyName,
         material::{LightMarkerMaterial, PhongMaterial},
     };
 
@@ -109,29 +73,50 @@ mod tests {
     #[test]
     fn tab_cycles_the_scenes_and_leaves_nothing_behind() {
         let mut app = HeadlessApp::simulation(|app| {
-            app.add_plugins(PhongLabPlugin).insert_state(Scene::Solar);
+            app.add_plugins(PhongLabPlugin).insert_state(solar::SCENE);
         });
         app.step_frames(5);
         let start = counts(&mut app);
-        let tab = KeyStroke::named(KeyCode::Tab, bevy::input::keyboard::Key::Tab);
+        let tab = KeyStroke::key(KeyName::Tab);
         let mut seen = Vec::new();
         for _ in 0..10 {
             app.tap(&tab);
             app.step_frames(3);
             seen.push(*app.world().resource::<State<Scene>>().get());
         }
-        assert_eq!(&seen[..3], &[Scene::Crane, Scene::Probe, Scene::Solar]);
-        // Ten switches through three scenes end one past the start; two more come back.
-        assert_eq!(*seen.last().unwrap(), Scene::Crane);
+        assert_eq!(
+            &seen[..4],
+            &[crane::SCENE, snow::SCENE, probe::SCENE, solar::SCENE]
+        );
+        // Ten switches through four scenes end two past the start; two more come back.
+        assert_eq!(*seen.last().unwrap(), snow::SCENE);
         for _ in 0..2 {
             app.tap(&tab);
             app.step_frames(3);
         }
-        assert_eq!(*app.world().resource::<State<Scene>>().get(), Scene::Solar);
+        assert_eq!(*app.world().resource::<State<Scene>>().get(), solar::SCENE);
         assert_eq!(
             counts(&mut app),
             start,
             "(entities, meshes, Phong materials, marker materials)"
         );
+    }
+
+    #[test]
+    fn the_built_in_scenes_are_registered_in_tab_order() {
+        let app = HeadlessApp::simulation(|app| {
+            app.add_plugins(PhongLabPlugin);
+        });
+        let registry = app.world().resource::<SceneRegistry>();
+        assert_eq!(registry.names(), ["solar", "crane", "snow", "probe"]);
+        assert_eq!(registry.find("snow").unwrap(), snow::SCENE);
+        let error = registry.find("moon").unwrap_err().to_string();
+        assert_eq!(
+            error,
+            "unknown scene 'moon'; the scenes are solar, crane, snow, probe"
+        );
+        for info in registry.scenes() {
+            assert!(!info.title.is_empty());
+        }
     }
 }

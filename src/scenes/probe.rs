@@ -2,15 +2,21 @@
 
 use bevy::prelude::*;
 
-use super::{Scene, formula_camera};
+use super::{Scene, SceneAppExt, formula_camera};
 use crate::{
     lighting::SurfaceCoefficients,
     material::{LightMarker, PhongLight, PhongMaterial},
 };
 
+/// The probe scene's state (`--scene probe`).
+pub const SCENE: Scene = Scene::new("probe");
+/// Its title in the help overlay.
+pub const TITLE: &str = "Probe: one sphere, one light";
+
 /// A UV sphere this fine has interpolated normals within a fraction of a degree of the true
 /// sphere's, which the render-parity tests rely on.
 pub const PROBE_SPHERE_SECTORS: u32 = 128;
+/// The probe sphere's stacks (see [`PROBE_SPHERE_SECTORS`]).
 pub const PROBE_SPHERE_STACKS: u32 = 64;
 
 /// Everything the probe scene is made of; `phong-lab render --scene probe` fills it from its
@@ -21,9 +27,13 @@ pub struct ProbeSettings {
     pub camera_position: Vec3,
     /// Vertical field of view, degrees.
     pub fov_degrees: f32,
+    /// Where the light is.
     pub light_position: Vec3,
+    /// The light.
     pub light: PhongLight,
+    /// The sphere's material.
     pub surface: SurfaceCoefficients,
+    /// Whether a marker shows the light (off for renders compared with the formula).
     pub show_marker: bool,
     /// The UV sphere's sectors and stacks.
     pub sphere: UVec2,
@@ -73,9 +83,12 @@ impl ProbeSettings {
     }
 }
 
-pub(super) fn plugin(app: &mut App) {
-    app.init_resource::<ProbeSettings>()
-        .add_systems(OnEnter(Scene::Probe), spawn_probe);
+/// Registers the scene; it has no keys of its own and no `--state` fields beyond the common
+/// ones.
+pub fn plugin(app: &mut App) {
+    app.add_scene(SCENE, TITLE)
+        .init_resource::<ProbeSettings>()
+        .add_systems(OnEnter(SCENE), spawn_probe);
 }
 
 fn spawn_probe(
@@ -84,7 +97,7 @@ fn spawn_probe(
     mut materials: ResMut<Assets<PhongMaterial>>,
     mut commands: Commands,
 ) {
-    let scope = DespawnOnExit(Scene::Probe);
+    let scope = DespawnOnExit(SCENE);
     commands.spawn((
         Name::new("probe camera"),
         formula_camera(),

@@ -1,25 +1,13 @@
 //! The scene's state as JSON (`phong-lab render --state FILE.json`): what the keys changed,
 //! for scripts and tests to check.
 
-use bevy::{platform::collections::HashMap, prelude::*};
+use bevy::prelude::*;
 use serde_json::{Value, json};
 
-use super::Scene;
+use super::{Scene, SceneRegistry};
 use crate::material::PhongLight;
 
-/// A scene's own part of the report.
-pub type SceneReport = fn(&mut World) -> serde_json::Map<String, Value>;
-
-/// Each scene's report, registered by the scene's plugin.
-#[derive(Resource, Default)]
-pub struct SceneReports(HashMap<Scene, SceneReport>);
-
-impl SceneReports {
-    pub fn register(&mut self, scene: Scene, report: SceneReport) {
-        self.0.insert(scene, report);
-    }
-}
-
+/// A vector as a JSON array `[x, y, z]`.
 pub fn vec3_json(v: Vec3) -> Value {
     json!([v.x, v.y, v.z])
 }
@@ -62,9 +50,17 @@ pub fn scene_report(world: &mut World, frame: u32) -> Value {
         });
     report.insert("camera".into(), camera.unwrap_or(Value::Null));
 
-    let scene_report = world.resource::<SceneReports>().0.get(&scene).copied();
+    let scene_report = world
+        .get_resource::<SceneRegistry>()
+        .and_then(|registry| registry.get(scene))
+        .and_then(|info| info.report);
     if let Some(scene_report) = scene_report {
         report.extend(scene_report(world));
     }
     Value::Object(report)
+}
+
+/// A motion as `--state` writes it: `"+"`, `"-"` or `null` when still.
+pub fn motion_json(motion: Option<super::light_controls::Sign>) -> Value {
+    motion.map_or(Value::Null, |sign| json!(sign.symbol()))
 }

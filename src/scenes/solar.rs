@@ -11,52 +11,83 @@ use bevy::{camera::ScalingMode, prelude::*, transform::TransformSystems};
 use serde_json::{Value, json};
 
 use super::{
-    Scene, formula_camera,
-    light_rig::{LightRig, RevolutionAxis, Sign},
-    report::{SceneReports, vec3_json},
+    Scene, SceneAppExt, formula_camera,
+    light_controls::{LightKeys, LightRig, RevolutionCentre, Sign, light_keys, light_status},
+    report::vec3_json,
     status::StatusLines,
 };
 use crate::{
     AppSet,
-    input::keymap::{Binding, KeyName, Triggered, add_keymap},
+    input::{
+        keymap::{Binding, Triggered},
+        keys::KeyName,
+    },
     lighting::SurfaceCoefficients,
     material::{LightMarker, PhongLight, PhongMaterial},
 };
 
+/// The solar scene's state (`--scene solar`).
+pub const SCENE: Scene = Scene::new("solar");
+/// Its title in the help overlay.
+pub const TITLE: &str = "Sun, planets and moons (labs 15 + 20)";
+/// Its light keys: `c`, `r`, `s` (its `m` is lab 15's wireframe).
+pub const LIGHT_KEYS: LightKeys = LightKeys {
+    revolve: "light revolves about the sun's y axis + / − (again: stop)",
+    stop: "stop the light's revolution",
+    on_off: false,
+};
+
 /// Lab 15's step for one key press (or auto-repeat): degrees for rotations, units for moves.
 pub const ROTATION_STEP_DEG: f32 = 5.0;
+/// How far a move key moves everything per press.
 pub const MOVE_STEP: f32 = 0.5;
 
+/// The sun's radius (at the root's origin).
 pub const SUN_RADIUS: f32 = 1.2;
+/// The planets' orbit radius.
 pub const PLANET_ORBIT_RADIUS: f32 = 5.0;
+/// A planet's radius.
 pub const PLANET_RADIUS: f32 = 0.45;
+/// A moon's orbit radius about its planet.
 pub const MOON_ORBIT_RADIUS: f32 = 1.1;
+/// A moon's radius.
 pub const MOON_RADIUS: f32 = 0.2;
 /// Revolutions while animating, degrees per second.
 pub const PLANET_DEG_PER_S: f32 = 30.0;
+/// A moon's revolution, degrees per second.
 pub const MOON_DEG_PER_S: f32 = 120.0;
 
+/// Where the camera starts, looking at the sun.
 pub const CAMERA_START: Vec3 = Vec3::new(0.0, 4.0, 16.0);
 /// In front of the scene, between it and the camera.
 pub const LIGHT_START: Vec3 = Vec3::new(2.0, 2.5, 8.0);
+/// The light's intensity.
 pub const LIGHT_INTENSITY: f32 = 8.0;
 /// The orthographic view's height, in world units: the whole system fits.
 pub const ORTHOGRAPHIC_HEIGHT: f32 = 14.0;
 
+/// What the solar scene's own keys do (the light keys are [`LIGHT_KEYS`]).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum SolarAction {
-    CycleColor(Sign),
-    RevolveLight(Sign),
-    StopLight,
+    /// `p`: orthographic projection.
     Orthographic,
+    /// `P`: perspective projection.
     Perspective,
+    /// `m`: solid models.
     Solid,
+    /// `M`: wireframe models.
     Wireframe,
+    /// `y` / `Y`: everything about the sun's y axis.
     RotateAll(Sign),
+    /// `z` / `Z`: planets, moons and orbits about z.
     RotateOrbits(Sign),
+    /// `+` / `-`: everything along z.
     MoveZ(Sign),
+    /// Up / down arrows: everything along y.
     MoveY(Sign),
+    /// Left / right arrows: everything along x.
     MoveX(Sign),
+    /// `Space`: the planets and moons revolve / stand still.
     ToggleAnimation,
 }
 
@@ -64,30 +95,9 @@ use KeyName::Char;
 use Sign::{Minus, Plus};
 use SolarAction as A;
 
-/// The solar scene's keys (labs 15 + 20), as `labs.md` §7 gives them.
+/// The solar scene's own keys (labs 15 + 20), as `labs.md` §7 gives them; the light keys
+/// come before them.
 pub const SOLAR_KEYS: &[Binding<SolarAction>] = &[
-    Binding::repeats(
-        Char('c'),
-        A::CycleColor(Plus),
-        "light colour: next / previous",
-    ),
-    Binding::repeats(
-        Char('C'),
-        A::CycleColor(Minus),
-        "light colour: next / previous",
-    ),
-    Binding::once(
-        Char('r'),
-        A::RevolveLight(Plus),
-        "light revolves about the sun's y axis + / − (again: stop)",
-    ),
-    Binding::once(
-        Char('R'),
-        A::RevolveLight(Minus),
-        "light revolves about the sun's y axis + / − (again: stop)",
-    ),
-    Binding::once(Char('s'), A::StopLight, "stop the light's revolution"),
-    Binding::once(Char('S'), A::StopLight, "stop the light's revolution"),
     Binding::once(
         Char('p'),
         A::Orthographic,
@@ -155,7 +165,9 @@ pub const SOLAR_KEYS: &[Binding<SolarAction>] = &[
 pub struct SolarState {
     /// The planets and moons revolve (lab 20 starts with them still).
     pub animating: bool,
+    /// `m` / `M`: wireframe models.
     pub wireframe: bool,
+    /// `p` / `P`: orthographic projection.
     pub orthographic: bool,
 }
 
@@ -170,12 +182,14 @@ pub struct OrbitGroup;
 /// An orbit's plane; its pivot child turns about the plane's y axis.
 #[derive(Component)]
 pub struct OrbitPlane {
+    /// The orbit's radius.
     pub radius: f32,
 }
 
 /// Turns about its local y axis while animating, carrying the body at `radius` on its x axis.
 #[derive(Component)]
 pub struct Revolution {
+    /// Degrees per second.
     pub deg_per_s: f32,
 }
 
@@ -183,33 +197,33 @@ pub struct Revolution {
 #[derive(Component)]
 pub struct Body;
 
+/// The scene's camera.
 #[derive(Component)]
 pub struct SolarCamera;
 
-pub(super) fn plugin(app: &mut App) {
-    add_keymap(app, Scene::Solar, SOLAR_KEYS);
-    app.add_systems(OnEnter(Scene::Solar), spawn_solar_system)
+/// Registers the scene: its keys, its systems and its part of `--state`.
+pub fn plugin(app: &mut App) {
+    app.add_scene(SCENE, TITLE)
+        .add_scene_keys(SCENE, &light_keys(LIGHT_KEYS))
+        .add_scene_keys(SCENE, SOLAR_KEYS)
+        .add_scene_report(SCENE, report);
+    app.add_systems(OnEnter(SCENE), spawn_solar_system)
         .add_systems(
             Update,
             (
                 apply_actions.in_set(AppSet::Control),
                 revolve_bodies.in_set(AppSet::Simulation),
-                status
-                    .in_set(AppSet::Presentation)
-                    .after(super::status::light_status),
+                status.in_set(AppSet::Presentation).after(light_status),
             )
                 .chain()
-                .run_if(in_state(Scene::Solar)),
+                .run_if(in_state(SCENE)),
         )
         .add_systems(
             PostUpdate,
             draw_orbits
                 .after(TransformSystems::Propagate)
-                .run_if(in_state(Scene::Solar)),
+                .run_if(in_state(SCENE)),
         );
-    app.world_mut()
-        .resource_mut::<SceneReports>()
-        .register(Scene::Solar, report);
 }
 
 fn spawn_solar_system(
@@ -218,7 +232,7 @@ fn spawn_solar_system(
     mut commands: Commands,
 ) {
     commands.insert_resource(SolarState::default());
-    let scope = DespawnOnExit(Scene::Solar);
+    let scope = DespawnOnExit(SCENE);
     let sphere = |radius: f32| Sphere::new(radius).mesh().uv(48, 24);
     let mut material = |color: Vec3, shininess: f32| {
         materials.add(PhongMaterial::from(SurfaceCoefficients {
@@ -344,7 +358,7 @@ fn spawn_solar_system(
             intensity: LIGHT_INTENSITY,
             ..default()
         },
-        LightRig::new(RevolutionAxis::Entity(sun)),
+        LightRig::about_y(RevolutionCentre::Entity(sun)),
         LightMarker::default(),
         Transform::from_translation(LIGHT_START),
         scope,
@@ -355,7 +369,6 @@ fn spawn_solar_system(
 fn apply_actions(
     mut triggered: MessageReader<Triggered<SolarAction>>,
     mut state: ResMut<SolarState>,
-    mut lights: Query<(&mut PhongLight, &mut LightRig)>,
     mut root: Query<&mut Transform, (With<SolarRoot>, Without<OrbitGroup>)>,
     mut orbits: Query<&mut Transform, (With<OrbitGroup>, Without<SolarRoot>)>,
     mut camera: Query<&mut Projection, With<SolarCamera>>,
@@ -365,21 +378,6 @@ fn apply_actions(
     let step = ROTATION_STEP_DEG.to_radians();
     for Triggered(action) in triggered.read() {
         match *action {
-            A::CycleColor(sign) => {
-                for (mut light, mut rig) in &mut lights {
-                    rig.cycle_color(&mut light, sign);
-                }
-            }
-            A::RevolveLight(sign) => {
-                for (_, mut rig) in &mut lights {
-                    rig.toggle_revolution(sign);
-                }
-            }
-            A::StopLight => {
-                for (_, mut rig) in &mut lights {
-                    rig.revolving = None;
-                }
-            }
             A::Orthographic | A::Perspective => {
                 state.orthographic = *action == A::Orthographic;
                 for mut projection in &mut camera {

@@ -17,12 +17,12 @@ use crate::{
     headless::{FRAME_TIME, HeadlessApp, KeyStroke},
     input::script::parse_script,
     material::{LightMarkerMaterial, MarkerEntity},
-    scenes::light_rig::{LIGHT_PALETTE, LIGHT_REVOLUTION_DEG_PER_S},
+    scenes::light_controls::{LIGHT_PALETTE, LIGHT_REVOLUTION_DEG_PER_S},
 };
 
 fn solar() -> HeadlessApp {
     let mut app = HeadlessApp::simulation(|app| {
-        app.add_plugins(PhongLabPlugin).insert_state(Scene::Solar);
+        app.add_plugins(PhongLabPlugin).insert_state(SCENE);
     });
     app.step_frames(2);
     app

@@ -12,7 +12,7 @@ use bevy_egui::{EguiContexts, egui, input::EguiWantsInput};
 use crate::{
     lab::inspector::{InspectRay, Inspection},
     lighting::SpecularModel,
-    material::{Shading, ShadingMode},
+    material::{LightingSettings, ShadingMode},
 };
 
 /// A left click on the scene (not on the overlay) inspects the point under the cursor.
@@ -92,7 +92,7 @@ pub(super) fn draw_vectors(inspection: Res<Inspection>, mut gizmos: Gizmos) {
 pub(super) fn inspector_window(
     mut contexts: EguiContexts,
     inspection: Res<Inspection>,
-    shading: Res<Shading>,
+    settings: Res<LightingSettings>,
 ) -> Result {
     let Some(point) = &inspection.0 else {
         return Ok(());
@@ -140,10 +140,10 @@ pub(super) fn inspector_window(
                     _ => row("GPU pixel", "reading…".into()),
                 }
             });
-            if shading.0 != ShadingMode::Phong {
+            if settings.shading != ShadingMode::Phong {
                 ui.label(format!(
                     "The inspector evaluates the formula at this pixel (Phong shading); in {} mode the GPU does not, so they differ.",
-                    shading.0.name()
+                    settings.shading.name()
                 ));
             }
         });

@@ -9,15 +9,17 @@ mod screenshot;
 use bevy::prelude::*;
 use bevy_egui::{
     EguiContexts, EguiGlobalSettings, EguiPlugin, EguiPrimaryContextPass, PrimaryEguiContext, egui,
+    input::EguiWantsInput,
 };
 
 use crate::{
+    AppSet,
     input::{
         GLOBAL_KEYS, GlobalAction, HelpVisible,
-        keymap::{Held, SceneKeymaps, Triggered, help_lines},
+        keymap::{Held, KeyboardTaken, Triggered, help_lines},
     },
     material::shader_guard::ShaderStatus,
-    scenes::{Scene, status::StatusLines},
+    scenes::{Scene, SceneRegistry, status::StatusLines},
 };
 
 /// The egui overlay; only the windowed app adds it (headless renders show the scene alone).
@@ -28,7 +30,10 @@ pub fn plugin(app: &mut App) {
         .init_resource::<screenshot::LastScreenshot>()
         .add_systems(
             Update,
-            (ui_keys, inspector::click_to_inspect).in_set(crate::AppSet::Control),
+            (
+                keyboard_to_text_fields.before(AppSet::Input),
+                (ui_keys, inspector::click_to_inspect).in_set(AppSet::Control),
+            ),
         )
         .add_systems(PostUpdate, inspector::draw_vectors)
         .add_systems(
@@ -45,6 +50,14 @@ pub fn plugin(app: &mut App) {
     app.world_mut()
         .resource_mut::<EguiGlobalSettings>()
         .auto_create_primary_context = false;
+}
+
+/// While a text field of the interface has focus, the keymaps leave the keys to it.
+fn keyboard_to_text_fields(egui: Option<Res<EguiWantsInput>>, mut taken: ResMut<KeyboardTaken>) {
+    let wants = egui.is_some_and(|egui| egui.wants_keyboard_input());
+    if taken.0 != wants {
+        taken.0 = wants;
+    }
 }
 
 fn attach_overlay_to_scene_camera(add: On<Add, Camera3d>, mut commands: Commands) {
@@ -102,19 +115,21 @@ fn help_overlay(
     mut contexts: EguiContexts,
     visible: Res<HelpVisible>,
     scene: Res<State<Scene>>,
-    keymaps: Res<SceneKeymaps>,
+    registry: Res<SceneRegistry>,
     status: Res<StatusLines>,
 ) -> Result {
     if !visible.0 {
         return Ok(());
     }
     let ctx = contexts.ctx_mut()?;
-    egui::Window::new(format!("{} — keys", scene.get().title()))
+    let info = registry.get(*scene.get());
+    let title = info.map_or(scene.get().name(), |info| info.title);
+    egui::Window::new(format!("{title} — keys"))
         .anchor(egui::Align2::LEFT_TOP, [8.0, 8.0])
         .resizable(false)
         .collapsible(true)
         .show(ctx, |ui| {
-            let lines = keymaps.0.get(scene.get()).cloned().unwrap_or_default();
+            let lines = info.map(|info| info.help.clone()).unwrap_or_default();
             egui::Grid::new("keys").striped(true).show(ui, |ui| {
                 for line in lines.iter().chain(help_lines(GLOBAL_KEYS).iter()) {
                     ui.monospace(&line.key);

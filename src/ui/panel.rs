@@ -10,7 +10,7 @@ use crate::{
         inspector::Inspection,
     },
     lighting::{Attenuation, LightingOptions, SpecularModel},
-    material::{Lighting, PhongLight, PhongMaterial, Shading, ShadingMode},
+    material::{LightingSettings, PhongLight, PhongMaterial, ShadingMode},
 };
 
 /// Whether the panel is open, and whether edits go to the selected object or to all.
@@ -28,8 +28,7 @@ pub(super) fn control_panel(
     objects: Query<(Entity, Option<&Name>, &MeshMaterial3d<PhongMaterial>)>,
     materials: Res<Assets<PhongMaterial>>,
     lights: Query<&PhongLight>,
-    shading: Res<Shading>,
-    lighting: Res<Lighting>,
+    settings: Res<LightingSettings>,
     screenshot: Res<super::screenshot::LastScreenshot>,
     mut edits: MessageWriter<Edit>,
 ) -> Result {
@@ -172,17 +171,17 @@ pub(super) fn control_panel(
 
             ui.separator();
             ui.heading("Formula");
-            let mut mode = shading.0;
+            let mut mode = settings.shading;
             ui.horizontal(|ui| {
                 ui.label("shading");
                 for m in ShadingMode::ALL {
                     ui.radio_value(&mut mode, m, m.name());
                 }
             });
-            if mode != shading.0 {
+            if mode != settings.shading {
                 edits.write(Edit::Shading(mode));
             }
-            let mut options: LightingOptions = lighting.0;
+            let mut options: LightingOptions = settings.options;
             ui.horizontal(|ui| {
                 ui.checkbox(&mut options.ambient, "ambient");
                 ui.checkbox(&mut options.diffuse, "diffuse");
@@ -201,10 +200,10 @@ pub(super) fn control_panel(
                     "Blinn-Phong (N·H)",
                 );
             });
-            if options != lighting.0 {
+            if options != settings.options {
                 edits.write(Edit::Options(options));
             }
-            ui.monospace(formula_text(material, light, &lighting.0));
+            ui.monospace(formula_text(material, light, &settings.options));
             if ui.button("Reset").clicked() {
                 edits.write(Edit::Reset);
             }

@@ -1,0 +1,77 @@
+//! The smallest scene of one's own: a Phong-lit cube, a light, and one key (`g`) that starts
+//! and stops the cube spinning. It joins the built-in scenes: `Tab` cycles to it, `F1` lists
+//! its key, the lighting lab (`F2`, `F3`, a click) works on it.
+//!
+//!     cargo run --release --example my_scene
+
+use bevy::prelude::*;
+use phong_lab::{
+    AppSet,
+    app::window_app,
+    input::{keymap::Binding, keymap::Triggered, keys::KeyName},
+    material::{LightMarker, LightingSettings, PhongLight, PhongMaterial},
+    scenes::{Scene, SceneAppExt, formula_camera},
+};
+
+const MY_SCENE: Scene = Scene::new("my_scene");
+
+#[derive(Clone, Copy)]
+struct Spin;
+
+const MY_KEYS: &[Binding<Spin>] = &[Binding::once(KeyName::Char('g'), Spin, "spin / stop")];
+
+#[derive(Component)]
+struct Cube {
+    spinning: bool,
+}
+
+fn main() {
+    let mut app = window_app(LightingSettings::default());
+    app.add_plugins(my_scene).insert_state(MY_SCENE).run();
+}
+
+fn my_scene(app: &mut App) {
+    app.add_scene(MY_SCENE, "My scene: a cube that spins")
+        .add_scene_keys(MY_SCENE, MY_KEYS)
+        .add_systems(OnEnter(MY_SCENE), spawn)
+        .add_systems(
+            Update,
+            spin.in_set(AppSet::Simulation).run_if(in_state(MY_SCENE)),
+        );
+}
+
+fn spawn(
+    mut commands: Commands,
+    mut meshes: ResMut<Assets<Mesh>>,
+    mut materials: ResMut<Assets<PhongMaterial>>,
+) {
+    let scope = DespawnOnExit(MY_SCENE);
+    commands.spawn((
+        formula_camera(),
+        Transform::from_xyz(0.0, 2.0, 6.0).looking_at(Vec3::ZERO, Vec3::Y),
+        scope.clone(),
+    ));
+    commands.spawn((
+        Cube { spinning: false },
+        Mesh3d(meshes.add(Cuboid::new(1.5, 1.5, 1.5))),
+        MeshMaterial3d(materials.add(PhongMaterial::with_color(Vec3::new(0.3, 0.6, 1.0)))),
+        scope.clone(),
+    ));
+    let light = PhongLight::default().with_intensity(4.0);
+    let place = Transform::from_xyz(2.0, 2.5, 3.0);
+    commands.spawn((light, LightMarker::default(), place, scope));
+}
+
+fn spin(
+    time: Res<Time>,
+    mut keys: MessageReader<Triggered<Spin>>,
+    mut cubes: Query<(&mut Cube, &mut Transform)>,
+) {
+    let pressed = keys.read().count() % 2 == 1;
+    for (mut cube, mut transform) in &mut cubes {
+        cube.spinning ^= pressed;
+        if cube.spinning {
+            transform.rotate_y(time.delta_secs());
+        }
+    }
+}

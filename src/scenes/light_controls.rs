@@ -1,0 +1,296 @@
+//! The light controls the labs share, defined once: `c`/`C` cycle the light's colour through a
+//! palette, `r`/`R` make it revolve about an axis (the same key again stops it), `s`/`S` stop
+//! it, and `m`/`M` switch it on and off. A scene puts a [`LightRig`] on its light and adds
+//! [`light_keys`] to its keymaps; the rest happens here.
+
+use bevy::prelude::*;
+use serde::Serialize;
+
+use super::status::StatusLines;
+use crate::{
+    AppSet,
+    input::{
+        keymap::{Binding, Triggered},
+        keys::KeyName,
+    },
+    material::PhongLight,
+};
+
+/// The light colours `c` / `C` cycle through (lab 20 asks for at least three besides white).
+pub const LIGHT_PALETTE: [(&str, Vec3); 4] = [
+    ("white", Vec3::new(1.0, 1.0, 1.0)),
+    ("yellow", Vec3::new(1.0, 1.0, 0.0)),
+    ("cyan", Vec3::new(0.0, 1.0, 1.0)),
+    ("magenta", Vec3::new(1.0, 0.0, 1.0)),
+];
+
+/// How fast a revolving light goes round, degrees per second.
+pub const LIGHT_REVOLUTION_DEG_PER_S: f32 = 45.0;
+
+/// Which way something turns or moves: `+` (lower-case key) or `−` (Shift).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Sign {
+    /// The positive direction (a positive angle by the right-hand rule).
+    Plus,
+    /// The negative direction.
+    Minus,
+}
+
+impl Sign {
+    /// +1 or −1.
+    pub fn value(self) -> f32 {
+        match self {
+            Sign::Plus => 1.0,
+            Sign::Minus => -1.0,
+        }
+    }
+
+    /// `"+"` or `"-"`, as `--state` writes a motion.
+    pub fn symbol(self) -> &'static str {
+        match self {
+            Sign::Plus => "+",
+            Sign::Minus => "-",
+        }
+    }
+
+    /// `Some(sign)` becomes `None` when the same sign comes again, `Some(sign)` otherwise: a
+    /// key that starts a motion stops it when pressed again.
+    pub fn toggle(motion: &mut Option<Sign>, sign: Sign) {
+        *motion = if *motion == Some(sign) {
+            None
+        } else {
+            Some(sign)
+        };
+    }
+}
+
+/// The point a revolving light's axis goes through: a fixed point, or an entity's current
+/// world position (the sun, which the keys move).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum RevolutionCentre {
+    /// A fixed world position.
+    Point(Vec3),
+    /// Wherever this entity is.
+    Entity(Entity),
+}
+
+/// Put on a [`PhongLight`] entity that the light keys control.
+#[derive(Component, Clone, Debug, PartialEq)]
+pub struct LightRig {
+    /// `Some` while the light revolves.
+    pub revolving: Option<Sign>,
+    /// The axis goes through this point...
+    pub centre: RevolutionCentre,
+    /// ...in this direction (unit length): `Vec3::Y` for an orbit about a vertical axis.
+    pub axis: Vec3,
+}
+
+impl LightRig {
+    /// A still light that revolves about the vertical axis through `centre`.
+    pub fn about_y(centre: RevolutionCentre) -> Self {
+        Self::about(centre, Vec3::Y)
+    }
+
+    /// A still light that revolves about `axis` through `centre`.
+    pub fn about(centre: RevolutionCentre, axis: Vec3) -> Self {
+        Self {
+            revolving: None,
+            centre,
+            axis: axis.normalize(),
+        }
+    }
+}
+
+/// The palette colour's name, or `"custom"` for a colour not in the palette (one the control
+/// panel set).
+pub fn palette_name(color: Vec3) -> &'static str {
+    LIGHT_PALETTE
+        .iter()
+        .find(|(_, c)| c.distance(color) < 1e-4)
+        .map_or("custom", |(name, _)| name)
+}
+
+/// `c` / `C`: the palette colour after (or before) the palette colour nearest to `color`. For
+/// a palette colour that is simply the next one; for a custom colour the nearest palette
+/// colour is where the cycle goes on from.
+pub fn next_palette_color(color: Vec3, sign: Sign) -> Vec3 {
+    let n = LIGHT_PALETTE.len();
+    let nearest = (0..n)
+        .min_by(|&a, &b| {
+            let da = LIGHT_PALETTE[a].1.distance_squared(color);
+            let db = LIGHT_PALETTE[b].1.distance_squared(color);
+            da.total_cmp(&db)
+        })
+        .unwrap_or(0);
+    let index = match sign {
+        Sign::Plus => (nearest + 1) % n,
+        Sign::Minus => (nearest + n - 1) % n,
+    };
+    LIGHT_PALETTE[index].1
+}
+
+/// What the shared light keys do.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum LightAction {
+    /// The next / previous palette colour.
+    CycleColor(Sign),
+    /// Start revolving that way; the same key again stops.
+    Revolve(Sign),
+    /// Stop revolving.
+    StopRevolution,
+    /// On ↔ off (off leaves the ambient term).
+    ToggleOn,
+}
+
+/// What a scene's light keys say in its help overlay, and whether it has `m`/`M`.
+#[derive(Clone, Copy, Debug)]
+pub struct LightKeys {
+    /// `r` / `R`, e.g. "light revolves about the sun's y axis + / − (again: stop)".
+    pub revolve: &'static str,
+    /// `s` / `S`, e.g. "stop the light's revolution".
+    pub stop: &'static str,
+    /// Whether `m` / `M` switch the light on and off (the solar scene uses `m` for wireframe).
+    pub on_off: bool,
+}
+
+/// The shared light keys as a keymap, for [`SceneAppExt::add_scene_keys`](super::SceneAppExt::add_scene_keys).
+pub fn light_keys(keys: LightKeys) -> Vec<Binding<LightAction>> {
+    use KeyName::Char;
+    use LightAction as A;
+    let color = "light colour: next / previous";
+    let mut table = vec![
+        Binding::repeats(Char('c'), A::CycleColor(Sign::Plus), color),
+        Binding::repeats(Char('C'), A::CycleColor(Sign::Minus), color),
+        Binding::once(Char('r'), A::Revolve(Sign::Plus), keys.revolve),
+        Binding::once(Char('R'), A::Revolve(Sign::Minus), keys.revolve),
+        Binding::once(Char('s'), A::StopRevolution, keys.stop),
+        Binding::once(Char('S'), A::StopRevolution, keys.stop),
+    ];
+    if keys.on_off {
+        let on_off = "light on / off (ambient only when off)";
+        table.push(Binding::once(Char('m'), A::ToggleOn, on_off));
+        table.push(Binding::once(Char('M'), A::ToggleOn, on_off));
+    }
+    table
+}
+
+pub(super) fn plugin(app: &mut App) {
+    app.add_message::<Triggered<LightAction>>().add_systems(
+        Update,
+        (
+            apply_light_actions.in_set(AppSet::Control),
+            revolve_lights.in_set(AppSet::Simulation),
+            light_status.in_set(AppSet::Presentation),
+        ),
+    );
+}
+
+fn apply_light_actions(
+    mut triggered: MessageReader<Triggered<LightAction>>,
+    mut lights: Query<(&mut PhongLight, &mut LightRig)>,
+) {
+    for Triggered(action) in triggered.read() {
+        for (mut light, mut rig) in &mut lights {
+            match *action {
+                LightAction::CycleColor(sign) => {
+                    light.color = next_palette_color(light.color, sign);
+                }
+                LightAction::Revolve(sign) => Sign::toggle(&mut rig.revolving, sign),
+                LightAction::StopRevolution => rig.revolving = None,
+                LightAction::ToggleOn => light.on = !light.on,
+            }
+        }
+    }
+}
+
+/// Turns revolving lights about their axis: the distance to the axis and the position along
+/// it stay as they are.
+fn revolve_lights(
+    time: Res<Time>,
+    mut lights: Query<(&LightRig, &mut Transform), With<PhongLight>>,
+    anchors: Query<&GlobalTransform>,
+) {
+    for (rig, mut transform) in &mut lights {
+        let Some(sign) = rig.revolving else {
+            continue;
+        };
+        let centre = match rig.centre {
+            RevolutionCentre::Point(point) => point,
+            RevolutionCentre::Entity(entity) => match anchors.get(entity) {
+                Ok(anchor) => anchor.translation(),
+                Err(_) => continue,
+            },
+        };
+        let angle = sign.value() * LIGHT_REVOLUTION_DEG_PER_S.to_radians() * time.delta_secs();
+        transform.rotate_around(centre, Quat::from_axis_angle(rig.axis, angle));
+    }
+}
+
+/// Starts each frame's status lines with the light's; a scene adds its own lines in
+/// [`AppSet::Presentation`], `.after(light_status)`.
+pub fn light_status(
+    mut status: ResMut<StatusLines>,
+    lights: Query<(&PhongLight, Option<&LightRig>)>,
+) {
+    status.0.clear();
+    for (light, rig) in &lights {
+        let c = light.color;
+        status.push(
+            "light colour",
+            format!("{} ({:.2}, {:.2}, {:.2})", palette_name(c), c.x, c.y, c.z),
+        );
+        status.push("light", if light.on { "on" } else { "off (ambient only)" });
+        if let Some(rig) = rig {
+            let revolving = match rig.revolving {
+                Some(Sign::Plus) => "revolving +",
+                Some(Sign::Minus) => "revolving −",
+                None => "still",
+            };
+            status.push("light motion", revolving);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_palette_cycles_both_ways() {
+        let mut color = LIGHT_PALETTE[0].1;
+        let mut names = Vec::new();
+        for _ in 0..4 {
+            color = next_palette_color(color, Sign::Plus);
+            names.push(palette_name(color));
+        }
+        assert_eq!(names, ["yellow", "cyan", "magenta", "white"]);
+        assert_eq!(
+            palette_name(next_palette_color(Vec3::ONE, Sign::Minus)),
+            "magenta"
+        );
+    }
+
+    #[test]
+    fn a_custom_colour_is_named_custom_and_goes_on_from_the_nearest() {
+        // Nearest to an orange-ish yellow is yellow: next is cyan, previous is white.
+        let orange = Vec3::new(1.0, 0.8, 0.1);
+        assert_eq!(palette_name(orange), "custom");
+        assert_eq!(palette_name(next_palette_color(orange, Sign::Plus)), "cyan");
+        assert_eq!(
+            palette_name(next_palette_color(orange, Sign::Minus)),
+            "white"
+        );
+    }
+
+    #[test]
+    fn toggling_a_motion_starts_reverses_and_stops() {
+        let mut motion = None;
+        Sign::toggle(&mut motion, Sign::Plus);
+        assert_eq!(motion, Some(Sign::Plus));
+        Sign::toggle(&mut motion, Sign::Minus);
+        assert_eq!(motion, Some(Sign::Minus));
+        Sign::toggle(&mut motion, Sign::Minus);
+        assert_eq!(motion, None);
+    }
+}

@@ -1,0 +1,572 @@
+//! Lab 22, the snow scene (`labs.md` §6): a centre sphere with three smaller spheres revolving
+//! about it, a floor, 100 snowflakes falling and re-entering at the top, and a light that
+//! circles the scene about the z axis, over and under it like a sun through a day.
+//!
+//! It is registered through the same public API a scene of one's own uses
+//! ([`SceneAppExt`]), with the shared light keys and a keymap of its own.
+
+use bevy::prelude::*;
+use serde_json::{Value, json};
+
+use super::{
+    Scene, SceneAppExt, formula_camera,
+    light_controls::{LightKeys, LightRig, RevolutionCentre, Sign, light_keys, light_status},
+    report::{motion_json, vec3_json},
+    status::StatusLines,
+};
+use crate::{
+    AppSet,
+    input::{
+        keymap::{Binding, Triggered},
+        keys::KeyName,
+    },
+    lighting::SurfaceCoefficients,
+    material::{LightMarker, PhongLight, PhongMaterial},
+    seeded::SeededRandom,
+};
+
+/// The snow scene's state (`--scene snow`).
+pub const SCENE: Scene = Scene::new("snow");
+/// Its title in the help overlay.
+pub const TITLE: &str = "Snow (lab 22)";
+/// Its light keys: `c`, `r`, `s` and `m`.
+pub const LIGHT_KEYS: LightKeys = LightKeys {
+    revolve: "light revolves about the z axis + / − (again: stop)",
+    stop: "stop the light's revolution",
+    on_off: true,
+};
+
+/// The centre sphere's radius (at the origin).
+pub const CENTRE_RADIUS: f32 = 1.0;
+
+/// One of the spheres that revolve about the centre.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct OrbiterSpec {
+    /// Its name in `--state`.
+    pub name: &'static str,
+    /// Its radius.
+    pub radius: f32,
+    /// The radius of its circle about the y axis, in the plane y = 0.
+    pub orbit_radius: f32,
+    /// Degrees per second, + by the right-hand rule.
+    pub deg_per_s: f32,
+    /// Where on its circle it starts, degrees from +x.
+    pub start_deg: f32,
+    /// Its colour.
+    pub color: Vec3,
+}
+
+/// The three spheres: red, green and blue, a third of a turn apart at the start.
+pub const ORBITERS: [OrbiterSpec; 3] = [
+    OrbiterSpec {
+        name: "red",
+        radius: 0.5,
+        orbit_radius: 2.5,
+        deg_per_s: 50.0,
+        start_deg: 0.0,
+        color: Vec3::new(1.0, 0.15, 0.1),
+    },
+    OrbiterSpec {
+        name: "green",
+        radius: 0.35,
+        orbit_radius: 3.5,
+        deg_per_s: 40.0,
+        start_deg: 120.0,
+        color: Vec3::new(0.15, 0.9, 0.2),
+    },
+    OrbiterSpec {
+        name: "blue",
+        radius: 0.25,
+        orbit_radius: 4.5,
+        deg_per_s: 30.0,
+        start_deg: 240.0,
+        color: Vec3::new(0.2, 0.35, 1.0),
+    },
+];
+
+/// The floor's top face is the plane y = `FLOOR_Y`, `FLOOR_HALF_SIZE` each way.
+pub const FLOOR_Y: f32 = -2.0;
+/// Half the floor's width (it is 12 × 12).
+pub const FLOOR_HALF_SIZE: f32 = 6.0;
+/// The floor slab's thickness, below its top face.
+pub const FLOOR_THICKNESS: f32 = 0.2;
+/// The floor's surface: light grey.
+pub const FLOOR: SurfaceCoefficients = SurfaceCoefficients {
+    color: Vec3::new(0.8, 0.8, 0.8),
+    ka: 0.3,
+    kd: 1.0,
+    ks: 0.2,
+    shininess: 16.0,
+};
+
+/// How many flakes fall.
+pub const FLAKE_COUNT: usize = 100;
+/// The seed the flakes are placed from.
+pub const FLAKE_SEED: u64 = 22;
+/// Flakes are spheres of a radius in this range...
+pub const FLAKE_RADIUS: (f32, f32) = (0.06, 0.1);
+/// ...each falling at its own constant speed in this range (units per second)...
+pub const FLAKE_SPEED: (f32, f32) = (0.5, 3.0);
+/// ...placed with x and z in this range...
+pub const FLAKE_SPREAD: f32 = 5.0;
+/// ...and re-entering at this height when they reach the floor.
+pub const SNOW_TOP: f32 = 5.0;
+/// The flakes' shared mesh: a unit UV sphere of this many sectors and stacks.
+pub const FLAKE_MESH: (u32, u32) = (16, 8);
+/// Every flake's surface: 0.9 grey.
+pub const FLAKE: SurfaceCoefficients = SurfaceCoefficients {
+    color: Vec3::new(0.9, 0.9, 0.9),
+    ka: 0.3,
+    kd: 1.0,
+    ks: 0.3,
+    shininess: 16.0,
+};
+
+/// The light's circle about the z axis through the origin: its radius at the start...
+pub const LIGHT_ORBIT_RADIUS: f32 = 7.0;
+/// ...kept within this range by `n` / `f`...
+pub const LIGHT_ORBIT_RADIUS_RANGE: (f32, f32) = (2.0, 15.0);
+/// ...which change it by this much.
+pub const LIGHT_RADIUS_STEP: f32 = 0.5;
+/// Where on its circle the light starts, degrees from +x: the upper left.
+pub const LIGHT_START_DEG: f32 = 150.0;
+/// The light's intensity at the start...
+pub const LIGHT_INTENSITY: f32 = 7.0;
+/// ...kept within this range by `+` / `-`, which change it by 1.
+pub const LIGHT_INTENSITY_RANGE: (f32, f32) = (0.0, 20.0);
+
+/// The camera looks at the origin from here.
+pub const CAMERA_START: Vec3 = Vec3::new(0.0, 3.0, 14.0);
+/// The camera's orbit about the y axis, degrees per second.
+pub const CAMERA_ORBIT_DEG_PER_S: f32 = 30.0;
+
+/// What the snow scene's own keys do (the light keys are [`LIGHT_KEYS`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum SnowAction {
+    /// `n` / `f`: the light's circle smaller / larger.
+    LightRadius(Sign),
+    /// `+` / `-`: the light's intensity up / down.
+    LightIntensity(Sign),
+    /// `Space`: the snow falls / stops.
+    ToggleSnow,
+    /// `a` / `A`: the camera orbits the y axis (again: stop).
+    CameraOrbit(Sign),
+    /// `Backspace`: everything back to the start.
+    Reset,
+}
+
+use KeyName::Char;
+use Sign::{Minus, Plus};
+use SnowAction as A;
+
+/// The snow scene's own keys (`labs.md` §6); the light keys come before them.
+pub const SNOW_KEYS: &[Binding<SnowAction>] = &[
+    Binding::repeats(
+        Char('n'),
+        A::LightRadius(Minus),
+        "light nearer / farther (its circle's radius − / + 0.5, 2…15)",
+    ),
+    Binding::repeats(
+        Char('f'),
+        A::LightRadius(Plus),
+        "light nearer / farther (its circle's radius − / + 0.5, 2…15)",
+    ),
+    Binding::repeats(
+        Char('+'),
+        A::LightIntensity(Plus),
+        "light intensity + / − 1 (0…20)",
+    ),
+    Binding::repeats(
+        Char('-'),
+        A::LightIntensity(Minus),
+        "light intensity + / − 1 (0…20)",
+    ),
+    Binding::once(KeyName::Space, A::ToggleSnow, "the snow falls / stops"),
+    Binding::once(
+        Char('a'),
+        A::CameraOrbit(Plus),
+        "camera orbits the y axis + / − (again: stop)",
+    ),
+    Binding::once(
+        Char('A'),
+        A::CameraOrbit(Minus),
+        "camera orbits the y axis + / − (again: stop)",
+    ),
+    Binding::once(
+        KeyName::Backspace,
+        A::Reset,
+        "everything back to the start (light, snow, orbits, camera)",
+    ),
+];
+
+/// The state the keys change that is not in a transform.
+#[derive(Resource, Debug, Clone, PartialEq)]
+pub struct SnowState {
+    /// The snow falls (from the start).
+    pub falling: bool,
+    /// `Some` while the camera orbits.
+    pub camera_orbit: Option<Sign>,
+}
+
+impl Default for SnowState {
+    fn default() -> Self {
+        Self {
+            falling: true,
+            camera_orbit: None,
+        }
+    }
+}
+
+/// A body listed in `--state` as `{ name, position }`: the centre and the three spheres.
+#[derive(Component)]
+pub struct SnowBody;
+
+/// The pivot at the origin that carries one orbiting sphere round the y axis.
+#[derive(Component, Clone, Copy)]
+pub struct OrbitPivot(pub OrbiterSpec);
+
+/// A snowflake: it falls at `speed` and starts (and restarts on `Backspace`) at `start`.
+#[derive(Component, Clone, Copy, Debug, PartialEq)]
+pub struct Flake {
+    /// Units per second.
+    pub speed: f32,
+    /// Where it was placed.
+    pub start: Vec3,
+}
+
+/// The scene's camera.
+#[derive(Component)]
+pub struct SnowCamera;
+
+/// The floor.
+#[derive(Component)]
+pub struct SnowFloor;
+
+/// The flakes as the seed places them: centre, radius and speed.
+pub fn flake_layout() -> Vec<(Vec3, f32, f32)> {
+    let mut random = SeededRandom::new(FLAKE_SEED);
+    (0..FLAKE_COUNT)
+        .map(|_| {
+            let x = random.range(-FLAKE_SPREAD, FLAKE_SPREAD);
+            let z = random.range(-FLAKE_SPREAD, FLAKE_SPREAD);
+            let y = random.range(FLOOR_Y, SNOW_TOP);
+            let radius = random.range(FLAKE_RADIUS.0, FLAKE_RADIUS.1);
+            let speed = random.range(FLAKE_SPEED.0, FLAKE_SPEED.1);
+            (Vec3::new(x, y, z), radius, speed)
+        })
+        .collect()
+}
+
+/// The light's start: on its circle about z, at `LIGHT_START_DEG`.
+pub fn light_start_position() -> Vec3 {
+    let angle = LIGHT_START_DEG.to_radians();
+    Vec3::new(angle.cos(), angle.sin(), 0.0) * LIGHT_ORBIT_RADIUS
+}
+
+/// The camera's start transform.
+pub fn camera_start() -> Transform {
+    Transform::from_translation(CAMERA_START).looking_at(Vec3::ZERO, Vec3::Y)
+}
+
+fn start_light() -> PhongLight {
+    PhongLight {
+        intensity: LIGHT_INTENSITY,
+        ..default()
+    }
+}
+
+fn start_light_rig() -> LightRig {
+    LightRig::about(RevolutionCentre::Point(Vec3::ZERO), Vec3::Z)
+}
+
+fn orbiter_start(spec: &OrbiterSpec) -> Transform {
+    Transform::from_rotation(Quat::from_rotation_y(spec.start_deg.to_radians()))
+}
+
+/// The light's circle about the z axis: (radius, angle from +x in degrees, 0…360).
+pub fn light_orbit(position: Vec3) -> (f32, f32) {
+    let radius = position.truncate().length();
+    let angle = position.y.atan2(position.x).to_degrees().rem_euclid(360.0);
+    (radius, angle)
+}
+
+/// Registers the scene: its keys, its systems and its part of `--state`.
+pub fn plugin(app: &mut App) {
+    app.add_scene(SCENE, TITLE)
+        .add_scene_keys(SCENE, &light_keys(LIGHT_KEYS))
+        .add_scene_keys(SCENE, SNOW_KEYS)
+        .add_scene_report(SCENE, report);
+    app.add_systems(OnEnter(SCENE), spawn_snow_scene)
+        .add_systems(
+            Update,
+            (
+                apply_actions.in_set(AppSet::Control),
+                (revolve_orbiters, fall, orbit_camera).in_set(AppSet::Simulation),
+                status.in_set(AppSet::Presentation).after(light_status),
+            )
+                .run_if(in_state(SCENE)),
+        );
+}
+
+fn spawn_snow_scene(
+    mut meshes: ResMut<Assets<Mesh>>,
+    mut materials: ResMut<Assets<PhongMaterial>>,
+    mut commands: Commands,
+) {
+    commands.insert_resource(SnowState::default());
+    let scope = DespawnOnExit(SCENE);
+    commands.spawn((
+        Name::new("snow camera"),
+        SnowCamera,
+        formula_camera(),
+        Projection::Perspective(PerspectiveProjection::default()),
+        camera_start(),
+        scope.clone(),
+    ));
+    let sphere = |radius: f32| Sphere::new(radius).mesh().uv(48, 24);
+    commands.spawn((
+        Name::new("centre"),
+        SnowBody,
+        Mesh3d(meshes.add(sphere(CENTRE_RADIUS))),
+        MeshMaterial3d(materials.add(PhongMaterial::from(SurfaceCoefficients {
+            color: Vec3::new(0.95, 0.85, 0.6),
+            ks: 0.6,
+            shininess: 32.0,
+            ..default()
+        }))),
+        Transform::IDENTITY,
+        scope.clone(),
+    ));
+    for spec in ORBITERS {
+        let pivot = commands
+            .spawn((
+                OrbitPivot(spec),
+                orbiter_start(&spec),
+                Visibility::default(),
+                scope.clone(),
+            ))
+            .id();
+        commands.spawn((
+            Name::new(spec.name),
+            SnowBody,
+            Mesh3d(meshes.add(sphere(spec.radius))),
+            MeshMaterial3d(materials.add(PhongMaterial::from(SurfaceCoefficients {
+                color: spec.color,
+                ks: 0.6,
+                shininess: 64.0,
+                ..default()
+            }))),
+            Transform::from_xyz(spec.orbit_radius, 0.0, 0.0),
+            ChildOf(pivot),
+        ));
+    }
+    commands.spawn((
+        Name::new("floor"),
+        SnowFloor,
+        Mesh3d(meshes.add(Cuboid::new(
+            2.0 * FLOOR_HALF_SIZE,
+            FLOOR_THICKNESS,
+            2.0 * FLOOR_HALF_SIZE,
+        ))),
+        MeshMaterial3d(materials.add(PhongMaterial::from(FLOOR))),
+        Transform::from_xyz(0.0, FLOOR_Y - FLOOR_THICKNESS / 2.0, 0.0),
+        scope.clone(),
+    ));
+    // One unit-sphere mesh and one material for every flake; each flake's scale is its radius.
+    let flake_mesh = meshes.add(Sphere::new(1.0).mesh().uv(FLAKE_MESH.0, FLAKE_MESH.1));
+    let flake_material = materials.add(PhongMaterial::from(FLAKE));
+    for (index, (start, radius, speed)) in flake_layout().into_iter().enumerate() {
+        commands.spawn((
+            Name::new(format!("flake {index}")),
+            Flake { speed, start },
+            Mesh3d(flake_mesh.clone()),
+            MeshMaterial3d(flake_material.clone()),
+            Transform::from_translation(start).with_scale(Vec3::splat(radius)),
+            scope.clone(),
+        ));
+    }
+    commands.spawn((
+        Name::new("light"),
+        start_light(),
+        start_light_rig(),
+        LightMarker::default(),
+        Transform::from_translation(light_start_position()),
+        scope,
+    ));
+}
+
+#[allow(clippy::type_complexity)]
+fn apply_actions(
+    mut triggered: MessageReader<Triggered<SnowAction>>,
+    mut state: ResMut<SnowState>,
+    mut lights: Query<(&mut PhongLight, &mut LightRig, &mut Transform)>,
+    mut pivots: Query<(&OrbitPivot, &mut Transform), Without<PhongLight>>,
+    mut flakes: Query<(&Flake, &mut Transform), (Without<PhongLight>, Without<OrbitPivot>)>,
+    mut camera: Query<
+        &mut Transform,
+        (
+            With<SnowCamera>,
+            Without<PhongLight>,
+            Without<OrbitPivot>,
+            Without<Flake>,
+        ),
+    >,
+) {
+    for Triggered(action) in triggered.read() {
+        match *action {
+            A::LightRadius(sign) => {
+                for (_, _, mut transform) in &mut lights {
+                    let (radius, _) = light_orbit(transform.translation);
+                    let (low, high) = LIGHT_ORBIT_RADIUS_RANGE;
+                    let wanted = (radius + sign.value() * LIGHT_RADIUS_STEP).clamp(low, high);
+                    // Along the line from the z axis: the angle and z stay as they are.
+                    let direction = transform.translation.truncate().normalize_or(Vec2::X);
+                    let z = transform.translation.z;
+                    transform.translation = (direction * wanted).extend(z);
+                }
+            }
+            A::LightIntensity(sign) => {
+                for (mut light, _, _) in &mut lights {
+                    let (low, high) = LIGHT_INTENSITY_RANGE;
+                    light.intensity = (light.intensity + sign.value()).clamp(low, high);
+                }
+            }
+            A::ToggleSnow => state.falling = !state.falling,
+            A::CameraOrbit(sign) => Sign::toggle(&mut state.camera_orbit, sign),
+            A::Reset => {
+                *state = SnowState::default();
+                for (mut light, mut rig, mut transform) in &mut lights {
+                    *light = start_light();
+                    *rig = start_light_rig();
+                    *transform = Transform::from_translation(light_start_position());
+                }
+                for (pivot, mut transform) in &mut pivots {
+                    *transform = orbiter_start(&pivot.0);
+                }
+                for (flake, mut transform) in &mut flakes {
+                    transform.translation = flake.start;
+                }
+                for mut transform in &mut camera {
+                    *transform = camera_start();
+                }
+            }
+        }
+    }
+}
+
+fn revolve_orbiters(time: Res<Time>, mut pivots: Query<(&OrbitPivot, &mut Transform)>) {
+    for (pivot, mut transform) in &mut pivots {
+        transform.rotate_local_y(pivot.0.deg_per_s.to_radians() * time.delta_secs());
+    }
+}
+
+/// Each flake falls at its own speed; one that reaches the floor re-enters at the top.
+fn fall(time: Res<Time>, state: Res<SnowState>, mut flakes: Query<(&Flake, &mut Transform)>) {
+    if !state.falling {
+        return;
+    }
+    for (flake, mut transform) in &mut flakes {
+        transform.translation.y -= flake.speed * time.delta_secs();
+        if transform.translation.y <= FLOOR_Y {
+            transform.translation.y = SNOW_TOP;
+        }
+    }
+}
+
+fn orbit_camera(
+    time: Res<Time>,
+    state: Res<SnowState>,
+    mut camera: Query<&mut Transform, With<SnowCamera>>,
+) {
+    let Some(sign) = state.camera_orbit else {
+        return;
+    };
+    let angle = sign.value() * CAMERA_ORBIT_DEG_PER_S.to_radians() * time.delta_secs();
+    for mut transform in &mut camera {
+        transform.rotate_around(Vec3::ZERO, Quat::from_rotation_y(angle));
+    }
+}
+
+fn status(
+    state: Res<SnowState>,
+    lights: Query<(&PhongLight, &Transform)>,
+    mut lines: ResMut<StatusLines>,
+) {
+    for (light, transform) in &lights {
+        let (radius, angle) = light_orbit(transform.translation);
+        lines.push("light orbit", format!("radius {radius:.1}, at {angle:.0}°"));
+        lines.push("light intensity", format!("{:.0}", light.intensity));
+    }
+    lines.push("snow", if state.falling { "falling" } else { "still" });
+    lines.push(
+        "camera orbit",
+        match state.camera_orbit {
+            Some(Sign::Plus) => "+",
+            Some(Sign::Minus) => "−",
+            None => "still",
+        },
+    );
+}
+
+/// The scene's part of `--state`: `bodies`, `snow` { `count`, `falling`, `lowest_y`,
+/// `highest_y` } and `light_orbit` { `radius`, `angle_deg`, `revolving` }.
+fn report(world: &mut World) -> serde_json::Map<String, Value> {
+    let state = world.resource::<SnowState>().clone();
+    let mut bodies: Vec<(String, Vec3)> = world
+        .query_filtered::<(&Name, &GlobalTransform), With<SnowBody>>()
+        .iter(world)
+        .map(|(name, transform)| (name.to_string(), transform.translation()))
+        .collect();
+    // The centre first, then the spheres from the inside out.
+    let order = |name: &str| {
+        std::iter::once("centre")
+            .chain(ORBITERS.iter().map(|spec| spec.name))
+            .position(|n| n == name)
+    };
+    bodies.sort_by_key(|(name, _)| order(name));
+    let heights: Vec<f32> = world
+        .query_filtered::<&Transform, With<Flake>>()
+        .iter(world)
+        .map(|transform| transform.translation.y)
+        .collect();
+    let light = world
+        .query::<(&LightRig, &Transform)>()
+        .iter(world)
+        .next()
+        .map(|(rig, transform)| (rig.revolving, light_orbit(transform.translation)));
+    let mut map = serde_json::Map::new();
+    map.insert(
+        "bodies".into(),
+        Value::Array(
+            bodies
+                .into_iter()
+                .map(|(name, position)| json!({ "name": name, "position": vec3_json(position) }))
+                .collect(),
+        ),
+    );
+    map.insert(
+        "snow".into(),
+        json!({
+            "count": heights.len(),
+            "falling": state.falling,
+            "lowest_y": heights.iter().copied().reduce(f32::min),
+            "highest_y": heights.iter().copied().reduce(f32::max),
+        }),
+    );
+    map.insert(
+        "light_orbit".into(),
+        match light {
+            Some((revolving, (radius, angle))) => json!({
+                "radius": radius,
+                "angle_deg": angle,
+                "revolving": motion_json(revolving),
+            }),
+            None => Value::Null,
+        },
+    );
+    map
+}
+
+#[cfg(test)]
+#[path = "snow_tests.rs"]
+mod tests;
