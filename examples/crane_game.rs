@@ -36,11 +36,12 @@ fn main() {
         .run();
 }
 
-/// The round: the score and the time left.
+/// The round: the score and the time left, which runs from the player's first move.
 #[derive(Resource, Debug, Clone, PartialEq)]
 struct Round {
     score: u32,
     seconds_left: f32,
+    started: bool,
 }
 
 impl Default for Round {
@@ -48,6 +49,7 @@ impl Default for Round {
         Self {
             score: 0,
             seconds_left: ROUND_SECONDS,
+            started: false,
         }
     }
 }
@@ -145,17 +147,19 @@ fn reset_round(mut round: ResMut<Round>) {
     *round = Round::default();
 }
 
-/// `Backspace` resets the crane (the scene does that) and starts a new round.
+/// The crane's first move starts the clock; `Backspace` resets the crane (the scene does
+/// that) and starts a new round.
 fn restart(
     mut keys: MessageReader<Triggered<CraneAction>>,
     mut round: ResMut<Round>,
     mut targets: Query<(&mut Target, &mut Transform, &MeshMaterial3d<PhongMaterial>)>,
     mut materials: ResMut<Assets<PhongMaterial>>,
 ) {
-    if !keys
-        .read()
-        .any(|Triggered(action)| *action == CraneAction::Reset)
-    {
+    let actions: Vec<CraneAction> = keys.read().map(|Triggered(action)| *action).collect();
+    if actions.iter().any(|action| *action != CraneAction::Reset) {
+        round.started = true;
+    }
+    if !actions.contains(&CraneAction::Reset) {
         return;
     }
     *round = Round::default();
@@ -224,7 +228,7 @@ fn tip_over(time: Res<Time>, mut targets: Query<(&mut Target, &mut Transform)>) 
 }
 
 fn tick(time: Res<Time>, mut round: ResMut<Round>) {
-    if !round.over() {
+    if round.started && !round.over() {
         round.seconds_left = (round.seconds_left - time.delta_secs()).max(0.0);
     }
 }
@@ -240,6 +244,8 @@ fn show_scoreboard(mut contexts: EguiContexts, round: Res<Round>) -> Result {
                 ui.label("all knocked over! Backspace plays again");
             } else if round.over() {
                 ui.label("time's up: Backspace plays again");
+            } else if !round.started {
+                ui.label("b / B drive the crane into the targets: the clock starts with it");
             } else {
                 ui.label("b / B drive the crane into the targets");
             }
@@ -282,7 +288,11 @@ mod tests {
         let mut app = game();
         app.step_frames(60);
         assert_eq!(standing(&mut app), TARGETS, "nothing falls by itself");
-        assert_eq!(app.world().resource::<Round>().score, 0);
+        assert_eq!(
+            *app.world().resource::<Round>(),
+            Round::default(),
+            "the clock waits"
+        );
     }
 
     #[test]
@@ -329,7 +339,7 @@ mod tests {
         );
         assert_eq!(standing(&mut app), TARGETS - score as usize);
         play(&mut app, "Backspace");
-        assert_eq!(app.world().resource::<Round>().score, 0);
+        assert_eq!(*app.world().resource::<Round>(), Round::default());
         assert_eq!(standing(&mut app), TARGETS);
         let world = app.world_mut();
         for (target, transform) in world.query::<(&Target, &Transform)>().iter(world) {
