@@ -58,7 +58,7 @@ fn spawn(
         scope.clone(),
     ));
     let light = PhongLight::default().with_intensity(4.0);
-    let place = Transform::from_xyz(2.0, 2.5, 3.0);
+    let place = Transform::from_xyz(1.5, 2.0, 3.0);
     commands.spawn((light, LightMarker::default(), place, scope));
 }
 
