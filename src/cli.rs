@@ -226,10 +226,13 @@ pub struct RenderArgs {
     /// The scene to render.
     #[arg(long, value_name = "NAME", default_value_t = crate::scenes::probe::SCENE.name().to_string())]
     pub scene: String,
+    /// The image's width in pixels, 1..=8192.
     #[arg(long, value_name = "W", value_parser = parse_size)]
     pub width: u32,
+    /// The image's height in pixels, 1..=8192.
     #[arg(long, value_name = "H", value_parser = parse_size)]
     pub height: u32,
+    /// Where to write the PNG (its folder must exist).
     #[arg(long, value_name = "FILE.png")]
     pub out: PathBuf,
     /// Keys to press first (the names are filled in by `command()`).

@@ -4,23 +4,11 @@
 use bevy::prelude::*;
 
 use super::*;
-use crate::{
-    PhongLabPlugin,
-    headless::{FRAME_TIME, HeadlessApp},
-    input::script::parse_script,
-    scenes::report::scene_report,
-};
+use crate::headless::{FRAME_TIME, HeadlessApp};
+use crate::scenes::test_support::{keys, scene_app, snapshot, the_light as light};
 
 fn crane() -> HeadlessApp {
-    let mut app = HeadlessApp::simulation(|app| {
-        app.add_plugins(PhongLabPlugin).insert_state(SCENE);
-    });
-    app.step_frames(2);
-    app
-}
-
-fn keys(app: &mut HeadlessApp, script: &str) {
-    app.run_script(&parse_script(script).unwrap());
+    scene_app(SCENE)
 }
 
 fn transform_of<C: Component>(app: &mut HeadlessApp) -> Transform {
@@ -29,15 +17,6 @@ fn transform_of<C: Component>(app: &mut HeadlessApp) -> Transform {
         .query_filtered::<&Transform, With<C>>()
         .single(world)
         .unwrap()
-}
-
-fn light(app: &mut HeadlessApp) -> (PhongLight, LightRig, Vec3) {
-    let world = app.world_mut();
-    let (light, rig, t) = world
-        .query::<(&PhongLight, &LightRig, &Transform)>()
-        .single(world)
-        .unwrap();
-    (light.clone(), rig.clone(), t.translation)
 }
 
 fn motion(app: &HeadlessApp) -> CraneMotion {
@@ -62,13 +41,6 @@ fn arm_rotations(app: &mut HeadlessApp) -> Vec<(f32, f32)> {
         .collect();
     arms.sort_by(|a, b| b.0.total_cmp(&a.0));
     arms
-}
-
-/// The whole scene's state as `--state` reports it, frame number left out.
-fn snapshot(app: &mut HeadlessApp) -> serde_json::Value {
-    let mut report = scene_report(app.world_mut(), 0);
-    report.as_object_mut().unwrap().remove("frame");
-    report
 }
 
 fn seconds(frames: f32) -> f32 {

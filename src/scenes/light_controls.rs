@@ -284,6 +284,43 @@ mod tests {
     }
 
     #[test]
+    fn after_a_panel_colour_edit_the_status_says_custom_and_c_goes_on_from_the_nearest() {
+        use crate::{
+            PhongLabPlugin,
+            headless::{HeadlessApp, KeyStroke},
+            lab::edits::{Edit, LightField},
+            scenes::crane,
+        };
+        let mut app = HeadlessApp::simulation(|app| {
+            app.add_plugins(PhongLabPlugin).insert_state(crane::SCENE);
+        });
+        app.step_frames(2);
+        let status = |app: &HeadlessApp| {
+            let lines = &app.world().resource::<StatusLines>().0;
+            lines
+                .iter()
+                .find(|(label, _)| label == "light colour")
+                .unwrap()
+                .1
+                .clone()
+        };
+        assert!(status(&app).starts_with("white "), "{}", status(&app));
+        app.world_mut()
+            .write_message(Edit::Light(LightField::Color(Vec3::new(1.0, 0.8, 0.1))));
+        app.step();
+        assert!(
+            status(&app).starts_with("custom (1.00, 0.80, 0.10)"),
+            "{}",
+            status(&app)
+        );
+        app.tap(&KeyStroke::letter('c'));
+        let world = app.world_mut();
+        let color = world.query::<&PhongLight>().single(world).unwrap().color;
+        assert_eq!(color, LIGHT_PALETTE[2].1, "yellow is nearest: next is cyan");
+        assert!(status(&app).starts_with("cyan "), "{}", status(&app));
+    }
+
+    #[test]
     fn toggling_a_motion_starts_reverses_and_stops() {
         let mut motion = None;
         Sign::toggle(&mut motion, Sign::Plus);

@@ -13,6 +13,8 @@ pub mod report;
 pub mod snow;
 pub mod solar;
 pub mod status;
+#[cfg(test)]
+mod test_support;
 
 use bevy::{
     core_pipeline::tonemapping::{DebandDither, Tonemapping},

@@ -4,32 +4,19 @@
 use bevy::prelude::*;
 
 use super::*;
+use crate::scenes::test_support::{keys, scene_app, snapshot, the_light};
 use crate::{
-    PhongLabPlugin,
     headless::{FRAME_TIME, HeadlessApp},
-    input::script::parse_script,
-    scenes::{light_controls::LIGHT_REVOLUTION_DEG_PER_S, report::scene_report},
+    scenes::light_controls::LIGHT_REVOLUTION_DEG_PER_S,
 };
 
 fn snow() -> HeadlessApp {
-    let mut app = HeadlessApp::simulation(|app| {
-        app.add_plugins(PhongLabPlugin).insert_state(SCENE);
-    });
-    app.step_frames(2);
-    app
+    scene_app(SCENE)
 }
 
-fn keys(app: &mut HeadlessApp, script: &str) {
-    app.run_script(&parse_script(script).unwrap());
-}
-
+/// The light, its rig and its position.
 fn light(app: &mut HeadlessApp) -> (PhongLight, LightRig, Vec3) {
-    let world = app.world_mut();
-    let (light, rig, t) = world
-        .query::<(&PhongLight, &LightRig, &Transform)>()
-        .single(world)
-        .unwrap();
-    (light.clone(), rig.clone(), t.translation)
+    the_light(app)
 }
 
 fn state(app: &HeadlessApp) -> SnowState {
@@ -61,12 +48,6 @@ fn camera(app: &mut HeadlessApp) -> Transform {
         .query_filtered::<&Transform, With<SnowCamera>>()
         .single(world)
         .unwrap()
-}
-
-fn snapshot(app: &mut HeadlessApp) -> serde_json::Value {
-    let mut report = scene_report(app.world_mut(), 0);
-    report.as_object_mut().unwrap().remove("frame");
-    report
 }
 
 fn seconds(frames: f32) -> f32 {

@@ -12,24 +12,15 @@ use bevy::{
 };
 
 use super::*;
+use crate::scenes::test_support::{keys, scene_app, the_light as light};
 use crate::{
-    PhongLabPlugin,
     headless::{FRAME_TIME, HeadlessApp, KeyStroke},
-    input::script::parse_script,
     material::{LightMarkerMaterial, MarkerEntity},
     scenes::light_controls::{LIGHT_PALETTE, LIGHT_REVOLUTION_DEG_PER_S},
 };
 
 fn solar() -> HeadlessApp {
-    let mut app = HeadlessApp::simulation(|app| {
-        app.add_plugins(PhongLabPlugin).insert_state(SCENE);
-    });
-    app.step_frames(2);
-    app
-}
-
-fn keys(app: &mut HeadlessApp, script: &str) {
-    app.run_script(&parse_script(script).unwrap());
+    scene_app(SCENE)
 }
 
 fn body(app: &mut HeadlessApp, name: &str) -> Vec3 {
@@ -40,15 +31,6 @@ fn body(app: &mut HeadlessApp, name: &str) -> Vec3 {
         .find(|(n, _)| n.as_str() == name)
         .map(|(_, t)| t.translation())
         .unwrap_or_else(|| panic!("no body {name}"))
-}
-
-fn light(app: &mut HeadlessApp) -> (PhongLight, LightRig, Vec3) {
-    let world = app.world_mut();
-    let (light, rig, transform) = world
-        .query::<(&PhongLight, &LightRig, &GlobalTransform)>()
-        .single(world)
-        .unwrap();
-    (light.clone(), rig.clone(), transform.translation())
 }
 
 fn root(app: &mut HeadlessApp) -> Transform {

@@ -1,0 +1,40 @@
+//! What the scenes' tests share: a scene in a headless app that renders nothing, keys through
+//! the keyboard path, the light, and the scene's `--state`.
+
+use bevy::prelude::*;
+
+use super::{Scene, light_controls::LightRig, report::scene_report};
+use crate::{
+    PhongLabPlugin, headless::HeadlessApp, input::script::parse_script, material::PhongLight,
+};
+
+/// `scene` after its first two frames, with exact 1/60 s frames.
+pub fn scene_app(scene: Scene) -> HeadlessApp {
+    let mut app = HeadlessApp::simulation(|app| {
+        app.add_plugins(PhongLabPlugin).insert_state(scene);
+    });
+    app.step_frames(2);
+    app
+}
+
+/// Plays a key script.
+pub fn keys(app: &mut HeadlessApp, script: &str) {
+    app.run_script(&parse_script(script).unwrap());
+}
+
+/// The scene's one light, its rig and its world position.
+pub fn the_light(app: &mut HeadlessApp) -> (PhongLight, LightRig, Vec3) {
+    let world = app.world_mut();
+    let (light, rig, transform) = world
+        .query::<(&PhongLight, &LightRig, &GlobalTransform)>()
+        .single(world)
+        .unwrap();
+    (light.clone(), rig.clone(), transform.translation())
+}
+
+/// The whole scene's state as `--state` reports it, frame number left out.
+pub fn snapshot(app: &mut HeadlessApp) -> serde_json::Value {
+    let mut report = scene_report(app.world_mut(), 0);
+    report.as_object_mut().unwrap().remove("frame");
+    report
+}
