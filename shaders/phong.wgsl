@@ -7,7 +7,7 @@
     mesh_view_bindings::view,
     view_transformations::position_world_to_clip,
 }
-#import phong_lab::lighting::{PhongLights, SurfaceCoefficients, shade, for_target}
+#import phong_lab::lighting::{SurfaceCoefficients, shade, for_target}
 
 // Mirrors the `#[uniform(0)]` fields of `PhongMaterial`.
 struct PhongMaterial {
@@ -19,7 +19,7 @@ struct PhongMaterial {
 }
 
 @group(#{MATERIAL_BIND_GROUP}) @binding(0) var<uniform> material: PhongMaterial;
-@group(#{MATERIAL_BIND_GROUP}) @binding(1) var<storage, read> lights: PhongLights;
+// Binding 1, the light buffer, is declared by phong_lab::lighting.
 
 struct Vertex {
     @builtin(instance_index) instance_index: u32,
@@ -31,10 +31,12 @@ struct VertexOutput {
     @builtin(position) clip_position: vec4<f32>,
     @location(0) world_position: vec3<f32>,
     @location(1) world_normal: vec3<f32>,
+#ifdef SHADING_FLAT
     // The triangle's first (provoking) vertex, where flat shading evaluates the formula.
     @location(2) @interpolate(flat) flat_position: vec3<f32>,
+#endif
 #ifdef SHADING_GOURAUD
-    @location(3) vertex_color: vec3<f32>,
+    @location(2) vertex_color: vec3<f32>,
 #endif
 }
 
@@ -50,10 +52,12 @@ fn vertex(vertex: Vertex) -> VertexOutput {
     // normals perpendicular under non-uniform scale.
     out.world_normal =
         mesh_functions::mesh_normal_local_to_world(vertex.normal, vertex.instance_index);
+#ifdef SHADING_FLAT
     out.flat_position = world_position.xyz;
+#endif
 #ifdef SHADING_GOURAUD
     out.vertex_color = shade(
-        surface(), lights, out.world_position, out.world_normal, view_direction(out.world_position)
+        surface(), out.world_position, out.world_normal, view_direction(out.world_position)
     );
 #endif
     return out;
@@ -85,10 +89,10 @@ fn fragment(in: VertexOutput) -> @location(0) vec4<f32> {
     if dot(face, v) < 0.0 {
         face = -face;
     }
-    return for_target(shade(surface(), lights, in.flat_position, face, v));
+    return for_target(shade(surface(), in.flat_position, face, v));
 #else
     let color = shade(
-        surface(), lights, in.world_position, in.world_normal, view_direction(in.world_position)
+        surface(), in.world_position, in.world_normal, view_direction(in.world_position)
     );
     return for_target(color);
 #endif

@@ -28,6 +28,11 @@ struct PhongLights {
     lights: array<PhongLight, #{MAX_PHONG_LIGHTS}>,
 }
 
+// The one light buffer every material binds (`PHONG_LIGHTS_BUFFER`), at binding 1 of the
+// material's group. The formula reads it where it lies: a storage struct passed to a function
+// by value is copied per invocation, all MAX_PHONG_LIGHTS slots of it, for every pixel.
+@group(#{MATERIAL_BIND_GROUP}) @binding(1) var<storage, read> phong_lights: PhongLights;
+
 const AMBIENT_TERM: u32 = 1u;
 const DIFFUSE_TERM: u32 = 2u;
 const SPECULAR_TERM: u32 = 4u;
@@ -60,16 +65,18 @@ fn direction_or(v: vec3<f32>, fallback: vec3<f32>) -> vec3<f32> {
     return fallback;
 }
 
-// One light's contribution to I (before the object colour), with the switched-on terms.
+// Light `index`'s contribution to I (before the object colour), with the switched-on terms.
 fn light_intensity(
     surface: SurfaceCoefficients,
-    light: PhongLight,
+    index: u32,
     options: vec4<u32>,
     position: vec3<f32>,
     n: vec3<f32>,
     v: vec3<f32>,
 ) -> vec3<f32> {
-    let to_light = light.position.xyz - position;
+    let light_position = phong_lights.lights[index].position;
+    let light_color = phong_lights.lights[index].color;
+    let to_light = light_position.xyz - position;
     let distance = length(to_light);
     var l = n;
     if distance >= TOUCHING_DISTANCE {
@@ -81,13 +88,13 @@ fn light_intensity(
     if options.y == BLINN_PHONG {
         highlight = dot(n, direction_or(l + v, n));
     }
-    let k = light.attenuation.xyz;
+    let k = phong_lights.lights[index].attenuation.xyz;
     let denominator = k.x + k.y * distance + k.z * distance * distance;
     let attenuation = 1.0 / max(denominator, MIN_ATTENUATION_DENOMINATOR);
-    let lit = light.color.rgb * light.color.w * light.position.w * attenuation;
+    let lit = light_color.rgb * light_color.w * light_position.w * attenuation;
     var intensity = vec3(0.0);
     if (options.x & AMBIENT_TERM) != 0u {
-        intensity += surface.ka * light.ambient.rgb;
+        intensity += surface.ka * phong_lights.lights[index].ambient.rgb;
     }
     if (options.x & DIFFUSE_TERM) != 0u {
         intensity += lit * surface.kd * max(n_dot_l, 0.0);
@@ -98,19 +105,21 @@ fn light_intensity(
     return intensity;
 }
 
-// clamp(I ⊙ C, 0, 1) summed over every light. `normal` need not be unit length.
+// clamp(I ⊙ C, 0, 1) summed over every light of the light buffer. `normal` need not be unit
+// length.
 fn shade(
     surface: SurfaceCoefficients,
-    lights: PhongLights,
     position: vec3<f32>,
     normal: vec3<f32>,
     view_direction: vec3<f32>,
 ) -> vec3<f32> {
     let n = direction_or(normal, vec3(0.0, 0.0, 1.0));
     let v = direction_or(view_direction, n);
+    let options = phong_lights.options;
+    let count = min(phong_lights.count, #{MAX_PHONG_LIGHTS}u);
     var intensity = vec3(0.0);
-    for (var i = 0u; i < min(lights.count, #{MAX_PHONG_LIGHTS}u); i += 1u) {
-        intensity += light_intensity(surface, lights.lights[i], lights.options, position, n, v);
+    for (var i = 0u; i < count; i += 1u) {
+        intensity += light_intensity(surface, i, options, position, n, v);
     }
     return clamp(intensity * surface.color, vec3(0.0), vec3(1.0));
 }

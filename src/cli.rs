@@ -113,6 +113,16 @@ pub enum ShadingArg {
     Phong,
 }
 
+impl From<ShadingArg> for ShadingMode {
+    fn from(arg: ShadingArg) -> Self {
+        match arg {
+            ShadingArg::Flat => ShadingMode::Flat,
+            ShadingArg::Gouraud => ShadingMode::Gouraud,
+            ShadingArg::Phong => ShadingMode::Phong,
+        }
+    }
+}
+
 impl From<ShadingMode> for ShadingArg {
     fn from(mode: ShadingMode) -> Self {
         match mode {
@@ -175,11 +185,7 @@ impl LightingArgs {
     /// The settings these switches ask for.
     pub fn settings(&self) -> LightingSettings {
         LightingSettings {
-            shading: match self.shading {
-                ShadingArg::Flat => ShadingMode::Flat,
-                ShadingArg::Gouraud => ShadingMode::Gouraud,
-                ShadingArg::Phong => ShadingMode::Phong,
-            },
+            shading: self.shading.into(),
             options: LightingOptions {
                 ambient: self.terms.ambient,
                 diffuse: self.terms.diffuse,
@@ -219,6 +225,41 @@ fn parse_terms(s: &str) -> Result<Terms, String> {
 pub enum Command {
     /// Render one image headless (no window needed) and write it as PNG.
     Render(RenderArgs),
+    /// Time the frames of a stress scene (N spheres, K lights) headless; prints one JSON line.
+    Bench(BenchArgs),
+}
+
+#[derive(ValueEnum, Debug, Clone, Copy, PartialEq, Eq)]
+pub enum BenchMaterial {
+    /// The course's formula (PhongMaterial, PhongLight).
+    Phong,
+    /// Bevy's PBR (StandardMaterial, PointLight without shadows).
+    Standard,
+}
+
+#[derive(Args, Debug, Clone, PartialEq)]
+pub struct BenchArgs {
+    /// How many spheres (16×8 UV spheres sharing one mesh and one material), 1..=100000.
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..=100_000))]
+    pub bodies: u32,
+    /// Which material lights them.
+    #[arg(long, value_enum)]
+    pub material: BenchMaterial,
+    /// Where PhongMaterial evaluates the formula (StandardMaterial ignores it).
+    #[arg(long, value_enum, default_value_t = ShadingMode::default().into())]
+    pub shading: ShadingArg,
+    /// How many point lights, 1..=8.
+    #[arg(long, value_name = "K", default_value_t = 1, value_parser = clap::value_parser!(u32).range(1..=8))]
+    pub lights: u32,
+    /// The image's width in pixels, 1..=8192.
+    #[arg(long, value_name = "W", default_value_t = 512, value_parser = parse_size)]
+    pub width: u32,
+    /// The image's height in pixels, 1..=8192.
+    #[arg(long, value_name = "H", default_value_t = 512, value_parser = parse_size)]
+    pub height: u32,
+    /// How many frames to time (after the warm-up), 1..=10000.
+    #[arg(long, value_name = "F", default_value_t = 60, value_parser = clap::value_parser!(u32).range(1..=10_000))]
+    pub frames: u32,
 }
 
 #[derive(Args, Debug, Clone, PartialEq)]

@@ -43,6 +43,9 @@
 pub mod app;
 #[doc(hidden)]
 #[allow(missing_docs)]
+pub mod bench_command;
+#[doc(hidden)]
+#[allow(missing_docs)]
 pub mod cli;
 pub mod headless;
 pub mod input;

@@ -2,6 +2,7 @@ use std::process::ExitCode;
 
 use phong_lab::{
     app::window_app,
+    bench_command,
     cli::{self, Command},
     render_command,
     scenes::open_scene,
@@ -30,6 +31,16 @@ fn main() -> ExitCode {
             Err(error) => {
                 eprintln!("{error}");
                 ExitCode::from(error.exit_code())
+            }
+        },
+        Some(Command::Bench(args)) => match bench_command::run(&args) {
+            Ok(result) => {
+                println!("{}", result.json);
+                ExitCode::SUCCESS
+            }
+            Err(error) => {
+                eprintln!("{error}");
+                ExitCode::from(1)
             }
         },
         None => {

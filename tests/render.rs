@@ -1019,3 +1019,40 @@ fn snow_floor_and_flakes_match_the_formula_and_the_marker_shows_the_light_colour
         "marker at ({mx},{my})"
     );
 }
+
+/// `phong-lab bench` on a tiny case, for both materials: one line of JSON with every field.
+/// (No timing is asserted: that is what `benches/run.sh` measures.)
+#[test]
+fn the_bench_command_prints_one_json_line_with_every_field() {
+    for material in ["phong", "standard"] {
+        let output = Command::new(env!("CARGO_BIN_EXE_phong-lab"))
+            .args([
+                "bench", "--bodies", "4", "--frames", "3", "--width", "64", "--height", "64",
+            ])
+            .args(["--material", material])
+            .output()
+            .expect("the phong-lab binary runs");
+        assert!(
+            output.status.success(),
+            "bench {material}: {}",
+            String::from_utf8_lossy(&output.stderr)
+        );
+        let stdout = String::from_utf8(output.stdout).unwrap();
+        assert_eq!(stdout.lines().count(), 1, "{stdout}");
+        let line: serde_json::Value = serde_json::from_str(stdout.trim()).expect("JSON");
+        assert_eq!(line["material"], material);
+        assert_eq!(line["shading"], "phong");
+        assert_eq!(
+            (&line["bodies"], &line["lights"], &line["frames"]),
+            (&4.into(), &1.into(), &3.into())
+        );
+        assert_eq!((&line["width"], &line["height"]), (&64.into(), &64.into()));
+        assert!(!line["adapter"].as_str().unwrap().is_empty());
+        for field in ["first_frame_ms", "median_frame_ms", "p95_frame_ms"] {
+            let ms = line[field].as_f64().unwrap_or(-1.0);
+            assert!(ms > 0.0, "{field}: {ms}");
+        }
+        assert!(line["p95_frame_ms"].as_f64() >= line["median_frame_ms"].as_f64());
+        assert_eq!(line.as_object().unwrap().len(), 11, "{line}");
+    }
+}

@@ -288,6 +288,24 @@ impl HeadlessApp {
         }
     }
 
+    /// Waits until the GPU has finished every frame submitted so far (for timing a frame's
+    /// whole cost, GPU included).
+    pub fn wait_for_gpu(&mut self) -> Result<(), HeadlessError> {
+        readback::wait_for_gpu(&mut self.app)
+    }
+
+    /// The GPU adapter's name (e.g. "llvmpipe (LLVM 15.0.6, 256 bits)"), or "none".
+    pub fn adapter_name(&self) -> String {
+        self.app
+            .get_sub_app(bevy::render::RenderApp)
+            .and_then(|render| {
+                render
+                    .world()
+                    .get_resource::<bevy::render::renderer::RenderAdapterInfo>()
+            })
+            .map_or_else(|| "none".to_string(), |info| info.name.clone())
+    }
+
     /// The image the last frame rendered, as 8-bit RGBA (the bytes on screen).
     pub fn capture(&mut self) -> Result<image::RgbaImage, HeadlessError> {
         readback::read_target(&mut self.app, &self.target, self.size)

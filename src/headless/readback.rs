@@ -88,3 +88,18 @@ pub(super) fn read_target(
     image::RgbaImage::from_raw(size.x, size.y, pixels)
         .ok_or_else(|| HeadlessError::Readback("the copied image has the wrong size".into()))
 }
+
+pub(super) fn wait_for_gpu(app: &mut App) -> Result<(), HeadlessError> {
+    let Some(render_app) = app.get_sub_app(RenderApp) else {
+        return Ok(());
+    };
+    render_app
+        .world()
+        .resource::<RenderDevice>()
+        .poll(PollType::Wait {
+            submission_index: None,
+            timeout: None,
+        })
+        .map(|_| ())
+        .map_err(|e| HeadlessError::Readback(e.to_string()))
+}

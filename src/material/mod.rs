@@ -108,3 +108,64 @@ fn shader_defs(target_format: TextureFormat) -> Vec<ShaderDefVal> {
     }
     defs
 }
+
+#[cfg(test)]
+mod tests {
+    use bevy::{prelude::*, render::storage::ShaderBuffer};
+
+    use super::PhongMaterial;
+    use crate::{PhongLabPlugin, headless::HeadlessApp, scenes::SceneRegistry};
+
+    #[derive(Resource, Default)]
+    struct Changes {
+        materials: usize,
+        buffers: usize,
+    }
+
+    fn count_changes(
+        mut materials: MessageReader<AssetEvent<PhongMaterial>>,
+        mut buffers: MessageReader<AssetEvent<ShaderBuffer>>,
+        mut changes: ResMut<Changes>,
+    ) {
+        // Added, modified or removed: anything but the load notice of an unchanged asset.
+        changes.materials += materials
+            .read()
+            .filter(|e| !matches!(e, AssetEvent::LoadedWithDependencies { .. }))
+            .count();
+        changes.buffers += buffers
+            .read()
+            .filter(|e| !matches!(e, AssetEvent::LoadedWithDependencies { .. }))
+            .count();
+    }
+
+    /// Once a scene stands still, a frame touches no Phong material and not the light buffer:
+    /// nothing is re-prepared or re-uploaded while nothing changes.
+    #[test]
+    fn an_idle_frame_mutates_no_material_and_no_light_buffer() {
+        let names: Vec<&str> = {
+            let app = HeadlessApp::simulation(|app| {
+                app.add_plugins(PhongLabPlugin);
+            });
+            app.world().resource::<SceneRegistry>().names()
+        };
+        // The snow falls and the solar scene's light stands still; every scene starts idle as
+        // far as its materials and lights go.
+        for name in names {
+            let mut app = HeadlessApp::simulation(|app| {
+                app.add_plugins(PhongLabPlugin)
+                    .init_resource::<Changes>()
+                    .add_systems(Last, count_changes);
+                crate::scenes::open_scene(app, name).unwrap();
+            });
+            app.step_frames(5);
+            *app.world_mut().resource_mut::<Changes>() = Changes::default();
+            app.step_frames(30);
+            let changes = app.world().resource::<Changes>();
+            assert_eq!(
+                (changes.materials, changes.buffers),
+                (0, 0),
+                "{name}: (Phong material events, light buffer events) in 30 idle frames"
+            );
+        }
+    }
+}

@@ -1,0 +1,106 @@
+"""Writes BENCHMARKS.md and docs/bench.png from the JSON lines of `phong-lab bench`."""
+import datetime
+import json
+import os
+import platform
+import sys
+
+rows = [json.loads(line) for line in open(sys.argv[1]) if line.strip()]
+command = sys.argv[2] if len(sys.argv) > 2 else "benches/run.sh"
+
+
+def find(material, bodies, shading="phong", lights=1):
+    for row in rows:
+        if (row["material"], row["bodies"], row["lights"]) == (material, bodies, lights) and (
+            material == "standard" or row["shading"] == shading
+        ):
+            return row
+    return None
+
+
+def cpu():
+    try:
+        for line in open("/proc/cpuinfo"):
+            if line.startswith("model name"):
+                return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return platform.processor() or "unknown"
+
+
+adapter = rows[0]["adapter"] if rows else "unknown"
+size = f'{rows[0]["width"]}×{rows[0]["height"]}' if rows else "?"
+lines = [
+    "# Benchmarks",
+    "",
+    f"Stress scene: N UV spheres (16×8) sharing one mesh and one material in a square grid, "
+    f"K point lights in front, the same camera for both materials (no MSAA, no tone mapping), "
+    f"{size}, {rows[0]['frames'] if rows else '?'} timed frames after the warm-up, each frame "
+    f"waited for on the GPU. Median (p95) milliseconds per frame.",
+    "",
+    f"- machine: {cpu()}, {os.cpu_count()} cores; adapter: {adapter}",
+    f"- date: {datetime.date.today().isoformat()}",
+    f"- command: `{command}` (each row is `phong-lab bench --bodies N --material M ...`)",
+    "",
+    "## PhongMaterial against StandardMaterial, one light",
+    "",
+    "| bodies | PhongMaterial | StandardMaterial + PointLight | ratio |",
+    "| --- | --- | --- | --- |",
+]
+for bodies in (1, 100, 2500, 10000):
+    p, s = find("phong", bodies), find("standard", bodies)
+    if p and s:
+        lines.append(
+            f'| {bodies:,} | {p["median_frame_ms"]:.1f} ({p["p95_frame_ms"]:.1f}) | '
+            f'{s["median_frame_ms"]:.1f} ({s["p95_frame_ms"]:.1f}) | '
+            f'{p["median_frame_ms"] / s["median_frame_ms"]:.2f} |'
+        )
+lines += ["", "## Shading modes, 100 bodies", "", "| shading | PhongMaterial | ratio to Phong shading |", "| --- | --- | --- |"]
+phong100 = find("phong", 100)
+for shading in ("flat", "gouraud", "phong"):
+    r = find("phong", 100, shading)
+    if r and phong100:
+        lines.append(
+            f'| {shading} | {r["median_frame_ms"]:.1f} ({r["p95_frame_ms"]:.1f}) | '
+            f'{r["median_frame_ms"] / phong100["median_frame_ms"]:.2f} |'
+        )
+lines += [
+    "",
+    "## Lights, 100 bodies",
+    "",
+    "| lights | PhongMaterial | ratio to 1 light | StandardMaterial | Phong / Standard |",
+    "| --- | --- | --- | --- | --- |",
+]
+for lights in (1, 4, 8):
+    p, s = find("phong", 100, lights=lights), find("standard", 100, lights=lights)
+    if p and s and phong100:
+        lines.append(
+            f'| {lights} | {p["median_frame_ms"]:.1f} | {p["median_frame_ms"] / phong100["median_frame_ms"]:.2f} | '
+            f'{s["median_frame_ms"]:.1f} | {p["median_frame_ms"] / s["median_frame_ms"]:.2f} |'
+        )
+lines += ["", "![frame time against N, log-log](docs/bench.png)", ""]
+open("BENCHMARKS.md", "w").write("\n".join(lines))
+
+try:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+except ImportError:
+    print("matplotlib is missing: BENCHMARKS.md written, docs/bench.png not", file=sys.stderr)
+    sys.exit(0)
+fig, ax = plt.subplots(figsize=(6, 4), dpi=100)
+for material, label in (("phong", "PhongMaterial"), ("standard", "StandardMaterial + PointLight")):
+    points = [(b, find(material, b)) for b in (1, 100, 2500, 10000)]
+    points = [(b, r["median_frame_ms"]) for b, r in points if r]
+    ax.plot([b for b, _ in points], [t for _, t in points], marker="o", label=label)
+ax.set_xscale("log")
+ax.set_yscale("log")
+ax.set_xlabel("spheres (16×8 UV, one mesh, one material)")
+ax.set_ylabel("median frame time (ms)")
+ax.set_title(f"{size}, one light, {adapter}", fontsize=9)
+ax.grid(True, which="both", alpha=0.3)
+ax.legend()
+fig.tight_layout()
+fig.savefig("docs/bench.png")
+print("BENCHMARKS.md and docs/bench.png written", file=sys.stderr)

@@ -1,0 +1,219 @@
+//! `phong-lab bench`: a stress scene — N UV spheres (16×8) sharing one mesh and one material
+//! in a square grid, lit by K point lights — rendered headless with [`PhongMaterial`] or with
+//! Bevy's `StandardMaterial` and `PointLight`s, the same camera for both; prints one JSON line
+//! with the frame times. Each timed frame includes the GPU's work for it (the device is waited
+//! for after every frame); the frames that compile pipelines and a few more are not timed.
+
+use std::time::{Duration, Instant};
+
+use bevy::prelude::*;
+use serde_json::json;
+
+use crate::{
+    PhongLabPlugin,
+    cli::{BenchArgs, BenchMaterial},
+    headless::HeadlessApp,
+    material::{LightingSettings, PhongLight, PhongMaterial},
+    scenes::{Scene, SceneAppExt, formula_camera},
+};
+
+/// The stress scene's state; it is registered only in the bench's app.
+pub const SCENE: Scene = Scene::new("stress");
+
+/// Frames run after the first complete one and before the timed ones.
+pub const WARMUP_FRAMES: u32 = 5;
+
+/// Centre to centre, in sphere radii.
+const SPACING: f32 = 2.5;
+
+/// What the stress scene is made of.
+#[derive(Resource, Clone, Debug)]
+struct StressScene {
+    bodies: u32,
+    lights: u32,
+    material: BenchMaterial,
+}
+
+/// The bench's result, as the JSON line prints it.
+#[derive(Debug, Clone)]
+pub struct BenchResult {
+    /// `{"material", "shading", "bodies", …}`.
+    pub json: serde_json::Value,
+}
+
+/// The grid: `columns × rows` places, centred on the origin in the plane z = 0.
+fn grid(bodies: u32) -> (Vec<Vec3>, f32) {
+    let columns = (bodies as f32).sqrt().ceil().max(1.0) as u32;
+    let rows = bodies.div_ceil(columns);
+    let places = (0..bodies)
+        .map(|i| {
+            let (column, row) = (i % columns, i / columns);
+            Vec3::new(
+                (column as f32 - (columns - 1) as f32 / 2.0) * SPACING,
+                (row as f32 - (rows - 1) as f32 / 2.0) * SPACING,
+                0.0,
+            )
+        })
+        .collect();
+    let extent = columns.max(rows) as f32 * SPACING;
+    (places, extent)
+}
+
+fn spawn_stress(
+    stress: Res<StressScene>,
+    mut meshes: ResMut<Assets<Mesh>>,
+    mut phong: ResMut<Assets<PhongMaterial>>,
+    mut standard: ResMut<Assets<StandardMaterial>>,
+    mut commands: Commands,
+) {
+    let scope = DespawnOnExit(SCENE);
+    let (places, extent) = grid(stress.bodies);
+    // The whole grid in the 45° view, with a margin.
+    let distance = 1.05 * (extent / 2.0) / 22.5f32.to_radians().tan() + 1.0;
+    commands.spawn((
+        formula_camera(),
+        Transform::from_xyz(0.0, 0.0, distance).looking_at(Vec3::ZERO, Vec3::Y),
+        scope.clone(),
+    ));
+    let mesh = meshes.add(Sphere::new(1.0).mesh().uv(16, 8));
+    let color = Vec3::new(1.0, 0.5, 0.3);
+    match stress.material {
+        BenchMaterial::Phong => {
+            let material = phong.add(PhongMaterial::with_color(color));
+            commands.spawn_batch(places.into_iter().map(move |place| {
+                (
+                    Mesh3d(mesh.clone()),
+                    MeshMaterial3d(material.clone()),
+                    Transform::from_translation(place),
+                    DespawnOnExit(SCENE),
+                )
+            }));
+        }
+        BenchMaterial::Standard => {
+            let material = standard.add(StandardMaterial {
+                base_color: Color::srgb(color.x, color.y, color.z),
+                perceptual_roughness: 0.4,
+                ..default()
+            });
+            commands.spawn_batch(places.into_iter().map(move |place| {
+                (
+                    Mesh3d(mesh.clone()),
+                    MeshMaterial3d(material.clone()),
+                    Transform::from_translation(place),
+                    DespawnOnExit(SCENE),
+                )
+            }));
+        }
+    }
+    // The lights in front of the grid, on a circle (one light: in the middle).
+    for index in 0..stress.lights {
+        let angle = index as f32 / stress.lights as f32 * std::f32::consts::TAU;
+        let radius = if stress.lights == 1 {
+            0.0
+        } else {
+            extent / 4.0
+        };
+        let place = Vec3::new(radius * angle.cos(), radius * angle.sin(), 4.0);
+        let transform = Transform::from_translation(place);
+        match stress.material {
+            BenchMaterial::Phong => {
+                let light = PhongLight::default().with_intensity(distance / stress.lights as f32);
+                commands.spawn((light, transform, scope.clone()));
+            }
+            BenchMaterial::Standard => {
+                let light = PointLight {
+                    intensity: 1e5 * distance * distance / stress.lights as f32,
+                    range: 2.0 * (distance + extent),
+                    shadow_maps_enabled: false,
+                    ..default()
+                };
+                commands.spawn((light, transform, scope.clone()));
+            }
+        }
+    }
+}
+
+/// `phong-lab bench`: builds the stress scene, times its frames and returns the JSON line.
+pub fn run(args: &BenchArgs) -> Result<BenchResult, String> {
+    let stress = StressScene {
+        bodies: args.bodies,
+        lights: args.lights,
+        material: args.material,
+    };
+    let settings = LightingSettings {
+        shading: args.shading.into(),
+        ..default()
+    };
+    let start = Instant::now();
+    let mut harness = HeadlessApp::new(args.width, args.height, |app| {
+        app.add_plugins(PhongLabPlugin)
+            .insert_resource(settings)
+            .insert_resource(stress)
+            .add_scene(SCENE, "Stress: spheres in a grid")
+            .add_systems(OnEnter(SCENE), spawn_stress)
+            .insert_state(SCENE);
+    });
+    let failed = |e: crate::headless::HeadlessError| format!("error: {e}");
+    harness.run_until_ready().map_err(failed)?;
+    harness.wait_for_gpu().map_err(failed)?;
+    let first_frame = start.elapsed();
+    for _ in 0..WARMUP_FRAMES {
+        harness.step();
+        harness.wait_for_gpu().map_err(failed)?;
+    }
+    let mut times: Vec<Duration> = Vec::with_capacity(args.frames as usize);
+    for _ in 0..args.frames {
+        let frame = Instant::now();
+        harness.step();
+        harness.wait_for_gpu().map_err(failed)?;
+        times.push(frame.elapsed());
+    }
+    times.sort();
+    let ms = |d: Duration| d.as_secs_f64() * 1e3;
+    // Nearest rank: the smallest time at or above that fraction of the frames.
+    let rank = |fraction: f64| {
+        let index = ((fraction * times.len() as f64).ceil() as usize).clamp(1, times.len()) - 1;
+        ms(times[index])
+    };
+    let json = json!({
+        "material": match args.material {
+            BenchMaterial::Phong => "phong",
+            BenchMaterial::Standard => "standard",
+        },
+        "shading": settings.shading.name(),
+        "bodies": args.bodies,
+        "lights": args.lights,
+        "width": args.width,
+        "height": args.height,
+        "frames": args.frames,
+        "adapter": harness.adapter_name(),
+        "first_frame_ms": ms(first_frame),
+        "median_frame_ms": rank(0.5),
+        "p95_frame_ms": rank(0.95),
+    });
+    Ok(BenchResult { json })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::grid;
+
+    #[test]
+    fn the_grid_is_square_centred_and_holds_every_body() {
+        let (places, extent) = grid(10);
+        assert_eq!(places.len(), 10);
+        assert_eq!(extent, 4.0 * 2.5, "four columns of 2.5");
+        let (one, _) = grid(1);
+        assert_eq!(one, vec![bevy::math::Vec3::ZERO]);
+        let (hundred, extent) = grid(100);
+        assert_eq!(hundred.len(), 100);
+        assert_eq!(extent, 25.0);
+        assert!(
+            hundred
+                .iter()
+                .all(|p| p.x.abs() <= 11.25 && p.y.abs() <= 11.25)
+        );
+        let centre: bevy::math::Vec3 = hundred.iter().copied().sum();
+        assert!(centre.length() < 1e-3, "centred: {centre}");
+    }
+}
