@@ -224,7 +224,7 @@ fn parse_terms(s: &str) -> Result<Terms, String> {
 #[derive(Subcommand, Debug)]
 pub enum Command {
     /// Render one image headless (no window needed) and write it as PNG.
-    Render(RenderArgs),
+    Render(Box<RenderArgs>),
     /// Time the frames of a stress scene (N spheres, K lights) headless; prints one JSON line.
     Bench(BenchArgs),
 }
