@@ -1,6 +1,7 @@
 //! The app's plugins, composed; the window and the headless harness both start from here.
 
 use bevy::{
+    diagnostic::FrameTimeDiagnosticsPlugin,
     prelude::*,
     window::{ExitCondition, WindowResolution},
 };
@@ -61,8 +62,12 @@ pub fn window_app(settings: material::LightingSettings) -> App {
         exit_condition: ExitCondition::OnPrimaryClosed,
         ..default()
     }))
-    .add_plugins(PhongLabPlugin)
-    .add_plugins(ui::plugin)
+    .add_plugins((
+        PhongLabPlugin,
+        ui::plugin,
+        material::warmup::plugin,
+        FrameTimeDiagnosticsPlugin::default(),
+    ))
     .insert_resource(scenes::probe::ProbeSettings::windowed())
     .insert_resource(settings);
     app

@@ -8,7 +8,7 @@ use crate::{
     AppSet,
     input::{GlobalAction, keymap::Triggered},
     lighting::{Attenuation, LightingOptions, SpecularModel},
-    material::{LightingSettings, PhongLight, PhongMaterial, ShadingMode},
+    material::{LightingSettings, PhongLight, PhongMaterial, ShadingMode, warmup::PipelineWarmup},
     scenes::Scene,
 };
 
@@ -146,7 +146,7 @@ impl LightField {
 #[allow(clippy::too_many_arguments)]
 pub fn apply_edits(
     mut edits: MessageReader<Edit>,
-    mut objects: Query<(Entity, &mut MeshMaterial3d<PhongMaterial>)>,
+    mut objects: Query<(Entity, &mut MeshMaterial3d<PhongMaterial>), Without<PipelineWarmup>>,
     mut lights: Query<(Entity, &mut PhongLight)>,
     mut materials: ResMut<Assets<PhongMaterial>>,
     mut settings: ResMut<LightingSettings>,

@@ -11,7 +11,7 @@ use crate::{
     lighting::{
         LightingOptions, PhongTerms, SurfaceCoefficients, displayed, phong_terms_with, to_8bit,
     },
-    material::{LightingSettings, PhongLight, PhongMaterial},
+    material::{LightingSettings, PhongLight, PhongMaterial, warmup::PipelineWarmup},
     scenes::Scene,
 };
 
@@ -87,7 +87,7 @@ fn forget(mut inspection: ResMut<Inspection>) {
 fn inspect(
     mut requests: MessageReader<InspectRay>,
     mut ray_cast: MeshRayCast,
-    objects: Query<&MeshMaterial3d<PhongMaterial>>,
+    objects: Query<&MeshMaterial3d<PhongMaterial>, Without<PipelineWarmup>>,
     materials: Res<Assets<PhongMaterial>>,
     lights: Query<(&PhongLight, &GlobalTransform)>,
     cameras: Query<(&GlobalTransform, &Projection), With<Camera3d>>,

@@ -10,6 +10,7 @@ mod phong;
 mod pipelines;
 mod settings;
 pub mod shader_guard;
+pub mod warmup;
 
 use bevy::{
     asset::io::embedded::EmbeddedAssetRegistry, prelude::*, render::render_resource::TextureFormat,

@@ -69,11 +69,13 @@ impl From<&PhongMaterial> for PhongMaterialKey {
 /// the pipeline of each mode is compiled once and cached.
 pub(super) fn apply_shading_mode(
     settings: Res<LightingSettings>,
+    warmup: Option<Res<super::warmup::WarmupMaterials>>,
     mut materials: ResMut<Assets<PhongMaterial>>,
 ) {
     let stale: Vec<AssetId<PhongMaterial>> = materials
         .iter()
         .filter(|(_, material)| material.shading != settings.shading)
+        .filter(|(id, _)| !warmup.as_ref().is_some_and(|w| w.contains(*id)))
         .map(|(id, _)| id)
         .collect();
     for id in stale {

@@ -479,7 +479,12 @@ fn move_crane(
         arm_angle.0 = angle;
     }
     for (pivot, mut transform) in &mut pivots {
-        transform.rotation = Quat::from_rotation_z((pivot.side * arm_angle.0).to_radians());
+        // Only a real change counts as one: a still crane changes nothing (and the window
+        // draws no new frame).
+        let rotation = Quat::from_rotation_z((pivot.side * arm_angle.0).to_radians());
+        if transform.rotation != rotation {
+            transform.rotation = rotation;
+        }
     }
     if let Some(sign) = motion.camera_orbit {
         let angle = sign.value() * CAMERA_ORBIT_DEG_PER_S.to_radians() * dt;

@@ -4,6 +4,7 @@
 
 mod inspector;
 mod panel;
+mod redraw;
 mod screenshot;
 
 use bevy::prelude::*;
@@ -24,6 +25,7 @@ use crate::{
 
 /// The egui overlay; only the windowed app adds it (headless renders show the scene alone).
 pub fn plugin(app: &mut App) {
+    redraw::plugin(app);
     app.add_plugins(EguiPlugin::default())
         .add_observer(attach_overlay_to_scene_camera)
         .init_resource::<panel::PanelState>()

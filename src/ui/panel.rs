@@ -1,7 +1,10 @@
 //! The control panel (F2): every symbol of the formula, live. It only reads the world and
 //! sends [`Edit`]s; the lab applies them on the next frame, as it does for tests.
 
-use bevy::prelude::*;
+use bevy::{
+    diagnostic::{DiagnosticsStore, FrameTimeDiagnosticsPlugin},
+    prelude::*,
+};
 use bevy_egui::{EguiContexts, egui};
 
 use crate::{
@@ -10,7 +13,7 @@ use crate::{
         inspector::Inspection,
     },
     lighting::{Attenuation, LightingOptions, SpecularModel},
-    material::{LightingSettings, PhongLight, PhongMaterial, ShadingMode},
+    material::{LightingSettings, PhongLight, PhongMaterial, ShadingMode, warmup::PipelineWarmup},
 };
 
 /// Whether the panel is open, and whether edits go to the selected object or to all.
@@ -20,16 +23,20 @@ pub struct PanelState {
     pub selected_only: bool,
 }
 
-#[allow(clippy::too_many_arguments)]
+#[allow(clippy::too_many_arguments, clippy::type_complexity)]
 pub(super) fn control_panel(
     mut contexts: EguiContexts,
     mut panel: ResMut<PanelState>,
     inspection: Res<Inspection>,
-    objects: Query<(Entity, Option<&Name>, &MeshMaterial3d<PhongMaterial>)>,
+    objects: Query<
+        (Entity, Option<&Name>, &MeshMaterial3d<PhongMaterial>),
+        Without<PipelineWarmup>,
+    >,
     materials: Res<Assets<PhongMaterial>>,
     lights: Query<&PhongLight>,
     settings: Res<LightingSettings>,
     screenshot: Res<super::screenshot::LastScreenshot>,
+    diagnostics: Res<DiagnosticsStore>,
     mut edits: MessageWriter<Edit>,
 ) -> Result {
     if !panel.open {
@@ -211,8 +218,27 @@ pub(super) fn control_panel(
                 ui.separator();
                 ui.label(format!("Screenshot (F12): {}", path.display()));
             }
+            ui.separator();
+            ui.monospace(frame_time_text(&diagnostics));
         });
     Ok(())
+}
+
+/// Bevy's frame-time diagnostics, smoothed: "frame 16.7 ms (60 fps)". The window draws only
+/// when something changes, so while it is idle this is the time between the last frames drawn.
+fn frame_time_text(diagnostics: &DiagnosticsStore) -> String {
+    let value = |path| {
+        diagnostics
+            .get(path)
+            .and_then(|diagnostic| diagnostic.smoothed())
+    };
+    match (
+        value(&FrameTimeDiagnosticsPlugin::FRAME_TIME),
+        value(&FrameTimeDiagnosticsPlugin::FPS),
+    ) {
+        (Some(ms), Some(fps)) => format!("frame {ms:.1} ms ({fps:.0} fps)"),
+        _ => "frame time: measuring…".to_string(),
+    }
 }
 
 /// The formula written out with the current numbers.

@@ -1,0 +1,74 @@
+//! In the window, every shading mode's pipelines (and the wireframe ones) are compiled in the
+//! background from the start, so that `F3` and `M` switch at once instead of blanking the
+//! objects while a pipeline compiles. Each camera carries a few invisible entities — a sphere
+//! scaled to nothing, one per mode — that ask for those pipelines. Headless apps compile
+//! pipelines as they are needed and do without.
+
+use bevy::{platform::collections::HashSet, prelude::*};
+
+use super::{PhongMaterial, ShadingMode};
+
+/// One of the invisible entities that keep a pipeline compiled; the lab and the interface
+/// leave them out of what they show and edit.
+#[derive(Component, Debug, Clone, Copy)]
+pub struct PipelineWarmup;
+
+/// The warm-up mesh and materials: one material per shading mode, solid and wireframe, whose
+/// mode stays as it is whatever [`LightingSettings`](super::LightingSettings) says.
+#[derive(Resource, Default)]
+pub struct WarmupMaterials {
+    mesh: Option<Handle<Mesh>>,
+    materials: Vec<Handle<PhongMaterial>>,
+    ids: HashSet<AssetId<PhongMaterial>>,
+}
+
+impl WarmupMaterials {
+    /// Whether this material is a warm-up one.
+    pub fn contains(&self, id: AssetId<PhongMaterial>) -> bool {
+        self.ids.contains(&id)
+    }
+}
+
+/// Adds the warm-up to an app (the window does).
+pub fn plugin(app: &mut App) {
+    app.init_resource::<WarmupMaterials>()
+        .add_observer(warm_up_for_camera);
+}
+
+fn warm_up_for_camera(
+    add: On<Add, Camera3d>,
+    mut warmup: ResMut<WarmupMaterials>,
+    mut meshes: ResMut<Assets<Mesh>>,
+    mut materials: ResMut<Assets<PhongMaterial>>,
+    mut commands: Commands,
+) {
+    if warmup.mesh.is_none() {
+        // The scenes' meshes (Bevy's spheres and cuboids) have the same vertex layout.
+        warmup.mesh = Some(meshes.add(Sphere::new(1.0).mesh().uv(4, 2)));
+        for wireframe in [false, true] {
+            for shading in ShadingMode::ALL {
+                let handle = materials.add(PhongMaterial {
+                    wireframe,
+                    shading,
+                    ..default()
+                });
+                warmup.ids.insert(handle.id());
+                warmup.materials.push(handle);
+            }
+        }
+    }
+    let Some(mesh) = warmup.mesh.clone() else {
+        return;
+    };
+    for material in &warmup.materials {
+        // In front of the camera, so it is in view, and too small to cover a pixel.
+        commands.spawn((
+            Name::new("pipeline warm-up"),
+            PipelineWarmup,
+            Mesh3d(mesh.clone()),
+            MeshMaterial3d(material.clone()),
+            Transform::from_xyz(0.0, 0.0, -1.0).with_scale(Vec3::splat(1e-6)),
+            ChildOf(add.entity),
+        ));
+    }
+}
