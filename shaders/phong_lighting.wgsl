@@ -74,9 +74,9 @@ fn light_intensity(
     n: vec3<f32>,
     v: vec3<f32>,
 ) -> vec3<f32> {
-    let light_position = phong_lights.lights[index].position;
-    let light_color = phong_lights.lights[index].color;
-    let to_light = light_position.xyz - position;
+    // One load of the light's four vectors (one bounds check), all of which the formula uses.
+    let light = phong_lights.lights[index];
+    let to_light = light.position.xyz - position;
     let distance = length(to_light);
     var l = n;
     if distance >= TOUCHING_DISTANCE {
@@ -88,13 +88,13 @@ fn light_intensity(
     if options.y == BLINN_PHONG {
         highlight = dot(n, direction_or(l + v, n));
     }
-    let k = phong_lights.lights[index].attenuation.xyz;
+    let k = light.attenuation.xyz;
     let denominator = k.x + k.y * distance + k.z * distance * distance;
     let attenuation = 1.0 / max(denominator, MIN_ATTENUATION_DENOMINATOR);
-    let lit = light_color.rgb * light_color.w * light_position.w * attenuation;
+    let lit = light.color.rgb * light.color.w * light.position.w * attenuation;
     var intensity = vec3(0.0);
     if (options.x & AMBIENT_TERM) != 0u {
-        intensity += surface.ka * phong_lights.lights[index].ambient.rgb;
+        intensity += surface.ka * light.ambient.rgb;
     }
     if (options.x & DIFFUSE_TERM) != 0u {
         intensity += lit * surface.kd * max(n_dot_l, 0.0);
