@@ -28,7 +28,8 @@
 //!
 //! The modules, each depending only on those listed before it:
 //!
-//! - [`lighting`]: the formula on the CPU, shared by the tests, the inspector and the docs.
+//! - [`lighting`]: the formula on the CPU, shared by the tests, the inspector and the docs;
+//!   [`schedule`]: the app-wide [`AppSet`] order every module's systems join.
 //! - [`material`]: [`PhongMaterial`](material::PhongMaterial), [`PhongLight`](material::PhongLight),
 //!   the light markers and the shading settings.
 //! - [`input`]: the key table, keymaps as data, the keys every scene shares, key scripts.
@@ -56,7 +57,9 @@ pub mod material;
 #[allow(missing_docs)]
 pub mod render_command;
 pub mod scenes;
+pub mod schedule;
 pub mod seeded;
 pub mod ui;
 
-pub use app::{AppSet, PhongLabPlugin};
+pub use app::PhongLabPlugin;
+pub use schedule::AppSet;

@@ -43,7 +43,7 @@ impl ShadingMode {
 /// term touches no material.
 ///
 /// Insert it before the app runs to start with other settings; while it runs, change it with
-/// [`Edit`](crate::lab::edits::Edit) messages (the keys and the control panel do), so that
+/// the lighting lab's `Edit` messages (`lab::edits`; the keys and the control panel send them), so that
 /// `Reset` can bring the start-up settings back.
 #[derive(Resource, Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct LightingSettings {
