@@ -58,3 +58,26 @@ pub fn window_app(settings: material::LightingSettings) -> App {
     .insert_resource(settings);
     app
 }
+
+/// Looks for a GPU adapter the way Bevy's renderer will (the same backends), before Bevy does:
+/// without one, Bevy's render plugin panics. Returns the adapter's name, or the one line to
+/// print instead (the `error:` line says what to install).
+pub fn check_gpu() -> Result<String, String> {
+    let backends = bevy::render::settings::WgpuSettings::default()
+        .backends
+        .unwrap_or(wgpu::Backends::all());
+    let instance = wgpu::Instance::new(wgpu::InstanceDescriptor {
+        backends,
+        ..wgpu::InstanceDescriptor::new_without_display_handle_from_env()
+    });
+    let adapter =
+        bevy::tasks::block_on(instance.request_adapter(&wgpu::RequestAdapterOptions::default()));
+    match adapter {
+        Ok(adapter) => Ok(adapter.get_info().name),
+        Err(_) => Err(
+            "error: no GPU adapter found (phong-lab renders through Vulkan): install your GPU's \
+             driver, or Mesa's CPU renderer on Debian/Ubuntu: sudo apt-get install mesa-vulkan-drivers"
+                .to_string(),
+        ),
+    }
+}

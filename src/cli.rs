@@ -52,6 +52,19 @@ pub fn command() -> clap::Command {
     let d = ProbeSettings::default();
     let triple = |v: Vec3| format!("{},{},{}", v.x, v.y, v.z);
     let k = Attenuation::DEFAULT_QUADRATIC.coefficients();
+    let coordinates = format!("each -{COORDINATE_LIMIT}…{COORDINATE_LIMIT}");
+    let coefficient = format!("0…{COEFFICIENT_MAX}");
+    let ranges = [
+        ("camera", coordinates.clone()),
+        ("fov", "0…180, exclusive".to_string()),
+        ("light_pos", coordinates),
+        ("light_intensity", format!("0…{INTENSITY_MAX}")),
+        ("ka", coefficient.clone()),
+        ("kd", coefficient.clone()),
+        ("ks", coefficient),
+        ("shininess", format!("0…{SHININESS_MAX}")),
+        ("quadratic", format!("each 0…{QUADRATIC_MAX}, not all 0")),
+    ];
     let defaults = [
         ("camera", triple(d.camera_position)),
         ("fov", d.fov_degrees.to_string()),
@@ -79,6 +92,12 @@ pub fn command() -> clap::Command {
                  frame, wait=N runs N frames; names: {}",
                 script_key_names()
             ))
+        });
+        let render = ranges.iter().fold(render, |render, (id, range)| {
+            render.mut_arg(*id, |arg| {
+                let help = arg.get_help().map(|h| h.to_string()).unwrap_or_default();
+                arg.help(format!("{help}, {range}"))
+            })
         });
         defaults.iter().fold(render, |render, (id, value)| {
             render.mut_arg(*id, |arg| {
@@ -306,7 +325,7 @@ pub struct ProbeArgs {
     #[arg(long, value_name = "R,G,B", value_parser = parse_color, allow_hyphen_values = true)]
     pub light_color: Option<Vec3>,
     /// Light intensity (Ip = colour × intensity).
-    #[arg(long, value_name = "F", value_parser = parse_non_negative, allow_hyphen_values = true)]
+    #[arg(long, value_name = "F", value_parser = parse_intensity, allow_hyphen_values = true)]
     pub light_intensity: Option<f32>,
     /// Switch the light off: only the ambient term remains.
     #[arg(long)]
@@ -315,16 +334,16 @@ pub struct ProbeArgs {
     #[arg(long, value_name = "R,G,B", value_parser = parse_color, allow_hyphen_values = true)]
     pub object_color: Option<Vec3>,
     /// Ambient coefficient Ka.
-    #[arg(long, value_name = "F", value_parser = parse_non_negative, allow_hyphen_values = true)]
+    #[arg(long, value_name = "F", value_parser = parse_coefficient, allow_hyphen_values = true)]
     pub ka: Option<f32>,
     /// Diffuse coefficient Kd.
-    #[arg(long, value_name = "F", value_parser = parse_non_negative, allow_hyphen_values = true)]
+    #[arg(long, value_name = "F", value_parser = parse_coefficient, allow_hyphen_values = true)]
     pub kd: Option<f32>,
     /// Specular coefficient Ks.
-    #[arg(long, value_name = "F", value_parser = parse_non_negative, allow_hyphen_values = true)]
+    #[arg(long, value_name = "F", value_parser = parse_coefficient, allow_hyphen_values = true)]
     pub ks: Option<f32>,
     /// Shininess n.
-    #[arg(long, value_name = "F", value_parser = parse_non_negative, allow_hyphen_values = true)]
+    #[arg(long, value_name = "F", value_parser = parse_shininess, allow_hyphen_values = true)]
     pub shininess: Option<f32>,
     /// How the light falls off with distance d.
     #[arg(long, value_enum)]
@@ -454,13 +473,38 @@ fn parse_number(s: &str) -> Result<f32, String> {
     }
 }
 
-fn parse_non_negative(s: &str) -> Result<f32, String> {
+/// The ranges the probe's options accept: wide enough for any lab, narrow enough that the
+/// formula stays finite everywhere (the largest `I`, `Ka·Ia + Ip·(1/1e-4)·(Kd + Ks)`, is far
+/// below f32's range), so the shader and the CPU formula saturate alike.
+pub const COORDINATE_LIMIT: f32 = 10_000.0;
+/// `--light-intensity` is within 0…this.
+pub const INTENSITY_MAX: f32 = 10_000.0;
+/// `--ka`, `--kd`, `--ks` are within 0…this.
+pub const COEFFICIENT_MAX: f32 = 100.0;
+/// `--shininess` is within 0…this.
+pub const SHININESS_MAX: f32 = 100_000.0;
+/// Each of `--quadratic`'s constants is within 0…this.
+pub const QUADRATIC_MAX: f32 = 10_000.0;
+
+fn parse_between(s: &str, low: f32, high: f32) -> Result<f32, String> {
     let value = parse_number(s)?;
-    if value >= 0.0 {
+    if (low..=high).contains(&value) {
         Ok(value)
     } else {
-        Err("must not be negative".into())
+        Err(format!("must be between {low} and {high}"))
     }
+}
+
+fn parse_intensity(s: &str) -> Result<f32, String> {
+    parse_between(s, 0.0, INTENSITY_MAX)
+}
+
+fn parse_coefficient(s: &str) -> Result<f32, String> {
+    parse_between(s, 0.0, COEFFICIENT_MAX)
+}
+
+fn parse_shininess(s: &str) -> Result<f32, String> {
+    parse_between(s, 0.0, SHININESS_MAX)
 }
 
 fn parse_fov(s: &str) -> Result<f32, String> {
@@ -485,7 +529,14 @@ fn parse_triple(s: &str) -> Result<Vec3, String> {
 }
 
 fn parse_position(s: &str) -> Result<Vec3, String> {
-    parse_triple(s)
+    let position = parse_triple(s)?;
+    if position.abs().max_element() <= COORDINATE_LIMIT {
+        Ok(position)
+    } else {
+        Err(format!(
+            "each coordinate must be between -{COORDINATE_LIMIT} and {COORDINATE_LIMIT}"
+        ))
+    }
 }
 
 fn parse_color(s: &str) -> Result<Vec3, String> {
@@ -499,8 +550,10 @@ fn parse_color(s: &str) -> Result<Vec3, String> {
 
 fn parse_quadratic(s: &str) -> Result<Vec3, String> {
     let k = parse_triple(s)?;
-    if k.cmplt(Vec3::ZERO).any() {
-        Err("the constants must not be negative".into())
+    if k.cmplt(Vec3::ZERO).any() || k.max_element() > QUADRATIC_MAX {
+        Err(format!(
+            "each constant must be between 0 and {QUADRATIC_MAX}"
+        ))
     } else if k == Vec3::ZERO {
         Err("the constants must not all be zero".into())
     } else {
@@ -571,6 +624,15 @@ mod tests {
             (["--terms", "ambient,glow"], "--terms"),
             (["--shading", "smooth"], "--shading"),
             (["--sphere", "2,1"], "--sphere"),
+            (["--light-intensity", "1e35"], "--light-intensity"),
+            (["--ka", "1e38"], "--ka"),
+            (["--kd", "101"], "--kd"),
+            (["--ks", "-0.5"], "--ks"),
+            (["--shininess", "1e6"], "--shininess"),
+            (["--light-pos", "0,0,1e5"], "--light-pos"),
+            (["--camera", "-20000,0,5"], "--camera"),
+            (["--quadratic", "1,0,1e5"], "--quadratic"),
+            (["--keys", "wait=4000000000"], "--keys"),
         ] {
             let args: Vec<&str> = base.iter().copied().chain(extra).collect();
             let error = parse(&args).unwrap_err().to_string();
@@ -595,6 +657,8 @@ mod tests {
             "[default: inverse-distance]".to_string(),
             "[default: ambient,diffuse,specular]".to_string(),
             "[default: probe]".to_string(),
+            "0…10000".to_string(),
+            "each -10000…10000".to_string(),
             "Backspace".to_string(),
         ] {
             assert!(help.contains(&expected), "{expected} missing from:\n{help}");

@@ -1,7 +1,7 @@
 use std::process::ExitCode;
 
 use phong_lab::{
-    app::window_app,
+    app::{check_gpu, window_app},
     bench_command,
     cli::{self, Command},
     render_command,
@@ -25,6 +25,12 @@ fn main() -> ExitCode {
             return ExitCode::SUCCESS;
         }
     };
+    // Every command renders: without a GPU adapter, say what to install (exit status 3)
+    // instead of letting Bevy's renderer panic.
+    if let Err(message) = check_gpu() {
+        eprintln!("{message}");
+        return ExitCode::from(3);
+    }
     match cli.command {
         Some(Command::Render(args)) => match render_command::run(&args) {
             Ok(_) => ExitCode::SUCCESS,

@@ -1056,3 +1056,143 @@ fn the_bench_command_prints_one_json_line_with_every_field() {
         assert_eq!(line.as_object().unwrap().len(), 11, "{line}");
     }
 }
+
+/// The largest values the command line accepts, with the light on the sphere (d → 0 there):
+/// the shader and the CPU formula saturate alike, and no pixel is NaN-black. Ka = 100 alone
+/// saturates every channel the colour has; the light off leaves the ambient term.
+#[test]
+fn the_largest_accepted_values_saturate_as_the_formula_does() {
+    use phong_lab::cli::{COEFFICIENT_MAX, INTENSITY_MAX, SHININESS_MAX};
+    for (name, on) in [("extreme-on", true), ("extreme-off", false)] {
+        let mut light = light(Vec3::ONE, INTENSITY_MAX, Attenuation::InverseDistance);
+        light.on = on;
+        let settings = ProbeSettings {
+            light_position: Vec3::new(0.0, 0.0, 1.0),
+            light,
+            surface: SurfaceCoefficients {
+                color: Vec3::new(1.0, 0.5, 0.0),
+                ka: COEFFICIENT_MAX,
+                kd: COEFFICIENT_MAX,
+                ks: COEFFICIENT_MAX,
+                shininess: SHININESS_MAX,
+            },
+            ..ProbeSettings::default()
+        };
+        let rendered = render(name, &probe_args(&settings), SIZE, SIZE);
+        let reference = probe_reference(&settings, SIZE, SIZE);
+        let mut compared = 0;
+        for (index, expected) in reference.pixels.iter().enumerate() {
+            let Some((expected, _)) = expected else {
+                continue;
+            };
+            let got = rendered
+                .get_pixel(index as u32 % SIZE, index as u32 / SIZE)
+                .0;
+            assert_eq!(*expected, [255, 255, 0], "{name}: the formula saturates");
+            assert_eq!(got, *expected, "{name}: pixel {index}");
+            compared += 1;
+        }
+        assert!(compared > 1000, "{name}: {compared}");
+    }
+}
+
+/// Every key of every scene, scene switches and the lab's keys, played through `render`: the
+/// log has no warning or error from the app or Bevy (the adapter's "software rendering" notice
+/// aside, which is about this machine, not the app).
+#[test]
+fn every_key_of_every_scene_and_every_switch_logs_no_warning() {
+    use phong_lab::{
+        input::keymap::Binding,
+        scenes::{crane, light_controls::light_keys, snow, solar},
+    };
+    fn tokens<A>(keys: &[Binding<A>]) -> String {
+        keys.iter()
+            .map(|binding| format!("{} wait=2 ", binding.key.token()))
+            .collect()
+    }
+    let scenes = [
+        tokens(&light_keys(solar::LIGHT_KEYS)) + &tokens(solar::SOLAR_KEYS),
+        tokens(&light_keys(crane::LIGHT_KEYS)) + &tokens(crane::CRANE_KEYS),
+        tokens(&light_keys(snow::LIGHT_KEYS)) + &tokens(snow::SNOW_KEYS),
+        String::new(),
+    ];
+    // Solar → crane → snow → probe → solar, each scene's keys pressed in it; the shading
+    // modes and the specular model switched in each.
+    let mut script = String::new();
+    for keys in &scenes {
+        script += keys;
+        script += "F3 wait=2 F3 wait=2 F3 wait=2 F4 wait=2 F4 wait=2 Tab wait=3 ";
+    }
+    let out = out_path("log-check");
+    let output = Command::new(env!("CARGO_BIN_EXE_phong-lab"))
+        .args([
+            "render", "--scene", "solar", "--width", "64", "--height", "48",
+        ])
+        .arg(format!("--keys={script}"))
+        .arg("--out")
+        .arg(&out)
+        .output()
+        .expect("the phong-lab binary runs");
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert!(output.status.success(), "{stderr}");
+    let noisy: Vec<&str> = stderr
+        .lines()
+        .filter(|line| line.contains("WARN") || line.contains("ERROR"))
+        .filter(|line| !line.contains("only supports software rendering"))
+        .collect();
+    assert!(
+        noisy.is_empty(),
+        "warnings or errors in the log:\n{}",
+        noisy.join("\n")
+    );
+}
+
+/// Without a Vulkan driver (the ICD file points nowhere) every command says what to install in
+/// one `error:` line and exits with status 3: no panic, no backtrace, nothing written.
+#[test]
+fn without_a_gpu_every_command_says_what_to_install() {
+    let out = out_path("no-gpu");
+    let _ = std::fs::remove_file(&out);
+    let out = out.display().to_string();
+    for args in [
+        vec![
+            "render",
+            "--width",
+            "8",
+            "--height",
+            "8",
+            "--out",
+            out.as_str(),
+        ],
+        vec![
+            "bench",
+            "--bodies",
+            "1",
+            "--material",
+            "phong",
+            "--frames",
+            "1",
+        ],
+        vec!["--scene", "snow"],
+    ] {
+        let output = Command::new(env!("CARGO_BIN_EXE_phong-lab"))
+            .args(&args)
+            .env("VK_ICD_FILENAMES", "/nonexistent.json")
+            .env("DISPLAY", ":99")
+            .output()
+            .expect("the phong-lab binary runs");
+        let stderr = String::from_utf8_lossy(&output.stderr);
+        assert_eq!(output.status.code(), Some(3), "{args:?}: {stderr}");
+        let ours: Vec<&str> = stderr
+            .lines()
+            .filter(|l| l.starts_with("error: no GPU"))
+            .collect();
+        assert_eq!(ours.len(), 1, "{args:?}: {stderr}");
+        assert!(ours[0].contains("mesa-vulkan-drivers"), "{}", ours[0]);
+        assert!(
+            !stderr.contains("panicked") && !stderr.contains("backtrace"),
+            "{stderr}"
+        );
+    }
+    assert!(!std::path::Path::new(&out).exists(), "nothing is written");
+}

@@ -200,6 +200,14 @@ impl KeyName {
         }
     }
 
+    /// How a key script writes the key (`c`, `C`, `Space`, `Plus`, `F3`…).
+    pub fn token(self) -> String {
+        match self {
+            KeyName::Char(c) if c.is_ascii_alphabetic() => c.to_string(),
+            other => other.row().map_or("?", |row| row.token).to_string(),
+        }
+    }
+
     /// How the help overlay writes the key.
     pub fn label(self) -> String {
         match self {
@@ -328,6 +336,7 @@ mod tests {
         let upper = KeyStroke::letter('C');
         assert!(upper.shift && upper.key_code == KeyCode::KeyC);
         assert_eq!(KeyName::Char('C').label(), "C");
+        assert_eq!(KeyName::Char('C').token(), "C");
         assert_eq!(KeyName::F(12).label(), "F12");
         assert_eq!(KeyName::from_token("+"), Some(KeyName::Char('+')));
         assert_eq!(KeyName::from_token("F13"), None);

@@ -16,9 +16,37 @@ pub enum ScriptStep {
 #[derive(Clone, Debug, PartialEq, Eq, Default)]
 pub struct KeyScript(pub Vec<ScriptStep>);
 
-/// Parses a script; an unknown token is an error naming it.
+/// The most frames a script may run: an hour at 60 frames per second.
+pub const MAX_SCRIPT_FRAMES: u64 = 216_000;
+/// The most tokens a script may have.
+pub const MAX_SCRIPT_TOKENS: usize = 100_000;
+
+/// Parses a script; an unknown token is an error naming it, and so is a script longer than
+/// [`MAX_SCRIPT_TOKENS`] tokens or [`MAX_SCRIPT_FRAMES`] frames.
 pub fn parse_script(script: &str) -> Result<Vec<ScriptStep>, String> {
-    script.split_whitespace().map(parse_token).collect()
+    let tokens = script.split_whitespace().count();
+    if tokens > MAX_SCRIPT_TOKENS {
+        return Err(format!(
+            "the script has {tokens} tokens; at most {MAX_SCRIPT_TOKENS}"
+        ));
+    }
+    let steps = script
+        .split_whitespace()
+        .map(parse_token)
+        .collect::<Result<Vec<_>, _>>()?;
+    let frames: u64 = steps
+        .iter()
+        .map(|step| match step {
+            ScriptStep::Key(_) => 1,
+            ScriptStep::Wait(frames) => u64::from(*frames),
+        })
+        .sum();
+    if frames > MAX_SCRIPT_FRAMES {
+        return Err(format!(
+            "the script runs {frames} frames; at most {MAX_SCRIPT_FRAMES} (an hour at 60 frames per second)"
+        ));
+    }
+    Ok(steps)
 }
 
 fn parse_token(token: &str) -> Result<ScriptStep, String> {
@@ -65,6 +93,20 @@ mod tests {
         let steps =
             parse_script("Space Backspace Up Down Left Right Plus Minus + - Esc Tab F1 F12");
         assert_eq!(steps.unwrap().len(), 14);
+    }
+
+    #[test]
+    fn scripts_longer_than_an_hour_or_100000_tokens_are_refused() {
+        assert!(parse_script("wait=215999 c").is_ok());
+        let error = parse_script("wait=4000000000").unwrap_err();
+        assert!(
+            error.contains("4000000000 frames; at most 216000"),
+            "{error}"
+        );
+        assert!(parse_script("wait=216000 c").is_err());
+        let many = "c ".repeat(MAX_SCRIPT_TOKENS + 1);
+        let error = parse_script(&many).unwrap_err();
+        assert!(error.contains("100001 tokens"), "{error}");
     }
 
     #[test]
