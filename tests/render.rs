@@ -1196,3 +1196,51 @@ fn without_a_gpu_every_command_says_what_to_install() {
     }
     assert!(!std::path::Path::new(&out).exists(), "nothing is written");
 }
+
+/// The peak resident memory of a `render` process (Linux: `VmHWM`, polled while it runs).
+fn peak_rss_kib(args: &[String]) -> u64 {
+    let mut child = Command::new(env!("CARGO_BIN_EXE_phong-lab"))
+        .args(args)
+        .stderr(std::process::Stdio::null())
+        .spawn()
+        .expect("the phong-lab binary runs");
+    let status_path = format!("/proc/{}/status", child.id());
+    let mut peak = 0;
+    loop {
+        if let Ok(status) = std::fs::read_to_string(&status_path)
+            && let Some(line) = status.lines().find(|l| l.starts_with("VmHWM:"))
+        {
+            let kib: u64 = line.split_whitespace().nth(1).unwrap().parse().unwrap();
+            peak = peak.max(kib);
+        }
+        if let Some(status) = child.try_wait().unwrap() {
+            assert!(status.success());
+            return peak;
+        }
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+}
+
+/// A ten times longer run (3,000 frames with the light revolving) peaks within 5% of the
+/// memory of a 300-frame one: nothing grows frame by frame.
+#[test]
+fn a_long_render_uses_no_more_memory_than_a_short_one() {
+    let run = |frames: u32| {
+        let out = out_path(&format!("soak-{frames}"));
+        peak_rss_kib(&[
+            "render".into(),
+            "--scene=solar".into(),
+            "--width=64".into(),
+            "--height=48".into(),
+            format!("--out={}", out.display()),
+            format!("--keys=r Space wait={frames}"),
+        ])
+    };
+    let short = run(300);
+    let long = run(3000);
+    assert!(short > 0, "the peak was read");
+    assert!(
+        (long as f64) <= short as f64 * 1.05,
+        "3000 frames peak at {long} KiB, 300 frames at {short} KiB"
+    );
+}

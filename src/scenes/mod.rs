@@ -6,6 +6,8 @@
 //! same public API as a scene of one's own: see `examples/my_scene.rs`.
 
 pub mod crane;
+#[cfg(test)]
+mod fuzz_tests;
 pub mod light_controls;
 pub mod probe;
 mod registry;
