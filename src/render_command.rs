@@ -20,6 +20,9 @@ pub enum RenderError {
     /// The render itself failed (exit status 1).
     #[error("{0}")]
     Failed(String),
+    /// There is no GPU adapter to render with (exit status 3).
+    #[error("{0}")]
+    NoGpu(String),
 }
 
 impl RenderError {
@@ -28,6 +31,7 @@ impl RenderError {
         match self {
             RenderError::BadArgument(_) => 2,
             RenderError::Failed(_) => 1,
+            RenderError::NoGpu(_) => 3,
         }
     }
 }
@@ -83,6 +87,7 @@ fn folder_exists(path: &Path, argument: &str) -> Result<(), RenderError> {
 /// shows the whole scene (usually the script's last), and the state is of that same frame.
 pub fn run(args: &RenderArgs) -> Result<u32, RenderError> {
     validate(args)?;
+    crate::app::check_gpu().map_err(RenderError::NoGpu)?;
     let probe = ProbeSettings::from(&args.probe);
     let mut unknown_scene = None;
     let mut harness = HeadlessApp::new(args.width, args.height, |app| {
