@@ -4,22 +4,19 @@
 //!
 //!     PHONG_LAB_FUZZ_SEED=7 cargo test --release --lib fuzz
 
-use bevy::{
-    ecs::{resource::IsResource, schedule::SingleThreadedExecutor},
-    platform::collections::HashMap,
-    prelude::*,
-};
+use bevy::{ecs::schedule::SingleThreadedExecutor, platform::collections::HashMap, prelude::*};
 
 use super::{
     Scene, crane,
     light_controls::{LightRig, RevolutionCentre, light_keys},
     snow, solar,
+    test_support::counts,
 };
 use crate::{
     PhongLabPlugin,
     headless::HeadlessApp,
     input::{keymap::Binding, keys::KeyName},
-    material::{LightMarkerMaterial, PhongLight, PhongMaterial},
+    material::{PhongLight, PhongMaterial},
     seeded::SeededRandom,
 };
 
@@ -110,20 +107,6 @@ fn check(app: &mut HeadlessApp, entry_radius: Option<f32>) -> Result<(), String>
         }
     }
     Ok(())
-}
-
-fn counts(app: &mut HeadlessApp) -> (usize, usize, usize, usize) {
-    let world = app.world_mut();
-    let entities = world
-        .query_filtered::<Entity, Without<IsResource>>()
-        .iter(world)
-        .count();
-    (
-        entities,
-        world.resource::<Assets<Mesh>>().len(),
-        world.resource::<Assets<PhongMaterial>>().len(),
-        world.resource::<Assets<LightMarkerMaterial>>().len(),
-    )
 }
 
 fn light_radius(app: &mut HeadlessApp) -> Option<f32> {

@@ -49,30 +49,14 @@ pub fn formula_camera() -> impl Bundle {
 
 #[cfg(test)]
 mod tests {
-    use bevy::{ecs::resource::IsResource, prelude::*};
+    use bevy::prelude::*;
 
-    use super::{Scene, SceneRegistry, crane, probe, snow, solar};
+    use super::{Scene, SceneRegistry, crane, probe, snow, solar, test_support::counts};
     use crate::{
         PhongLabPlugin,
         headless::{HeadlessApp, KeyStroke},
         input::keys::KeyName,
-        material::{LightMarkerMaterial, PhongMaterial},
     };
-
-    /// Entities (resources, which are entities too, left out) and assets.
-    fn counts(app: &mut HeadlessApp) -> (usize, usize, usize, usize) {
-        let world = app.world_mut();
-        let entities = world
-            .query_filtered::<Entity, Without<IsResource>>()
-            .iter(world)
-            .count();
-        (
-            entities,
-            world.resource::<Assets<Mesh>>().len(),
-            world.resource::<Assets<PhongMaterial>>().len(),
-            world.resource::<Assets<LightMarkerMaterial>>().len(),
-        )
-    }
 
     #[test]
     fn tab_cycles_the_scenes_and_leaves_nothing_behind() {

@@ -1,11 +1,14 @@
 //! What the scenes' tests share: a scene in a headless app that renders nothing, keys through
 //! the keyboard path, the light, and the scene's `--state`.
 
-use bevy::prelude::*;
+use bevy::{ecs::resource::IsResource, prelude::*};
 
 use super::{Scene, light_controls::LightRig, report::scene_report};
 use crate::{
-    PhongLabPlugin, headless::HeadlessApp, input::script::parse_script, material::PhongLight,
+    PhongLabPlugin,
+    headless::HeadlessApp,
+    input::script::parse_script,
+    material::{LightMarkerMaterial, PhongLight, PhongMaterial},
 };
 
 /// `scene` after its first two frames, with exact 1/60 s frames.
@@ -37,4 +40,20 @@ pub fn snapshot(app: &mut HeadlessApp) -> serde_json::Value {
     let mut report = scene_report(app.world_mut(), 0);
     report.as_object_mut().unwrap().remove("frame");
     report
+}
+
+/// Entities (resources, which are entities too, left out), meshes, Phong materials and marker
+/// materials.
+pub fn counts(app: &mut HeadlessApp) -> (usize, usize, usize, usize) {
+    let world = app.world_mut();
+    let entities = world
+        .query_filtered::<Entity, Without<IsResource>>()
+        .iter(world)
+        .count();
+    (
+        entities,
+        world.resource::<Assets<Mesh>>().len(),
+        world.resource::<Assets<PhongMaterial>>().len(),
+        world.resource::<Assets<LightMarkerMaterial>>().len(),
+    )
 }
