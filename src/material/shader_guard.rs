@@ -2,7 +2,10 @@
 //! to compile is reported, and the last shader that compiled goes back in use, so the objects
 //! stay on screen. Saving a fixed file takes it up again.
 
-use std::sync::{Arc, Mutex};
+use std::{
+    path::{Path, PathBuf},
+    sync::{Arc, Mutex},
+};
 
 use bevy::{
     platform::collections::{HashMap, HashSet},
@@ -39,12 +42,74 @@ pub struct ShaderStatus {
     pub rejected: Vec<String>,
     /// Errors with no good version to fall back on (the objects are not drawn).
     pub failing: Vec<String>,
+    /// Shader files deleted while hot reload watches them: the version loaded before stays.
+    pub deleted: Vec<String>,
 }
 
 impl ShaderStatus {
     /// Whether nothing is wrong.
     pub fn is_ok(&self) -> bool {
-        self.rejected.is_empty() && self.failing.is_empty()
+        self.rejected.is_empty() && self.failing.is_empty() && self.deleted.is_empty()
+    }
+}
+
+/// The project's shader files, below the folder hot reload watches.
+pub const SHADER_FILES: [&str; 3] = [
+    "shaders/phong_lighting.wgsl",
+    "shaders/phong.wgsl",
+    "shaders/light_marker.wgsl",
+];
+
+/// The shader files missing below `root` (the folder hot reload watches).
+pub fn missing_shader_files(root: &Path) -> Vec<String> {
+    SHADER_FILES
+        .iter()
+        .filter(|file| !root.join(file).is_file())
+        .map(|file| file.to_string())
+        .collect()
+}
+
+/// The folder Bevy's embedded watcher watches: the project root when run by `cargo run`.
+fn watched_root() -> Option<PathBuf> {
+    std::env::var_os("CARGO_MANIFEST_DIR")
+        .map(PathBuf::from)
+        .or_else(|| {
+            std::env::current_exe()
+                .ok()?
+                .parent()
+                .map(Path::to_path_buf)
+        })
+}
+
+/// While hot reload watches the shader files, one that disappears is reported (the shader in
+/// use stays as it was last loaded), once a second.
+fn watch_for_deleted_shaders(
+    time: Res<Time<Real>>,
+    server: Res<AssetServer>,
+    mut last_check: Local<Option<std::time::Duration>>,
+    mut status: ResMut<ShaderStatus>,
+) {
+    if !server.watching_for_changes() {
+        return;
+    }
+    let now = time.elapsed();
+    if last_check.is_some_and(|last| now - last < std::time::Duration::from_secs(1)) {
+        return;
+    }
+    *last_check = Some(now);
+    let Some(root) = watched_root() else {
+        return;
+    };
+    // Only a project with the shaders there to begin with (not a binary run elsewhere).
+    if missing_shader_files(&root).len() == SHADER_FILES.len() {
+        return;
+    }
+    let deleted = missing_shader_files(&root);
+    if deleted != status.deleted {
+        for file in deleted.iter().filter(|file| !status.deleted.contains(file)) {
+            warn!("{file} was deleted; the version loaded before stays in use");
+        }
+        status.deleted = deleted;
     }
 }
 
@@ -68,7 +133,7 @@ pub(super) fn plugin(app: &mut App) {
     app.insert_resource(report.clone())
         .init_resource::<ShaderStatus>()
         .init_resource::<Guard>()
-        .add_systems(Last, guard_shaders);
+        .add_systems(Last, (guard_shaders, watch_for_deleted_shaders));
     if let Some(render_app) = app.get_sub_app_mut(RenderApp) {
         render_app
             .insert_resource(report)
@@ -149,9 +214,32 @@ fn guard_shaders(
         }
     }
     // Anything failing with nothing to fall back on (a broken shader at start-up).
-    status.failing = if guard.pending.is_empty() && status.rejected.is_empty() {
+    let failing = if guard.pending.is_empty() && status.rejected.is_empty() {
         report.errors.clone()
     } else {
         Vec::new()
     };
+    // Written only when it changes, so a change of status is a change people see.
+    if status.failing != failing {
+        status.failing = failing;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_deleted_shader_file_is_named() {
+        let root = std::env::temp_dir().join(format!("phong-lab-shaders-{}", std::process::id()));
+        std::fs::create_dir_all(root.join("shaders")).unwrap();
+        for file in SHADER_FILES {
+            std::fs::write(root.join(file), "// wgsl").unwrap();
+        }
+        assert!(missing_shader_files(&root).is_empty());
+        std::fs::remove_file(root.join("shaders/phong.wgsl")).unwrap();
+        assert_eq!(missing_shader_files(&root), ["shaders/phong.wgsl"]);
+        let _ = std::fs::remove_dir_all(&root);
+        assert_eq!(missing_shader_files(&root).len(), SHADER_FILES.len());
+    }
 }

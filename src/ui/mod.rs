@@ -100,6 +100,15 @@ fn shader_error_banner(mut contexts: EguiContexts, status: Res<ShaderStatus>) ->
                     ui.monospace(error);
                 }
             }
+            if !status.deleted.is_empty() {
+                ui.colored_label(
+                    red,
+                    "A shader file was deleted; the version loaded before stays in use:",
+                );
+                for file in &status.deleted {
+                    ui.monospace(file);
+                }
+            }
             if !status.failing.is_empty() {
                 ui.colored_label(
                     red,
@@ -126,11 +135,13 @@ fn help_overlay(
     let ctx = contexts.ctx_mut()?;
     let info = registry.get(*scene.get());
     let title = info.map_or(scene.get().name(), |info| info.title);
-    egui::Window::new(format!("{title} — keys"))
+    // The title inside the window, not on its bar: a bar is cut to the width of the content.
+    egui::Window::new("Keys (F1)")
         .anchor(egui::Align2::LEFT_TOP, [8.0, 8.0])
         .resizable(false)
         .collapsible(true)
         .show(ctx, |ui| {
+            ui.heading(title);
             let lines = info.map(|info| info.help.clone()).unwrap_or_default();
             egui::Grid::new("keys").striped(true).show(ui, |ui| {
                 for line in lines.iter().chain(help_lines(GLOBAL_KEYS).iter()) {

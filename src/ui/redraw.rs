@@ -12,7 +12,10 @@ use bevy::{
 };
 
 use crate::{
-    material::{LightingSettings, PhongLight, PhongMaterial, shader_guard::SharedPipelineReport},
+    material::{
+        LightingSettings, PhongLight, PhongMaterial,
+        shader_guard::{ShaderStatus, SharedPipelineReport},
+    },
     scenes::Scene,
 };
 
@@ -53,6 +56,7 @@ pub(crate) fn request_redraw_on_change(
     scene: Res<State<Scene>>,
     settings: Res<LightingSettings>,
     pipelines: Option<Res<SharedPipelineReport>>,
+    shaders: Option<Res<ShaderStatus>>,
     mut redraw: MessageWriter<RequestRedraw>,
 ) {
     let changed = !moved.is_empty()
@@ -62,6 +66,7 @@ pub(crate) fn request_redraw_on_change(
         || buffers.read().count() > 0
         || scene.is_changed()
         || settings.is_changed()
+        || shaders.is_some_and(|status| status.is_changed())
         || pipelines.is_some_and(|report| report.get().waiting > 0);
     if changed {
         redraw.write(RequestRedraw);
