@@ -27,16 +27,11 @@ fn main() -> ExitCode {
     };
     // Every command renders: without a GPU adapter, say what to install (exit status 3)
     // instead of letting Bevy's renderer panic. `render` checks its arguments first.
-    let no_gpu = || {
-        check_gpu().err().map(|message| {
-            eprintln!("{message}");
-            ExitCode::from(3)
-        })
-    };
     if !matches!(cli.command, Some(Command::Render(_)))
-        && let Some(code) = no_gpu()
+        && let Err(message) = check_gpu()
     {
-        return code;
+        eprintln!("{message}");
+        return ExitCode::from(3);
     }
     match cli.command {
         Some(Command::Render(args)) => match render_command::run(&args) {
