@@ -19,7 +19,7 @@ use crate::{
     scenes::Scene,
 };
 
-/// Waiting for input, the window still wakes this often (and draws nothing if nothing changed).
+/// Waiting for input, the window still wakes (and draws one frame) this often.
 const IDLE_WAKE: Duration = Duration::from_secs(10);
 
 /// The longest step a frame takes after an idle spell: a motion started by a key does not jump
