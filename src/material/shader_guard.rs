@@ -100,11 +100,11 @@ fn watch_for_deleted_shaders(
     let Some(root) = watched_root() else {
         return;
     };
+    let deleted = missing_shader_files(&root);
     // Only a project with the shaders there to begin with (not a binary run elsewhere).
-    if missing_shader_files(&root).len() == SHADER_FILES.len() {
+    if deleted.len() == SHADER_FILES.len() {
         return;
     }
-    let deleted = missing_shader_files(&root);
     if deleted != status.deleted {
         for file in deleted.iter().filter(|file| !status.deleted.contains(file)) {
             warn!("{file} was deleted; the version loaded before stays in use");
