@@ -38,13 +38,7 @@ fn main() {
     harness.capture().expect("readback");
     let per_frame = frames_start.elapsed() / FRAMES;
 
-    let adapter = harness
-        .app()
-        .sub_app(bevy::render::RenderApp)
-        .world()
-        .resource::<bevy::render::renderer::RenderAdapterInfo>()
-        .name
-        .clone();
+    let adapter = harness.adapter_name();
     let mut report = String::new();
     writeln!(report, "probe {WIDTH}x{HEIGHT} on {adapter}").unwrap();
     writeln!(

@@ -34,13 +34,6 @@ struct StressScene {
     material: BenchMaterial,
 }
 
-/// The bench's result, as the JSON line prints it.
-#[derive(Debug, Clone)]
-pub struct BenchResult {
-    /// `{"material", "shading", "bodies", …}`.
-    pub json: serde_json::Value,
-}
-
 /// The grid: `columns × rows` places, centred on the origin in the plane z = 0.
 fn grid(bodies: u32) -> (Vec<Vec3>, f32) {
     let columns = (bodies as f32).sqrt().ceil().max(1.0) as u32;
@@ -80,14 +73,7 @@ fn spawn_stress(
     match stress.material {
         BenchMaterial::Phong => {
             let material = phong.add(PhongMaterial::with_color(color));
-            commands.spawn_batch(places.into_iter().map(move |place| {
-                (
-                    Mesh3d(mesh.clone()),
-                    MeshMaterial3d(material.clone()),
-                    Transform::from_translation(place),
-                    DespawnOnExit(SCENE),
-                )
-            }));
+            spawn_grid(&mut commands, mesh, material, places);
         }
         BenchMaterial::Standard => {
             let material = standard.add(StandardMaterial {
@@ -95,14 +81,7 @@ fn spawn_stress(
                 perceptual_roughness: 0.4,
                 ..default()
             });
-            commands.spawn_batch(places.into_iter().map(move |place| {
-                (
-                    Mesh3d(mesh.clone()),
-                    MeshMaterial3d(material.clone()),
-                    Transform::from_translation(place),
-                    DespawnOnExit(SCENE),
-                )
-            }));
+            spawn_grid(&mut commands, mesh, material, places);
         }
     }
     // The lights in front of the grid, on a circle (one light: in the middle).
@@ -133,8 +112,26 @@ fn spawn_stress(
     }
 }
 
-/// `phong-lab bench`: builds the stress scene, times its frames and returns the JSON line.
-pub fn run(args: &BenchArgs) -> Result<BenchResult, String> {
+/// One sphere at each place, all sharing `mesh` and `material`.
+fn spawn_grid<M: Material>(
+    commands: &mut Commands,
+    mesh: Handle<Mesh>,
+    material: Handle<M>,
+    places: Vec<Vec3>,
+) {
+    commands.spawn_batch(places.into_iter().map(move |place| {
+        (
+            Mesh3d(mesh.clone()),
+            MeshMaterial3d(material.clone()),
+            Transform::from_translation(place),
+            DespawnOnExit(SCENE),
+        )
+    }));
+}
+
+/// `phong-lab bench`: builds the stress scene, times its frames and returns the JSON line
+/// (`{"material", "shading", "bodies", …}`).
+pub fn run(args: &BenchArgs) -> Result<serde_json::Value, String> {
     let stress = StressScene {
         bodies: args.bodies,
         lights: args.lights,
@@ -175,7 +172,7 @@ pub fn run(args: &BenchArgs) -> Result<BenchResult, String> {
         let index = ((fraction * times.len() as f64).ceil() as usize).clamp(1, times.len()) - 1;
         ms(times[index])
     };
-    let json = json!({
+    Ok(json!({
         "material": match args.material {
             BenchMaterial::Phong => "phong",
             BenchMaterial::Standard => "standard",
@@ -190,8 +187,7 @@ pub fn run(args: &BenchArgs) -> Result<BenchResult, String> {
         "first_frame_ms": ms(first_frame),
         "median_frame_ms": rank(0.5),
         "p95_frame_ms": rank(0.95),
-    });
-    Ok(BenchResult { json })
+    }))
 }
 
 #[cfg(test)]

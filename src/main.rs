@@ -42,8 +42,8 @@ fn main() -> ExitCode {
             }
         },
         Some(Command::Bench(args)) => match bench_command::run(&args) {
-            Ok(result) => {
-                println!("{}", result.json);
+            Ok(line) => {
+                println!("{line}");
                 ExitCode::SUCCESS
             }
             Err(error) => {
