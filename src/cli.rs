@@ -93,21 +93,22 @@ pub fn command() -> clap::Command {
                 script_key_names()
             ))
         });
-        let render = ranges.iter().fold(render, |render, (id, range)| {
-            render.mut_arg(*id, |arg| {
-                let help = arg.get_help().map(|h| h.to_string()).unwrap_or_default();
-                arg.help(format!("{help}, {range}"))
+        let ranges = ranges.map(|(id, range)| (id, format!(", {range}")));
+        let defaults = defaults.map(|(id, value)| (id, format!(" [default: {value}]")));
+        ranges
+            .iter()
+            .chain(defaults.iter())
+            .fold(render, |render, (id, suffix)| {
+                append_help(render, id, suffix)
             })
-        });
-        defaults.iter().fold(render, |render, (id, value)| {
-            render.mut_arg(*id, |arg| {
-                let help = arg.get_help().map(|h| h.to_string()).unwrap_or_default();
-                let help = format!("{help} [default: {value}]")
-                    .trim_start()
-                    .to_string();
-                arg.help(help)
-            })
-        })
+    })
+}
+
+/// `command` with `suffix` added to the help of its argument `id`.
+fn append_help(command: clap::Command, id: &str, suffix: &str) -> clap::Command {
+    command.mut_arg(id, |arg| {
+        let help = arg.get_help().map(|h| h.to_string()).unwrap_or_default();
+        arg.help(format!("{help}{suffix}"))
     })
 }
 
