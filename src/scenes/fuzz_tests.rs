@@ -87,14 +87,14 @@ fn check(app: &mut HeadlessApp, entry_radius: Option<f32>) -> Result<(), String>
         }
     }
     for (rig, transform) in world.query::<(&LightRig, &Transform)>().iter(world) {
-        let RevolutionCentre::Point(centre) = rig.centre else {
-            continue; // The sun moves: its light's distance to it changes with the keys.
+        // The sun moves: its light's distance to it changes with the keys.
+        let Some(radius) = radius_about_fixed_axis(rig, transform) else {
+            continue;
         };
-        let offset = transform.translation - centre;
-        let radius = (offset - offset.dot(rig.axis) * rig.axis).length();
         if scene == snow::SCENE {
             let (low, high) = snow::LIGHT_ORBIT_RADIUS_RANGE;
-            if !(low - 1e-3..=high + 1e-3).contains(&radius) || offset.z.abs() > 1e-3 {
+            if !(low - 1e-3..=high + 1e-3).contains(&radius) || transform.translation.z.abs() > 1e-3
+            {
                 return Err(format!(
                     "the snow light left its circle: {}",
                     transform.translation
@@ -109,18 +109,21 @@ fn check(app: &mut HeadlessApp, entry_radius: Option<f32>) -> Result<(), String>
     Ok(())
 }
 
+/// A light's distance to the axis it revolves about, when that axis is fixed.
+fn radius_about_fixed_axis(rig: &LightRig, transform: &Transform) -> Option<f32> {
+    let RevolutionCentre::Point(centre) = rig.centre else {
+        return None;
+    };
+    let offset = transform.translation - centre;
+    Some((offset - offset.dot(rig.axis) * rig.axis).length())
+}
+
 fn light_radius(app: &mut HeadlessApp) -> Option<f32> {
     let world = app.world_mut();
     world
         .query::<(&LightRig, &Transform)>()
         .iter(world)
-        .find_map(|(rig, transform)| match rig.centre {
-            RevolutionCentre::Point(centre) => {
-                let offset = transform.translation - centre;
-                Some((offset - offset.dot(rig.axis) * rig.axis).length())
-            }
-            RevolutionCentre::Entity(_) => None,
-        })
+        .find_map(|(rig, transform)| radius_about_fixed_axis(rig, transform))
 }
 
 #[test]
