@@ -12,15 +12,16 @@ use bevy::{
     asset::AssetPlugin,
     asset::RenderAssetUsages,
     camera::RenderTarget,
+    ecs::resource::IsResource,
     input::ButtonState,
     log::LogPlugin,
     prelude::*,
     render::{
-        RenderPlugin,
+        RenderApp, RenderPlugin,
+        extract_plugin::ExtractPlugin,
         pipelined_rendering::PipelinedRenderingPlugin,
         render_resource::{TextureFormat, TextureUsages},
         settings::WgpuSettings,
-        sync_world::SyncWorldPlugin,
     },
     time::TimeUpdateStrategy,
     window::ExitCondition,
@@ -112,6 +113,15 @@ pub fn simulation_default_plugins() -> bevy::app::PluginGroupBuilder {
         .disable::<LogPlugin>()
 }
 
+/// What draws a headless app's frames.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Renderer {
+    /// The GPU (lavapipe will do), into the target image.
+    Gpu,
+    /// Nothing: a bare render world only keeps the entity sync going.
+    Simulated,
+}
+
 /// A headless app, rendering into a `width × height` image (or rendering nothing, see
 /// [`HeadlessApp::simulation`]).
 pub struct HeadlessApp {
@@ -126,29 +136,39 @@ impl HeadlessApp {
     /// Builds a rendering app: `configure` adds the plugins, resources and state of the scene
     /// to show. One per process (lavapipe).
     pub fn new(width: u32, height: u32, configure: impl FnOnce(&mut App)) -> Self {
-        Self::build(headless_default_plugins(), width, height, configure)
+        Self::build(Renderer::Gpu, width, height, configure)
     }
 
     /// Builds an app that simulates and takes input but renders nothing: no GPU, and any
     /// number of them per process. [`HeadlessApp::capture`] has nothing to read in it.
     pub fn simulation(configure: impl FnOnce(&mut App)) -> Self {
-        Self::build(simulation_default_plugins(), 1, 1, |app| {
-            // Without a renderer Bevy leaves out the entity sync its render components'
-            // hooks expect, and despawning a mesh would panic.
-            app.add_plugins(SyncWorldPlugin);
-            configure(app);
+        Self::build(Renderer::Simulated, 1, 1, configure)
+    }
+
+    /// The entities of the render world: in a simulation, one per main-world entity that is
+    /// synced to it, which shows that the sync records are taken every frame.
+    pub fn render_world_entities(&mut self) -> usize {
+        self.app.get_sub_app_mut(RenderApp).map_or(0, |render| {
+            let world = render.world_mut();
+            world
+                .query_filtered::<(), Without<IsResource>>()
+                .iter(world)
+                .count()
         })
     }
 
     fn build(
-        plugins: bevy::app::PluginGroupBuilder,
+        renderer: Renderer,
         width: u32,
         height: u32,
         configure: impl FnOnce(&mut App),
     ) -> Self {
         let mut app = App::new();
-        app.add_plugins(plugins)
-            .insert_resource(TimeUpdateStrategy::ManualDuration(FRAME_TIME));
+        app.add_plugins(match renderer {
+            Renderer::Gpu => headless_default_plugins(),
+            Renderer::Simulated => simulation_default_plugins(),
+        })
+        .insert_resource(TimeUpdateStrategy::ManualDuration(FRAME_TIME));
         // A plain unorm target stores the shader's values byte for byte; the materials see the
         // format in their pipeline key and write for it (see `for_target` in the WGSL).
         let mut image = Image::new_target_texture(width, height, TARGET_FORMAT, None);
@@ -158,9 +178,21 @@ impl HeadlessApp {
         app.insert_resource(HeadlessTarget(target.clone()))
             .add_observer(render_cameras_to_target);
         configure(&mut app);
+        // Without a renderer Bevy leaves out the render world, yet its render components'
+        // hooks still record every spawn and despawn for it (and panic without the list). A
+        // bare render world, added after every plugin's `build` looked for one and kept out of
+        // their `finish` (so none puts GPU work in it), takes those records each frame and
+        // keeps the list from growing.
+        let bare_render_world = (renderer == Renderer::Simulated).then(|| {
+            app.add_plugins(ExtractPlugin::default());
+            app.remove_sub_app(RenderApp)
+        });
         // We drive the updates ourselves instead of calling `app.run()`.
         app.finish();
         app.cleanup();
+        if let Some(Some(render)) = bare_render_world {
+            app.insert_sub_app(RenderApp, render);
+        }
         // Bevy's clock gives its first update a zero delta; spending that "first update" here
         // makes every frame we run, the first included, advance by FRAME_TIME.
         let mut real_time = app.world_mut().resource_mut::<Time<Real>>();

@@ -4,7 +4,10 @@
 //!
 //!     PHONG_LAB_FUZZ_SEED=7 cargo test --release --lib fuzz
 
-use bevy::{ecs::schedule::SingleThreadedExecutor, platform::collections::HashMap, prelude::*};
+use bevy::{
+    ecs::schedule::SingleThreadedExecutor, platform::collections::HashMap, prelude::*,
+    render::sync_world::SyncToRenderWorld,
+};
 
 use super::{
     Scene, crane,
@@ -225,6 +228,20 @@ fn a_long_run_keeps_every_scenes_counts() {
         let now = counts(&mut app);
         let was = *first.entry(scene).or_insert(now);
         assert_eq!(now, was, "{} after {frame} frames", scene.name());
+        // The render world mirrors exactly the synced entities: the sync records of every
+        // spawn and despawn are taken each frame, not left to pile up.
+        let synced = app
+            .world_mut()
+            .query_filtered::<(), With<SyncToRenderWorld>>()
+            .iter(app.world())
+            .count();
+        assert!(synced > 0, "{} has synced entities", scene.name());
+        assert_eq!(
+            app.render_world_entities(),
+            synced,
+            "{} after {frame} frames: render world against synced entities",
+            scene.name()
+        );
         checked += 1;
         app.press_for_one_frame(&KeyName::Tab.stroke().unwrap());
         app.step_frames(3);
