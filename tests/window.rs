@@ -1,0 +1,270 @@
+//! The window under faults a person's desktop causes: the real binary in a virtual X server
+//! (Xvfb), driven with `xdotool` as a person's hands would. It shrinks to 1×1 (the smallest
+//! size X11 allows; a 0×0 window is what other systems report when minimised), is unmapped as
+//! a minimised window is, loses focus while a key is held, and has a shader file deleted while
+//! hot reload watches it. After each, the app must carry on: it answers F12 with a screenshot
+//! of an unchanged scene, says what happened, and quits on Esc with status 0 and no panic.
+//!
+//! Needs `Xvfb` and `xdotool` (Debian: `apt-get install xvfb xdotool`) besides lavapipe.
+
+use std::{
+    io::{BufRead, BufReader},
+    path::{Path, PathBuf},
+    process::{Child, ChildStdout, Command, Stdio},
+    thread::sleep,
+    time::{Duration, Instant},
+};
+
+/// Lavapipe takes a while to compile the first pipelines; a frame after that is quick.
+const START_TIMEOUT: Duration = Duration::from_secs(120);
+const STEP_TIMEOUT: Duration = Duration::from_secs(30);
+
+/// A virtual X server, stopped when dropped.
+struct VirtualDisplay {
+    server: Child,
+    name: String,
+}
+
+impl VirtualDisplay {
+    fn start() -> Self {
+        let mut server = Command::new("Xvfb")
+            // Xvfb picks a free display number and writes it on the given descriptor.
+            .args([
+                "-displayfd",
+                "1",
+                "-screen",
+                "0",
+                "1280x720x24",
+                "-nolisten",
+                "tcp",
+            ])
+            .stdout(Stdio::piped())
+            .stderr(Stdio::null())
+            .spawn()
+            .expect("Xvfb runs (Debian: apt-get install xvfb)");
+        let mut line = String::new();
+        BufReader::new(server.stdout.take().unwrap())
+            .read_line(&mut line)
+            .unwrap();
+        let number = line.trim();
+        assert!(!number.is_empty(), "Xvfb named no display");
+        Self {
+            server,
+            name: format!(":{number}"),
+        }
+    }
+
+    /// Runs `xdotool ARGS` on this display and returns what it printed.
+    fn xdotool(&self, args: &[&str]) -> String {
+        let output = Command::new("xdotool")
+            .args(args)
+            .env("DISPLAY", &self.name)
+            .output()
+            .expect("xdotool runs (Debian: apt-get install xdotool)");
+        String::from_utf8_lossy(&output.stdout).into_owned()
+    }
+}
+
+impl Drop for VirtualDisplay {
+    fn drop(&mut self) {
+        let _ = self.server.kill();
+        let _ = self.server.wait();
+    }
+}
+
+/// The app in its window, with a project folder of its own whose shaders hot reload watches.
+struct WindowedApp {
+    app: Child,
+    stdout: BufReader<ChildStdout>,
+    folder: PathBuf,
+    window: String,
+}
+
+impl WindowedApp {
+    fn start(display: &VirtualDisplay, scene: &str) -> Self {
+        let folder = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("window-faults");
+        let _ = std::fs::remove_dir_all(&folder);
+        let project = Path::new(env!("CARGO_MANIFEST_DIR"));
+        for dir in ["shaders", "assets"] {
+            std::fs::create_dir_all(folder.join(dir)).unwrap();
+            for entry in std::fs::read_dir(project.join(dir)).into_iter().flatten() {
+                let path = entry.unwrap().path();
+                if path.is_file() {
+                    std::fs::copy(&path, folder.join(dir).join(path.file_name().unwrap())).unwrap();
+                }
+            }
+        }
+        let runtime = folder.join("xdg");
+        std::fs::create_dir_all(&runtime).unwrap();
+        let mut app = Command::new(env!("CARGO_BIN_EXE_phong-lab"))
+            .args(["--scene", scene])
+            .current_dir(&folder)
+            .env("DISPLAY", &display.name)
+            .env("XDG_RUNTIME_DIR", &runtime)
+            // The copy's shaders, not the repository's, are the ones watched (and deleted).
+            .env("CARGO_MANIFEST_DIR", &folder)
+            .stdout(Stdio::piped())
+            .stderr(std::fs::File::create(folder.join("stderr.log")).unwrap())
+            .spawn()
+            .unwrap();
+        let stdout = BufReader::new(app.stdout.take().unwrap());
+        let started = Instant::now();
+        let window = loop {
+            let found = display.xdotool(&["search", "--name", "^phong-lab$"]);
+            if let Some(id) = found.lines().next() {
+                break id.to_string();
+            }
+            assert!(started.elapsed() < START_TIMEOUT, "no window appeared");
+            assert!(app.try_wait().unwrap().is_none(), "the app quit early");
+            sleep(Duration::from_millis(250));
+        };
+        Self {
+            app,
+            stdout,
+            folder,
+            window,
+        }
+    }
+
+    fn stderr(&self) -> String {
+        std::fs::read_to_string(self.folder.join("stderr.log")).unwrap_or_default()
+    }
+
+    fn focus(&self, display: &VirtualDisplay) {
+        display.xdotool(&["windowfocus", "--sync", &self.window]);
+    }
+
+    /// Presses F12 and waits for the PNG the app says it saved.
+    fn screenshot(&mut self, display: &VirtualDisplay, timeout: Duration) -> image::RgbImage {
+        self.focus(display);
+        display.xdotool(&["key", "F12"]);
+        let mut line = String::new();
+        while !line.starts_with("screenshot: ") {
+            line.clear();
+            assert!(
+                self.stdout.read_line(&mut line).unwrap() > 0,
+                "the app stopped:\n{}",
+                self.stderr()
+            );
+        }
+        let path = PathBuf::from(line.trim_start_matches("screenshot: ").trim());
+        let started = Instant::now();
+        loop {
+            // The file is written a frame or two after the message.
+            if let Ok(image) = image::open(&path) {
+                return image.to_rgb8();
+            }
+            assert!(started.elapsed() < timeout, "{} never came", path.display());
+            sleep(Duration::from_millis(200));
+        }
+    }
+
+    fn assert_running(&mut self, after: &str) {
+        assert!(
+            self.app.try_wait().unwrap().is_none(),
+            "the app quit after {after}:\n{}",
+            self.stderr()
+        );
+    }
+}
+
+impl Drop for WindowedApp {
+    fn drop(&mut self) {
+        let _ = self.app.kill();
+        let _ = self.app.wait();
+    }
+}
+
+/// Pixels brighter than black: the lit scene, with the interface left out.
+fn lit_pixels(image: &image::RgbImage) -> usize {
+    image
+        .pixels()
+        .filter(|p| p.0.iter().any(|&c| c > 8))
+        .count()
+}
+
+fn differing_pixels(a: &image::RgbImage, b: &image::RgbImage) -> usize {
+    assert_eq!(a.dimensions(), b.dimensions(), "the window kept its size");
+    a.pixels().zip(b.pixels()).filter(|(p, q)| p != q).count()
+}
+
+#[test]
+fn the_window_carries_on_through_resizes_minimising_focus_loss_and_a_deleted_shader() {
+    let display = VirtualDisplay::start();
+    let mut app = WindowedApp::start(&display, "crane");
+    // The first frames come before lavapipe has compiled the scene's pipelines.
+    let started = Instant::now();
+    let first = loop {
+        let shot = app.screenshot(&display, STEP_TIMEOUT);
+        if lit_pixels(&shot) > 100_000 {
+            break shot;
+        }
+        assert!(
+            started.elapsed() < START_TIMEOUT,
+            "the crane scene never showed"
+        );
+        sleep(Duration::from_secs(1));
+    };
+
+    // Shrunk to 1×1 and back.
+    display.xdotool(&["windowsize", "--sync", &app.window, "1", "1"]);
+    sleep(Duration::from_secs(2));
+    app.assert_running("a 1×1 resize");
+    display.xdotool(&["windowsize", "--sync", &app.window, "1280", "720"]);
+
+    // Unmapped, as a minimised window is, while a stepping key is held: the window loses
+    // focus before it would see the key go up.
+    app.focus(&display);
+    display.xdotool(&["keydown", "z"]);
+    sleep(Duration::from_millis(300));
+    display.xdotool(&["windowunmap", "--sync", &app.window]);
+    display.xdotool(&["keyup", "z"]);
+    sleep(Duration::from_secs(2));
+    app.assert_running("minimising");
+    display.xdotool(&["windowmap", "--sync", &app.window]);
+    let back = app.screenshot(&display, STEP_TIMEOUT);
+    sleep(Duration::from_millis(1500));
+    let later = app.screenshot(&display, STEP_TIMEOUT);
+    assert_eq!(
+        differing_pixels(&back, &later),
+        0,
+        "the held key stopped when the focus went: the camera stands still"
+    );
+    assert!(
+        differing_pixels(&first, &back) > 0,
+        "the key did move the camera while it was held"
+    );
+
+    // A shader file deleted while hot reload watches it.
+    std::fs::remove_file(app.folder.join("shaders/phong.wgsl")).unwrap();
+    let started = Instant::now();
+    while !app.stderr().contains("shaders/phong.wgsl was deleted") {
+        assert!(
+            started.elapsed() < STEP_TIMEOUT,
+            "no message about the deleted shader:\n{}",
+            app.stderr()
+        );
+        app.assert_running("the shader's deletion");
+        sleep(Duration::from_millis(250));
+    }
+    let after_deletion = app.screenshot(&display, STEP_TIMEOUT);
+    assert!(
+        lit_pixels(&after_deletion) >= lit_pixels(&later),
+        "the last good shader still draws the scene"
+    );
+
+    app.focus(&display);
+    display.xdotool(&["key", "Escape"]);
+    let started = Instant::now();
+    let status = loop {
+        if let Some(status) = app.app.try_wait().unwrap() {
+            break status;
+        }
+        assert!(started.elapsed() < STEP_TIMEOUT, "Esc did not quit");
+        sleep(Duration::from_millis(200));
+    };
+    let log = app.stderr();
+    assert!(status.success(), "exit status {status}:\n{log}");
+    assert!(!log.contains("panicked"), "a panic:\n{log}");
+    assert!(!log.contains("ERROR"), "an error:\n{log}");
+}
