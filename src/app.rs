@@ -6,7 +6,7 @@ use bevy::{
     window::{ExitCondition, WindowResolution},
 };
 
-use crate::{AppSet, input, lab, material, scenes, ui};
+use crate::{AppSet, input, lab, material, scenes, text, ui};
 
 /// Everything phong-lab adds to a Bevy app that already has `DefaultPlugins` (with or without
 /// a window).
@@ -26,6 +26,7 @@ impl Plugin for PhongLabPlugin {
         );
         // The formula's black is the background's black.
         app.insert_resource(ClearColor(Color::BLACK));
+        text::plugin(app);
         material::plugin(app);
         input::plugin(app);
         scenes::plugin(app);
@@ -35,10 +36,12 @@ impl Plugin for PhongLabPlugin {
 
 /// The windowed app: Bevy's default plugins with a 1280×720 window, [`PhongLabPlugin`] and the
 /// window's interface (help overlay, control panel, inspector, screenshots), starting with
-/// `settings`. It opens on the solar scene; `app.insert_state(SCENE)` or
+/// `settings`, in the locale's language ([`text::Lang::from_locale`]; `Texts::set_lang`
+/// changes it). It opens on the solar scene; `app.insert_state(SCENE)` or
 /// [`open_scene`](scenes::open_scene) picks another.
 pub fn window_app(settings: material::LightingSettings) -> App {
     let mut app = App::new();
+    app.insert_resource(text::Texts::new(text::Lang::from_locale()));
     app.add_plugins(DefaultPlugins.set(WindowPlugin {
         primary_window: Some(Window {
             title: "phong-lab".into(),

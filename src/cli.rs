@@ -1,5 +1,5 @@
 //! The command line: `phong-lab [--scene NAME]` opens the window; `phong-lab render ...` renders
-//! one image headless.
+//! one image headless; `phong-lab keys` prints the key tables.
 
 use std::path::PathBuf;
 
@@ -12,6 +12,7 @@ use crate::{
     lighting::{Attenuation, LightingOptions, SpecularModel, SurfaceCoefficients},
     material::{LightingSettings, PhongLight, ShadingMode},
     scenes::{Scene, probe::ProbeSettings},
+    text::Lang,
 };
 
 #[derive(Parser, Debug)]
@@ -26,8 +27,34 @@ pub struct Cli {
     /// The scene the window opens on.
     #[arg(long, value_name = "NAME", default_value_t = Scene::default().name().to_string())]
     pub scene: String,
+    /// The window's language (default: the locale's, from LC_ALL, LC_MESSAGES or LANG).
+    #[arg(long, value_enum)]
+    pub lang: Option<LangArg>,
     #[command(flatten)]
     pub lighting: LightingArgs,
+}
+
+/// `--lang`: the language of the text for people.
+#[derive(ValueEnum, Debug, Clone, Copy, PartialEq, Eq)]
+pub enum LangArg {
+    /// 한국어 (Korean).
+    Ko,
+    /// English.
+    En,
+}
+
+impl From<LangArg> for Lang {
+    fn from(arg: LangArg) -> Self {
+        match arg {
+            LangArg::Ko => Lang::Ko,
+            LangArg::En => Lang::En,
+        }
+    }
+}
+
+/// The language `--lang` asks for, or the locale's.
+pub fn lang_or_locale(arg: Option<LangArg>) -> Lang {
+    arg.map_or_else(Lang::from_locale, Lang::from)
 }
 
 /// Parses the process's arguments; `--help` shows the library's defaults where clap's own
@@ -247,6 +274,18 @@ pub enum Command {
     Render(Box<RenderArgs>),
     /// Time the frames of a stress scene (N spheres, K lights) headless; prints one JSON line.
     Bench(BenchArgs),
+    /// Print each scene's keys as Markdown tables (key, action), from the keymaps the app runs on.
+    Keys(KeysArgs),
+}
+
+#[derive(Args, Debug, Clone, PartialEq)]
+pub struct KeysArgs {
+    /// Only this scene's keys (and the keys every scene shares).
+    #[arg(long, value_name = "NAME")]
+    pub scene: Option<String>,
+    /// The language of the tables (default: the locale's, from LC_ALL, LC_MESSAGES or LANG).
+    #[arg(long, value_enum)]
+    pub lang: Option<LangArg>,
 }
 
 #[derive(ValueEnum, Debug, Clone, Copy, PartialEq, Eq)]

@@ -29,7 +29,8 @@
 //! The modules, each depending only on those listed before it:
 //!
 //! - [`lighting`]: the formula on the CPU, shared by the tests, the inspector and the docs;
-//!   [`schedule`]: the app-wide [`AppSet`] order every module's systems join.
+//!   [`schedule`]: the app-wide [`AppSet`] order every module's systems join; [`text`]: every
+//!   word the window shows, in English and Korean.
 //! - [`material`]: [`PhongMaterial`](material::PhongMaterial), [`PhongLight`](material::PhongLight),
 //!   the light markers and the shading settings.
 //! - [`input`]: the key table, keymaps as data, the keys every scene shares, key scripts.
@@ -50,6 +51,9 @@ pub mod bench_command;
 pub mod cli;
 pub mod headless;
 pub mod input;
+#[doc(hidden)]
+#[allow(missing_docs)]
+pub mod keys_command;
 pub mod lab;
 pub mod lighting;
 pub mod material;
@@ -59,6 +63,7 @@ pub mod render_command;
 pub mod scenes;
 pub mod schedule;
 pub mod seeded;
+pub mod text;
 pub mod ui;
 
 pub use app::PhongLabPlugin;

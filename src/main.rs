@@ -4,8 +4,9 @@ use phong_lab::{
     app::{check_gpu, window_app},
     bench_command,
     cli::{self, Command},
-    render_command,
+    keys_command, render_command,
     scenes::open_scene,
+    text::Texts,
 };
 
 fn main() -> ExitCode {
@@ -25,15 +26,26 @@ fn main() -> ExitCode {
             return ExitCode::SUCCESS;
         }
     };
-    // Every command renders: without a GPU adapter, say what to install (exit status 3)
-    // instead of letting Bevy's renderer panic. `render` checks its arguments first.
-    if !matches!(cli.command, Some(Command::Render(_)))
-        && let Err(message) = check_gpu()
-    {
-        eprintln!("{message}");
-        return ExitCode::from(3);
-    }
+    // Without a GPU adapter, a command that renders says what to install (exit status 3)
+    // instead of letting Bevy's renderer panic. `render` checks its arguments first, and
+    // `keys` only prints text.
+    let gpu = || {
+        check_gpu().map_err(|message| {
+            eprintln!("{message}");
+            ExitCode::from(3)
+        })
+    };
     match cli.command {
+        Some(Command::Keys(args)) => match keys_command::run(&args) {
+            Ok(tables) => {
+                print!("{tables}");
+                ExitCode::SUCCESS
+            }
+            Err(message) => {
+                eprintln!("{message}");
+                ExitCode::from(2)
+            }
+        },
         Some(Command::Render(args)) => match render_command::run(&args) {
             Ok(_) => ExitCode::SUCCESS,
             Err(error) => {
@@ -41,22 +53,33 @@ fn main() -> ExitCode {
                 ExitCode::from(error.exit_code())
             }
         },
-        Some(Command::Bench(args)) => match bench_command::run(&args) {
-            Ok(line) => {
-                println!("{line}");
-                ExitCode::SUCCESS
+        Some(Command::Bench(args)) => {
+            if let Err(code) = gpu() {
+                return code;
             }
-            Err(error) => {
-                eprintln!("{error}");
-                ExitCode::from(1)
+            match bench_command::run(&args) {
+                Ok(line) => {
+                    println!("{line}");
+                    ExitCode::SUCCESS
+                }
+                Err(error) => {
+                    eprintln!("{error}");
+                    ExitCode::from(1)
+                }
             }
-        },
+        }
         None => {
+            if let Err(code) = gpu() {
+                return code;
+            }
             if let Err(message) = check_display() {
                 eprintln!("{message}");
                 return ExitCode::from(1);
             }
             let mut app = window_app(cli.lighting.settings());
+            app.world_mut()
+                .resource_mut::<Texts>()
+                .set_lang(cli::lang_or_locale(cli.lang));
             if let Err(error) = open_scene(&mut app, &cli.scene) {
                 eprintln!("error: invalid value for '--scene': {error}");
                 return ExitCode::from(2);

@@ -8,6 +8,7 @@ use bevy::{
 use serde::Serialize;
 
 use super::keys::KeyName;
+use crate::{text::Texts, text_id};
 
 /// What holding a key down does.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
@@ -63,14 +64,32 @@ pub struct Triggered<A: Send + Sync + 'static>(pub A);
 pub struct KeyboardTaken(pub bool);
 
 /// One line of the help overlay.
-#[derive(Clone, Debug, PartialEq, Eq, Serialize)]
+#[derive(Clone, Debug, PartialEq, Eq)]
 pub struct HelpLine {
-    /// The key or keys (`c / C`).
-    pub key: String,
-    /// What they do.
+    /// The key or keys (`c`, `C`).
+    pub keys: Vec<KeyName>,
+    /// What they do: a text id (see [`crate::text`]).
     pub label: &'static str,
     /// Whether holding them repeats.
     pub held: Held,
+}
+
+impl HelpLine {
+    /// The keys as the overlay shows them: `c / C`.
+    pub fn keys_text(&self) -> String {
+        let labels: Vec<String> = self.keys.iter().map(|key| key.label()).collect();
+        labels.join(" / ")
+    }
+
+    /// What the keys do, in `texts`' language, with "(held: repeats)" for keys that step
+    /// again while held.
+    pub fn action_text(&self, texts: &Texts) -> String {
+        let action = texts.get(self.label);
+        match self.held {
+            Held::Repeats => texts.fill(text_id!("help.held_repeats"), &[&action]),
+            Held::Once => action.to_string(),
+        }
+    }
 }
 
 /// The help lines of a keymap: consecutive rows with the same label share a line (`c / C`).
@@ -78,11 +97,9 @@ pub fn help_lines<A>(keymap: &[Binding<A>]) -> Vec<HelpLine> {
     let mut lines: Vec<HelpLine> = Vec::new();
     for binding in keymap {
         match lines.last_mut() {
-            Some(last) if last.label == binding.label => {
-                last.key = format!("{} / {}", last.key, binding.key.label());
-            }
+            Some(last) if last.label == binding.label => last.keys.push(binding.key),
             _ => lines.push(HelpLine {
-                key: binding.key.label(),
+                keys: vec![binding.key],
                 label: binding.label,
                 held: binding.held,
             }),
@@ -141,8 +158,8 @@ mod tests {
     fn help_lines_pair_lower_and_upper_case() {
         let lines = help_lines(KEYS);
         assert_eq!(lines.len(), 2);
-        assert_eq!(lines[0].key, "c / C");
-        assert_eq!(lines[1].key, "Space");
+        assert_eq!(lines[0].keys_text(), "c / C");
+        assert_eq!(lines[1].keys_text(), "Space");
     }
 
     #[test]

@@ -8,7 +8,7 @@ pub mod script;
 
 use bevy::prelude::*;
 
-use crate::AppSet;
+use crate::{AppSet, text_id};
 use keymap::{Binding, KeyboardTaken, Triggered};
 use keys::KeyName;
 
@@ -34,33 +34,37 @@ pub enum GlobalAction {
 
 /// The keys every scene shares.
 pub const GLOBAL_KEYS: &[Binding<GlobalAction>] = &[
-    Binding::once(KeyName::Char('q'), GlobalAction::Quit, "quit"),
-    Binding::once(KeyName::Escape, GlobalAction::Quit, "quit"),
-    Binding::once(KeyName::Tab, GlobalAction::NextScene, "next scene"),
+    Binding::once(KeyName::Char('q'), GlobalAction::Quit, text_id!("key.quit")),
+    Binding::once(KeyName::Escape, GlobalAction::Quit, text_id!("key.quit")),
+    Binding::once(
+        KeyName::Tab,
+        GlobalAction::NextScene,
+        text_id!("key.next_scene"),
+    ),
     Binding::once(
         KeyName::F(1),
         GlobalAction::ToggleHelp,
-        "show / hide this help",
+        text_id!("key.help"),
     ),
     Binding::once(
         KeyName::F(2),
         GlobalAction::TogglePanel,
-        "control panel (window)",
+        text_id!("key.panel"),
     ),
     Binding::once(
         KeyName::F(3),
         GlobalAction::NextShadingMode,
-        "shading: flat / Gouraud / Phong (cycles)",
+        text_id!("key.shading"),
     ),
     Binding::once(
         KeyName::F(4),
         GlobalAction::ToggleSpecularModel,
-        "specular: Phong (V·R) ↔ Blinn-Phong (N·H)",
+        text_id!("key.specular_model"),
     ),
     Binding::once(
         KeyName::F(12),
         GlobalAction::Screenshot,
-        "save a screenshot (window)",
+        text_id!("key.screenshot"),
     ),
 ];
 

@@ -13,6 +13,7 @@ use super::{
     Scene, SceneAppExt, formula_camera,
     light_controls::{
         LightAction, LightKeys, LightRig, RevolutionCentre, Sign, light_keys, light_status,
+        motion_text,
     },
     report::{motion_json, vec3_json},
     status::StatusLines,
@@ -25,16 +26,18 @@ use crate::{
     },
     lighting::SurfaceCoefficients,
     material::{LightMarker, PhongLight, PhongMaterial},
+    text::Texts,
+    text_id,
 };
 
 /// The crane scene's state (`--scene crane`).
 pub const SCENE: Scene = Scene::new("crane");
 /// Its title in the help overlay.
-pub const TITLE: &str = "The crane (labs 17 + 21)";
+pub const TITLE: &str = text_id!("crane.title");
 /// Its light keys: `m`, `c`, `r`, and `s`, which stops every motion, not just the light's.
 pub const LIGHT_KEYS: LightKeys = LightKeys {
-    revolve: "light revolves about the centre's y axis + / − (again: stop)",
-    stop: "stop every motion (light, crane, camera)",
+    revolve: text_id!("crane.light_revolve"),
+    stop: text_id!("crane.stop"),
     on_off: true,
 };
 
@@ -124,62 +127,50 @@ pub const CRANE_KEYS: &[Binding<CraneAction>] = &[
     Binding::once(
         Char('b'),
         A::MoveLowerBody(Plus),
-        "lower body moves along x + / − (again: stop)",
+        text_id!("crane.lower_body"),
     ),
     Binding::once(
         Char('B'),
         A::MoveLowerBody(Minus),
-        "lower body moves along x + / − (again: stop)",
+        text_id!("crane.lower_body"),
     ),
     Binding::once(
         Char('n'),
         A::TurnMiddleBody(Plus),
-        "middle body turns about y + / − (again: stop)",
+        text_id!("crane.middle_body"),
     ),
     Binding::once(
         Char('N'),
         A::TurnMiddleBody(Minus),
-        "middle body turns about y + / − (again: stop)",
+        text_id!("crane.middle_body"),
     ),
-    Binding::once(
-        Char('t'),
-        A::SwingArms(Plus),
-        "arms swing about z, opposite ways, ±90° (again: stop)",
-    ),
-    Binding::once(
-        Char('T'),
-        A::SwingArms(Minus),
-        "arms swing about z, opposite ways, ±90° (again: stop)",
-    ),
-    Binding::repeats(Char('z'), A::CameraZ(Plus), "camera moves along z + / −"),
-    Binding::repeats(Char('Z'), A::CameraZ(Minus), "camera moves along z + / −"),
-    Binding::repeats(Char('x'), A::CameraX(Plus), "camera moves along x + / −"),
-    Binding::repeats(Char('X'), A::CameraX(Minus), "camera moves along x + / −"),
+    Binding::once(Char('t'), A::SwingArms(Plus), text_id!("crane.arms")),
+    Binding::once(Char('T'), A::SwingArms(Minus), text_id!("crane.arms")),
+    Binding::repeats(Char('z'), A::CameraZ(Plus), text_id!("crane.camera_z")),
+    Binding::repeats(Char('Z'), A::CameraZ(Minus), text_id!("crane.camera_z")),
+    Binding::repeats(Char('x'), A::CameraX(Plus), text_id!("crane.camera_x")),
+    Binding::repeats(Char('X'), A::CameraX(Minus), text_id!("crane.camera_x")),
     Binding::repeats(
         Char('y'),
         A::CameraTurn(Plus),
-        "camera turns about its own y axis + / −",
+        text_id!("crane.camera_turn"),
     ),
     Binding::repeats(
         Char('Y'),
         A::CameraTurn(Minus),
-        "camera turns about its own y axis + / −",
+        text_id!("crane.camera_turn"),
     ),
     Binding::once(
         Char('a'),
         A::CameraOrbit(Plus),
-        "camera orbits the centre's y axis + / − (again: stop)",
+        text_id!("crane.camera_orbit"),
     ),
     Binding::once(
         Char('A'),
         A::CameraOrbit(Minus),
-        "camera orbits the centre's y axis + / − (again: stop)",
+        text_id!("crane.camera_orbit"),
     ),
-    Binding::once(
-        KeyName::Backspace,
-        A::Reset,
-        "reset every motion and the camera",
-    ),
+    Binding::once(KeyName::Backspace, A::Reset, text_id!("crane.reset")),
 ];
 
 /// The motions the keys start; each is `Some(direction)` while it runs.
@@ -494,27 +485,25 @@ fn move_crane(
     }
 }
 
-fn sign_name(sign: Option<Sign>) -> &'static str {
-    match sign {
-        Some(Sign::Plus) => "+",
-        Some(Sign::Minus) => "−",
-        None => "still",
-    }
-}
-
-fn status(motion: Res<CraneMotion>, arm_angle: Res<ArmAngle>, mut lines: ResMut<StatusLines>) {
-    lines.push("lower body", sign_name(motion.lower_body));
-    lines.push("middle body", sign_name(motion.middle_body));
+fn status(
+    motion: Res<CraneMotion>,
+    arm_angle: Res<ArmAngle>,
+    texts: Res<Texts>,
+    mut lines: ResMut<StatusLines>,
+) {
+    let mut push = |label, motion| lines.push(texts.get(label), motion_text(&texts, motion));
+    push(text_id!("status.lower_body"), motion.lower_body);
+    push(text_id!("status.middle_body"), motion.middle_body);
+    push(text_id!("status.camera_orbit"), motion.camera_orbit);
     lines.push(
-        "arms",
+        texts.get(text_id!("status.arms")),
         format!(
             "{} ({:+.0}° / {:+.0}°)",
-            sign_name(motion.arms),
+            motion_text(&texts, motion.arms),
             arm_angle.0,
             -arm_angle.0
         ),
     );
-    lines.push("camera orbit", sign_name(motion.camera_orbit));
 }
 
 /// The scene's part of `--state`: `crane` { `lower_body`, `middle_yaw_deg`,

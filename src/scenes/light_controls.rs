@@ -14,6 +14,8 @@ use crate::{
         keys::KeyName,
     },
     material::PhongLight,
+    text::Texts,
+    text_id,
 };
 
 /// The light colours `c` / `C` cycle through (lab 20 asks for at least three besides white).
@@ -51,6 +53,14 @@ impl Sign {
         match self {
             Sign::Plus => "+",
             Sign::Minus => "-",
+        }
+    }
+
+    /// `"+"` or `"−"` (a minus sign), as the help overlay shows a motion.
+    pub fn display_symbol(self) -> &'static str {
+        match self {
+            Sign::Plus => "+",
+            Sign::Minus => "−",
         }
     }
 
@@ -158,7 +168,7 @@ pub struct LightKeys {
 pub fn light_keys(keys: LightKeys) -> Vec<Binding<LightAction>> {
     use KeyName::Char;
     use LightAction as A;
-    let color = "light colour: next / previous";
+    let color = text_id!("light.colour");
     let mut table = vec![
         Binding::repeats(Char('c'), A::CycleColor(Sign::Plus), color),
         Binding::repeats(Char('C'), A::CycleColor(Sign::Minus), color),
@@ -168,7 +178,7 @@ pub fn light_keys(keys: LightKeys) -> Vec<Binding<LightAction>> {
         Binding::once(Char('S'), A::StopRevolution, keys.stop),
     ];
     if keys.on_off {
-        let on_off = "light on / off (ambient only when off)";
+        let on_off = text_id!("light.on_off");
         table.push(Binding::once(Char('m'), A::ToggleOn, on_off));
         table.push(Binding::once(Char('M'), A::ToggleOn, on_off));
     }
@@ -231,24 +241,58 @@ fn revolve_lights(
 /// [`AppSet::Presentation`], `.after(light_status)`.
 pub fn light_status(
     mut status: ResMut<StatusLines>,
+    texts: Res<Texts>,
     lights: Query<(&PhongLight, Option<&LightRig>)>,
 ) {
     status.0.clear();
     for (light, rig) in &lights {
         let c = light.color;
         status.push(
-            "light colour",
-            format!("{} ({:.2}, {:.2}, {:.2})", palette_name(c), c.x, c.y, c.z),
+            texts.get(text_id!("status.light_colour")),
+            format!(
+                "{} ({:.2}, {:.2}, {:.2})",
+                texts.get(palette_label(palette_name(c))),
+                c.x,
+                c.y,
+                c.z
+            ),
         );
-        status.push("light", if light.on { "on" } else { "off (ambient only)" });
+        let on = if light.on {
+            text_id!("value.on")
+        } else {
+            text_id!("value.off_ambient_only")
+        };
+        status.push(texts.get(text_id!("status.light")), texts.get(on));
         if let Some(rig) = rig {
-            let revolving = match rig.revolving {
-                Some(Sign::Plus) => "revolving +",
-                Some(Sign::Minus) => "revolving −",
-                None => "still",
-            };
-            status.push("light motion", revolving);
+            status.push(
+                texts.get(text_id!("status.light_motion")),
+                match rig.revolving {
+                    Some(sign) => {
+                        texts.fill(text_id!("value.revolving_sign"), &[&sign.display_symbol()])
+                    }
+                    None => texts.get(text_id!("value.still")).to_string(),
+                },
+            );
         }
+    }
+}
+
+/// A motion for the status lines: `+`, `−`, or "still" in the language shown.
+pub fn motion_text(texts: &Texts, motion: Option<Sign>) -> &str {
+    match motion {
+        Some(sign) => sign.display_symbol(),
+        None => texts.get(text_id!("value.still")),
+    }
+}
+
+/// The text id of a palette colour's name (see [`palette_name`]).
+pub fn palette_label(name: &str) -> &'static str {
+    match name {
+        "white" => text_id!("colour.white"),
+        "yellow" => text_id!("colour.yellow"),
+        "cyan" => text_id!("colour.cyan"),
+        "magenta" => text_id!("colour.magenta"),
+        _ => text_id!("colour.custom"),
     }
 }
 

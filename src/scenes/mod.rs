@@ -8,6 +8,7 @@
 pub mod crane;
 #[cfg(test)]
 mod fuzz_tests;
+pub mod key_tables;
 pub mod light_controls;
 pub mod probe;
 mod registry;
@@ -105,6 +106,51 @@ mod tests {
         );
         for info in registry.scenes() {
             assert!(!info.title.is_empty());
+        }
+    }
+
+    /// Every scene's state lines, after some keys changed them, are wholly in the language
+    /// shown: Korean has Hangul in every label and no English word, English has no Hangul.
+    #[test]
+    fn state_lines_speak_the_language_shown() {
+        use crate::text::{Lang, Texts, is_hangul};
+        for lang in Lang::ALL {
+            let mut app = HeadlessApp::simulation(|app| {
+                app.insert_resource(Texts::new(lang))
+                    .add_plugins(PhongLabPlugin)
+                    .insert_state(solar::SCENE);
+            });
+            for _ in 0..4 {
+                // Motions on and a colour changed, so the lines show more than the start.
+                for token in ["r", "c", "Space", "t", "b"] {
+                    app.tap(&KeyName::from_token(token).unwrap().stroke().unwrap());
+                }
+                app.step_frames(2);
+                let scene = app.world().resource::<State<Scene>>().get().name();
+                let lines = app
+                    .world()
+                    .resource::<super::status::StatusLines>()
+                    .0
+                    .clone();
+                assert!(lines.len() >= 2, "{scene}: {lines:?}");
+                for (label, value) in &lines {
+                    let english_word = |text: &str| text.chars().any(|c| c.is_ascii_alphabetic());
+                    match lang {
+                        Lang::Ko => assert!(
+                            label.chars().any(is_hangul)
+                                && !english_word(label)
+                                && !english_word(value),
+                            "{scene}: {label} = {value}"
+                        ),
+                        Lang::En => assert!(
+                            !label.chars().chain(value.chars()).any(is_hangul),
+                            "{scene}: {label} = {value}"
+                        ),
+                    }
+                }
+                app.tap(&KeyStroke::key(KeyName::Tab));
+                app.step_frames(2);
+            }
         }
     }
 }

@@ -6,12 +6,13 @@ use super::{Scene, SceneAppExt, formula_camera};
 use crate::{
     lighting::SurfaceCoefficients,
     material::{LightMarker, PhongLight, PhongMaterial},
+    text_id,
 };
 
 /// The probe scene's state (`--scene probe`).
 pub const SCENE: Scene = Scene::new("probe");
 /// Its title in the help overlay.
-pub const TITLE: &str = "Probe: one sphere, one light";
+pub const TITLE: &str = text_id!("probe.title");
 
 /// A UV sphere this fine has interpolated normals within a fraction of a degree of the true
 /// sphere's, which the render-parity tests rely on.

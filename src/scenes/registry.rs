@@ -13,6 +13,7 @@ use crate::{
         keymap::{Binding, HelpLine, Triggered, dispatch, help_lines},
         keys::KeyName,
     },
+    text::{Lang, Texts},
 };
 
 /// Which scene is shown: the Bevy state every scene's systems run in and every scene's
@@ -183,14 +184,17 @@ impl SceneAppExt for App {
         {
             let mut registry = self.world_mut().get_resource_or_init::<SceneRegistry>();
             let entry = registry.entry(scene);
+            // The panics are for the scene's programmer: in English.
+            let english = Texts::new(Lang::En);
+            let say = |label| english.get(label);
             for binding in keys {
                 if let Some(global) = GLOBAL_KEYS.iter().find(|g| g.key == binding.key) {
                     panic!(
                         "scene '{}': key `{}` (\"{}\") clashes with the key every scene uses for \"{}\"; pick another key",
                         scene.name(),
                         binding.key.label(),
-                        binding.label,
-                        global.label
+                        say(binding.label),
+                        say(global.label)
                     );
                 }
                 if let Some((_, label)) = entry.keys.iter().find(|(key, _)| *key == binding.key) {
@@ -198,8 +202,8 @@ impl SceneAppExt for App {
                         "scene '{}': key `{}` is bound twice, to \"{}\" and to \"{}\"; pick another key",
                         scene.name(),
                         binding.key.label(),
-                        label,
-                        binding.label
+                        say(label),
+                        say(binding.label)
                     );
                 }
                 entry.keys.push((binding.key, binding.label));
@@ -329,7 +333,7 @@ mod tests {
         assert_eq!(info.title, "A test scene");
         assert_eq!(info.help.len(), 1);
         assert_eq!(
-            (info.help[0].key.as_str(), info.help[0].label),
+            (info.help[0].keys_text().as_str(), info.help[0].label),
             ("g", "grow")
         );
 

@@ -10,7 +10,9 @@ use serde_json::{Value, json};
 
 use super::{
     Scene, SceneAppExt, formula_camera,
-    light_controls::{LightKeys, LightRig, RevolutionCentre, Sign, light_keys, light_status},
+    light_controls::{
+        LightKeys, LightRig, RevolutionCentre, Sign, light_keys, light_status, motion_text,
+    },
     report::{motion_json, vec3_json},
     status::StatusLines,
 };
@@ -23,16 +25,18 @@ use crate::{
     lighting::SurfaceCoefficients,
     material::{LightMarker, PhongLight, PhongMaterial},
     seeded::SeededRandom,
+    text::Texts,
+    text_id,
 };
 
 /// The snow scene's state (`--scene snow`).
 pub const SCENE: Scene = Scene::new("snow");
 /// Its title in the help overlay.
-pub const TITLE: &str = "Snow (lab 22)";
+pub const TITLE: &str = text_id!("snow.title");
 /// Its light keys: `c`, `r`, `s` and `m`.
 pub const LIGHT_KEYS: LightKeys = LightKeys {
-    revolve: "light revolves about the z axis + / − (again: stop)",
-    stop: "stop the light's revolution",
+    revolve: text_id!("snow.light_revolve"),
+    stop: text_id!("light.stop"),
     on_off: true,
 };
 
@@ -164,39 +168,35 @@ pub const SNOW_KEYS: &[Binding<SnowAction>] = &[
     Binding::repeats(
         Char('n'),
         A::LightRadius(Minus),
-        "light nearer / farther (its circle's radius − / + 0.5, 2…15)",
+        text_id!("snow.light_distance"),
     ),
     Binding::repeats(
         Char('f'),
         A::LightRadius(Plus),
-        "light nearer / farther (its circle's radius − / + 0.5, 2…15)",
+        text_id!("snow.light_distance"),
     ),
     Binding::repeats(
         Char('+'),
         A::LightIntensity(Plus),
-        "light intensity + / − 1 (0…20)",
+        text_id!("snow.intensity"),
     ),
     Binding::repeats(
         Char('-'),
         A::LightIntensity(Minus),
-        "light intensity + / − 1 (0…20)",
+        text_id!("snow.intensity"),
     ),
-    Binding::once(KeyName::Space, A::ToggleSnow, "the snow falls / stops"),
+    Binding::once(KeyName::Space, A::ToggleSnow, text_id!("snow.toggle_snow")),
     Binding::once(
         Char('a'),
         A::CameraOrbit(Plus),
-        "camera orbits the y axis + / − (again: stop)",
+        text_id!("snow.camera_orbit"),
     ),
     Binding::once(
         Char('A'),
         A::CameraOrbit(Minus),
-        "camera orbits the y axis + / − (again: stop)",
+        text_id!("snow.camera_orbit"),
     ),
-    Binding::once(
-        KeyName::Backspace,
-        A::Reset,
-        "everything back to the start (light, snow, orbits, camera)",
-    ),
+    Binding::once(KeyName::Backspace, A::Reset, text_id!("snow.reset")),
 ];
 
 /// The state the keys change that is not in a transform.
@@ -489,22 +489,33 @@ fn orbit_camera(
 
 fn status(
     state: Res<SnowState>,
+    texts: Res<Texts>,
     lights: Query<(&PhongLight, &Transform)>,
     mut lines: ResMut<StatusLines>,
 ) {
     for (light, transform) in &lights {
         let (radius, angle) = light_orbit(transform.translation);
-        lines.push("light orbit", format!("radius {radius:.1}, at {angle:.0}°"));
-        lines.push("light intensity", format!("{:.0}", light.intensity));
+        lines.push(
+            texts.get(text_id!("status.light_orbit")),
+            texts.fill(
+                text_id!("value.light_orbit"),
+                &[&format_args!("{radius:.1}"), &format_args!("{angle:.0}")],
+            ),
+        );
+        lines.push(
+            texts.get(text_id!("status.light_intensity")),
+            format!("{:.0}", light.intensity),
+        );
     }
-    lines.push("snow", if state.falling { "falling" } else { "still" });
+    let snow = if state.falling {
+        text_id!("value.falling")
+    } else {
+        text_id!("value.still")
+    };
+    lines.push(texts.get(text_id!("status.snow")), texts.get(snow));
     lines.push(
-        "camera orbit",
-        match state.camera_orbit {
-            Some(Sign::Plus) => "+",
-            Some(Sign::Minus) => "−",
-            None => "still",
-        },
+        texts.get(text_id!("status.camera_orbit")),
+        motion_text(&texts, state.camera_orbit),
     );
 }
 

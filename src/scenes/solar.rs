@@ -24,16 +24,18 @@ use crate::{
     },
     lighting::SurfaceCoefficients,
     material::{LightMarker, PhongLight, PhongMaterial},
+    text::Texts,
+    text_id,
 };
 
 /// The solar scene's state (`--scene solar`).
 pub const SCENE: Scene = Scene::new("solar");
 /// Its title in the help overlay.
-pub const TITLE: &str = "Sun, planets and moons (labs 15 + 20)";
+pub const TITLE: &str = text_id!("solar.title");
 /// Its light keys: `c`, `r`, `s` (its `m` is lab 15's wireframe).
 pub const LIGHT_KEYS: LightKeys = LightKeys {
-    revolve: "light revolves about the sun's y axis + / − (again: stop)",
-    stop: "stop the light's revolution",
+    revolve: text_id!("solar.light_revolve"),
+    stop: text_id!("light.stop"),
     on_off: false,
 };
 
@@ -98,64 +100,32 @@ use SolarAction as A;
 /// The solar scene's own keys (labs 15 + 20), as `labs.md` §7 gives them; the light keys
 /// come before them.
 pub const SOLAR_KEYS: &[Binding<SolarAction>] = &[
-    Binding::once(
-        Char('p'),
-        A::Orthographic,
-        "orthographic / perspective projection",
-    ),
-    Binding::once(
-        Char('P'),
-        A::Perspective,
-        "orthographic / perspective projection",
-    ),
-    Binding::once(Char('m'), A::Solid, "solid / wireframe"),
-    Binding::once(Char('M'), A::Wireframe, "solid / wireframe"),
-    Binding::repeats(
-        Char('y'),
-        A::RotateAll(Plus),
-        "rotate everything about the sun's y axis + / −",
-    ),
-    Binding::repeats(
-        Char('Y'),
-        A::RotateAll(Minus),
-        "rotate everything about the sun's y axis + / −",
-    ),
+    Binding::once(Char('p'), A::Orthographic, text_id!("solar.projection")),
+    Binding::once(Char('P'), A::Perspective, text_id!("solar.projection")),
+    Binding::once(Char('m'), A::Solid, text_id!("solar.models")),
+    Binding::once(Char('M'), A::Wireframe, text_id!("solar.models")),
+    Binding::repeats(Char('y'), A::RotateAll(Plus), text_id!("solar.rotate_all")),
+    Binding::repeats(Char('Y'), A::RotateAll(Minus), text_id!("solar.rotate_all")),
     Binding::repeats(
         Char('z'),
         A::RotateOrbits(Plus),
-        "rotate planets, moons and orbits about z + / −",
+        text_id!("solar.rotate_orbits"),
     ),
     Binding::repeats(
         Char('Z'),
         A::RotateOrbits(Minus),
-        "rotate planets, moons and orbits about z + / −",
+        text_id!("solar.rotate_orbits"),
     ),
-    Binding::repeats(
-        Char('+'),
-        A::MoveZ(Plus),
-        "move everything forward / back (z)",
-    ),
-    Binding::repeats(
-        Char('-'),
-        A::MoveZ(Minus),
-        "move everything forward / back (z)",
-    ),
-    Binding::repeats(KeyName::Up, A::MoveY(Plus), "move everything up / down"),
-    Binding::repeats(KeyName::Down, A::MoveY(Minus), "move everything up / down"),
-    Binding::repeats(
-        KeyName::Left,
-        A::MoveX(Minus),
-        "move everything left / right",
-    ),
-    Binding::repeats(
-        KeyName::Right,
-        A::MoveX(Plus),
-        "move everything left / right",
-    ),
+    Binding::repeats(Char('+'), A::MoveZ(Plus), text_id!("solar.move_z")),
+    Binding::repeats(Char('-'), A::MoveZ(Minus), text_id!("solar.move_z")),
+    Binding::repeats(KeyName::Up, A::MoveY(Plus), text_id!("solar.move_y")),
+    Binding::repeats(KeyName::Down, A::MoveY(Minus), text_id!("solar.move_y")),
+    Binding::repeats(KeyName::Left, A::MoveX(Minus), text_id!("solar.move_x")),
+    Binding::repeats(KeyName::Right, A::MoveX(Plus), text_id!("solar.move_x")),
     Binding::once(
         KeyName::Space,
         A::ToggleAnimation,
-        "planets and moons revolve / stand still",
+        text_id!("solar.animation"),
     ),
 ];
 
@@ -472,30 +442,33 @@ fn draw_orbits(planes: Query<(&OrbitPlane, &GlobalTransform)>, mut gizmos: Gizmo
     }
 }
 
-fn status(state: Res<SolarState>, mut lines: ResMut<StatusLines>) {
+fn status(state: Res<SolarState>, texts: Res<Texts>, mut lines: ResMut<StatusLines>) {
+    let either = |yes: bool, then: &'static str, otherwise: &'static str| {
+        texts.get(if yes { then } else { otherwise })
+    };
     lines.push(
-        "planets and moons",
-        if state.animating {
-            "revolving"
-        } else {
-            "still"
-        },
+        texts.get(text_id!("status.planets_and_moons")),
+        either(
+            state.animating,
+            text_id!("value.revolving"),
+            text_id!("value.still"),
+        ),
     );
     lines.push(
-        "projection",
-        if state.orthographic {
-            "orthographic"
-        } else {
-            "perspective"
-        },
+        texts.get(text_id!("status.projection")),
+        either(
+            state.orthographic,
+            text_id!("value.orthographic"),
+            text_id!("value.perspective"),
+        ),
     );
     lines.push(
-        "models",
-        if state.wireframe {
-            "wireframe"
-        } else {
-            "solid"
-        },
+        texts.get(text_id!("status.models")),
+        either(
+            state.wireframe,
+            text_id!("value.wireframe"),
+            text_id!("value.solid"),
+        ),
     );
 }
 

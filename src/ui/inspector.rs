@@ -13,6 +13,8 @@ use crate::{
     lab::inspector::{InspectRay, Inspection},
     lighting::SpecularModel,
     material::{LightingSettings, ShadingMode},
+    text::Texts,
+    text_id,
 };
 
 /// A left click on the scene (not on the overlay) inspects the point under the cursor.
@@ -93,6 +95,7 @@ pub(super) fn inspector_window(
     mut contexts: EguiContexts,
     inspection: Res<Inspection>,
     settings: Res<LightingSettings>,
+    texts: Res<Texts>,
 ) -> Result {
     let Some(point) = &inspection.0 else {
         return Ok(());
@@ -102,12 +105,15 @@ pub(super) fn inspector_window(
     };
     let ctx = contexts.ctx_mut()?;
     let vec = |v: Vec3| format!("({:.3}, {:.3}, {:.3})", v.x, v.y, v.z);
-    egui::Window::new("Formula inspector")
+    egui::Window::new(texts.get(text_id!("inspector.title")))
         .anchor(egui::Align2::LEFT_BOTTOM, [8.0, -8.0])
         .resizable(false)
         .show(ctx, |ui| {
-            ui.label(format!("point {}  ·  pixel ({}, {})", vec(point.position), point.pixel.x, point.pixel.y));
-            ui.label("N white · L yellow · V cyan · R magenta");
+            ui.label(texts.fill(
+                text_id!("inspector.point"),
+                &[&vec(point.position), &point.pixel.x, &point.pixel.y],
+            ));
+            ui.label(texts.get(text_id!("inspector.legend")));
             egui::Grid::new("inspector").striped(true).show(ui, |ui| {
                 let mut row = |label: &str, value: String| {
                     ui.label(label);
@@ -124,27 +130,35 @@ pub(super) fn inspector_window(
                     SpecularModel::BlinnPhong => row("N·H", format!("{:.4}", t.n_dot_h)),
                 }
                 row("d", format!("{:.4}", t.distance));
-                row("attenuation", format!("{:.4}", t.attenuation));
+                row(
+                    texts.get(text_id!("panel.attenuation")),
+                    format!("{:.4}", t.attenuation),
+                );
                 row("Ka·Ia", vec(t.ambient));
                 row("Ip·att·Kd·(N·L)", vec(t.diffuse));
                 row("Ip·att·Ks·(…)^n", vec(t.specular));
                 row("I", vec(point.intensity()));
                 row("clamp(I × C)", vec(point.formula));
                 let f = point.formula_8bit();
-                row("formula, 8-bit", format!("{f:?}"));
+                row(
+                    texts.get(text_id!("inspector.formula_8bit")),
+                    format!("{f:?}"),
+                );
+                let gpu_pixel = texts.get(text_id!("inspector.gpu_pixel"));
                 match (point.rendered, point.difference()) {
                     (Some(r), Some(d)) => {
-                        row("GPU pixel", format!("{r:?}"));
-                        row("difference", format!("{d:?}"));
+                        row(gpu_pixel, format!("{r:?}"));
+                        row(
+                            texts.get(text_id!("inspector.difference")),
+                            format!("{d:?}"),
+                        );
                     }
-                    _ => row("GPU pixel", "reading…".into()),
+                    _ => row(gpu_pixel, texts.get(text_id!("inspector.reading")).into()),
                 }
             });
             if settings.shading != ShadingMode::Phong {
-                ui.label(format!(
-                    "The inspector evaluates the formula at this pixel (Phong shading); in {} mode the GPU does not, so they differ.",
-                    settings.shading.name()
-                ));
+                let mode = texts.get(super::panel::shading_label(settings.shading));
+                ui.label(texts.fill(text_id!("inspector.not_phong"), &[&mode]));
             }
         });
     Ok(())

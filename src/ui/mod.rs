@@ -2,6 +2,7 @@
 //! its keymap, and the state they change), the control panel, the formula inspector,
 //! screenshots, and any shader error.
 
+mod fonts;
 mod inspector;
 mod panel;
 mod redraw;
@@ -17,10 +18,12 @@ use crate::{
     AppSet,
     input::{
         GLOBAL_KEYS, GlobalAction, HelpVisible,
-        keymap::{Held, KeyboardTaken, Triggered, help_lines},
+        keymap::{KeyboardTaken, Triggered, help_lines},
     },
     material::shader_guard::ShaderStatus,
     scenes::{Scene, SceneRegistry, status::StatusLines},
+    text::Texts,
+    text_id,
 };
 
 /// The egui overlay; only the windowed app adds it (headless renders show the scene alone).
@@ -41,6 +44,7 @@ pub fn plugin(app: &mut App) {
         .add_systems(
             EguiPrimaryContextPass,
             (
+                fonts::install_fonts,
                 help_overlay,
                 shader_error_banner,
                 panel::control_panel,
@@ -82,38 +86,33 @@ fn ui_keys(
     }
 }
 
-fn shader_error_banner(mut contexts: EguiContexts, status: Res<ShaderStatus>) -> Result {
+fn shader_error_banner(
+    mut contexts: EguiContexts,
+    status: Res<ShaderStatus>,
+    texts: Res<Texts>,
+) -> Result {
     if status.is_ok() {
         return Ok(());
     }
-    egui::Window::new("Shader error")
+    egui::Window::new(texts.get(text_id!("shader.title")))
         .anchor(egui::Align2::CENTER_BOTTOM, [0.0, -8.0])
         .resizable(false)
         .show(contexts.ctx_mut()?, |ui| {
             let red = egui::Color32::from_rgb(255, 110, 90);
             if !status.rejected.is_empty() {
-                ui.colored_label(
-                    red,
-                    "The shader edit does not compile; the last good version is in use:",
-                );
+                ui.colored_label(red, texts.get(text_id!("shader.rejected")));
                 for error in &status.rejected {
                     ui.monospace(error);
                 }
             }
             if !status.deleted.is_empty() {
-                ui.colored_label(
-                    red,
-                    "A shader file was deleted; the version loaded before stays in use:",
-                );
+                ui.colored_label(red, texts.get(text_id!("shader.deleted")));
                 for file in &status.deleted {
                     ui.monospace(file);
                 }
             }
             if !status.failing.is_empty() {
-                ui.colored_label(
-                    red,
-                    "A shader failed to compile; the objects that use it are not drawn:",
-                );
+                ui.colored_label(red, texts.get(text_id!("shader.failing")));
                 for error in &status.failing {
                     ui.monospace(error);
                 }
@@ -128,15 +127,16 @@ fn help_overlay(
     scene: Res<State<Scene>>,
     registry: Res<SceneRegistry>,
     status: Res<StatusLines>,
+    texts: Res<Texts>,
 ) -> Result {
     if !visible.0 {
         return Ok(());
     }
     let ctx = contexts.ctx_mut()?;
     let info = registry.get(*scene.get());
-    let title = info.map_or(scene.get().name(), |info| info.title);
+    let title = texts.get(info.map_or(scene.get().name(), |info| info.title));
     // The title inside the window, not on its bar: a bar is cut to the width of the content.
-    egui::Window::new("Keys (F1)")
+    egui::Window::new(texts.get(text_id!("help.title")))
         .anchor(egui::Align2::LEFT_TOP, [8.0, 8.0])
         .resizable(false)
         .collapsible(true)
@@ -145,13 +145,8 @@ fn help_overlay(
             let lines = info.map(|info| info.help.clone()).unwrap_or_default();
             egui::Grid::new("keys").striped(true).show(ui, |ui| {
                 for line in lines.iter().chain(help_lines(GLOBAL_KEYS).iter()) {
-                    ui.monospace(&line.key);
-                    let held = if line.held == Held::Repeats {
-                        " (held: repeats)"
-                    } else {
-                        ""
-                    };
-                    ui.label(format!("{}{held}", line.label));
+                    ui.monospace(line.keys_text());
+                    ui.label(line.action_text(&texts));
                     ui.end_row();
                 }
             });

@@ -14,6 +14,8 @@ use crate::{
     },
     lighting::{Attenuation, LightingOptions, SpecularModel},
     material::{LightingSettings, PhongLight, PhongMaterial, ShadingMode, warmup::PipelineWarmup},
+    text::Texts,
+    text_id,
 };
 
 /// Whether the panel is open, and whether edits go to the selected object or to all.
@@ -37,6 +39,7 @@ pub(super) fn control_panel(
     settings: Res<LightingSettings>,
     screenshot: Res<super::screenshot::LastScreenshot>,
     diagnostics: Res<DiagnosticsStore>,
+    texts: Res<Texts>,
     mut edits: MessageWriter<Edit>,
 ) -> Result {
     if !panel.open {
@@ -58,19 +61,25 @@ pub(super) fn control_panel(
         return Ok(());
     };
     let ctx = contexts.ctx_mut()?;
-    egui::Window::new("Lighting lab (F2)")
+    let t = |id| texts.get(id);
+    egui::Window::new(t(text_id!("panel.title")))
         .anchor(egui::Align2::RIGHT_TOP, [-8.0, 8.0])
         .resizable(false)
         .show(ctx, |ui| {
-            ui.heading("Material");
+            ui.heading(t(text_id!("panel.material")));
             ui.horizontal(|ui| {
-                ui.radio_value(&mut panel.selected_only, false, "all objects");
+                ui.radio_value(
+                    &mut panel.selected_only,
+                    false,
+                    t(text_id!("panel.all_objects")),
+                );
                 let name = selected
                     .and_then(|e| objects.get(e).ok())
                     .and_then(|(_, name, _)| name.map(|n| n.to_string()))
-                    .unwrap_or_else(|| "click an object".into());
+                    .unwrap_or_else(|| t(text_id!("panel.click_an_object")).into());
                 ui.add_enabled_ui(selected.is_some(), |ui| {
-                    ui.radio_value(&mut panel.selected_only, true, format!("selected: {name}"));
+                    let label = texts.fill(text_id!("panel.selected"), &[&name]);
+                    ui.radio_value(&mut panel.selected_only, true, label);
                 });
             });
             let mut send = |field| {
@@ -104,18 +113,21 @@ pub(super) fn control_panel(
             let mut value = material.shininess.max(1.0);
             let slider = egui::Slider::new(&mut value, 1.0..=1024.0)
                 .logarithmic(true)
-                .text("shininess n");
+                .text(t(text_id!("panel.shininess")));
             if ui.add(slider).changed() {
                 send(MaterialField::Shininess(value));
             }
 
             ui.separator();
-            ui.heading("Light");
+            ui.heading(t(text_id!("panel.light")));
             let mut light_edit = |field| {
                 edits.write(Edit::Light(field));
             };
             let mut on = light.on;
-            if ui.checkbox(&mut on, "on (off: ambient only)").changed() {
+            if ui
+                .checkbox(&mut on, t(text_id!("panel.light_on")))
+                .changed()
+            {
                 light_edit(LightField::On(on));
             }
             let mut color = light.color.to_array();
@@ -124,20 +136,27 @@ pub(super) fn control_panel(
             }
             let mut intensity = light.intensity;
             if ui
-                .add(egui::Slider::new(&mut intensity, 0.0..=20.0).text("intensity"))
+                .add(
+                    egui::Slider::new(&mut intensity, 0.0..=20.0)
+                        .text(t(text_id!("panel.intensity"))),
+                )
                 .changed()
             {
                 light_edit(LightField::Intensity(intensity));
             }
             let mut attenuation = light.attenuation;
             ui.horizontal(|ui| {
-                ui.label("attenuation");
-                ui.radio_value(&mut attenuation, Attenuation::None, "none");
+                ui.label(t(text_id!("panel.attenuation")));
+                ui.radio_value(
+                    &mut attenuation,
+                    Attenuation::None,
+                    t(text_id!("panel.no_attenuation")),
+                );
                 ui.radio_value(&mut attenuation, Attenuation::InverseDistance, "1/d");
                 if ui
                     .radio(
                         matches!(attenuation, Attenuation::Quadratic { .. }),
-                        "quadratic",
+                        t(text_id!("panel.quadratic")),
                     )
                     .clicked()
                     && !matches!(attenuation, Attenuation::Quadratic { .. })
@@ -177,12 +196,12 @@ pub(super) fn control_panel(
             }
 
             ui.separator();
-            ui.heading("Formula");
+            ui.heading(t(text_id!("panel.formula")));
             let mut mode = settings.shading;
             ui.horizontal(|ui| {
-                ui.label("shading");
+                ui.label(t(text_id!("panel.shading")));
                 for m in ShadingMode::ALL {
-                    ui.radio_value(&mut mode, m, m.name());
+                    ui.radio_value(&mut mode, m, t(shading_label(m)));
                 }
             });
             if mode != settings.shading {
@@ -190,43 +209,46 @@ pub(super) fn control_panel(
             }
             let mut options: LightingOptions = settings.options;
             ui.horizontal(|ui| {
-                ui.checkbox(&mut options.ambient, "ambient");
-                ui.checkbox(&mut options.diffuse, "diffuse");
-                ui.checkbox(&mut options.specular, "specular");
+                ui.checkbox(&mut options.ambient, t(text_id!("term.ambient")));
+                ui.checkbox(&mut options.diffuse, t(text_id!("term.diffuse")));
+                ui.checkbox(&mut options.specular, t(text_id!("term.specular")));
             });
             ui.horizontal(|ui| {
-                ui.label("specular");
+                ui.label(t(text_id!("panel.specular_model")));
                 ui.radio_value(
                     &mut options.specular_model,
                     SpecularModel::Phong,
-                    "Phong (V·R)",
+                    t(text_id!("panel.phong_specular")),
                 );
                 ui.radio_value(
                     &mut options.specular_model,
                     SpecularModel::BlinnPhong,
-                    "Blinn-Phong (N·H)",
+                    t(text_id!("panel.blinn_phong_specular")),
                 );
             });
             if options != settings.options {
                 edits.write(Edit::Options(options));
             }
-            ui.monospace(formula_text(material, light, &settings.options));
-            if ui.button("Reset").clicked() {
+            // One term a line, never wrapped: a term is not cut in the middle of a vector.
+            for line in formula_lines(material, light, &settings.options, &texts) {
+                ui.add(egui::Label::new(egui::RichText::new(line).monospace()).extend());
+            }
+            if ui.button(t(text_id!("panel.reset"))).clicked() {
                 edits.write(Edit::Reset);
             }
             if let Some(path) = &screenshot.0 {
                 ui.separator();
-                ui.label(format!("Screenshot (F12): {}", path.display()));
+                ui.label(texts.fill(text_id!("panel.screenshot"), &[&path.display()]));
             }
             ui.separator();
-            ui.monospace(frame_time_text(&diagnostics));
+            ui.monospace(frame_time_text(&diagnostics, &texts));
         });
     Ok(())
 }
 
 /// Bevy's frame-time diagnostics, smoothed: "frame 16.7 ms (60 fps)". The window draws only
 /// when something changes, so while it is idle this is the time between the last frames drawn.
-fn frame_time_text(diagnostics: &DiagnosticsStore) -> String {
+fn frame_time_text(diagnostics: &DiagnosticsStore, texts: &Texts) -> String {
     let value = |path| {
         diagnostics
             .get(path)
@@ -236,17 +258,41 @@ fn frame_time_text(diagnostics: &DiagnosticsStore) -> String {
         value(&FrameTimeDiagnosticsPlugin::FRAME_TIME),
         value(&FrameTimeDiagnosticsPlugin::FPS),
     ) {
-        (Some(ms), Some(fps)) => format!("frame {ms:.1} ms ({fps:.0} fps)"),
-        _ => "frame time: measuring…".to_string(),
+        (Some(ms), Some(fps)) => texts.fill(
+            text_id!("panel.frame_time"),
+            &[&format_args!("{ms:.1}"), &format_args!("{fps:.0}")],
+        ),
+        _ => texts
+            .get(text_id!("panel.frame_time_measuring"))
+            .to_string(),
     }
 }
 
-/// The formula written out with the current numbers.
-pub fn formula_text(
+/// The text id of a shading mode's name.
+pub fn shading_label(mode: ShadingMode) -> &'static str {
+    match mode {
+        ShadingMode::Flat => text_id!("shading.flat"),
+        ShadingMode::Gouraud => text_id!("shading.gouraud"),
+        ShadingMode::Phong => text_id!("shading.phong"),
+    }
+}
+
+/// The formula written out with the current numbers, one term a line (the ambient term, the
+/// diffuse term, the specular term, then the pixel), so that a line break never falls inside
+/// a term:
+///
+/// ```text
+/// I = 0.20·(1.00, 1.00, 1.00)
+///   + (7.00, 7.00, 7.00)·1/d·0.80·max(N·L,0)
+///   + (7.00, 7.00, 7.00)·1/d·0.50·max(V·R,0)^32
+/// pixel = clamp(I × (1.00, 0.50, 0.20))
+/// ```
+pub fn formula_lines(
     material: &PhongMaterial,
     light: &PhongLight,
     options: &LightingOptions,
-) -> String {
+    texts: &Texts,
+) -> [String; 4] {
     let ip = light.radiance();
     let ia = light.ambient_color();
     let attenuation = match light.attenuation {
@@ -262,27 +308,106 @@ pub fn formula_text(
         SpecularModel::Phong => "V·R",
         SpecularModel::BlinnPhong => "N·H",
     };
-    let term = |on: bool, text: String| if on { text } else { format!("[{text}: off]") };
-    let c = material.color;
-    format!(
-        "I = {}\n  + ({:.2}, {:.2}, {:.2})·{attenuation}·({} + {})\npixel = clamp(I × ({:.2}, {:.2}, {:.2}))",
-        term(
-            options.ambient,
-            format!("{:.2}·({:.2}, {:.2}, {:.2})", material.ka, ia.x, ia.y, ia.z)
-        ),
-        ip.x,
-        ip.y,
-        ip.z,
-        term(options.diffuse, format!("{:.2}·max(N·L,0)", material.kd)),
-        term(
-            options.specular,
-            format!(
-                "{:.2}·max({highlight},0)^{:.0}",
-                material.ks, material.shininess
+    let vector = |v: Vec3| format!("({:.2}, {:.2}, {:.2})", v.x, v.y, v.z);
+    let term = |on: bool, name: &str, text: String| {
+        if on {
+            text
+        } else {
+            texts.fill(text_id!("formula.term_off"), &[&texts.get(name)])
+        }
+    };
+    let lit = |factor: String| format!("{}·{attenuation}·{factor}", vector(ip));
+    [
+        format!(
+            "I = {}",
+            term(
+                options.ambient,
+                text_id!("term.ambient"),
+                format!("{:.2}·{}", material.ka, vector(ia)),
             )
         ),
-        c.x,
-        c.y,
-        c.z,
-    )
+        format!(
+            "  + {}",
+            term(
+                options.diffuse,
+                text_id!("term.diffuse"),
+                lit(format!("{:.2}·max(N·L,0)", material.kd)),
+            )
+        ),
+        format!(
+            "  + {}",
+            term(
+                options.specular,
+                text_id!("term.specular"),
+                lit(format!(
+                    "{:.2}·max({highlight},0)^{:.0}",
+                    material.ks, material.shininess
+                )),
+            )
+        ),
+        format!(
+            "{} = clamp(I × {})",
+            texts.get(text_id!("formula.pixel")),
+            vector(material.color.truncate())
+        ),
+    ]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::text::Lang;
+
+    fn lines(options: LightingOptions, lang: Lang) -> [String; 4] {
+        let material = PhongMaterial::with_color(Vec3::new(1.0, 0.5, 0.2));
+        let light = PhongLight {
+            attenuation: Attenuation::DEFAULT_QUADRATIC,
+            ..default()
+        };
+        formula_lines(&material, &light, &options, &Texts::new(lang))
+    }
+
+    /// Each line is a whole term: its brackets close on the line they open on, so a panel
+    /// that shows one line a row never cuts a vector in two.
+    #[test]
+    fn the_formula_breaks_only_between_terms() {
+        for lang in Lang::ALL {
+            for options in [
+                LightingOptions::default(),
+                LightingOptions {
+                    diffuse: false,
+                    specular_model: SpecularModel::BlinnPhong,
+                    ..default()
+                },
+            ] {
+                let lines = lines(options, lang);
+                for line in &lines {
+                    let mut depth = 0i32;
+                    for c in line.chars() {
+                        depth += match c {
+                            '(' | '[' => 1,
+                            ')' | ']' => -1,
+                            _ => 0,
+                        };
+                        assert!(depth >= 0, "{line}");
+                    }
+                    assert_eq!(depth, 0, "a bracket left open: {line}");
+                }
+                assert!(lines[0].starts_with("I = "), "{lines:?}");
+                assert!(lines[1].starts_with("  + ") && lines[2].starts_with("  + "));
+            }
+        }
+    }
+
+    #[test]
+    fn a_term_switched_off_is_named_in_the_language_shown() {
+        let off = LightingOptions {
+            ambient: false,
+            ..default()
+        };
+        assert_eq!(lines(off, Lang::En)[0], "I = [ambient: off]");
+        assert_eq!(lines(off, Lang::Ko)[0], "I = [주변 조명: 꺼짐]");
+        assert!(lines(LightingOptions::default(), Lang::Ko)[3].starts_with("픽셀 = clamp(I × "));
+        assert!(lines(LightingOptions::default(), Lang::En)[2].contains("max(V·R,0)^"));
+    }
 }
