@@ -1197,6 +1197,49 @@ fn without_a_gpu_every_command_says_what_to_install() {
     assert!(!std::path::Path::new(&out).exists(), "nothing is written");
 }
 
+/// `phong-lab keys` prints from the keymaps and needs no GPU: it answers even without a
+/// Vulkan driver, in the language asked for, and a bad scene or language is one line, exit 2.
+#[test]
+fn keys_prints_markdown_in_either_language_without_a_gpu() {
+    let keys = |args: &[&str]| {
+        let output = Command::new(env!("CARGO_BIN_EXE_phong-lab"))
+            .arg("keys")
+            .args(args)
+            .env("VK_ICD_FILENAMES", "/nonexistent.json")
+            .output()
+            .expect("the phong-lab binary runs");
+        (
+            output.status.code(),
+            String::from_utf8_lossy(&output.stdout).into_owned(),
+            String::from_utf8_lossy(&output.stderr).into_owned(),
+        )
+    };
+    let hangul = |text: &str| text.chars().any(|c| ('\u{AC00}'..='\u{D7A3}').contains(&c));
+    let (code, korean, _) = keys(&["--lang", "ko", "--scene", "snow"]);
+    assert_eq!(code, Some(0));
+    assert!(
+        korean.starts_with("### 눈 내리는 장면 (실습 22) — `--scene snow`"),
+        "{korean}"
+    );
+    assert!(
+        korean.contains("| `n` / `f` |") && hangul(&korean),
+        "{korean}"
+    );
+    let (code, english, _) = keys(&["--lang", "en"]);
+    assert_eq!(code, Some(0));
+    assert!(
+        !hangul(&english) && english.contains("| `Tab` | next scene |"),
+        "{english}"
+    );
+    for bad in [&["--scene", "moon"][..], &["--lang", "fr"][..]] {
+        let (code, stdout, stderr) = keys(bad);
+        assert_eq!(code, Some(2), "{bad:?}");
+        assert!(stdout.is_empty(), "{bad:?}: {stdout}");
+        assert_eq!(stderr.lines().count(), 1, "{bad:?}: {stderr}");
+        assert!(stderr.starts_with("error: "), "{bad:?}: {stderr}");
+    }
+}
+
 /// The peak resident memory of a `render` process (Linux: `VmHWM`, polled while it runs).
 fn peak_rss_kib(args: &[String]) -> u64 {
     let mut child = Command::new(env!("CARGO_BIN_EXE_phong-lab"))

@@ -2,7 +2,7 @@
 //! (Xvfb), driven with `xdotool` as a person's hands would. It shrinks to 1×1 (the smallest
 //! size X11 allows; a 0×0 window is what other systems report when minimised), is unmapped as
 //! a minimised window is, loses focus while a key is held, and has a shader file deleted while
-//! hot reload watches it. After each, the app must carry on: it answers F12 with a screenshot
+//! hot reload watches it; it runs in Korean, so the Hangul font is loaded too. After each, the app must carry on: it answers F12 with a screenshot
 //! of an unchanged scene, says what happened, and quits on Esc with status 0 and no panic.
 //!
 //! Needs `Xvfb` and `xdotool` (Debian: `apt-get install xvfb xdotool`) besides lavapipe.
@@ -97,7 +97,7 @@ impl WindowedApp {
         let runtime = folder.join("xdg");
         std::fs::create_dir_all(&runtime).unwrap();
         let mut app = Command::new(env!("CARGO_BIN_EXE_phong-lab"))
-            .args(["--scene", scene])
+            .args(["--scene", scene, "--lang", "ko"])
             .current_dir(&folder)
             .env("DISPLAY", &display.name)
             .env("XDG_RUNTIME_DIR", &runtime)

@@ -153,4 +153,31 @@ mod tests {
             }
         }
     }
+
+    /// Every object a click can select has its name in both languages.
+    #[test]
+    fn every_selectable_object_has_a_korean_name() {
+        use crate::{
+            material::PhongMaterial,
+            text::{Lang, Texts, is_hangul},
+        };
+        let mut app = HeadlessApp::simulation(|app| {
+            app.add_plugins(PhongLabPlugin).insert_state(solar::SCENE);
+        });
+        let korean = Texts::new(Lang::Ko);
+        for _ in 0..4 {
+            app.step_frames(2);
+            let world = app.world_mut();
+            let names: Vec<String> = world
+                .query_filtered::<&Name, With<MeshMaterial3d<PhongMaterial>>>()
+                .iter(world)
+                .map(|name| name.to_string())
+                .collect();
+            assert!(!names.is_empty());
+            for name in names {
+                assert!(korean.object_name(&name).chars().any(is_hangul), "{name}");
+            }
+            app.tap(&KeyStroke::key(KeyName::Tab));
+        }
+    }
 }

@@ -126,6 +126,21 @@ pub(super) const TEXTS: &[(&str, &str)] = &[
     ("value.falling", "falling"),
     // Probe.
     ("probe.title", "Probe: one sphere, one light"),
+    // The names of the objects a click selects (see `Texts::object_name`).
+    ("object.sun", "sun"),
+    ("object.planet", "planet"),
+    ("object.moon", "moon"),
+    ("object.floor", "floor"),
+    ("object.lower_body", "lower body"),
+    ("object.middle_body", "middle body"),
+    ("object.left_arm", "left arm"),
+    ("object.right_arm", "right arm"),
+    ("object.centre", "centre"),
+    ("object.red", "red"),
+    ("object.green", "green"),
+    ("object.blue", "blue"),
+    ("object.flake", "flake"),
+    ("object.probe_sphere", "probe sphere"),
     // The control panel (F2).
     ("panel.title", "Lighting lab (F2)"),
     ("panel.material", "Material"),

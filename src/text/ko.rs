@@ -127,6 +127,21 @@ pub(super) const TEXTS: &[(&str, &str)] = &[
     ("value.falling", "내리는 중"),
     // 프로브.
     ("probe.title", "프로브: 구 하나, 조명 하나"),
+    // 클릭으로 고르는 객체의 이름.
+    ("object.sun", "태양"),
+    ("object.planet", "행성"),
+    ("object.moon", "달"),
+    ("object.floor", "바닥"),
+    ("object.lower_body", "아래 몸체"),
+    ("object.middle_body", "중간 몸체"),
+    ("object.left_arm", "왼쪽 팔"),
+    ("object.right_arm", "오른쪽 팔"),
+    ("object.centre", "가운데 구"),
+    ("object.red", "빨간 구"),
+    ("object.green", "초록 구"),
+    ("object.blue", "파란 구"),
+    ("object.flake", "눈송이"),
+    ("object.probe_sphere", "프로브 구"),
     // 조절 패널 (F2).
     ("panel.title", "조명 실습실 (F2)"),
     ("panel.material", "재질"),

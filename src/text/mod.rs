@@ -140,6 +140,19 @@ impl Texts {
             .map_or(id, |(_, text)| text)
     }
 
+    /// An object's `Name` as the interface shows it: `object.STEM` of the table, with any
+    /// number the name ends in kept (`planet-2` is "행성-2" in Korean, `flake 12` "눈송이 12");
+    /// a name no table has is shown as it is.
+    pub fn object_name(&self, name: &str) -> String {
+        let stem = name.trim_end_matches(|c: char| c.is_ascii_digit());
+        let stem = stem.strip_suffix(['-', ' ']).unwrap_or(stem);
+        let id = format!("object.{}", stem.replace(' ', "_"));
+        match self.get(&id) {
+            text if text == id => name.to_string(),
+            text => format!("{text}{}", &name[stem.len()..]),
+        }
+    }
+
     /// The text of `id` with its placeholders `{0}`, `{1}`… replaced by `args`.
     pub fn fill(&self, id: &str, args: &[&dyn Display]) -> String {
         fill(self.get(id), args)
@@ -297,6 +310,16 @@ mod tests {
             ])),
             Lang::Ko
         );
+    }
+
+    #[test]
+    fn object_names_keep_their_numbers() {
+        let ko = Texts::new(Lang::Ko);
+        assert_eq!(ko.object_name("planet-2"), "행성-2");
+        assert_eq!(ko.object_name("flake 12"), "눈송이 12");
+        assert_eq!(ko.object_name("lower body"), "아래 몸체");
+        assert_eq!(ko.object_name("my cube"), "my cube");
+        assert_eq!(Texts::new(Lang::En).object_name("moon-3"), "moon-3");
     }
 
     #[test]

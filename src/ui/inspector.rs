@@ -96,6 +96,7 @@ pub(super) fn inspector_window(
     inspection: Res<Inspection>,
     settings: Res<LightingSettings>,
     texts: Res<Texts>,
+    help: Res<super::HelpOverlayEdge>,
 ) -> Result {
     let Some(point) = &inspection.0 else {
         return Ok(());
@@ -106,7 +107,7 @@ pub(super) fn inspector_window(
     let ctx = contexts.ctx_mut()?;
     let vec = |v: Vec3| format!("({:.3}, {:.3}, {:.3})", v.x, v.y, v.z);
     egui::Window::new(texts.get(text_id!("inspector.title")))
-        .anchor(egui::Align2::LEFT_BOTTOM, [8.0, -8.0])
+        .anchor(egui::Align2::LEFT_BOTTOM, [help.0 + 8.0, -8.0])
         .resizable(false)
         .show(ctx, |ui| {
             ui.label(texts.fill(

@@ -33,6 +33,7 @@ pub fn plugin(app: &mut App) {
         .add_observer(attach_overlay_to_scene_camera)
         .init_resource::<panel::PanelState>()
         .init_resource::<screenshot::LastScreenshot>()
+        .init_resource::<HelpOverlayEdge>()
         .add_systems(
             Update,
             (
@@ -49,7 +50,8 @@ pub fn plugin(app: &mut App) {
                 shader_error_banner,
                 panel::control_panel,
                 inspector::inspector_window,
-            ),
+            )
+                .chain(),
         );
     // Each scene brings its own camera, so the overlay follows whichever one is live, rather
     // than egui's default of the app's first camera (gone with the first scene).
@@ -121,8 +123,14 @@ fn shader_error_banner(
     Ok(())
 }
 
+/// Where the help overlay ends on the right (0 while hidden), so the inspector opens beside
+/// it rather than over it.
+#[derive(Resource, Default, Debug, Clone, Copy)]
+struct HelpOverlayEdge(f32);
+
 fn help_overlay(
     mut contexts: EguiContexts,
+    mut edge: ResMut<HelpOverlayEdge>,
     visible: Res<HelpVisible>,
     scene: Res<State<Scene>>,
     registry: Res<SceneRegistry>,
@@ -130,13 +138,14 @@ fn help_overlay(
     texts: Res<Texts>,
 ) -> Result {
     if !visible.0 {
+        edge.0 = 0.0;
         return Ok(());
     }
     let ctx = contexts.ctx_mut()?;
     let info = registry.get(*scene.get());
     let title = texts.get(info.map_or(scene.get().name(), |info| info.title));
     // The title inside the window, not on its bar: a bar is cut to the width of the content.
-    egui::Window::new(texts.get(text_id!("help.title")))
+    let shown = egui::Window::new(texts.get(text_id!("help.title")))
         .anchor(egui::Align2::LEFT_TOP, [8.0, 8.0])
         .resizable(false)
         .collapsible(true)
@@ -161,5 +170,6 @@ fn help_overlay(
                 });
             }
         });
+    edge.0 = shown.map_or(0.0, |shown| shown.response.rect.right());
     Ok(())
 }

@@ -75,7 +75,7 @@ pub(super) fn control_panel(
                 );
                 let name = selected
                     .and_then(|e| objects.get(e).ok())
-                    .and_then(|(_, name, _)| name.map(|n| n.to_string()))
+                    .and_then(|(_, name, _)| name.map(|n| texts.object_name(n)))
                     .unwrap_or_else(|| t(text_id!("panel.click_an_object")).into());
                 ui.add_enabled_ui(selected.is_some(), |ui| {
                     let label = texts.fill(text_id!("panel.selected"), &[&name]);
