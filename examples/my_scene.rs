@@ -11,6 +11,7 @@ use phong_lab::{
     input::{keymap::Binding, keymap::Triggered, keys::KeyName},
     material::{LightMarker, LightingSettings, PhongLight, PhongMaterial},
     scenes::{Scene, SceneAppExt, formula_camera},
+    text::{Lang, TextsAppExt},
 };
 
 const MY_SCENE: Scene = Scene::new("my_scene");
@@ -19,6 +20,12 @@ const MY_SCENE: Scene = Scene::new("my_scene");
 struct Spin;
 
 const MY_KEYS: &[Binding<Spin>] = &[Binding::once(KeyName::Char('g'), Spin, "spin / stop")];
+
+/// What the scene's words are in Korean (`--lang ko`); its English text is its own id.
+const KOREAN: &[(&str, &str)] = &[
+    ("My scene: a cube that spins", "나의 장면: 회전하는 정육면체"),
+    ("spin / stop", "회전 / 멈춤"),
+];
 
 #[derive(Component)]
 struct Cube {
@@ -33,6 +40,7 @@ fn main() {
 fn my_scene(app: &mut App) {
     app.add_scene(MY_SCENE, "My scene: a cube that spins")
         .add_scene_keys(MY_SCENE, MY_KEYS)
+        .add_texts(Lang::Ko, KOREAN)
         .add_systems(OnEnter(MY_SCENE), spawn)
         .add_systems(
             Update,
