@@ -23,7 +23,10 @@ const MY_KEYS: &[Binding<Spin>] = &[Binding::once(KeyName::Char('g'), Spin, "spi
 
 /// What the scene's words are in Korean (`--lang ko`); its English text is its own id.
 const KOREAN: &[(&str, &str)] = &[
-    ("My scene: a cube that spins", "나의 장면: 회전하는 정육면체"),
+    (
+        "My scene: a cube that spins",
+        "나의 장면: 회전하는 정육면체",
+    ),
     ("spin / stop", "회전 / 멈춤"),
 ];
 

@@ -26,7 +26,8 @@ pub struct Binding<A: 'static> {
     pub key: KeyName,
     /// What it does, sent as [`Triggered`]`(action)`.
     pub action: A,
-    /// What the help overlay says it does.
+    /// What the help overlay says it does: a text id ([`crate::text_id!`]), or plain text
+    /// that is shown as it is.
     pub label: &'static str,
     /// Whether auto-repeat triggers it again.
     pub held: Held,

@@ -491,18 +491,28 @@ fn status(
     texts: Res<Texts>,
     mut lines: ResMut<StatusLines>,
 ) {
-    let mut push = |label, motion| lines.push(texts.get(label), motion_text(&texts, motion));
-    push(text_id!("status.lower_body"), motion.lower_body);
-    push(text_id!("status.middle_body"), motion.middle_body);
-    push(text_id!("status.camera_orbit"), motion.camera_orbit);
+    let label = |id| texts.get(id);
+    let motion_of = |motion| motion_text(&texts, motion);
     lines.push(
-        texts.get(text_id!("status.arms")),
+        label(text_id!("status.lower_body")),
+        motion_of(motion.lower_body),
+    );
+    lines.push(
+        label(text_id!("status.middle_body")),
+        motion_of(motion.middle_body),
+    );
+    lines.push(
+        label(text_id!("status.arms")),
         format!(
             "{} ({:+.0}° / {:+.0}°)",
-            motion_text(&texts, motion.arms),
+            motion_of(motion.arms),
             arm_angle.0,
             -arm_angle.0
         ),
+    );
+    lines.push(
+        label(text_id!("status.camera_orbit")),
+        motion_of(motion.camera_orbit),
     );
 }
 

@@ -156,9 +156,11 @@ pub enum LightAction {
 /// What a scene's light keys say in its help overlay, and whether it has `m`/`M`.
 #[derive(Clone, Copy, Debug)]
 pub struct LightKeys {
-    /// `r` / `R`, e.g. "light revolves about the sun's y axis + / − (again: stop)".
+    /// What `r` / `R` do, as a text id: e.g. `text_id!("solar.light_revolve")`, "light
+    /// revolves about the sun's y axis + / − (again: stop)".
     pub revolve: &'static str,
-    /// `s` / `S`, e.g. "stop the light's revolution".
+    /// What `s` / `S` do, as a text id: e.g. `text_id!("light.stop")`, "stop the light's
+    /// revolution".
     pub stop: &'static str,
     /// Whether `m` / `M` switch the light on and off (the solar scene uses `m` for wireframe).
     pub on_off: bool,

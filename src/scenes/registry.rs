@@ -56,7 +56,7 @@ pub type SceneReport = fn(&mut World) -> serde_json::Map<String, Value>;
 pub struct SceneInfo {
     /// The state that shows it.
     pub scene: Scene,
-    /// Its title, for people (the help overlay's heading).
+    /// Its title, for people (the help overlay's heading): a text id, or plain text.
     pub title: &'static str,
     /// Its keys as the help overlay lists them, in the order they were added.
     pub help: Vec<HelpLine>,
@@ -139,7 +139,8 @@ impl SceneRegistry {
 /// `DespawnOnExit(SCENE)`, and runs its systems `.run_if(in_state(SCENE))`.
 pub trait SceneAppExt {
     /// Registers a scene: it joins `Tab`'s cycle (after the scenes registered before it), and
-    /// `--scene NAME` finds it. Panics if the name is taken.
+    /// `--scene NAME` finds it. Its `title`, like its keys' labels, is a text id or plain text
+    /// (see [`crate::text`]). Panics if the name is taken.
     fn add_scene(&mut self, scene: Scene, title: &'static str) -> &mut Self;
 
     /// Adds a keymap to a registered scene: its keys send [`Triggered`]`<A>` messages while

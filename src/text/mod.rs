@@ -1,7 +1,7 @@
 //! Every word the window shows, in English and in Korean (the course's language): one table
-//! per language ([`en`], [`ko`]), looked up by id. Ids are written with [`text_id!`], which
-//! refuses to compile an id that either table lacks, so a label can never come out empty or
-//! in the wrong language.
+//! per language (`src/text/en.rs`, `src/text/ko.rs`), looked up by id. Ids are written with
+//! [`text_id!`](crate::text_id), which refuses to compile an id that either table lacks, so a
+//! label can never come out empty or in the wrong language.
 //!
 //! Scenes from outside the crate may use plain text where an id goes: text that no table
 //! knows is shown as it is. [`TextsAppExt::add_texts`] gives such text its translations.
@@ -54,7 +54,8 @@ impl Lang {
     }
 }
 
-/// Whether both built-in tables have `id`: what [`text_id!`] checks while compiling.
+/// Whether both built-in tables have `id`: what [`text_id!`](crate::text_id) checks while
+/// compiling.
 pub const fn is_known(id: &str) -> bool {
     table_has(en::TEXTS, id) && table_has(ko::TEXTS, id)
 }
@@ -87,13 +88,21 @@ const fn str_eq(a: &str, b: &str) -> bool {
 
 /// A text id that both built-in tables have, checked while compiling:
 /// `text_id!("panel.material")` is `"panel.material"`, and an id that a table lacks is a
-/// compile error naming it.
+/// compile error naming it:
+///
+/// ```compile_fail
+/// let label = phong_lab::text_id!("panel.no_such_text");
+/// ```
 #[macro_export]
 macro_rules! text_id {
     ($id:literal) => {{
         const _: () = assert!(
             $crate::text::is_known($id),
-            concat!("no text '", $id, "' in src/text/en.rs and src/text/ko.rs")
+            concat!(
+                "text '",
+                $id,
+                "' is missing from src/text/en.rs or src/text/ko.rs"
+            )
         );
         $id
     }};
