@@ -113,6 +113,14 @@ pub fn simulation_default_plugins() -> bevy::app::PluginGroupBuilder {
         .disable::<LogPlugin>()
 }
 
+/// The render world that draws on a GPU: none in a simulation, whose bare render world only
+/// keeps the entity sync going.
+fn gpu_render_world(app: &App) -> Option<&World> {
+    app.get_sub_app(RenderApp)
+        .map(|render| render.world())
+        .filter(|world| world.contains_resource::<bevy::render::renderer::RenderDevice>())
+}
+
 /// What draws a headless app's frames.
 #[derive(Clone, Copy, PartialEq, Eq)]
 enum Renderer {
@@ -328,13 +336,8 @@ impl HeadlessApp {
 
     /// The GPU adapter's name (e.g. "llvmpipe (LLVM 15.0.6, 256 bits)"), or "none".
     pub fn adapter_name(&self) -> String {
-        self.app
-            .get_sub_app(bevy::render::RenderApp)
-            .and_then(|render| {
-                render
-                    .world()
-                    .get_resource::<bevy::render::renderer::RenderAdapterInfo>()
-            })
+        gpu_render_world(&self.app)
+            .and_then(|world| world.get_resource::<bevy::render::renderer::RenderAdapterInfo>())
             .map_or_else(|| "none".to_string(), |info| info.name.clone())
     }
 
@@ -368,5 +371,26 @@ fn render_cameras_to_target(
         commands
             .entity(add.entity)
             .insert(RenderTarget::Image(target.0.clone().into()));
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::{PhongLabPlugin, scenes::crane};
+
+    /// A simulation has a render world (for the entity sync) but no GPU: reading pixels or
+    /// pipelines says so instead of panicking.
+    #[test]
+    fn a_simulation_says_it_renders_nothing() {
+        let mut app = HeadlessApp::simulation(|app| {
+            app.add_plugins(PhongLabPlugin).insert_state(crane::SCENE);
+        });
+        app.step_frames(2);
+        assert!(app.app().get_sub_app(RenderApp).is_some());
+        assert!(matches!(app.capture(), Err(HeadlessError::Readback(_))));
+        assert!(matches!(app.render_status(), RenderStatus::Failed(_)));
+        assert!(app.wait_for_gpu().is_ok());
+        assert_eq!(app.adapter_name(), "none");
     }
 }

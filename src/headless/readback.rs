@@ -3,7 +3,6 @@
 use bevy::{
     prelude::*,
     render::{
-        RenderApp,
         render_asset::RenderAssets,
         render_resource::{
             BufferDescriptor, BufferUsages, CommandEncoderDescriptor, Extent3d, MapMode, PollType,
@@ -24,10 +23,8 @@ pub(super) fn read_target(
     target: &Handle<Image>,
     size: UVec2,
 ) -> Result<image::RgbaImage, HeadlessError> {
-    let render_world = app
-        .get_sub_app(RenderApp)
-        .ok_or_else(|| HeadlessError::Readback("this app renders nothing".into()))?
-        .world();
+    let render_world = super::gpu_render_world(app)
+        .ok_or_else(|| HeadlessError::Readback("this app renders nothing".into()))?;
     let gpu_image = render_world
         .resource::<RenderAssets<GpuImage>>()
         .get(target)
@@ -90,11 +87,10 @@ pub(super) fn read_target(
 }
 
 pub(super) fn wait_for_gpu(app: &mut App) -> Result<(), HeadlessError> {
-    let Some(render_app) = app.get_sub_app(RenderApp) else {
+    let Some(render_world) = super::gpu_render_world(app) else {
         return Ok(());
     };
-    render_app
-        .world()
+    render_world
         .resource::<RenderDevice>()
         .poll(PollType::Wait {
             submission_index: None,

@@ -6,7 +6,6 @@ use bevy::{
     platform::collections::HashSet,
     prelude::*,
     render::{
-        RenderApp,
         render_resource::{CachedPipelineState, PipelineCache},
         sync_world::MainEntity,
     },
@@ -33,8 +32,8 @@ pub(super) fn render_status(app: &mut App) -> RenderStatus {
         .filter(|(_, visibility)| visibility.get())
         .map(|(entity, _)| entity)
         .collect();
-    match app.get_sub_app(RenderApp) {
-        Some(render_app) => status_in_render_world(render_app.world(), &visible),
+    match super::gpu_render_world(app) {
+        Some(render_world) => status_in_render_world(render_world, &visible),
         None => RenderStatus::Failed("this app renders nothing (no GPU backend)".into()),
     }
 }
