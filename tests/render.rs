@@ -1214,7 +1214,7 @@ fn keys_prints_markdown_in_either_language_without_a_gpu() {
             String::from_utf8_lossy(&output.stderr).into_owned(),
         )
     };
-    let hangul = |text: &str| text.chars().any(|c| ('\u{AC00}'..='\u{D7A3}').contains(&c));
+    let hangul = |text: &str| text.chars().any(phong_lab::text::is_hangul);
     let (code, korean, _) = keys(&["--lang", "ko", "--scene", "snow"]);
     assert_eq!(code, Some(0));
     assert!(

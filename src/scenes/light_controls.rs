@@ -18,12 +18,39 @@ use crate::{
     text_id,
 };
 
+/// One colour of [`LIGHT_PALETTE`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PaletteColour {
+    /// Its name in `--state` and the tests.
+    pub name: &'static str,
+    /// Its name in the help overlay: a text id.
+    pub label: &'static str,
+    /// The light colour.
+    pub color: Vec3,
+}
+
 /// The light colours `c` / `C` cycle through (lab 20 asks for at least three besides white).
-pub const LIGHT_PALETTE: [(&str, Vec3); 4] = [
-    ("white", Vec3::new(1.0, 1.0, 1.0)),
-    ("yellow", Vec3::new(1.0, 1.0, 0.0)),
-    ("cyan", Vec3::new(0.0, 1.0, 1.0)),
-    ("magenta", Vec3::new(1.0, 0.0, 1.0)),
+pub const LIGHT_PALETTE: [PaletteColour; 4] = [
+    PaletteColour {
+        name: "white",
+        label: text_id!("colour.white"),
+        color: Vec3::new(1.0, 1.0, 1.0),
+    },
+    PaletteColour {
+        name: "yellow",
+        label: text_id!("colour.yellow"),
+        color: Vec3::new(1.0, 1.0, 0.0),
+    },
+    PaletteColour {
+        name: "cyan",
+        label: text_id!("colour.cyan"),
+        color: Vec3::new(0.0, 1.0, 1.0),
+    },
+    PaletteColour {
+        name: "magenta",
+        label: text_id!("colour.magenta"),
+        color: Vec3::new(1.0, 0.0, 1.0),
+    },
 ];
 
 /// How fast a revolving light goes round, degrees per second.
@@ -115,10 +142,18 @@ impl LightRig {
 /// The palette colour's name, or `"custom"` for a colour not in the palette (one the control
 /// panel set).
 pub fn palette_name(color: Vec3) -> &'static str {
+    palette_colour(color).map_or("custom", |entry| entry.name)
+}
+
+/// [`palette_name`] as the help overlay shows it: a text id.
+pub fn palette_label(color: Vec3) -> &'static str {
+    palette_colour(color).map_or(text_id!("colour.custom"), |entry| entry.label)
+}
+
+fn palette_colour(color: Vec3) -> Option<&'static PaletteColour> {
     LIGHT_PALETTE
         .iter()
-        .find(|(_, c)| c.distance(color) < 1e-4)
-        .map_or("custom", |(name, _)| name)
+        .find(|entry| entry.color.distance(color) < 1e-4)
 }
 
 /// `c` / `C`: the palette colour after (or before) the palette colour nearest to `color`. For
@@ -128,8 +163,8 @@ pub fn next_palette_color(color: Vec3, sign: Sign) -> Vec3 {
     let n = LIGHT_PALETTE.len();
     let nearest = (0..n)
         .min_by(|&a, &b| {
-            let da = LIGHT_PALETTE[a].1.distance_squared(color);
-            let db = LIGHT_PALETTE[b].1.distance_squared(color);
+            let da = LIGHT_PALETTE[a].color.distance_squared(color);
+            let db = LIGHT_PALETTE[b].color.distance_squared(color);
             da.total_cmp(&db)
         })
         .unwrap_or(0);
@@ -137,7 +172,7 @@ pub fn next_palette_color(color: Vec3, sign: Sign) -> Vec3 {
         Sign::Plus => (nearest + 1) % n,
         Sign::Minus => (nearest + n - 1) % n,
     };
-    LIGHT_PALETTE[index].1
+    LIGHT_PALETTE[index].color
 }
 
 /// What the shared light keys do.
@@ -253,7 +288,7 @@ pub fn light_status(
             texts.get(text_id!("status.light_colour")),
             format!(
                 "{} ({:.2}, {:.2}, {:.2})",
-                texts.get(palette_label(palette_name(c))),
+                texts.get(palette_label(c)),
                 c.x,
                 c.y,
                 c.z
@@ -272,7 +307,7 @@ pub fn light_status(
                     Some(sign) => {
                         texts.fill(text_id!("value.revolving_sign"), &[&sign.display_symbol()])
                     }
-                    None => texts.get(text_id!("value.still")).to_string(),
+                    None => motion_text(&texts, None).to_string(),
                 },
             );
         }
@@ -287,24 +322,13 @@ pub fn motion_text(texts: &Texts, motion: Option<Sign>) -> &str {
     }
 }
 
-/// The text id of a palette colour's name (see [`palette_name`]).
-pub fn palette_label(name: &str) -> &'static str {
-    match name {
-        "white" => text_id!("colour.white"),
-        "yellow" => text_id!("colour.yellow"),
-        "cyan" => text_id!("colour.cyan"),
-        "magenta" => text_id!("colour.magenta"),
-        _ => text_id!("colour.custom"),
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
 
     #[test]
     fn the_palette_cycles_both_ways() {
-        let mut color = LIGHT_PALETTE[0].1;
+        let mut color = LIGHT_PALETTE[0].color;
         let mut names = Vec::new();
         for _ in 0..4 {
             color = next_palette_color(color, Sign::Plus);
@@ -362,7 +386,10 @@ mod tests {
         app.tap(&KeyStroke::letter('c'));
         let world = app.world_mut();
         let color = world.query::<&PhongLight>().single(world).unwrap().color;
-        assert_eq!(color, LIGHT_PALETTE[2].1, "yellow is nearest: next is cyan");
+        assert_eq!(
+            color, LIGHT_PALETTE[2].color,
+            "yellow is nearest: next is cyan"
+        );
         assert!(status(&app).starts_with("cyan "), "{}", status(&app));
     }
 

@@ -112,7 +112,7 @@ fn c_and_shift_c_cycle_the_light_colour_and_nothing_else() {
     let mut app = solar();
     let (_, _, position) = light(&mut app);
     let bodies = all_bodies(&mut app);
-    let names: Vec<&str> = LIGHT_PALETTE.iter().map(|(name, _)| *name).collect();
+    let names: Vec<&str> = LIGHT_PALETTE.iter().map(|entry| entry.name).collect();
     assert_eq!(names, ["white", "yellow", "cyan", "magenta"]);
     keys(&mut app, "c");
     assert_eq!(light(&mut app).0.color, Vec3::new(1.0, 1.0, 0.0));

@@ -180,11 +180,9 @@ pub fn fill(template: &str, args: &[&dyn Display]) -> String {
 
 /// The placeholders `{0}`, `{1}`… a text uses, in order of number.
 pub fn placeholders(text: &str) -> Vec<usize> {
-    let mut found: Vec<usize> = (0..10)
+    (0..10)
         .filter(|i| text.contains(&format!("{{{i}}}")))
-        .collect();
-    found.dedup();
-    found
+        .collect()
 }
 
 /// Adding translations for a scene's own text.
