@@ -186,6 +186,15 @@ pub enum SpecularArg {
     BlinnPhong,
 }
 
+impl From<SpecularArg> for SpecularModel {
+    fn from(arg: SpecularArg) -> Self {
+        match arg {
+            SpecularArg::Phong => SpecularModel::Phong,
+            SpecularArg::BlinnPhong => SpecularModel::BlinnPhong,
+        }
+    }
+}
+
 impl From<SpecularModel> for SpecularArg {
     fn from(model: SpecularModel) -> Self {
         match model {
@@ -237,10 +246,7 @@ impl LightingArgs {
                 ambient: self.terms.ambient,
                 diffuse: self.terms.diffuse,
                 specular: self.terms.specular,
-                specular_model: match self.specular {
-                    SpecularArg::Phong => SpecularModel::Phong,
-                    SpecularArg::BlinnPhong => SpecularModel::BlinnPhong,
-                },
+                specular_model: self.specular.into(),
             },
         }
     }
