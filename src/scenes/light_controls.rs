@@ -21,7 +21,7 @@ use crate::{
 /// One colour of [`LIGHT_PALETTE`].
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PaletteColour {
-    /// Its name in `--state` and the tests.
+    /// Its English name, for programs ([`palette_name`]).
     pub name: &'static str,
     /// Its name in the help overlay: a text id.
     pub label: &'static str,
@@ -29,28 +29,26 @@ pub struct PaletteColour {
     pub color: Vec3,
 }
 
+impl PaletteColour {
+    const fn new(name: &'static str, label: &'static str, color: Vec3) -> Self {
+        Self { name, label, color }
+    }
+}
+
 /// The light colours `c` / `C` cycle through (lab 20 asks for at least three besides white).
 pub const LIGHT_PALETTE: [PaletteColour; 4] = [
-    PaletteColour {
-        name: "white",
-        label: text_id!("colour.white"),
-        color: Vec3::new(1.0, 1.0, 1.0),
-    },
-    PaletteColour {
-        name: "yellow",
-        label: text_id!("colour.yellow"),
-        color: Vec3::new(1.0, 1.0, 0.0),
-    },
-    PaletteColour {
-        name: "cyan",
-        label: text_id!("colour.cyan"),
-        color: Vec3::new(0.0, 1.0, 1.0),
-    },
-    PaletteColour {
-        name: "magenta",
-        label: text_id!("colour.magenta"),
-        color: Vec3::new(1.0, 0.0, 1.0),
-    },
+    PaletteColour::new("white", text_id!("colour.white"), Vec3::new(1.0, 1.0, 1.0)),
+    PaletteColour::new(
+        "yellow",
+        text_id!("colour.yellow"),
+        Vec3::new(1.0, 1.0, 0.0),
+    ),
+    PaletteColour::new("cyan", text_id!("colour.cyan"), Vec3::new(0.0, 1.0, 1.0)),
+    PaletteColour::new(
+        "magenta",
+        text_id!("colour.magenta"),
+        Vec3::new(1.0, 0.0, 1.0),
+    ),
 ];
 
 /// How fast a revolving light goes round, degrees per second.
