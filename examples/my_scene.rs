@@ -1,18 +1,24 @@
 //! The smallest scene of one's own: a Phong-lit cube, a light, and one key (`g`) that starts
-//! and stops the cube spinning. It joins the built-in scenes: `Tab` cycles to it, `F1` lists
-//! its key, the lighting lab (`F2`, `F3`, a click) works on it.
+//! and stops the cube spinning. `main_with` gives it phong-lab's whole command line: `Tab`
+//! cycles to it, `--scene my_scene` opens it, `F1` lists its key, the lighting lab (`F2`, `F3`,
+//! a click) works on it, and `render`, `keys` and `bench` know it.
 //!
-//!     cargo run --release --example my_scene
+//!     cargo run --release --example my_scene -- --scene my_scene
+//!     cargo run --release --example my_scene -- render --scene my_scene --width 320 \
+//!         --height 240 --out my_scene.png --keys "g wait=30" --state s.json
 
 use bevy::prelude::*;
 use phong_lab::{
     AppSet,
-    app::window_app,
     input::{keymap::Binding, keymap::Triggered, keys::KeyName},
-    material::{LightMarker, LightingSettings, PhongLight, PhongMaterial},
-    scenes::{Scene, SceneAppExt, formula_camera},
+    material::{PhongLight, PhongMaterial},
+    scenes::{
+        Scene, SceneAppExt,
+        kit::{LightStart, scene_camera},
+    },
     text::{Lang, TextsAppExt},
 };
+use serde_json::{Map, Value, json};
 
 const MY_SCENE: Scene = Scene::new("my_scene");
 
@@ -35,14 +41,14 @@ struct Cube {
     spinning: bool,
 }
 
-fn main() {
-    let mut app = window_app(LightingSettings::default());
-    app.add_plugins(my_scene).insert_state(MY_SCENE).run();
+fn main() -> std::process::ExitCode {
+    phong_lab::main_with(my_scene)
 }
 
 fn my_scene(app: &mut App) {
     app.add_scene(MY_SCENE, "My scene: a cube that spins")
         .add_scene_keys(MY_SCENE, MY_KEYS)
+        .add_scene_report(MY_SCENE, report)
         .add_texts(Lang::Ko, KOREAN)
         .add_systems(OnEnter(MY_SCENE), spawn)
         .add_systems(
@@ -57,20 +63,18 @@ fn spawn(
     mut materials: ResMut<Assets<PhongMaterial>>,
 ) {
     let scope = DespawnOnExit(MY_SCENE);
+    let camera = Transform::from_xyz(0.0, 2.0, 6.0).looking_at(Vec3::ZERO, Vec3::Y);
+    commands.spawn((scene_camera("my camera", camera), scope.clone()));
     commands.spawn((
-        formula_camera(),
-        Transform::from_xyz(0.0, 2.0, 6.0).looking_at(Vec3::ZERO, Vec3::Y),
-        scope.clone(),
-    ));
-    commands.spawn((
+        Name::new("cube"),
         Cube { spinning: false },
         Mesh3d(meshes.add(Cuboid::new(1.5, 1.5, 1.5))),
         MeshMaterial3d(materials.add(PhongMaterial::with_color(Vec3::new(0.3, 0.6, 1.0)))),
         scope.clone(),
     ));
     let light = PhongLight::default().with_intensity(4.0);
-    let place = Transform::from_xyz(1.5, 2.0, 3.0);
-    commands.spawn((light, LightMarker::default(), place, scope));
+    let start = LightStart::new(light, Vec3::new(1.5, 2.0, 3.0));
+    commands.spawn((start.spawn(), scope));
 }
 
 fn spin(
@@ -85,4 +89,17 @@ fn spin(
             transform.rotate_y(time.delta_secs());
         }
     }
+}
+
+/// The scene's part of `render --state`: `cube` { `spinning`, `yaw_deg` }.
+fn report(world: &mut World) -> Map<String, Value> {
+    let mut cubes = world.query::<(&Cube, &Transform)>();
+    let (cube, transform) = cubes.single(world).expect("the scene has its cube");
+    let yaw = transform.rotation.to_euler(EulerRot::YXZ).0.to_degrees();
+    let mut map = Map::new();
+    map.insert(
+        "cube".into(),
+        json!({ "spinning": cube.spinning, "yaw_deg": yaw }),
+    );
+    map
 }

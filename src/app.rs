@@ -2,6 +2,7 @@
 
 use bevy::{
     diagnostic::FrameTimeDiagnosticsPlugin,
+    log::LogPlugin,
     prelude::*,
     window::{ExitCondition, WindowResolution},
 };
@@ -42,15 +43,22 @@ impl Plugin for PhongLabPlugin {
 pub fn window_app(settings: material::LightingSettings) -> App {
     let mut app = App::new();
     app.insert_resource(text::Texts::new(text::Lang::from_locale()));
-    app.add_plugins(DefaultPlugins.set(WindowPlugin {
-        primary_window: Some(Window {
-            title: "phong-lab".into(),
-            resolution: WindowResolution::new(1280, 720),
-            ..default()
-        }),
-        exit_condition: ExitCondition::OnPrimaryClosed,
-        ..default()
-    }))
+    app.add_plugins(
+        DefaultPlugins
+            .set(WindowPlugin {
+                primary_window: Some(Window {
+                    title: "phong-lab".into(),
+                    resolution: WindowResolution::new(1280, 720),
+                    ..default()
+                }),
+                exit_condition: ExitCondition::OnPrimaryClosed,
+                ..default()
+            })
+            .set(LogPlugin {
+                filter: LOG_FILTER.into(),
+                ..default()
+            }),
+    )
     .add_plugins((
         PhongLabPlugin,
         ui::plugin,
@@ -63,9 +71,9 @@ pub fn window_app(settings: material::LightingSettings) -> App {
 }
 
 /// Looks for a GPU adapter the way Bevy's renderer will (the same backends), before Bevy does:
-/// without one, Bevy's render plugin panics. Returns the adapter's name, or the one line to
-/// print instead (the `error:` line says what to install).
-pub fn check_gpu() -> Result<String, String> {
+/// without one, Bevy's render plugin panics. Returns the adapter, or the one line to print
+/// instead (the `error:` line says what to install).
+pub(crate) fn check_gpu() -> Result<wgpu::AdapterInfo, String> {
     let backends = bevy::render::settings::WgpuSettings::default()
         .backends
         .unwrap_or(wgpu::Backends::all());
@@ -76,7 +84,7 @@ pub fn check_gpu() -> Result<String, String> {
     let adapter =
         bevy::tasks::block_on(instance.request_adapter(&wgpu::RequestAdapterOptions::default()));
     match adapter {
-        Ok(adapter) => Ok(adapter.get_info().name),
+        Ok(adapter) => Ok(adapter.get_info()),
         Err(_) => Err(
             "error: no GPU adapter found (phong-lab renders through Vulkan): install your GPU's \
              driver, or Mesa's CPU renderer on Debian/Ubuntu: sudo apt-get install mesa-vulkan-drivers"
@@ -84,3 +92,21 @@ pub fn check_gpu() -> Result<String, String> {
         ),
     }
 }
+
+/// The one line the window prints on a software renderer (Mesa's lavapipe), where a person
+/// would wonder why it is slow; `None` on a real GPU. (Bevy's own warning is kept out of the
+/// log: this line says it once, plainly.)
+pub(crate) fn software_adapter_notice(adapter: &wgpu::AdapterInfo) -> Option<String> {
+    (adapter.device_type == wgpu::DeviceType::Cpu).then(|| {
+        format!(
+            "note: rendering on {}, a software renderer on the CPU: expect a few frames a second",
+            adapter.name
+        )
+    })
+}
+
+/// What the log keeps from Bevy and wgpu: warnings and errors, but not Bevy's warning that the
+/// adapter renders in software (the window says that in one plain line), nor wgpu's and
+/// naga's chatter below an error.
+pub(crate) const LOG_FILTER: &str =
+    "wgpu=error,naga=warn,bevy_render=warn,bevy_render::renderer=error";

@@ -130,8 +130,9 @@ fn spawn_grid<M: Material>(
 }
 
 /// `phong-lab bench`: builds the stress scene, times its frames and returns the JSON line
-/// (`{"material", "shading", "bodies", …}`).
-pub fn run(args: &BenchArgs) -> Result<serde_json::Value, String> {
+/// (`{"material", "shading", "bodies", …}`); `extend` adds an outside crate's plugins, so
+/// the app timed is the one it runs.
+pub fn run(args: &BenchArgs, extend: &dyn Fn(&mut App)) -> Result<serde_json::Value, String> {
     let stress = StressScene {
         bodies: args.bodies,
         lights: args.lights,
@@ -143,8 +144,9 @@ pub fn run(args: &BenchArgs) -> Result<serde_json::Value, String> {
     };
     let start = Instant::now();
     let mut harness = HeadlessApp::new(args.width, args.height, |app| {
-        app.add_plugins(PhongLabPlugin)
-            .insert_resource(settings)
+        app.add_plugins(PhongLabPlugin);
+        extend(app);
+        app.insert_resource(settings)
             .insert_resource(stress)
             .add_scene(SCENE, "Stress: spheres in a grid")
             .add_systems(OnEnter(SCENE), spawn_stress)

@@ -1,7 +1,7 @@
 //! The command line: `phong-lab [--scene NAME]` opens the window; `phong-lab render ...` renders
 //! one image headless; `phong-lab keys` prints the key tables.
 
-use std::path::PathBuf;
+use std::{ops::RangeInclusive, path::PathBuf};
 
 use bevy::math::{UVec2, Vec3};
 use clap::{Args, CommandFactory, FromArgMatches, Parser, Subcommand, ValueEnum};
@@ -9,7 +9,7 @@ use clap::{Args, CommandFactory, FromArgMatches, Parser, Subcommand, ValueEnum};
 use crate::{
     input::keys::script_key_names,
     input::script::{KeyScript, parse_script},
-    lighting::{Attenuation, LightingOptions, SpecularModel, SurfaceCoefficients},
+    lighting::{Attenuation, LightingOptions, SpecularModel, SurfaceCoefficients, limits},
     material::{LightingSettings, PhongLight, ShadingMode},
     scenes::{Scene, probe::ProbeSettings},
     text::Lang,
@@ -79,18 +79,22 @@ pub fn command() -> clap::Command {
     let d = ProbeSettings::default();
     let triple = |v: Vec3| format!("{},{},{}", v.x, v.y, v.z);
     let k = Attenuation::DEFAULT_QUADRATIC.coefficients();
-    let coordinates = format!("each -{COORDINATE_LIMIT}…{COORDINATE_LIMIT}");
-    let coefficient = format!("0…{COEFFICIENT_MAX}");
+    let span = |range: RangeInclusive<f32>| format!("{}…{}", range.start(), range.end());
+    let coordinates = format!("each {}", span(limits::COORDINATE));
+    let coefficient = span(limits::COEFFICIENT);
     let ranges = [
         ("camera", coordinates.clone()),
         ("fov", "0…180, exclusive".to_string()),
         ("light_pos", coordinates),
-        ("light_intensity", format!("0…{INTENSITY_MAX}")),
+        ("light_intensity", span(limits::INTENSITY)),
         ("ka", coefficient.clone()),
         ("kd", coefficient.clone()),
         ("ks", coefficient),
-        ("shininess", format!("0…{SHININESS_MAX}")),
-        ("quadratic", format!("each 0…{QUADRATIC_MAX}, not all 0")),
+        ("shininess", span(limits::SHININESS)),
+        (
+            "quadratic",
+            format!("each {}, not all 0", span(limits::ATTENUATION_CONSTANT)),
+        ),
     ];
     let defaults = [
         ("camera", triple(d.camera_position)),
@@ -519,38 +523,29 @@ fn parse_number(s: &str) -> Result<f32, String> {
     }
 }
 
-/// The ranges the probe's options accept: wide enough for any lab, narrow enough that the
-/// formula stays finite everywhere (the largest `I`, `Ka·Ia + Ip·(1/1e-4)·(Kd + Ks)`, is far
-/// below f32's range), so the shader and the CPU formula saturate alike.
-pub const COORDINATE_LIMIT: f32 = 10_000.0;
-/// `--light-intensity` is within 0…this.
-pub const INTENSITY_MAX: f32 = 10_000.0;
-/// `--ka`, `--kd`, `--ks` are within 0…this.
-pub const COEFFICIENT_MAX: f32 = 100.0;
-/// `--shininess` is within 0…this.
-pub const SHININESS_MAX: f32 = 100_000.0;
-/// Each of `--quadratic`'s constants is within 0…this.
-pub const QUADRATIC_MAX: f32 = 10_000.0;
-
-fn parse_between(s: &str, low: f32, high: f32) -> Result<f32, String> {
+fn parse_between(s: &str, range: &RangeInclusive<f32>) -> Result<f32, String> {
     let value = parse_number(s)?;
-    if (low..=high).contains(&value) {
+    if range.contains(&value) {
         Ok(value)
     } else {
-        Err(format!("must be between {low} and {high}"))
+        Err(format!(
+            "must be between {} and {}",
+            range.start(),
+            range.end()
+        ))
     }
 }
 
 fn parse_intensity(s: &str) -> Result<f32, String> {
-    parse_between(s, 0.0, INTENSITY_MAX)
+    parse_between(s, &limits::INTENSITY)
 }
 
 fn parse_coefficient(s: &str) -> Result<f32, String> {
-    parse_between(s, 0.0, COEFFICIENT_MAX)
+    parse_between(s, &limits::COEFFICIENT)
 }
 
 fn parse_shininess(s: &str) -> Result<f32, String> {
-    parse_between(s, 0.0, SHININESS_MAX)
+    parse_between(s, &limits::SHININESS)
 }
 
 fn parse_fov(s: &str) -> Result<f32, String> {
@@ -576,11 +571,14 @@ fn parse_triple(s: &str) -> Result<Vec3, String> {
 
 fn parse_position(s: &str) -> Result<Vec3, String> {
     let position = parse_triple(s)?;
-    if position.abs().max_element() <= COORDINATE_LIMIT {
+    let range = limits::COORDINATE;
+    if position.to_array().iter().all(|c| range.contains(c)) {
         Ok(position)
     } else {
         Err(format!(
-            "each coordinate must be between -{COORDINATE_LIMIT} and {COORDINATE_LIMIT}"
+            "each coordinate must be between {} and {}",
+            range.start(),
+            range.end()
         ))
     }
 }
@@ -596,9 +594,12 @@ fn parse_color(s: &str) -> Result<Vec3, String> {
 
 fn parse_quadratic(s: &str) -> Result<Vec3, String> {
     let k = parse_triple(s)?;
-    if k.cmplt(Vec3::ZERO).any() || k.max_element() > QUADRATIC_MAX {
+    let range = limits::ATTENUATION_CONSTANT;
+    if !k.to_array().iter().all(|c| range.contains(c)) {
         Err(format!(
-            "each constant must be between 0 and {QUADRATIC_MAX}"
+            "each constant must be between {} and {}",
+            range.start(),
+            range.end()
         ))
     } else if k == Vec3::ZERO {
         Err("the constants must not all be zero".into())

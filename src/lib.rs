@@ -40,26 +40,19 @@
 //! - [`ui`]: the window's interface (bevy_egui).
 //! - [`headless`]: build the app without a window, step it frame by frame, read its pixels.
 //! - [`app`]: the plugins composed, and the windowed app.
-#![warn(missing_docs)]
+#![deny(missing_docs)]
 
 pub mod app;
-#[doc(hidden)]
-#[allow(missing_docs)]
-pub mod bench_command;
-#[doc(hidden)]
-#[allow(missing_docs)]
-pub mod cli;
+mod bench_command;
+mod cli;
+mod command;
 pub mod headless;
 pub mod input;
-#[doc(hidden)]
-#[allow(missing_docs)]
-pub mod keys_command;
+mod keys_command;
 pub mod lab;
 pub mod lighting;
 pub mod material;
-#[doc(hidden)]
-#[allow(missing_docs)]
-pub mod render_command;
+mod render_command;
 pub mod scenes;
 pub mod schedule;
 pub mod seeded;
@@ -67,4 +60,5 @@ pub mod text;
 pub mod ui;
 
 pub use app::PhongLabPlugin;
+pub use command::main_with;
 pub use schedule::AppSet;

@@ -358,6 +358,35 @@ pub fn to_8bit(color: Vec3) -> [u8; 3] {
     [c.x.round() as u8, c.y.round() as u8, c.z.round() as u8]
 }
 
+/// The values each input of the formula may take, wherever it is set: the command line refuses
+/// what lies outside, the control panel's sliders span exactly these, and the lab's edits
+/// clamp to them. Wide enough for any lab, narrow enough that the formula stays finite
+/// everywhere (the largest `I`, `Ka·Ia + Ip·(1/1e-4)·(Kd + Ks)`, is far below f32's range), so
+/// the shader and the CPU formula saturate alike.
+pub mod limits {
+    use std::ops::RangeInclusive;
+
+    /// `Ka`, `Kd` and `Ks`.
+    pub const COEFFICIENT: RangeInclusive<f32> = 0.0..=100.0;
+    /// The shininess `n`.
+    pub const SHININESS: RangeInclusive<f32> = 0.0..=100_000.0;
+    /// A light's intensity (`Ip = colour × intensity`).
+    pub const INTENSITY: RangeInclusive<f32> = 0.0..=10_000.0;
+    /// Each constant of the quadratic attenuation `1/(kc + kl·d + kq·d²)` (not all three 0).
+    pub const ATTENUATION_CONSTANT: RangeInclusive<f32> = 0.0..=10_000.0;
+    /// Each coordinate of a position the command line sets (camera, light).
+    pub const COORDINATE: RangeInclusive<f32> = -10_000.0..=10_000.0;
+
+    /// `value` brought into `range` (NaN becomes the range's start).
+    pub fn clamp_to(value: f32, range: &RangeInclusive<f32>) -> f32 {
+        if value.is_nan() {
+            *range.start()
+        } else {
+            value.clamp(*range.start(), *range.end())
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -7,6 +7,7 @@ use bevy::prelude::*;
 use crate::{
     PhongLabPlugin,
     cli::RenderArgs,
+    command::check_scene,
     headless::{HeadlessApp, HeadlessError},
     scenes::{open_scene, probe, probe::ProbeSettings, report::scene_report},
 };
@@ -85,8 +86,11 @@ fn folder_exists(path: &Path, argument: &str) -> Result<(), RenderError> {
 ///
 /// The key script plays from the first frame; the image is of the first frame after it that
 /// shows the whole scene (usually the script's last), and the state is of that same frame.
-pub fn run(args: &RenderArgs) -> Result<u32, RenderError> {
+/// `extend` adds an outside crate's plugins (its scenes) to the app.
+pub fn run(args: &RenderArgs, extend: &dyn Fn(&mut App)) -> Result<u32, RenderError> {
     validate(args)?;
+    // A mistyped scene is refused before any GPU work.
+    check_scene(&args.scene, extend).map_err(RenderError::BadArgument)?;
     crate::app::check_gpu().map_err(RenderError::NoGpu)?;
     let probe = ProbeSettings::from(&args.probe);
     let mut unknown_scene = None;
@@ -94,13 +98,11 @@ pub fn run(args: &RenderArgs) -> Result<u32, RenderError> {
         app.add_plugins(PhongLabPlugin)
             .insert_resource(probe)
             .insert_resource(args.lighting.settings());
+        extend(app);
         unknown_scene = open_scene(app, &args.scene).err();
     });
-    // Caught before the first frame: nothing was rendered or written.
     if let Some(error) = unknown_scene {
-        return Err(RenderError::BadArgument(format!(
-            "error: invalid value for '--scene': {error}"
-        )));
+        return Err(RenderError::Failed(format!("error: {error}")));
     }
     let failed = |e: HeadlessError| RenderError::Failed(format!("error: {e}"));
     harness.run_script(args.keys.as_ref().map_or(&[], |script| &script.0));

@@ -87,11 +87,16 @@ fn isolated(name: &str, body: impl FnOnce()) {
         .env(VARIABLE, name)
         .output()
         .expect("the test binary runs again");
+    let stdout = String::from_utf8_lossy(&output.stdout);
     assert!(
         output.status.success(),
-        "{name} failed:\n{}\n{}",
-        String::from_utf8_lossy(&output.stdout),
+        "{name} failed:\n{stdout}\n{}",
         String::from_utf8_lossy(&output.stderr)
+    );
+    // A name that matches no test runs nothing and succeeds: that is no pass.
+    assert!(
+        stdout.contains("test result: ok. 1 passed"),
+        "{name} ran no test (is the name right?):\n{stdout}"
     );
 }
 
@@ -229,6 +234,86 @@ fn the_inspector_agrees_with_the_formula_and_the_pixel() {
         "the_inspector_agrees_with_the_formula_and_the_pixel",
         || the_inspector_agrees_with_the_formula_and_the_pixel_in(&mut sheared_box()),
     );
+}
+
+/// `isolated` with a name that matches no test fails instead of passing with nothing run.
+#[test]
+#[should_panic(expected = "ran no test")]
+fn isolated_fails_for_a_name_that_matches_no_test() {
+    isolated("no_test_has_this_name", || {});
+}
+
+#[test]
+fn the_inspector_computes_what_each_shading_mode_draws() {
+    isolated(
+        "the_inspector_computes_what_each_shading_mode_draws",
+        || the_inspector_computes_what_each_shading_mode_draws_in(),
+    );
+}
+
+/// On a coarse sphere (8 × 4: large facets), in each shading mode, the inspector's value for a
+/// pixel is what the GPU drew there (the GPU is the reference: the inspector's CPU code
+/// computes it independently), while per-pixel Phong, which the inspector also shows, is not
+/// (the mode's loss). In flat mode only pixels inside a facet count (a 3 × 3 block of one
+/// colour): on an edge the pixel may belong to the neighbouring facet.
+fn the_inspector_computes_what_each_shading_mode_draws_in() {
+    use phong_lab::{lab::edits::Edit, material::ShadingMode};
+    let probe = ProbeSettings {
+        sphere: UVec2::new(8, 4),
+        ..settings()
+    };
+    let mut harness = HeadlessApp::new(SIZE, SIZE, |app| {
+        app.add_plugins(PhongLabPlugin)
+            .insert_resource(probe.clone())
+            .insert_state(probe::SCENE);
+    });
+    for mode in [ShadingMode::Flat, ShadingMode::Gouraud, ShadingMode::Phong] {
+        harness.world_mut().write_message(Edit::Shading(mode));
+        harness.step();
+        harness.run_until_ready().expect("the mode renders");
+        let image = harness.capture().unwrap();
+        let (mut compared, mut lossy) = (0, 0);
+        for y in (8..SIZE - 8).step_by(9) {
+            for x in (8..SIZE - 8).step_by(9) {
+                let got = image.get_pixel(x, y).0;
+                let inside_facet =
+                    (0..9).all(|i| image.get_pixel(x + i % 3 - 1, y + i / 3 - 1).0 == got);
+                if mode == ShadingMode::Flat && !inside_facet {
+                    continue;
+                }
+                let (origin, direction) = pixel_ray(&probe, SIZE, SIZE, x, y);
+                harness.world_mut().write_message(InspectRay {
+                    ray: Ray3d::new(origin, Dir3::new(direction).unwrap()),
+                    pixel: UVec2::new(x, y),
+                });
+                harness.step();
+                let Some(point) = harness.world().resource::<Inspection>().0.clone() else {
+                    continue;
+                };
+                assert_eq!(point.shading, mode);
+                let shaded = point.shaded_8bit();
+                for c in 0..3 {
+                    assert!(
+                        got[c].abs_diff(shaded[c]) <= 2,
+                        "{mode:?} ({x},{y}): GPU {got:?}, inspector {shaded:?}"
+                    );
+                }
+                let phong = point.formula_8bit();
+                if (0..3).any(|c| got[c].abs_diff(phong[c]) > 8) {
+                    lossy += 1;
+                }
+                compared += 1;
+            }
+        }
+        assert!(compared >= 20, "{mode:?}: {compared} points");
+        match mode {
+            ShadingMode::Phong => assert_eq!(lossy, 0, "Phong loses nothing"),
+            _ => assert!(
+                lossy >= 3,
+                "{mode:?}: the mode differs from Phong ({lossy})"
+            ),
+        }
+    }
 }
 
 #[test]
@@ -433,17 +518,14 @@ fn the_inspector_agrees_with_the_formula_and_the_pixel_in(harness: &mut Headless
         point.terms[0].n
     );
     let view = settings.camera_position - point.position;
-    let position = light_position(harness);
-    let world = harness.world_mut();
-    let light = world
-        .query::<&PhongLight>()
-        .single(world)
-        .unwrap()
-        .sample(position);
+    // The formula's inputs as the test set them up, not as the inspector read them.
+    let (surface, light, options) = start_inputs();
+    let position = settings.light_position;
+    assert_eq!(light_position(harness), position);
     let expected = shade_with(
-        &point.options,
-        &point.surface,
-        &[light],
+        &options,
+        &surface,
+        &[light.sample(position)],
         point.position,
         normal,
         view,

@@ -523,7 +523,13 @@ fn crane_floor_and_body_face_match_the_formula_with_the_light_on_and_off() {
     use phong_lab::{lighting::shade, scenes::crane};
     const W: u32 = 320;
     const H: u32 = 200;
-    for (name, keys) in [("crane-light-on", "c"), ("crane-light-off", "m")] {
+    // What labs.md §7 says the key leaves: `c` the next colour (white → yellow) with the light
+    // on, `m` the light off; neither moves it from its start at the top right.
+    let yellow = Vec3::new(1.0, 1.0, 0.0);
+    for (name, keys, color, on) in [
+        ("crane-light-on", "c", yellow, true),
+        ("crane-light-off", "m", Vec3::ONE, false),
+    ] {
         let state_path = out_path(name).with_extension("json");
         let args = [
             format!("--keys={keys}"),
@@ -533,13 +539,15 @@ fn crane_floor_and_body_face_match_the_formula_with_the_light_on_and_off() {
         let state: serde_json::Value =
             serde_json::from_str(&std::fs::read_to_string(&state_path).unwrap()).unwrap();
         let camera = solar_camera(&state);
+        assert_eq!(state["light"]["on"].as_bool(), Some(on), "{name}: {state}");
+        assert_eq!(json_vec3(&state["light"]["color"]), color, "{name}");
         let light = PhongLight {
-            color: json_vec3(&state["light"]["color"]),
-            intensity: state["light"]["intensity"].as_f64().unwrap() as f32,
-            on: state["light"]["on"].as_bool().unwrap(),
+            color,
+            intensity: crane::LIGHT_INTENSITY,
+            on,
             ..PhongLight::default()
         }
-        .sample(json_vec3(&state["light"]["position"]));
+        .sample(crane::LIGHT_START);
         let lower = json_vec3(&state["crane"]["lower_body"]);
         let half = crane::LOWER_BODY_SIZE / 2.0;
         let top = crane::LOWER_BODY_SIZE.y + crane::MIDDLE_BODY_SIZE.y + crane::ARM_SIZE.y;
@@ -583,7 +591,7 @@ fn crane_floor_and_body_face_match_the_formula_with_the_light_on_and_off() {
                     face_pixels += 1;
                 } else {
                     floor_pixels += 1;
-                    if !light.radiance.cmpgt(Vec3::ZERO).any() {
+                    if !on {
                         // Light off: Ka·Ia·C, the ambient term alone.
                         let ambient = to_8bit(surface.ka * light.ambient * surface.color);
                         assert_eq!(expected, ambient);
@@ -592,12 +600,11 @@ fn crane_floor_and_body_face_match_the_formula_with_the_light_on_and_off() {
             }
         }
         // The marker: the light's colour (yellow after `c`), dim grey while the light is off.
-        let (mx, my) =
-            common::project_with(&camera, 45.0, W, H, json_vec3(&state["light"]["position"]));
-        let marker = if light.radiance == Vec3::ZERO {
-            to_8bit(phong_lab::material::LIGHT_OFF_MARKER_COLOR)
+        let (mx, my) = common::project_with(&camera, 45.0, W, H, crane::LIGHT_START);
+        let marker = if on {
+            to_8bit(color)
         } else {
-            to_8bit(json_vec3(&state["light"]["color"]))
+            to_8bit(phong_lab::material::LIGHT_OFF_MARKER_COLOR)
         };
         assert_eq!(
             image.get_pixel(mx, my).0,
@@ -1062,19 +1069,19 @@ fn the_bench_command_prints_one_json_line_with_every_field() {
 /// saturates every channel the colour has; the light off leaves the ambient term.
 #[test]
 fn the_largest_accepted_values_saturate_as_the_formula_does() {
-    use phong_lab::cli::{COEFFICIENT_MAX, INTENSITY_MAX, SHININESS_MAX};
+    use phong_lab::lighting::limits::{COEFFICIENT, INTENSITY, SHININESS};
     for (name, on) in [("extreme-on", true), ("extreme-off", false)] {
-        let mut light = light(Vec3::ONE, INTENSITY_MAX, Attenuation::InverseDistance);
+        let mut light = light(Vec3::ONE, *INTENSITY.end(), Attenuation::InverseDistance);
         light.on = on;
         let settings = ProbeSettings {
             light_position: Vec3::new(0.0, 0.0, 1.0),
             light,
             surface: SurfaceCoefficients {
                 color: Vec3::new(1.0, 0.5, 0.0),
-                ka: COEFFICIENT_MAX,
-                kd: COEFFICIENT_MAX,
-                ks: COEFFICIENT_MAX,
-                shininess: SHININESS_MAX,
+                ka: *COEFFICIENT.end(),
+                kd: *COEFFICIENT.end(),
+                ks: *COEFFICIENT.end(),
+                shininess: *SHININESS.end(),
             },
             ..ProbeSettings::default()
         };
@@ -1135,16 +1142,161 @@ fn every_key_of_every_scene_and_every_switch_logs_no_warning() {
         .expect("the phong-lab binary runs");
     let stderr = String::from_utf8_lossy(&output.stderr);
     assert!(output.status.success(), "{stderr}");
-    let noisy: Vec<&str> = stderr
-        .lines()
-        .filter(|line| line.contains("WARN") || line.contains("ERROR"))
-        .filter(|line| !line.contains("only supports software rendering"))
-        .collect();
+    assert_eq!(stderr, "", "a successful render writes nothing on stderr");
+}
+
+/// The commands a script runs, as on a server or in CI (no `XDG_RUNTIME_DIR`): each succeeds
+/// and writes nothing on stderr but what was asked for (`keys` and `bench` print on stdout).
+#[test]
+fn successful_commands_are_quiet_without_xdg_runtime_dir() {
+    let out = out_path("quiet");
+    let state = out.with_extension("json");
+    let (out, state) = (out.display().to_string(), state.display().to_string());
+    for args in [
+        vec!["render", "--width=32", "--height=24", "--out", &out],
+        vec![
+            "render",
+            "--scene=crane",
+            "--width=32",
+            "--height=24",
+            "--out",
+            &out,
+            "--keys=b wait=3",
+            "--state",
+            &state,
+        ],
+        vec!["keys", "--lang=en"],
+        vec![
+            "bench",
+            "--bodies=4",
+            "--material=phong",
+            "--frames=2",
+            "--width=32",
+            "--height=32",
+        ],
+    ] {
+        let output = Command::new(env!("CARGO_BIN_EXE_phong-lab"))
+            .args(&args)
+            .env_remove("XDG_RUNTIME_DIR")
+            .output()
+            .expect("the phong-lab binary runs");
+        let stderr = String::from_utf8_lossy(&output.stderr);
+        assert!(output.status.success(), "{args:?}: {stderr}");
+        assert_eq!(stderr, "", "{args:?} wrote on stderr");
+        if args[0] != "render" {
+            assert!(!output.stdout.is_empty(), "{args:?} printed nothing");
+        }
+    }
+}
+
+/// A scene name that is not there is refused before any GPU work: even without a Vulkan
+/// driver the answer is the one line about the name (status 2), not the missing driver.
+#[test]
+fn an_unknown_scene_is_refused_before_the_gpu_is_looked_for() {
+    let out = out_path("nowhere");
+    for args in [
+        vec![
+            "render".to_string(),
+            "--scene=nowhere".into(),
+            "--width=8".into(),
+            "--height=8".into(),
+            format!("--out={}", out.display()),
+        ],
+        vec!["--scene=nowhere".to_string()],
+    ] {
+        let output = Command::new(env!("CARGO_BIN_EXE_phong-lab"))
+            .args(&args)
+            .env("VK_ICD_FILENAMES", "/nonexistent.json")
+            .env("DISPLAY", ":99")
+            .env_remove("XDG_RUNTIME_DIR")
+            .output()
+            .expect("the phong-lab binary runs");
+        let stderr = String::from_utf8_lossy(&output.stderr);
+        assert_eq!(output.status.code(), Some(2), "{args:?}: {stderr}");
+        assert_eq!(
+            stderr.trim_end(),
+            "error: invalid value for '--scene': unknown scene 'nowhere'; the scenes are solar, crane, snow, probe",
+            "{args:?}"
+        );
+    }
+}
+
+/// README's "Extend it": the example's own scene through the whole command line, as
+/// `cargo run --release --example my_scene -- render --scene my_scene … --keys "g wait=30"
+/// --state s.json` runs it (the example binary `cargo test` built, with exactly those
+/// arguments): its key reaches its scene, its `--state` field says so, and the log is empty.
+#[test]
+fn an_outside_scene_gets_render_keys_and_state_through_main_with() {
+    let example = std::env::current_exe()
+        .unwrap()
+        .parent()
+        .and_then(|deps| deps.parent())
+        .map(|profile| profile.join("examples").join("my_scene"))
+        .unwrap();
     assert!(
-        noisy.is_empty(),
-        "warnings or errors in the log:\n{}",
-        noisy.join("\n")
+        example.exists(),
+        "{} is built by cargo test",
+        example.display()
     );
+    let out = out_path("my_scene");
+    let state = out.with_extension("json");
+    let run = |args: &[&str]| {
+        Command::new(&example)
+            .args(args)
+            .env_remove("XDG_RUNTIME_DIR")
+            .output()
+            .expect("the example runs")
+    };
+    let output = run(&[
+        "render",
+        "--scene",
+        "my_scene",
+        "--width",
+        "160",
+        "--height",
+        "120",
+        "--out",
+        &out.display().to_string(),
+        "--keys",
+        "g wait=30",
+        "--state",
+        &state.display().to_string(),
+    ]);
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert!(output.status.success(), "{stderr}");
+    assert_eq!(stderr, "");
+    let state: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&state).unwrap()).unwrap();
+    assert_eq!(state["scene"], "my_scene");
+    assert_eq!(state["cube"]["spinning"], true, "{state}");
+    // `g` starts the spin at 1 rad/s; 30 frames of 1/60 s and the key's own are about 0.5 rad.
+    let yaw = state["cube"]["yaw_deg"].as_f64().unwrap();
+    assert!((25.0..35.0).contains(&yaw), "{yaw}");
+    let image = image::open(&out).unwrap().into_rgb8();
+    let lit = image
+        .pixels()
+        .filter(|p| p.0.iter().any(|&c| c > 20))
+        .count();
+    assert!(lit > 1000, "the cube is drawn: {lit} lit pixels");
+    // `keys` lists the example's scene in Korean too (its own table of texts).
+    let keys = run(&["keys", "--scene", "my_scene", "--lang", "ko"]);
+    let tables = String::from_utf8_lossy(&keys.stdout);
+    assert!(keys.status.success() && keys.stderr.is_empty());
+    assert!(
+        tables.contains("`g`") && tables.contains("회전 / 멈춤"),
+        "{tables}"
+    );
+    // A mistyped name lists the example's scene among the others.
+    let wrong = run(&[
+        "render",
+        "--scene",
+        "my_scen",
+        "--width=8",
+        "--height=8",
+        "--out=x.png",
+    ]);
+    assert_eq!(wrong.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&wrong.stderr).contains("probe, my_scene"));
 }
 
 /// Without a Vulkan driver (the ICD file points nowhere) every command says what to install in

@@ -230,9 +230,18 @@ fn the_window_carries_on_through_resizes_minimising_focus_loss_and_a_deleted_sha
         0,
         "the held key stopped when the focus went: the camera stands still"
     );
+    // `z` moves the camera back along +z: the whole view changes and the lit floor and crane
+    // shrink (a changed readout or a redrawn panel would not do either).
+    let (width, height) = first.dimensions();
     assert!(
-        differing_pixels(&first, &back) > 0,
+        differing_pixels(&first, &back) > (width * height / 50) as usize,
         "the key did move the camera while it was held"
+    );
+    assert!(
+        lit_pixels(&back) < lit_pixels(&first),
+        "the camera moved away: {} lit pixels before, {} after",
+        lit_pixels(&first),
+        lit_pixels(&back)
     );
 
     // A shader file deleted while hot reload watches it.

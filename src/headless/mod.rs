@@ -13,6 +13,7 @@ use bevy::{
     asset::RenderAssetUsages,
     camera::RenderTarget,
     ecs::resource::IsResource,
+    image::{CompressedImageFormatSupport, CompressedImageFormats},
     input::ButtonState,
     log::LogPlugin,
     prelude::*,
@@ -93,7 +94,7 @@ pub fn headless_default_plugins() -> bevy::app::PluginGroupBuilder {
         })
         .set(LogPlugin {
             level: bevy::log::Level::WARN,
-            filter: "wgpu=error,naga=warn,bevy_render=warn".into(),
+            filter: crate::app::LOG_FILTER.into(),
             ..default()
         })
 }
@@ -111,6 +112,21 @@ pub fn simulation_default_plugins() -> bevy::app::PluginGroupBuilder {
             ..default()
         })
         .disable::<LogPlugin>()
+        .disable::<bevy::gizmos_render::GizmoRenderPlugin>()
+}
+
+/// Bevy's plugins for a simulation, added without a word in the log. Built without a renderer,
+/// Bevy's render plugin says once per process that `ClearColor` has no render app to be
+/// extracted to (an ERROR): a simulation renders nothing by design, so that build is kept out
+/// of the log (the caller's plugins and every frame log as usual). The rest is avoided at its
+/// cause: no gizmo renderer to look for a render app, and the image loader told that no
+/// compressed formats are supported instead of finding that out with a WARN.
+fn add_simulation_plugins(app: &mut App) {
+    use bevy::log::tracing::{Dispatch, dispatcher, subscriber::NoSubscriber};
+    dispatcher::with_default(&Dispatch::new(NoSubscriber::default()), || {
+        app.add_plugins(simulation_default_plugins());
+    });
+    app.insert_resource(CompressedImageFormatSupport(CompressedImageFormats::NONE));
 }
 
 /// The render world that draws on a GPU: none in a simulation, whose bare render world only
@@ -172,11 +188,13 @@ impl HeadlessApp {
         configure: impl FnOnce(&mut App),
     ) -> Self {
         let mut app = App::new();
-        app.add_plugins(match renderer {
-            Renderer::Gpu => headless_default_plugins(),
-            Renderer::Simulated => simulation_default_plugins(),
-        })
-        .insert_resource(TimeUpdateStrategy::ManualDuration(FRAME_TIME));
+        match renderer {
+            Renderer::Gpu => {
+                app.add_plugins(headless_default_plugins());
+            }
+            Renderer::Simulated => add_simulation_plugins(&mut app),
+        }
+        app.insert_resource(TimeUpdateStrategy::ManualDuration(FRAME_TIME));
         // A plain unorm target stores the shader's values byte for byte; the materials see the
         // format in their pipeline key and write for it (see `for_target` in the WGSL).
         let mut image = Image::new_target_texture(width, height, TARGET_FORMAT, None);

@@ -1,5 +1,6 @@
 //! Edits of the materials, the light and the lighting switches, as messages: the control
-//! panel, the lab's keys (`F3`, `F4`) and tests write them, [`apply_edits`] carries them out.
+//! panel, the lab's keys (`F3`, `F4`) and tests write them, the lab carries them out in
+//! [`AppSet::Control`](crate::AppSet), in the order they were sent.
 //! It is the one writer of [`LightingSettings`].
 
 use bevy::{platform::collections::HashMap, prelude::*};
@@ -7,7 +8,10 @@ use bevy::{platform::collections::HashMap, prelude::*};
 use crate::{
     AppSet,
     input::{GlobalAction, keymap::Triggered},
-    lighting::{Attenuation, LightingOptions, SpecularModel},
+    lighting::{
+        Attenuation, LightingOptions, SpecularModel,
+        limits::{self, clamp_to},
+    },
     material::{LightingSettings, PhongLight, PhongMaterial, ShadingMode, warmup::PipelineWarmup},
     scenes::Scene,
 };
@@ -71,11 +75,11 @@ pub enum Edit {
 
 /// The [`LightingSettings`] the app started with, which [`Edit::Reset`] returns to.
 #[derive(Resource, Clone, Copy, Debug, PartialEq, Eq)]
-pub struct StartupSettings(pub LightingSettings);
+pub(crate) struct StartupSettings(pub LightingSettings);
 
 /// What the objects and the light were before the first edit, for [`Edit::Reset`].
 #[derive(Resource, Default)]
-pub struct Originals {
+pub(crate) struct Originals {
     materials: HashMap<Entity, Handle<PhongMaterial>>,
     assets: HashMap<AssetId<PhongMaterial>, PhongMaterial>,
     lights: HashMap<Entity, PhongLight>,
@@ -119,34 +123,61 @@ fn forget_originals(mut originals: ResMut<Originals>) {
     *originals = Originals::default();
 }
 
+/// A colour's channels kept within 0…1, as the command line and the colour pickers keep them.
+fn unit_color(color: Vec3) -> Vec3 {
+    Vec3::from_array(color.to_array().map(|c| clamp_to(c, &(0.0..=1.0))))
+}
+
 impl MaterialField {
+    /// Sets the field, kept within [`limits`] (the ranges the command line accepts).
     fn apply(self, material: &mut PhongMaterial) {
         match self {
-            MaterialField::Color(color) => material.color = color.extend(1.0),
-            MaterialField::Ka(v) => material.ka = v,
-            MaterialField::Kd(v) => material.kd = v,
-            MaterialField::Ks(v) => material.ks = v,
-            MaterialField::Shininess(v) => material.shininess = v,
+            MaterialField::Color(color) => material.color = unit_color(color).extend(1.0),
+            MaterialField::Ka(v) => material.ka = clamp_to(v, &limits::COEFFICIENT),
+            MaterialField::Kd(v) => material.kd = clamp_to(v, &limits::COEFFICIENT),
+            MaterialField::Ks(v) => material.ks = clamp_to(v, &limits::COEFFICIENT),
+            MaterialField::Shininess(v) => material.shininess = clamp_to(v, &limits::SHININESS),
         }
     }
 }
 
 impl LightField {
+    /// Sets the field, kept within [`limits`]; quadratic constants that are all 0 (no falloff
+    /// defined) leave the attenuation as it was.
     fn apply(self, light: &mut PhongLight) {
         match self {
-            LightField::Color(color) => light.color = color,
-            LightField::Intensity(v) => light.intensity = v,
+            LightField::Color(color) => light.color = unit_color(color),
+            LightField::Intensity(v) => light.intensity = clamp_to(v, &limits::INTENSITY),
             LightField::On(on) => light.on = on,
+            LightField::Attenuation(Attenuation::Quadratic {
+                constant,
+                linear,
+                quadratic,
+            }) => {
+                let k = [constant, linear, quadratic]
+                    .map(|k| clamp_to(k, &limits::ATTENUATION_CONSTANT));
+                if k != [0.0; 3] {
+                    light.attenuation = Attenuation::Quadratic {
+                        constant: k[0],
+                        linear: k[1],
+                        quadratic: k[2],
+                    };
+                }
+            }
             LightField::Attenuation(attenuation) => light.attenuation = attenuation,
         }
     }
 }
 
+/// The objects the formula lights, without the pipeline warm-up's.
+type LitObjects<'w, 's> =
+    Query<'w, 's, (Entity, &'static mut MeshMaterial3d<PhongMaterial>), Without<PipelineWarmup>>;
+
 /// Carries out the frame's edits, in the order they were sent.
 #[allow(clippy::too_many_arguments)]
-pub fn apply_edits(
+fn apply_edits(
     mut edits: MessageReader<Edit>,
-    mut objects: Query<(Entity, &mut MeshMaterial3d<PhongMaterial>), Without<PipelineWarmup>>,
+    mut objects: LitObjects,
     mut lights: Query<(Entity, &mut PhongLight)>,
     mut materials: ResMut<Assets<PhongMaterial>>,
     mut settings: ResMut<LightingSettings>,
@@ -156,36 +187,7 @@ pub fn apply_edits(
     for edit in edits.read() {
         match *edit {
             Edit::Material(target, field) => {
-                let targets: Vec<Entity> = match target {
-                    EditTarget::All => objects.iter().map(|(e, _)| e).collect(),
-                    EditTarget::Object(entity) => vec![entity],
-                };
-                // Every material once, even when several objects share it.
-                let mut edited = Vec::new();
-                for entity in targets {
-                    let Ok((_, handle)) = objects.get(entity) else {
-                        continue;
-                    };
-                    let id = handle.id();
-                    remember(&mut originals, &materials, entity, &handle.0);
-                    let shared = objects.iter().filter(|(_, h)| h.id() == id).count() > 1;
-                    if matches!(target, EditTarget::Object(_)) && shared {
-                        let Some(copy) = materials.get(id).cloned() else {
-                            continue;
-                        };
-                        let mut copy = copy;
-                        field.apply(&mut copy);
-                        let new = materials.add(copy);
-                        if let Ok((_, mut handle)) = objects.get_mut(entity) {
-                            handle.0 = new;
-                        }
-                    } else if !edited.contains(&id) {
-                        edited.push(id);
-                        if let Some(mut material) = materials.get_mut(id) {
-                            field.apply(&mut material);
-                        }
-                    }
-                }
+                edit_materials(target, field, &mut objects, &mut materials, &mut originals);
             }
             Edit::Light(field) => {
                 for (entity, mut light) in &mut lights {
@@ -224,6 +226,45 @@ pub fn apply_edits(
                 *settings = startup
                     .as_deref()
                     .map_or_else(LightingSettings::default, |s| s.0);
+            }
+        }
+    }
+}
+
+/// A material edit: every material of the targets once, even when several objects share it;
+/// one object that shares its material gets a copy of its own first.
+fn edit_materials(
+    target: EditTarget,
+    field: MaterialField,
+    objects: &mut LitObjects,
+    materials: &mut Assets<PhongMaterial>,
+    originals: &mut Originals,
+) {
+    let targets: Vec<Entity> = match target {
+        EditTarget::All => objects.iter().map(|(e, _)| e).collect(),
+        EditTarget::Object(entity) => vec![entity],
+    };
+    let mut edited = Vec::new();
+    for entity in targets {
+        let Ok((_, handle)) = objects.get(entity) else {
+            continue;
+        };
+        let id = handle.id();
+        remember(originals, materials, entity, &handle.0);
+        let shared = objects.iter().filter(|(_, h)| h.id() == id).count() > 1;
+        if matches!(target, EditTarget::Object(_)) && shared {
+            let Some(mut copy) = materials.get(id).cloned() else {
+                continue;
+            };
+            field.apply(&mut copy);
+            let new = materials.add(copy);
+            if let Ok((_, mut handle)) = objects.get_mut(entity) {
+                handle.0 = new;
+            }
+        } else if !edited.contains(&id) {
+            edited.push(id);
+            if let Some(mut material) = materials.get_mut(id) {
+                field.apply(&mut material);
             }
         }
     }
@@ -296,5 +337,77 @@ mod tests {
         app.world_mut().write_message(Edit::Reset);
         app.step();
         assert_eq!(settings(&app), start, "not the library's defaults");
+    }
+
+    /// An edit beyond what the command line accepts is held at the same bound, so the panel
+    /// and `render` cannot disagree about what a value may be.
+    #[test]
+    fn edits_keep_to_the_command_line_bounds() {
+        use crate::cli::{Cli, Command, parse_from};
+        let mut app = HeadlessApp::simulation(|app| {
+            app.add_plugins(PhongLabPlugin).insert_state(probe::SCENE);
+        });
+        app.step_frames(2);
+        for field in [
+            MaterialField::Ka(1e9),
+            MaterialField::Kd(-3.0),
+            MaterialField::Ks(f32::NAN),
+            MaterialField::Shininess(1e12),
+        ] {
+            app.world_mut()
+                .write_message(Edit::Material(EditTarget::All, field));
+        }
+        app.world_mut()
+            .write_message(Edit::Light(LightField::Intensity(1e9)));
+        app.step();
+        let world = app.world_mut();
+        let handle = world
+            .query_filtered::<&MeshMaterial3d<PhongMaterial>, Without<PipelineWarmup>>()
+            .iter(world)
+            .next()
+            .unwrap()
+            .0
+            .clone();
+        let material = world
+            .resource::<Assets<PhongMaterial>>()
+            .get(&handle)
+            .unwrap()
+            .clone();
+        let intensity = world
+            .query::<&PhongLight>()
+            .single(world)
+            .unwrap()
+            .intensity;
+        // What the material now holds, the command line accepts, and a hair more it refuses.
+        let accepts = |option: &str, value: f32| {
+            let value = format!("--{option}={value}");
+            let args = [
+                "phong-lab",
+                "render",
+                "--width=8",
+                "--height=8",
+                "--out=x.png",
+                &value,
+            ];
+            matches!(
+                parse_from(args),
+                Ok(Cli {
+                    command: Some(Command::Render(_)),
+                    ..
+                })
+            )
+        };
+        for (option, value) in [
+            ("ka", material.ka),
+            ("kd", material.kd),
+            ("ks", material.ks),
+            ("shininess", material.shininess),
+            ("light-intensity", intensity),
+        ] {
+            assert!(accepts(option, value), "--{option}={value}");
+            let outside = if value == 0.0 { -1e-3 } else { value * 1.001 };
+            assert!(!accepts(option, outside), "--{option}={outside}");
+        }
+        assert_eq!((material.kd, material.ks), (0.0, 0.0));
     }
 }

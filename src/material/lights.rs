@@ -74,11 +74,11 @@ impl PhongLight {
 /// Where a light sits in the GPU light array; assigned when the light appears, freed when it
 /// goes, so a light's marker can keep reading its slot.
 #[derive(Component, Clone, Copy, Debug, PartialEq, Eq)]
-pub struct LightSlot(pub u32);
+pub(crate) struct LightSlot(pub u32);
 
 /// One light as the shader reads it (see `PhongLight` in `shaders/phong_lighting.wgsl`).
 #[derive(ShaderType, Clone, Copy, Debug, Default, PartialEq)]
-pub struct GpuPhongLight {
+pub(crate) struct GpuPhongLight {
     /// xyz: world position; w: 1 when on.
     pub position: Vec4,
     /// rgb: colour; w: intensity.
@@ -104,7 +104,7 @@ impl GpuPhongLight {
 /// The whole light buffer: a fixed-size array, so updates rewrite the same GPU buffer in place
 /// and no bind group is ever rebuilt. Unused slots are all zero and contribute nothing.
 #[derive(ShaderType, Clone, Copy, Debug, Default, PartialEq)]
-pub struct GpuPhongLights {
+pub(crate) struct GpuPhongLights {
     /// How many slots are in use (the highest used slot + 1).
     pub count: u32,
     /// x: terms on (1 ambient, 2 diffuse, 4 specular); y: 1 for Blinn-Phong.
@@ -125,7 +125,7 @@ fn gpu_options(options: &LightingOptions) -> UVec4 {
 }
 
 /// The light buffer every [`PhongMaterial`](super::PhongMaterial) binds.
-pub const PHONG_LIGHTS_BUFFER: Handle<ShaderBuffer> =
+pub(crate) const PHONG_LIGHTS_BUFFER: Handle<ShaderBuffer> =
     uuid_handle!("5d0f8d3e-6c3a-4a55-9a57-0f1f3c2b9e11");
 
 pub(super) fn plugin(app: &mut App) {

@@ -70,9 +70,10 @@ impl Material for LightMarkerMaterial {
     }
 }
 
-/// The marker entity spawned for a light (a child of it).
+/// The marker entity spawned for a light (a child of it). The app only asks whether a light
+/// has one; the tests follow it to the marker.
 #[derive(Component)]
-pub struct MarkerEntity(pub Entity);
+pub(crate) struct MarkerEntity(#[cfg_attr(not(test), allow(dead_code))] pub Entity);
 
 pub(super) fn plugin(app: &mut App) {
     app.add_systems(PostUpdate, spawn_markers);

@@ -18,10 +18,13 @@ use bevy::{
 };
 use std::path::Path;
 
-pub use lights::{GpuPhongLight, GpuPhongLights, LightSlot, PHONG_LIGHTS_BUFFER, PhongLight};
-pub use marker::{LIGHT_OFF_MARKER_COLOR, LightMarker, LightMarkerMaterial, MarkerEntity};
+pub use lights::PhongLight;
+pub(crate) use lights::{LightSlot, PHONG_LIGHTS_BUFFER};
+#[cfg(test)]
+pub(crate) use marker::MarkerEntity;
+pub use marker::{LIGHT_OFF_MARKER_COLOR, LightMarker, LightMarkerMaterial};
 pub use phong::{PhongMaterial, PhongMaterialKey};
-pub use pipelines::{is_transient, pipeline_errors};
+pub(crate) use pipelines::pipeline_errors;
 pub use settings::{LightingSettings, ShadingMode};
 
 /// The most lights the shader sums over; lights beyond it are ignored with a warning.

@@ -37,13 +37,13 @@ pub struct PhongMaterial {
     /// `n`; 0 is allowed (the specular term is then `Ks` everywhere, as `x^0 = 1`).
     #[uniform(0)]
     pub shininess: f32,
-    /// The shared light buffer; leave it at its default.
+    /// The shared light buffer (every material binds the same one).
     #[storage(1, read_only)]
-    pub lights: Handle<ShaderBuffer>,
+    pub(crate) lights: Handle<ShaderBuffer>,
     /// Draw the triangles' edges only (lab 15's wire models), still lit by the formula.
     pub wireframe: bool,
     /// Where the formula is evaluated; the app keeps it at [`LightingSettings`]'s mode.
-    pub shading: ShadingMode,
+    pub(crate) shading: ShadingMode,
 }
 
 /// What selects one of the material's pipelines.

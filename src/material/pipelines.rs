@@ -7,7 +7,7 @@ use bevy::{
 };
 
 /// A shader still loading fails its pipeline for now; Bevy retries it.
-pub fn is_transient(error: &ShaderCacheError) -> bool {
+pub(crate) fn is_transient(error: &ShaderCacheError) -> bool {
     matches!(
         error,
         ShaderCacheError::ShaderNotLoaded(_) | ShaderCacheError::ShaderImportNotYetAvailable
@@ -16,7 +16,7 @@ pub fn is_transient(error: &ShaderCacheError) -> bool {
 
 /// The failed pipelines' errors, each once (one broken shader fails every pipeline built from
 /// it), leaving out shaders still loading.
-pub fn pipeline_errors(pipeline_cache: &PipelineCache) -> Vec<String> {
+pub(crate) fn pipeline_errors(pipeline_cache: &PipelineCache) -> Vec<String> {
     let mut errors: Vec<String> = pipeline_cache
         .pipelines()
         .filter_map(|pipeline| match &pipeline.state {

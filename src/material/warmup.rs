@@ -16,7 +16,7 @@ pub struct PipelineWarmup;
 /// The warm-up mesh and materials: one material per shading mode, solid and wireframe, whose
 /// mode stays as it is whatever [`LightingSettings`](super::LightingSettings) says.
 #[derive(Resource, Default)]
-pub struct WarmupMaterials {
+pub(crate) struct WarmupMaterials {
     mesh: Option<Handle<Mesh>>,
     materials: Vec<Handle<PhongMaterial>>,
     ids: HashSet<AssetId<PhongMaterial>>,

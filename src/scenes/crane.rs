@@ -6,29 +6,9 @@
 //! the arms' pivots, and each arm (a non-uniformly scaled unit box) hangs from its pivot at
 //! its base.
 
+use super::kit::prelude::*;
+use super::report::vec3_json;
 use bevy::prelude::*;
-use serde_json::{Value, json};
-
-use super::{
-    Scene, SceneAppExt, formula_camera,
-    light_controls::{
-        LightAction, LightKeys, LightRig, RevolutionCentre, Sign, light_keys, light_status,
-        motion_text,
-    },
-    report::{motion_json, vec3_json},
-    status::StatusLines,
-};
-use crate::{
-    AppSet,
-    input::{
-        keymap::{Binding, Triggered},
-        keys::KeyName,
-    },
-    lighting::SurfaceCoefficients,
-    material::{LightMarker, PhongLight, PhongMaterial},
-    text::Texts,
-    text_id,
-};
 
 /// The crane scene's state (`--scene crane`).
 pub const SCENE: Scene = Scene::new("crane");
@@ -180,10 +160,11 @@ pub struct CraneMotion {
     pub lower_body: Option<Sign>,
     /// `n` / `N`: the middle body turns.
     pub middle_body: Option<Sign>,
-    /// Which way the left arm's angle is changing (the right arm's goes the other way).
+    /// `t` / `T`: the key that set the arms swinging, while they swing.
     pub arms: Option<Sign>,
-    /// `a` / `A`: the camera orbits the centre.
-    pub camera_orbit: Option<Sign>,
+    /// Which way the left arm's angle is changing (the right arm's goes the other way); it
+    /// turns back at ±[`ARM_LIMIT_DEG`] while the swing goes on.
+    pub arm_direction: Sign,
 }
 
 /// The left arm's angle about z, degrees; the right arm's is its negative.
@@ -214,36 +195,35 @@ pub struct ArmPivot {
     pub side: f32,
 }
 
-/// The scene's camera.
+/// The scene's camera; `a` / `A` turn its [`CameraOrbit`].
 #[derive(Component)]
 pub struct CraneCamera;
 
-/// The part of the scene the floor's material and size describe.
-#[derive(Component)]
-pub struct Floor;
+/// The floor the crane drives on.
+pub const CRANE_FLOOR: Floor = Floor {
+    half_size: FLOOR_HALF_SIZE,
+    thickness: FLOOR_THICKNESS,
+    top: 0.0,
+};
 
 /// The camera's start transform.
 pub fn camera_start() -> Transform {
     Transform::from_translation(CAMERA_START).looking_at(SCREEN_CENTRE, Vec3::Y)
 }
 
-fn start_light() -> PhongLight {
-    PhongLight {
-        intensity: LIGHT_INTENSITY,
-        ..default()
+/// The light at the top right, still, revolving about the screen centre's y axis when `r`
+/// starts it.
+pub fn light_start() -> LightStart {
+    LightStart {
+        light: PhongLight::default().with_intensity(LIGHT_INTENSITY),
+        rig: LightRig::about_y(RevolutionCentre::Point(SCREEN_CENTRE)),
+        position: LIGHT_START,
     }
-}
-
-fn start_light_rig() -> LightRig {
-    LightRig::about_y(RevolutionCentre::Point(SCREEN_CENTRE))
 }
 
 /// Registers the scene: its keys, its systems and its part of `--state`.
 pub fn plugin(app: &mut App) {
-    app.add_scene(SCENE, TITLE)
-        .add_scene_keys(SCENE, &light_keys(LIGHT_KEYS))
-        .add_scene_keys(SCENE, CRANE_KEYS)
-        .add_scene_report(SCENE, report);
+    add_lit_scene(app, SCENE, TITLE, LIGHT_KEYS, CRANE_KEYS, report);
     app.add_systems(OnEnter(SCENE), spawn_crane).add_systems(
         Update,
         (
@@ -260,10 +240,14 @@ pub fn plugin(app: &mut App) {
 fn stop_on_s(
     mut triggered: MessageReader<Triggered<LightAction>>,
     mut motion: ResMut<CraneMotion>,
+    mut orbits: Query<&mut CameraOrbit>,
 ) {
     for Triggered(action) in triggered.read() {
         if *action == LightAction::StopRevolution {
             *motion = CraneMotion::default();
+            for mut orbit in &mut orbits {
+                orbit.turning = None;
+            }
         }
     }
 }
@@ -279,25 +263,13 @@ fn spawn_crane(
     let unit_box = meshes.add(Cuboid::new(1.0, 1.0, 1.0));
 
     commands.spawn((
-        Name::new("crane camera"),
         CraneCamera,
-        formula_camera(),
-        Projection::Perspective(PerspectiveProjection::default()),
-        camera_start(),
+        scene_camera("crane camera", camera_start()),
+        CameraOrbit::about(SCREEN_CENTRE, CAMERA_ORBIT_DEG_PER_S),
         scope.clone(),
     ));
-    commands.spawn((
-        Name::new("floor"),
-        Floor,
-        Mesh3d(meshes.add(Cuboid::new(
-            2.0 * FLOOR_HALF_SIZE,
-            FLOOR_THICKNESS,
-            2.0 * FLOOR_HALF_SIZE,
-        ))),
-        MeshMaterial3d(materials.add(PhongMaterial::from(FLOOR))),
-        Transform::from_xyz(0.0, -FLOOR_THICKNESS / 2.0, 0.0),
-        scope.clone(),
-    ));
+    let floor = CRANE_FLOOR.spawn(FLOOR, &mut meshes, &mut materials);
+    commands.spawn((floor, scope.clone()));
     let lower = commands
         .spawn((
             Name::new("lower body"),
@@ -345,14 +317,7 @@ fn spawn_crane(
             ChildOf(pivot),
         ));
     }
-    commands.spawn((
-        Name::new("light"),
-        start_light(),
-        start_light_rig(),
-        LightMarker::default(),
-        Transform::from_translation(LIGHT_START),
-        scope,
-    ));
+    commands.spawn((light_start().spawn(), scope));
 }
 
 #[allow(clippy::too_many_arguments, clippy::type_complexity)]
@@ -360,8 +325,8 @@ fn apply_actions(
     mut triggered: MessageReader<Triggered<CraneAction>>,
     mut motion: ResMut<CraneMotion>,
     mut arm_angle: ResMut<ArmAngle>,
-    mut lights: Query<(&mut PhongLight, &mut LightRig, &mut Transform)>,
-    mut camera: Query<&mut Transform, (With<CraneCamera>, Without<PhongLight>)>,
+    mut lights: Query<(&LightStart, &mut PhongLight, &mut LightRig, &mut Transform)>,
+    mut camera: Query<(&mut Transform, &mut CameraOrbit), (With<CraneCamera>, Without<PhongLight>)>,
     mut lower: Query<&mut Transform, (With<LowerBody>, Without<CraneCamera>, Without<PhongLight>)>,
     mut middle: Query<
         &mut Transform,
@@ -377,33 +342,41 @@ fn apply_actions(
         match *action {
             A::MoveLowerBody(sign) => Sign::toggle(&mut motion.lower_body, sign),
             A::TurnMiddleBody(sign) => Sign::toggle(&mut motion.middle_body, sign),
-            A::SwingArms(sign) => Sign::toggle(&mut motion.arms, sign),
-            A::CameraOrbit(sign) => Sign::toggle(&mut motion.camera_orbit, sign),
+            A::SwingArms(sign) => {
+                // The same key again stops the swing, whichever way it is going by now; the
+                // other key swings them its own way.
+                Sign::toggle(&mut motion.arms, sign);
+                motion.arm_direction = sign;
+            }
+            A::CameraOrbit(sign) => {
+                for (_, mut orbit) in &mut camera {
+                    orbit.toggle(sign);
+                }
+            }
             A::CameraZ(sign) => {
-                for mut transform in &mut camera {
+                for (mut transform, _) in &mut camera {
                     transform.translation.z += sign.value() * CAMERA_STEP;
                 }
             }
             A::CameraX(sign) => {
-                for mut transform in &mut camera {
+                for (mut transform, _) in &mut camera {
                     transform.translation.x += sign.value() * CAMERA_STEP;
                 }
             }
             A::CameraTurn(sign) => {
-                for mut transform in &mut camera {
+                for (mut transform, _) in &mut camera {
                     transform.rotate_y(sign.value() * CAMERA_TURN_STEP_DEG.to_radians());
                 }
             }
             A::Reset => {
                 *motion = CraneMotion::default();
-                for (mut light, mut rig, mut transform) in &mut lights {
-                    *light = start_light();
-                    *rig = start_light_rig();
-                    *transform = Transform::from_translation(LIGHT_START);
+                for (start, mut light, mut rig, mut transform) in &mut lights {
+                    start.restore(&mut light, &mut rig, &mut transform);
                 }
                 *arm_angle = ArmAngle::default();
-                for mut transform in &mut camera {
+                for (mut transform, mut orbit) in &mut camera {
                     *transform = camera_start();
+                    orbit.turning = None;
                 }
                 for mut transform in &mut lower {
                     *transform = Transform::from_xyz(0.0, LOWER_BODY_SIZE.y / 2.0, 0.0);
@@ -429,15 +402,6 @@ fn move_crane(
     mut lower: Query<&mut Transform, (With<LowerBody>, Without<MiddleBody>)>,
     mut middle: Query<&mut Transform, (With<MiddleBody>, Without<LowerBody>)>,
     mut pivots: Query<(&ArmPivot, &mut Transform), (Without<LowerBody>, Without<MiddleBody>)>,
-    mut camera: Query<
-        &mut Transform,
-        (
-            With<CraneCamera>,
-            Without<LowerBody>,
-            Without<MiddleBody>,
-            Without<ArmPivot>,
-        ),
-    >,
 ) {
     let dt = time.delta_secs();
     if let Some(sign) = motion.lower_body {
@@ -456,16 +420,13 @@ fn move_crane(
             transform.rotate_local_y(sign.value() * MIDDLE_DEG_PER_S.to_radians() * dt);
         }
     }
-    if let Some(sign) = motion.arms {
+    if motion.arms.is_some() {
         // The swing turns back at ±90°, like a pendulum.
-        let mut angle = arm_angle.0 + sign.value() * ARM_DEG_PER_S * dt;
+        let direction = motion.arm_direction;
+        let mut angle = arm_angle.0 + direction.value() * ARM_DEG_PER_S * dt;
         if angle.abs() >= ARM_LIMIT_DEG {
             angle = angle.clamp(-ARM_LIMIT_DEG, ARM_LIMIT_DEG);
-            motion.arms = Some(if sign == Sign::Plus {
-                Sign::Minus
-            } else {
-                Sign::Plus
-            });
+            motion.arm_direction = direction.opposite();
         }
         arm_angle.0 = angle;
     }
@@ -477,17 +438,12 @@ fn move_crane(
             transform.rotation = rotation;
         }
     }
-    if let Some(sign) = motion.camera_orbit {
-        let angle = sign.value() * CAMERA_ORBIT_DEG_PER_S.to_radians() * dt;
-        for mut transform in &mut camera {
-            transform.rotate_around(SCREEN_CENTRE, Quat::from_rotation_y(angle));
-        }
-    }
 }
 
 fn status(
     motion: Res<CraneMotion>,
     arm_angle: Res<ArmAngle>,
+    orbits: Query<&CameraOrbit>,
     texts: Res<Texts>,
     mut lines: ResMut<StatusLines>,
 ) {
@@ -510,10 +466,12 @@ fn status(
             -arm_angle.0
         ),
     );
-    lines.push(
-        label(text_id!("status.camera_orbit")),
-        motion_of(motion.camera_orbit),
-    );
+    for orbit in &orbits {
+        lines.push(
+            label(text_id!("status.camera_orbit")),
+            motion_of(orbit.turning),
+        );
+    }
 }
 
 /// The scene's part of `--state`: `crane` { `lower_body`, `middle_yaw_deg`,
@@ -538,6 +496,7 @@ fn report(world: &mut World) -> serde_json::Map<String, Value> {
         .iter(world)
         .next()
         .and_then(|rig| rig.revolving);
+    let camera_orbit = camera_orbit_json(world);
     let mut map = serde_json::Map::new();
     map.insert(
         "crane".into(),
@@ -549,7 +508,7 @@ fn report(world: &mut World) -> serde_json::Map<String, Value> {
                 "lower_body": motion_json(motion.lower_body),
                 "middle_body": motion_json(motion.middle_body),
                 "arms": motion_json(motion.arms),
-                "camera_orbit": motion_json(motion.camera_orbit),
+                "camera_orbit": camera_orbit,
                 "light": motion_json(light_revolving),
             },
         }),

@@ -5,7 +5,7 @@ use bevy::prelude::*;
 
 use super::*;
 use crate::headless::{FRAME_TIME, HeadlessApp};
-use crate::scenes::test_support::{keys, scene_app, snapshot, the_light as light};
+use crate::scenes::test_support::{camera_orbit, keys, scene_app, snapshot, the_light as light};
 
 fn crane() -> HeadlessApp {
     scene_app(SCENE)
@@ -200,6 +200,33 @@ fn t_swings_the_arms_in_opposite_directions_within_90_degrees() {
     assert!(arm_angle(&app) < stopped, "T swings the other way");
 }
 
+/// `t` again stops the arms, also once they have turned back at +90° and swing the − way
+/// (the bug was that `t` then reversed them); `T` while `t`'s swing runs swings them − at once.
+#[test]
+fn the_same_key_stops_the_arms_whichever_way_they_swing() {
+    let mut app = crane();
+    keys(&mut app, "t");
+    // 90° at 60°/s is 1.5 s; 2 s in, the swing has turned back and goes down.
+    app.step_frames(120);
+    let before = arm_angle(&app);
+    app.step();
+    assert!(arm_angle(&app) < before, "turned back at +90°");
+    keys(&mut app, "t");
+    assert_eq!(motion(&app).arms, None, "t stops the swing");
+    let stopped = arm_angle(&app);
+    app.step_frames(30);
+    assert_eq!(arm_angle(&app), stopped, "and the arms stay");
+    keys(&mut app, "t");
+    app.step_frames(10);
+    let rising = arm_angle(&app);
+    keys(&mut app, "T");
+    app.step_frames(5);
+    assert!(arm_angle(&app) < rising, "T swings the − way");
+    assert_eq!(motion(&app).arms, Some(Sign::Minus));
+    keys(&mut app, "T");
+    assert_eq!(motion(&app).arms, None, "T again stops it");
+}
+
 #[test]
 fn z_x_and_y_move_and_turn_the_camera() {
     let mut app = crane();
@@ -259,7 +286,7 @@ fn a_orbits_the_camera_at_a_constant_distance_from_the_centres_axis() {
     let to_axis = SCREEN_CENTRE - moved.translation;
     assert!(forward.cross(to_axis).length() / to_axis.length() < 1e-3);
     keys(&mut app, "a");
-    assert_eq!(motion(&app).camera_orbit, None, "the same key again stops");
+    assert_eq!(camera_orbit(&mut app), None, "the same key again stops");
 }
 
 #[test]

@@ -67,10 +67,13 @@ mod tests {
     };
 
     fn keys(scene: Option<&str>, lang: LangArg) -> String {
-        keys_command::run(&KeysArgs {
-            scene: scene.map(str::to_string),
-            lang: Some(lang),
-        })
+        keys_command::run(
+            &KeysArgs {
+                scene: scene.map(str::to_string),
+                lang: Some(lang),
+            },
+            &|_| {},
+        )
         .unwrap()
     }
 
@@ -121,10 +124,13 @@ mod tests {
 
     #[test]
     fn an_unknown_scene_is_one_line_naming_the_scenes() {
-        let error = keys_command::run(&KeysArgs {
-            scene: Some("moon".into()),
-            lang: Some(LangArg::En),
-        })
+        let error = keys_command::run(
+            &KeysArgs {
+                scene: Some("moon".into()),
+                lang: Some(LangArg::En),
+            },
+            &|_| {},
+        )
         .unwrap_err();
         assert_eq!(
             error,

@@ -55,10 +55,11 @@ pub const LIGHT_PALETTE: [PaletteColour; 4] = [
 pub const LIGHT_REVOLUTION_DEG_PER_S: f32 = 45.0;
 
 /// Which way something turns or moves: `+` (lower-case key) or `−` (Shift).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "lowercase")]
 pub enum Sign {
     /// The positive direction (a positive angle by the right-hand rule).
+    #[default]
     Plus,
     /// The negative direction.
     Minus,
@@ -70,6 +71,14 @@ impl Sign {
         match self {
             Sign::Plus => 1.0,
             Sign::Minus => -1.0,
+        }
+    }
+
+    /// The other direction.
+    pub fn opposite(self) -> Sign {
+        match self {
+            Sign::Plus => Sign::Minus,
+            Sign::Minus => Sign::Plus,
         }
     }
 
@@ -119,6 +128,13 @@ pub struct LightRig {
     pub centre: RevolutionCentre,
     /// ...in this direction (unit length): `Vec3::Y` for an orbit about a vertical axis.
     pub axis: Vec3,
+}
+
+impl Default for LightRig {
+    /// A still light that `r` revolves about the vertical axis through the origin.
+    fn default() -> Self {
+        Self::about_y(RevolutionCentre::Point(Vec3::ZERO))
+    }
 }
 
 impl LightRig {

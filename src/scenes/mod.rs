@@ -9,6 +9,7 @@ pub mod crane;
 #[cfg(test)]
 mod fuzz_tests;
 pub mod key_tables;
+pub mod kit;
 pub mod light_controls;
 pub mod probe;
 mod registry;
@@ -33,6 +34,7 @@ pub(super) fn plugin(app: &mut App) {
     app.init_resource::<status::StatusLines>();
     registry::plugin(app);
     light_controls::plugin(app);
+    kit::plugin(app);
     // The built-in scenes, in `Tab` order.
     app.add_plugins((solar::plugin, crane::plugin, snow::plugin, probe::plugin));
 }

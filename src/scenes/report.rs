@@ -8,7 +8,7 @@ use super::{Scene, SceneRegistry};
 use crate::material::PhongLight;
 
 /// A vector as a JSON array `[x, y, z]`.
-pub fn vec3_json(v: Vec3) -> Value {
+pub(crate) fn vec3_json(v: Vec3) -> Value {
     json!([v.x, v.y, v.z])
 }
 

@@ -5,29 +5,9 @@
 //! It is registered through the same public API a scene of one's own uses
 //! ([`SceneAppExt`]), with the shared light keys and a keymap of its own.
 
+use super::kit::prelude::*;
+use crate::seeded::SeededRandom;
 use bevy::prelude::*;
-use serde_json::{Value, json};
-
-use super::{
-    Scene, SceneAppExt, formula_camera,
-    light_controls::{
-        LightKeys, LightRig, RevolutionCentre, Sign, light_keys, light_status, motion_text,
-    },
-    report::{motion_json, vec3_json},
-    status::StatusLines,
-};
-use crate::{
-    AppSet,
-    input::{
-        keymap::{Binding, Triggered},
-        keys::KeyName,
-    },
-    lighting::SurfaceCoefficients,
-    material::{LightMarker, PhongLight, PhongMaterial},
-    seeded::SeededRandom,
-    text::Texts,
-    text_id,
-};
 
 /// The snow scene's state (`--scene snow`).
 pub const SCENE: Scene = Scene::new("snow");
@@ -199,27 +179,19 @@ pub const SNOW_KEYS: &[Binding<SnowAction>] = &[
     Binding::once(KeyName::Backspace, A::Reset, text_id!("snow.reset")),
 ];
 
-/// The state the keys change that is not in a transform.
+/// The state the keys change that is not in a transform (the camera's orbit is its
+/// [`CameraOrbit`]).
 #[derive(Resource, Debug, Clone, PartialEq)]
 pub struct SnowState {
     /// The snow falls (from the start).
     pub falling: bool,
-    /// `Some` while the camera orbits.
-    pub camera_orbit: Option<Sign>,
 }
 
 impl Default for SnowState {
     fn default() -> Self {
-        Self {
-            falling: true,
-            camera_orbit: None,
-        }
+        Self { falling: true }
     }
 }
-
-/// A body listed in `--state` as `{ name, position }`: the centre and the three spheres.
-#[derive(Component)]
-pub struct SnowBody;
 
 /// The pivot at the origin that carries one orbiting sphere round the y axis.
 #[derive(Component, Clone, Copy)]
@@ -234,13 +206,16 @@ pub struct Flake {
     pub start: Vec3,
 }
 
-/// The scene's camera.
+/// The scene's camera; `a` / `A` turn its [`CameraOrbit`].
 #[derive(Component)]
 pub struct SnowCamera;
 
-/// The floor.
-#[derive(Component)]
-pub struct SnowFloor;
+/// The floor under the scene.
+pub const SNOW_FLOOR: Floor = Floor {
+    half_size: FLOOR_HALF_SIZE,
+    thickness: FLOOR_THICKNESS,
+    top: FLOOR_Y,
+};
 
 /// The flakes as the seed places them: centre, radius and speed.
 pub fn flake_layout() -> Vec<(Vec3, f32, f32)> {
@@ -268,15 +243,13 @@ pub fn camera_start() -> Transform {
     Transform::from_translation(CAMERA_START).looking_at(Vec3::ZERO, Vec3::Y)
 }
 
-fn start_light() -> PhongLight {
-    PhongLight {
-        intensity: LIGHT_INTENSITY,
-        ..default()
+/// The light at the upper left, still, on its circle about the z axis.
+pub fn light_start() -> LightStart {
+    LightStart {
+        light: PhongLight::default().with_intensity(LIGHT_INTENSITY),
+        rig: LightRig::about(RevolutionCentre::Point(Vec3::ZERO), Vec3::Z),
+        position: light_start_position(),
     }
-}
-
-fn start_light_rig() -> LightRig {
-    LightRig::about(RevolutionCentre::Point(Vec3::ZERO), Vec3::Z)
 }
 
 fn orbiter_start(spec: &OrbiterSpec) -> Transform {
@@ -292,16 +265,13 @@ pub fn light_orbit(position: Vec3) -> (f32, f32) {
 
 /// Registers the scene: its keys, its systems and its part of `--state`.
 pub fn plugin(app: &mut App) {
-    app.add_scene(SCENE, TITLE)
-        .add_scene_keys(SCENE, &light_keys(LIGHT_KEYS))
-        .add_scene_keys(SCENE, SNOW_KEYS)
-        .add_scene_report(SCENE, report);
+    add_lit_scene(app, SCENE, TITLE, LIGHT_KEYS, SNOW_KEYS, report);
     app.add_systems(OnEnter(SCENE), spawn_snow_scene)
         .add_systems(
             Update,
             (
                 apply_actions.in_set(AppSet::Control),
-                (revolve_orbiters, fall, orbit_camera).in_set(AppSet::Simulation),
+                (revolve_orbiters, fall).in_set(AppSet::Simulation),
                 status.in_set(AppSet::Presentation).after(light_status),
             )
                 .run_if(in_state(SCENE)),
@@ -316,18 +286,15 @@ fn spawn_snow_scene(
     commands.insert_resource(SnowState::default());
     let scope = DespawnOnExit(SCENE);
     commands.spawn((
-        Name::new("snow camera"),
         SnowCamera,
-        formula_camera(),
-        Projection::Perspective(PerspectiveProjection::default()),
-        camera_start(),
+        scene_camera("snow camera", camera_start()),
+        CameraOrbit::about(Vec3::ZERO, CAMERA_ORBIT_DEG_PER_S),
         scope.clone(),
     ));
-    let sphere = |radius: f32| Sphere::new(radius).mesh().uv(48, 24);
     commands.spawn((
         Name::new("centre"),
-        SnowBody,
-        Mesh3d(meshes.add(sphere(CENTRE_RADIUS))),
+        ReportedBody,
+        Mesh3d(meshes.add(round_sphere(CENTRE_RADIUS))),
         MeshMaterial3d(materials.add(PhongMaterial::from(SurfaceCoefficients {
             color: Vec3::new(0.95, 0.85, 0.6),
             ks: 0.6,
@@ -348,8 +315,8 @@ fn spawn_snow_scene(
             .id();
         commands.spawn((
             Name::new(spec.name),
-            SnowBody,
-            Mesh3d(meshes.add(sphere(spec.radius))),
+            ReportedBody,
+            Mesh3d(meshes.add(round_sphere(spec.radius))),
             MeshMaterial3d(materials.add(PhongMaterial::from(SurfaceCoefficients {
                 color: spec.color,
                 ks: 0.6,
@@ -360,18 +327,8 @@ fn spawn_snow_scene(
             ChildOf(pivot),
         ));
     }
-    commands.spawn((
-        Name::new("floor"),
-        SnowFloor,
-        Mesh3d(meshes.add(Cuboid::new(
-            2.0 * FLOOR_HALF_SIZE,
-            FLOOR_THICKNESS,
-            2.0 * FLOOR_HALF_SIZE,
-        ))),
-        MeshMaterial3d(materials.add(PhongMaterial::from(FLOOR))),
-        Transform::from_xyz(0.0, FLOOR_Y - FLOOR_THICKNESS / 2.0, 0.0),
-        scope.clone(),
-    ));
+    let floor = SNOW_FLOOR.spawn(FLOOR, &mut meshes, &mut materials);
+    commands.spawn((floor, scope.clone()));
     // One unit-sphere mesh and one material for every flake; each flake's scale is its radius.
     let flake_mesh = meshes.add(Sphere::new(1.0).mesh().uv(FLAKE_MESH.0, FLAKE_MESH.1));
     let flake_material = materials.add(PhongMaterial::from(FLAKE));
@@ -385,25 +342,18 @@ fn spawn_snow_scene(
             scope.clone(),
         ));
     }
-    commands.spawn((
-        Name::new("light"),
-        start_light(),
-        start_light_rig(),
-        LightMarker::default(),
-        Transform::from_translation(light_start_position()),
-        scope,
-    ));
+    commands.spawn((light_start().spawn(), scope));
 }
 
 #[allow(clippy::type_complexity)]
 fn apply_actions(
     mut triggered: MessageReader<Triggered<SnowAction>>,
     mut state: ResMut<SnowState>,
-    mut lights: Query<(&mut PhongLight, &mut LightRig, &mut Transform)>,
+    mut lights: Query<(&LightStart, &mut PhongLight, &mut LightRig, &mut Transform)>,
     mut pivots: Query<(&OrbitPivot, &mut Transform), Without<PhongLight>>,
     mut flakes: Query<(&Flake, &mut Transform), (Without<PhongLight>, Without<OrbitPivot>)>,
     mut camera: Query<
-        &mut Transform,
+        (&mut Transform, &mut CameraOrbit),
         (
             With<SnowCamera>,
             Without<PhongLight>,
@@ -415,7 +365,7 @@ fn apply_actions(
     for Triggered(action) in triggered.read() {
         match *action {
             A::LightRadius(sign) => {
-                for (_, _, mut transform) in &mut lights {
+                for (_, _, _, mut transform) in &mut lights {
                     let (radius, _) = light_orbit(transform.translation);
                     let (low, high) = LIGHT_ORBIT_RADIUS_RANGE;
                     let wanted = (radius + sign.value() * LIGHT_RADIUS_STEP).clamp(low, high);
@@ -426,19 +376,21 @@ fn apply_actions(
                 }
             }
             A::LightIntensity(sign) => {
-                for (mut light, _, _) in &mut lights {
+                for (_, mut light, _, _) in &mut lights {
                     let (low, high) = LIGHT_INTENSITY_RANGE;
                     light.intensity = (light.intensity + sign.value()).clamp(low, high);
                 }
             }
             A::ToggleSnow => state.falling = !state.falling,
-            A::CameraOrbit(sign) => Sign::toggle(&mut state.camera_orbit, sign),
+            A::CameraOrbit(sign) => {
+                for (_, mut orbit) in &mut camera {
+                    orbit.toggle(sign);
+                }
+            }
             A::Reset => {
                 *state = SnowState::default();
-                for (mut light, mut rig, mut transform) in &mut lights {
-                    *light = start_light();
-                    *rig = start_light_rig();
-                    *transform = Transform::from_translation(light_start_position());
+                for (start, mut light, mut rig, mut transform) in &mut lights {
+                    start.restore(&mut light, &mut rig, &mut transform);
                 }
                 for (pivot, mut transform) in &mut pivots {
                     *transform = orbiter_start(&pivot.0);
@@ -446,8 +398,9 @@ fn apply_actions(
                 for (flake, mut transform) in &mut flakes {
                     transform.translation = flake.start;
                 }
-                for mut transform in &mut camera {
+                for (mut transform, mut orbit) in &mut camera {
                     *transform = camera_start();
+                    orbit.turning = None;
                 }
             }
         }
@@ -473,24 +426,11 @@ fn fall(time: Res<Time>, state: Res<SnowState>, mut flakes: Query<(&Flake, &mut 
     }
 }
 
-fn orbit_camera(
-    time: Res<Time>,
-    state: Res<SnowState>,
-    mut camera: Query<&mut Transform, With<SnowCamera>>,
-) {
-    let Some(sign) = state.camera_orbit else {
-        return;
-    };
-    let angle = sign.value() * CAMERA_ORBIT_DEG_PER_S.to_radians() * time.delta_secs();
-    for mut transform in &mut camera {
-        transform.rotate_around(Vec3::ZERO, Quat::from_rotation_y(angle));
-    }
-}
-
 fn status(
     state: Res<SnowState>,
     texts: Res<Texts>,
     lights: Query<(&PhongLight, &Transform)>,
+    orbits: Query<&CameraOrbit>,
     mut lines: ResMut<StatusLines>,
 ) {
     for (light, transform) in &lights {
@@ -513,28 +453,24 @@ fn status(
         text_id!("value.still")
     };
     lines.push(texts.get(text_id!("status.snow")), texts.get(snow));
-    lines.push(
-        texts.get(text_id!("status.camera_orbit")),
-        motion_text(&texts, state.camera_orbit),
-    );
+    for orbit in &orbits {
+        lines.push(
+            texts.get(text_id!("status.camera_orbit")),
+            motion_text(&texts, orbit.turning),
+        );
+    }
 }
 
 /// The scene's part of `--state`: `bodies`, `snow` { `count`, `falling`, `lowest_y`,
 /// `highest_y` } and `light_orbit` { `radius`, `angle_deg`, `revolving` }.
 fn report(world: &mut World) -> serde_json::Map<String, Value> {
     let state = world.resource::<SnowState>().clone();
-    let mut bodies: Vec<(String, Vec3)> = world
-        .query_filtered::<(&Name, &GlobalTransform), With<SnowBody>>()
-        .iter(world)
-        .map(|(name, transform)| (name.to_string(), transform.translation()))
-        .collect();
     // The centre first, then the spheres from the inside out.
-    let order = |name: &str| {
+    let bodies = bodies_json(world, |name| {
         std::iter::once("centre")
             .chain(ORBITERS.iter().map(|spec| spec.name))
             .position(|n| n == name)
-    };
-    bodies.sort_by_key(|(name, _)| order(name));
+    });
     let heights: Vec<f32> = world
         .query_filtered::<&Transform, With<Flake>>()
         .iter(world)
@@ -546,15 +482,7 @@ fn report(world: &mut World) -> serde_json::Map<String, Value> {
         .next()
         .map(|(rig, transform)| (rig.revolving, light_orbit(transform.translation)));
     let mut map = serde_json::Map::new();
-    map.insert(
-        "bodies".into(),
-        Value::Array(
-            bodies
-                .into_iter()
-                .map(|(name, position)| json!({ "name": name, "position": vec3_json(position) }))
-                .collect(),
-        ),
-    );
+    map.insert("bodies".into(), bodies);
     map.insert(
         "snow".into(),
         json!({

@@ -4,7 +4,7 @@
 use bevy::prelude::*;
 
 use super::*;
-use crate::scenes::test_support::{keys, scene_app, snapshot, the_light};
+use crate::scenes::test_support::{camera_orbit, keys, scene_app, snapshot, the_light};
 use crate::{
     headless::{FRAME_TIME, HeadlessApp},
     scenes::light_controls::LIGHT_REVOLUTION_DEG_PER_S,
@@ -26,7 +26,7 @@ fn state(app: &HeadlessApp) -> SnowState {
 fn body(app: &mut HeadlessApp, name: &str) -> Vec3 {
     let world = app.world_mut();
     world
-        .query_filtered::<(&Name, &GlobalTransform), With<SnowBody>>()
+        .query_filtered::<(&Name, &GlobalTransform), With<ReportedBody>>()
         .iter(world)
         .find(|(n, _)| n.as_str() == name)
         .map(|(_, t)| t.translation())
@@ -242,7 +242,7 @@ fn plus_and_minus_change_the_intensity_within_its_range() {
 fn a_orbits_the_camera_about_y() {
     let mut app = snow();
     keys(&mut app, "a wait=59");
-    assert_eq!(state(&app).camera_orbit, Some(Sign::Plus));
+    assert_eq!(camera_orbit(&mut app), Some(Sign::Plus));
     let moved = camera(&mut app);
     let radius = |p: Vec3| Vec2::new(p.x, p.z).length();
     assert!((radius(moved.translation) - radius(CAMERA_START)).abs() < 1e-3);
@@ -253,9 +253,9 @@ fn a_orbits_the_camera_about_y() {
     );
     assert!((turned - CAMERA_ORBIT_DEG_PER_S * seconds(60.0)).abs() < 0.05);
     keys(&mut app, "A");
-    assert_eq!(state(&app).camera_orbit, Some(Sign::Minus));
+    assert_eq!(camera_orbit(&mut app), Some(Sign::Minus));
     keys(&mut app, "A");
-    assert_eq!(state(&app).camera_orbit, None);
+    assert_eq!(camera_orbit(&mut app), None);
 }
 
 #[test]
@@ -271,12 +271,18 @@ fn backspace_restores_the_start_state_exactly() {
     // The reset comes in the press frame, before its motion; that frame and the release frame
     // move the snow and the spheres on from their start by two frames.
     let moved = 2.0 * FRAME_TIME.as_secs_f32();
+    assert_eq!(camera_orbit(&mut app), None, "the orbit stopped");
     for (flake, now) in flakes(&mut app) {
-        let fell = flake.start.y - flake.speed * moved;
-        assert!(
-            (now.y - fell).abs() < 1e-4 || now.y == SNOW_TOP,
-            "{now} from {flake:?}"
-        );
+        // Two frames of the fall from the flake's start: only a flake that reaches the floor
+        // in them is back at the top.
+        let mut expected = flake.start.y;
+        for _ in 0..2 {
+            expected -= flake.speed * FRAME_TIME.as_secs_f32();
+            if expected <= FLOOR_Y {
+                expected = SNOW_TOP;
+            }
+        }
+        assert!((now.y - expected).abs() < 1e-4, "{now} from {flake:?}");
         assert_eq!((now.x, now.z), (flake.start.x, flake.start.z));
     }
     for spec in ORBITERS {

@@ -7,26 +7,9 @@
 
 use std::f32::consts::{FRAC_PI_2, FRAC_PI_4, TAU};
 
+use super::kit::prelude::*;
+use crate::material::warmup::PipelineWarmup;
 use bevy::{camera::ScalingMode, prelude::*, transform::TransformSystems};
-use serde_json::{Value, json};
-
-use super::{
-    Scene, SceneAppExt, formula_camera,
-    light_controls::{LightKeys, LightRig, RevolutionCentre, Sign, light_keys, light_status},
-    report::vec3_json,
-    status::StatusLines,
-};
-use crate::{
-    AppSet,
-    input::{
-        keymap::{Binding, Triggered},
-        keys::KeyName,
-    },
-    lighting::SurfaceCoefficients,
-    material::{LightMarker, PhongLight, PhongMaterial},
-    text::Texts,
-    text_id,
-};
 
 /// The solar scene's state (`--scene solar`).
 pub const SCENE: Scene = Scene::new("solar");
@@ -163,20 +146,13 @@ pub struct Revolution {
     pub deg_per_s: f32,
 }
 
-/// A body listed in `--state` as `{ name, position }`.
-#[derive(Component)]
-pub struct Body;
-
 /// The scene's camera.
 #[derive(Component)]
 pub struct SolarCamera;
 
 /// Registers the scene: its keys, its systems and its part of `--state`.
 pub fn plugin(app: &mut App) {
-    app.add_scene(SCENE, TITLE)
-        .add_scene_keys(SCENE, &light_keys(LIGHT_KEYS))
-        .add_scene_keys(SCENE, SOLAR_KEYS)
-        .add_scene_report(SCENE, report);
+    add_lit_scene(app, SCENE, TITLE, LIGHT_KEYS, SOLAR_KEYS, report);
     app.add_systems(OnEnter(SCENE), spawn_solar_system)
         .add_systems(
             Update,
@@ -203,7 +179,6 @@ fn spawn_solar_system(
 ) {
     commands.insert_resource(SolarState::default());
     let scope = DespawnOnExit(SCENE);
-    let sphere = |radius: f32| Sphere::new(radius).mesh().uv(48, 24);
     let mut material = |color: Vec3, shininess: f32| {
         materials.add(PhongMaterial::from(SurfaceCoefficients {
             color,
@@ -213,12 +188,10 @@ fn spawn_solar_system(
         }))
     };
 
+    let camera = Transform::from_translation(CAMERA_START).looking_at(Vec3::ZERO, Vec3::Y);
     commands.spawn((
-        Name::new("solar camera"),
         SolarCamera,
-        formula_camera(),
-        Projection::Perspective(PerspectiveProjection::default()),
-        Transform::from_translation(CAMERA_START).looking_at(Vec3::ZERO, Vec3::Y),
+        scene_camera("solar camera", camera),
         scope.clone(),
     ));
 
@@ -234,8 +207,8 @@ fn spawn_solar_system(
     let sun = commands
         .spawn((
             Name::new("sun"),
-            Body,
-            Mesh3d(meshes.add(sphere(SUN_RADIUS))),
+            ReportedBody,
+            Mesh3d(meshes.add(round_sphere(SUN_RADIUS))),
             MeshMaterial3d(material(Vec3::new(1.0, 0.75, 0.2), 32.0)),
             ChildOf(root),
         ))
@@ -250,88 +223,116 @@ fn spawn_solar_system(
         ))
         .id();
 
-    let planet_mesh = meshes.add(sphere(PLANET_RADIUS));
-    let moon_mesh = meshes.add(sphere(MOON_RADIUS));
-    let planets = [
-        ("planet-1", "moon-1", 0.0, Vec3::new(0.2, 0.5, 1.0)),
-        ("planet-2", "moon-2", FRAC_PI_4, Vec3::new(0.3, 0.9, 0.35)),
-        ("planet-3", "moon-3", -FRAC_PI_4, Vec3::new(0.95, 0.3, 0.3)),
-    ];
+    let planet_mesh = meshes.add(round_sphere(PLANET_RADIUS));
+    let moon_mesh = meshes.add(round_sphere(MOON_RADIUS));
     let moon_material = material(Vec3::new(0.8, 0.8, 0.85), 16.0);
-    for (index, (planet_name, moon_name, tilt, color)) in planets.into_iter().enumerate() {
-        let plane = commands
-            .spawn((
-                Name::new(format!("{planet_name} orbit")),
-                OrbitPlane {
-                    radius: PLANET_ORBIT_RADIUS,
-                },
-                Transform::from_rotation(Quat::from_rotation_z(tilt)),
-                Visibility::default(),
-                ChildOf(orbits),
-            ))
-            .id();
+    for (index, (planet_name, moon_name, tilt, color)) in PLANETS.into_iter().enumerate() {
         // A third of a turn apart, so no two planets meet where the planes cross.
         let phase = index as f32 * TAU / 3.0;
-        let pivot = commands
-            .spawn((
-                Revolution {
-                    deg_per_s: PLANET_DEG_PER_S,
-                },
-                Transform::from_rotation(Quat::from_rotation_y(phase)),
-                Visibility::default(),
-                ChildOf(plane),
-            ))
-            .id();
-        let planet = commands
-            .spawn((
-                Name::new(planet_name),
-                Body,
-                Mesh3d(planet_mesh.clone()),
-                MeshMaterial3d(material(color, 64.0)),
-                Transform::from_xyz(PLANET_ORBIT_RADIUS, 0.0, 0.0),
-                ChildOf(pivot),
-            ))
-            .id();
-        let moon_plane = commands
-            .spawn((
-                OrbitPlane {
-                    radius: MOON_ORBIT_RADIUS,
-                },
-                Transform::IDENTITY,
-                Visibility::default(),
-                ChildOf(planet),
-            ))
-            .id();
-        let moon_pivot = commands
-            .spawn((
-                Revolution {
-                    deg_per_s: MOON_DEG_PER_S,
-                },
-                Transform::IDENTITY,
-                Visibility::default(),
-                ChildOf(moon_plane),
-            ))
-            .id();
-        commands.spawn((
-            Name::new(moon_name),
-            Body,
-            Mesh3d(moon_mesh.clone()),
-            MeshMaterial3d(moon_material.clone()),
-            Transform::from_xyz(MOON_ORBIT_RADIUS, 0.0, 0.0),
-            ChildOf(moon_pivot),
-        ));
+        let planet = spawn_planet(
+            &mut commands,
+            orbits,
+            (planet_name, tilt, phase),
+            (planet_mesh.clone(), material(color, 64.0)),
+        );
+        spawn_moon(
+            &mut commands,
+            planet,
+            moon_name,
+            (moon_mesh.clone(), moon_material.clone()),
+        );
     }
 
+    let light = LightStart {
+        light: PhongLight::default().with_intensity(LIGHT_INTENSITY),
+        rig: LightRig::about_y(RevolutionCentre::Entity(sun)),
+        position: LIGHT_START,
+    };
+    commands.spawn((light.spawn(), scope));
+}
+
+/// The planets: name, its moon's name, the tilt of its orbit's plane about z, its colour.
+const PLANETS: [(&str, &str, f32, Vec3); 3] = [
+    ("planet-1", "moon-1", 0.0, Vec3::new(0.2, 0.5, 1.0)),
+    ("planet-2", "moon-2", FRAC_PI_4, Vec3::new(0.3, 0.9, 0.35)),
+    ("planet-3", "moon-3", -FRAC_PI_4, Vec3::new(0.95, 0.3, 0.3)),
+];
+
+/// A planet on its orbit's plane (tilted about z), carried round by a pivot that starts at
+/// `phase`; returns the planet.
+fn spawn_planet(
+    commands: &mut Commands,
+    orbits: Entity,
+    (name, tilt, phase): (&'static str, f32, f32),
+    (mesh, material): (Handle<Mesh>, Handle<PhongMaterial>),
+) -> Entity {
+    let plane = commands
+        .spawn((
+            Name::new(format!("{name} orbit")),
+            OrbitPlane {
+                radius: PLANET_ORBIT_RADIUS,
+            },
+            Transform::from_rotation(Quat::from_rotation_z(tilt)),
+            Visibility::default(),
+            ChildOf(orbits),
+        ))
+        .id();
+    let pivot = commands
+        .spawn((
+            Revolution {
+                deg_per_s: PLANET_DEG_PER_S,
+            },
+            Transform::from_rotation(Quat::from_rotation_y(phase)),
+            Visibility::default(),
+            ChildOf(plane),
+        ))
+        .id();
+    commands
+        .spawn((
+            Name::new(name),
+            ReportedBody,
+            Mesh3d(mesh),
+            MeshMaterial3d(material),
+            Transform::from_xyz(PLANET_ORBIT_RADIUS, 0.0, 0.0),
+            ChildOf(pivot),
+        ))
+        .id()
+}
+
+/// A moon on its orbit about `planet`, in the planet's own plane.
+fn spawn_moon(
+    commands: &mut Commands,
+    planet: Entity,
+    name: &'static str,
+    (mesh, material): (Handle<Mesh>, Handle<PhongMaterial>),
+) {
+    let plane = commands
+        .spawn((
+            OrbitPlane {
+                radius: MOON_ORBIT_RADIUS,
+            },
+            Transform::IDENTITY,
+            Visibility::default(),
+            ChildOf(planet),
+        ))
+        .id();
+    let pivot = commands
+        .spawn((
+            Revolution {
+                deg_per_s: MOON_DEG_PER_S,
+            },
+            Transform::IDENTITY,
+            Visibility::default(),
+            ChildOf(plane),
+        ))
+        .id();
     commands.spawn((
-        Name::new("light"),
-        PhongLight {
-            intensity: LIGHT_INTENSITY,
-            ..default()
-        },
-        LightRig::about_y(RevolutionCentre::Entity(sun)),
-        LightMarker::default(),
-        Transform::from_translation(LIGHT_START),
-        scope,
+        Name::new(name),
+        ReportedBody,
+        Mesh3d(mesh),
+        MeshMaterial3d(material),
+        Transform::from_xyz(MOON_ORBIT_RADIUS, 0.0, 0.0),
+        ChildOf(pivot),
     ));
 }
 
@@ -342,7 +343,7 @@ fn apply_actions(
     mut root: Query<&mut Transform, (With<SolarRoot>, Without<OrbitGroup>)>,
     mut orbits: Query<&mut Transform, (With<OrbitGroup>, Without<SolarRoot>)>,
     mut camera: Query<&mut Projection, With<SolarCamera>>,
-    bodies: Query<&MeshMaterial3d<PhongMaterial>>,
+    bodies: Query<&MeshMaterial3d<PhongMaterial>, Without<PipelineWarmup>>,
     mut materials: ResMut<Assets<PhongMaterial>>,
 ) {
     let step = ROTATION_STEP_DEG.to_radians();
@@ -401,7 +402,7 @@ fn move_root(
 /// Switches every material of the scene's bodies; the pipeline for each mode is compiled once
 /// and cached.
 fn set_wireframe(
-    bodies: &Query<&MeshMaterial3d<PhongMaterial>>,
+    bodies: &Query<&MeshMaterial3d<PhongMaterial>, Without<PipelineWarmup>>,
     materials: &mut Assets<PhongMaterial>,
     wireframe: bool,
 ) {
@@ -475,24 +476,11 @@ fn status(state: Res<SolarState>, texts: Res<Texts>, mut lines: ResMut<StatusLin
 /// The scene's part of `--state`: `wireframe`, `animating` and every body's world position.
 fn report(world: &mut World) -> serde_json::Map<String, Value> {
     let state = world.resource::<SolarState>().clone();
-    let mut bodies: Vec<(String, Vec3)> = world
-        .query_filtered::<(&Name, &GlobalTransform), With<Body>>()
-        .iter(world)
-        .map(|(name, transform)| (name.to_string(), transform.translation()))
-        .collect();
-    bodies.sort_by(|a, b| a.0.cmp(&b.0));
+    let bodies = bodies_json(world, str::to_string);
     let mut map = serde_json::Map::new();
     map.insert("wireframe".into(), json!(state.wireframe));
     map.insert("animating".into(), json!(state.animating));
-    map.insert(
-        "bodies".into(),
-        Value::Array(
-            bodies
-                .into_iter()
-                .map(|(name, position)| json!({ "name": name, "position": vec3_json(position) }))
-                .collect(),
-        ),
-    );
+    map.insert("bodies".into(), bodies);
     map
 }
 

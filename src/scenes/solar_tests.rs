@@ -12,6 +12,7 @@ use bevy::{
 };
 
 use super::*;
+use crate::PhongLabPlugin;
 use crate::scenes::test_support::{keys, scene_app, the_light as light};
 use crate::{
     headless::{FRAME_TIME, HeadlessApp, KeyStroke},
@@ -26,7 +27,7 @@ fn solar() -> HeadlessApp {
 fn body(app: &mut HeadlessApp, name: &str) -> Vec3 {
     let world = app.world_mut();
     world
-        .query_filtered::<(&Name, &GlobalTransform), With<Body>>()
+        .query_filtered::<(&Name, &GlobalTransform), With<ReportedBody>>()
         .iter(world)
         .find(|(n, _)| n.as_str() == name)
         .map(|(_, t)| t.translation())
@@ -214,6 +215,52 @@ fn m_and_shift_m_switch_solid_and_wireframe_materials_without_new_assets() {
     let materials = app.world().resource::<Assets<PhongMaterial>>();
     assert!(materials.iter().all(|(_, m)| !m.wireframe));
     assert!(!state(&app).wireframe);
+}
+
+/// With the window's pipeline warm-up in the app (as the window runs), `M` turns the scene's
+/// bodies to wireframe and leaves the warm-up materials as they were: each keeps one mode
+/// compiled, solid or wireframe (the bug was that `M` flipped them too).
+#[test]
+fn m_leaves_the_pipeline_warm_up_alone() {
+    use crate::material::warmup::{self, WarmupMaterials};
+    let mut app = HeadlessApp::simulation(|app| {
+        app.add_plugins((PhongLabPlugin, warmup::plugin))
+            .insert_state(SCENE);
+    });
+    app.step_frames(2);
+    let flags = |app: &mut HeadlessApp| {
+        let world = app.world_mut();
+        let warm: Vec<_> = world
+            .query_filtered::<&MeshMaterial3d<PhongMaterial>, With<PipelineWarmup>>()
+            .iter(world)
+            .map(|handle| handle.id())
+            .collect();
+        let materials = world.resource::<Assets<PhongMaterial>>();
+        let warmup = world.resource::<WarmupMaterials>();
+        let mut warm_flags: Vec<bool> = warm
+            .iter()
+            .map(|id| materials.get(*id).unwrap().wireframe)
+            .collect();
+        warm_flags.sort();
+        let bodies: Vec<bool> = materials
+            .iter()
+            .filter(|(id, _)| !warmup.contains(*id))
+            .map(|(_, m)| m.wireframe)
+            .collect();
+        (warm_flags, bodies)
+    };
+    let (warm_before, _) = flags(&mut app);
+    assert!(
+        warm_before.contains(&true) && warm_before.contains(&false),
+        "{warm_before:?}"
+    );
+    keys(&mut app, "M");
+    let (warm_after, bodies) = flags(&mut app);
+    assert_eq!(warm_after, warm_before, "the warm-up keeps its modes");
+    assert!(
+        !bodies.is_empty() && bodies.iter().all(|w| *w),
+        "the bodies are wireframe"
+    );
 }
 
 #[test]

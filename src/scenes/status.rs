@@ -4,9 +4,11 @@
 
 use bevy::prelude::*;
 
-/// The status lines of this frame, label and value.
+/// The status lines of this frame, label and value: a scene adds its own with
+/// [`StatusLines::push`] from a system in [`AppSet::Presentation`](crate::AppSet) after
+/// `light_status`, and the help overlay shows them under its keys.
 #[derive(Resource, Default, Debug, Clone, PartialEq)]
-pub struct StatusLines(pub Vec<(String, String)>);
+pub struct StatusLines(pub(crate) Vec<(String, String)>);
 
 impl StatusLines {
     /// Adds a line.

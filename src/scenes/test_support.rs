@@ -57,3 +57,13 @@ pub fn counts(app: &mut HeadlessApp) -> (usize, usize, usize, usize) {
         world.resource::<Assets<LightMarkerMaterial>>().len(),
     )
 }
+
+/// Which way the scene's camera orbits (`a` / `A`), or `None`.
+pub fn camera_orbit(app: &mut HeadlessApp) -> Option<super::light_controls::Sign> {
+    let world = app.world_mut();
+    world
+        .query::<&super::kit::CameraOrbit>()
+        .single(world)
+        .unwrap()
+        .turning
+}

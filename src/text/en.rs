@@ -180,11 +180,13 @@ pub(super) const TEXTS: &[(&str, &str)] = &[
     ),
     ("inspector.formula_8bit", "formula, 8-bit"),
     ("inspector.gpu_pixel", "GPU pixel"),
-    ("inspector.difference", "difference"),
+    ("inspector.difference", "GPU − {0}"),
+    ("inspector.mode_value", "{0} computes"),
+    ("inspector.mode_loss", "{0} − Phong, 8-bit"),
     ("inspector.reading", "reading…"),
     (
         "inspector.not_phong",
-        "The inspector evaluates the formula at this pixel (Phong shading); in {0} mode the GPU does not, so they differ.",
+        "The rows above are the formula at this point, per pixel (Phong shading). {0} computes it elsewhere: flat once per triangle, at its first vertex with the face's normal; Gouraud at the vertices, blending the colours. \"{0} − Phong\" is what the mode loses here.",
     ),
     // Shader trouble while hot reload watches the files.
     ("shader.title", "Shader error"),

@@ -181,11 +181,13 @@ pub(super) const TEXTS: &[(&str, &str)] = &[
     ),
     ("inspector.formula_8bit", "공식, 8비트"),
     ("inspector.gpu_pixel", "GPU 픽셀"),
-    ("inspector.difference", "차이"),
+    ("inspector.difference", "GPU − {0}"),
+    ("inspector.mode_value", "{0} 계산값"),
+    ("inspector.mode_loss", "{0} − 퐁, 8비트"),
     ("inspector.reading", "읽는 중…"),
     (
         "inspector.not_phong",
-        "검사기는 이 픽셀에서 공식을 계산합니다 (퐁 셰이딩). {0} 모드에서는 GPU가 픽셀마다 계산하지 않으므로 값이 다릅니다.",
+        "위의 값은 이 점에서 픽셀마다 계산한 공식입니다 (퐁 셰이딩). {0} 셰이딩은 다른 곳에서 계산합니다: 플랫 셰이딩은 삼각형마다 한 번, 첫 꼭짓점에서 면의 법선으로; 고라우드 셰이딩은 꼭짓점마다 계산하고 색을 보간합니다. \"{0} − 퐁\"이 이 모드가 잃는 값입니다.",
     ),
     // 핫 리로드 중 셰이더 문제.
     ("shader.title", "셰이더 오류"),

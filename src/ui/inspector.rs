@@ -10,9 +10,9 @@ use bevy::{
 use bevy_egui::{EguiContexts, egui, input::EguiWantsInput};
 
 use crate::{
-    lab::inspector::{InspectRay, Inspection},
-    lighting::SpecularModel,
-    material::{LightingSettings, ShadingMode},
+    lab::inspector::{InspectRay, InspectedPoint, Inspection},
+    lighting::{PhongTerms, SpecularModel},
+    material::ShadingMode,
     text::Texts,
     text_id,
 };
@@ -94,7 +94,6 @@ pub(super) fn draw_vectors(inspection: Res<Inspection>, mut gizmos: Gizmos) {
 pub(super) fn inspector_window(
     mut contexts: EguiContexts,
     inspection: Res<Inspection>,
-    settings: Res<LightingSettings>,
     texts: Res<Texts>,
     help: Res<super::HelpOverlayEdge>,
 ) -> Result {
@@ -115,52 +114,70 @@ pub(super) fn inspector_window(
                 &[&vec(point.position), &point.pixel.x, &point.pixel.y],
             ));
             ui.label(texts.get(text_id!("inspector.legend")));
-            egui::Grid::new("inspector").striped(true).show(ui, |ui| {
-                let mut row = |label: &str, value: String| {
-                    ui.label(label);
-                    ui.monospace(value);
-                    ui.end_row();
-                };
-                row("N", vec(t.n));
-                row("L", vec(t.l));
-                row("V", vec(t.v));
-                row("R", vec(t.r));
-                row("N·L", format!("{:.4}", t.n_dot_l));
-                match point.options.specular_model {
-                    SpecularModel::Phong => row("V·R", format!("{:.4}", t.v_dot_r)),
-                    SpecularModel::BlinnPhong => row("N·H", format!("{:.4}", t.n_dot_h)),
-                }
-                row("d", format!("{:.4}", t.distance));
-                row(
-                    texts.get(text_id!("panel.attenuation")),
-                    format!("{:.4}", t.attenuation),
-                );
-                row("Ka·Ia", vec(t.ambient));
-                row("Ip·att·Kd·(N·L)", vec(t.diffuse));
-                row("Ip·att·Ks·(…)^n", vec(t.specular));
-                row("I", vec(point.intensity()));
-                row("clamp(I × C)", vec(point.formula));
-                let f = point.formula_8bit();
-                row(
-                    texts.get(text_id!("inspector.formula_8bit")),
-                    format!("{f:?}"),
-                );
-                let gpu_pixel = texts.get(text_id!("inspector.gpu_pixel"));
-                match (point.rendered, point.difference()) {
-                    (Some(r), Some(d)) => {
-                        row(gpu_pixel, format!("{r:?}"));
-                        row(
-                            texts.get(text_id!("inspector.difference")),
-                            format!("{d:?}"),
-                        );
-                    }
-                    _ => row(gpu_pixel, texts.get(text_id!("inspector.reading")).into()),
-                }
-            });
-            if settings.shading != ShadingMode::Phong {
-                let mode = texts.get(super::panel::shading_label(settings.shading));
+            egui::Grid::new("inspector")
+                .striped(true)
+                .show(ui, |ui| formula_rows(ui, point, t, &texts));
+            if point.shading != ShadingMode::Phong {
+                let mode = texts.get(super::panel::shading_label(point.shading));
                 ui.label(texts.fill(text_id!("inspector.not_phong"), &[&mode]));
             }
         });
     Ok(())
+}
+
+/// The table: the vectors, the dot products, the distance, each term, the formula's value,
+/// what the shading mode computes, and the GPU's pixel beside it.
+fn formula_rows(ui: &mut egui::Ui, point: &InspectedPoint, t: &PhongTerms, texts: &Texts) {
+    let vec = |v: Vec3| format!("({:.3}, {:.3}, {:.3})", v.x, v.y, v.z);
+    let mut row = |label: &str, value: String| {
+        ui.label(label);
+        ui.monospace(value);
+        ui.end_row();
+    };
+    row("N", vec(t.n));
+    row("L", vec(t.l));
+    row("V", vec(t.v));
+    row("R", vec(t.r));
+    row("N·L", format!("{:.4}", t.n_dot_l));
+    match point.options.specular_model {
+        SpecularModel::Phong => row("V·R", format!("{:.4}", t.v_dot_r)),
+        SpecularModel::BlinnPhong => row("N·H", format!("{:.4}", t.n_dot_h)),
+    }
+    row("d", format!("{:.4}", t.distance));
+    row(
+        texts.get(text_id!("panel.attenuation")),
+        format!("{:.4}", t.attenuation),
+    );
+    row("Ka·Ia", vec(t.ambient));
+    row("Ip·att·Kd·(N·L)", vec(t.diffuse));
+    row("Ip·att·Ks·(…)^n", vec(t.specular));
+    row("I", vec(point.intensity()));
+    row("clamp(I × C)", vec(point.formula));
+    let f = point.formula_8bit();
+    row(
+        texts.get(text_id!("inspector.formula_8bit")),
+        format!("{f:?}"),
+    );
+    let mode = texts.get(super::panel::shading_label(point.shading));
+    if point.shading != ShadingMode::Phong {
+        row(
+            &texts.fill(text_id!("inspector.mode_value"), &[&mode]),
+            format!("{} {:?}", vec(point.shaded), point.shaded_8bit()),
+        );
+        row(
+            &texts.fill(text_id!("inspector.mode_loss"), &[&mode]),
+            format!("{:?}", point.mode_loss()),
+        );
+    }
+    let gpu_pixel = texts.get(text_id!("inspector.gpu_pixel"));
+    match (point.rendered, point.difference()) {
+        (Some(r), Some(d)) => {
+            row(gpu_pixel, format!("{r:?}"));
+            row(
+                &texts.fill(text_id!("inspector.difference"), &[&mode]),
+                format!("{d:?}"),
+            );
+        }
+        _ => row(gpu_pixel, texts.get(text_id!("inspector.reading")).into()),
+    }
 }

@@ -1,6 +1,8 @@
 //! The control panel (F2): every symbol of the formula, live. It only reads the world and
 //! sends [`Edit`]s; the lab applies them on the next frame, as it does for tests.
 
+use std::ops::RangeInclusive;
+
 use bevy::{
     diagnostic::{DiagnosticsStore, FrameTimeDiagnosticsPlugin},
     prelude::*,
@@ -12,7 +14,7 @@ use crate::{
         edits::{Edit, EditTarget, LightField, MaterialField},
         inspector::Inspection,
     },
-    lighting::{Attenuation, LightingOptions, SpecularModel},
+    lighting::{Attenuation, LightingOptions, SpecularModel, limits},
     material::{LightingSettings, PhongLight, PhongMaterial, ShadingMode, warmup::PipelineWarmup},
     text::Texts,
     text_id,
@@ -25,15 +27,23 @@ pub struct PanelState {
     pub selected_only: bool,
 }
 
-#[allow(clippy::too_many_arguments, clippy::type_complexity)]
+type PanelObjects<'w, 's> = Query<
+    'w,
+    's,
+    (
+        Entity,
+        Option<&'static Name>,
+        &'static MeshMaterial3d<PhongMaterial>,
+    ),
+    Without<PipelineWarmup>,
+>;
+
+#[allow(clippy::too_many_arguments)]
 pub(super) fn control_panel(
     mut contexts: EguiContexts,
     mut panel: ResMut<PanelState>,
     inspection: Res<Inspection>,
-    objects: Query<
-        (Entity, Option<&Name>, &MeshMaterial3d<PhongMaterial>),
-        Without<PipelineWarmup>,
-    >,
+    objects: PanelObjects,
     materials: Res<Assets<PhongMaterial>>,
     lights: Query<&PhongLight>,
     settings: Res<LightingSettings>,
@@ -61,189 +71,217 @@ pub(super) fn control_panel(
         return Ok(());
     };
     let ctx = contexts.ctx_mut()?;
-    let t = |id| texts.get(id);
-    egui::Window::new(t(text_id!("panel.title")))
+    let texts = &*texts;
+    egui::Window::new(texts.get(text_id!("panel.title")))
         .anchor(egui::Align2::RIGHT_TOP, [-8.0, 8.0])
         .resizable(false)
         .show(ctx, |ui| {
-            ui.heading(t(text_id!("panel.material")));
-            ui.horizontal(|ui| {
-                ui.radio_value(
-                    &mut panel.selected_only,
-                    false,
-                    t(text_id!("panel.all_objects")),
-                );
-                let name = selected
-                    .and_then(|e| objects.get(e).ok())
-                    .and_then(|(_, name, _)| name.map(|n| texts.object_name(n)))
-                    .unwrap_or_else(|| t(text_id!("panel.click_an_object")).into());
-                ui.add_enabled_ui(selected.is_some(), |ui| {
-                    let label = texts.fill(text_id!("panel.selected"), &[&name]);
-                    ui.radio_value(&mut panel.selected_only, true, label);
-                });
-            });
-            let mut send = |field| {
-                edits.write(Edit::Material(target, field));
-            };
-            let mut color = material.color.truncate().to_array();
-            if ui.color_edit_button_rgb(&mut color).changed() {
-                send(MaterialField::Color(Vec3::from_array(color)));
-            }
-            let mut value = material.ka;
-            if ui
-                .add(egui::Slider::new(&mut value, 0.0..=1.0).text("Ka"))
-                .changed()
-            {
-                send(MaterialField::Ka(value));
-            }
-            let mut value = material.kd;
-            if ui
-                .add(egui::Slider::new(&mut value, 0.0..=2.0).text("Kd"))
-                .changed()
-            {
-                send(MaterialField::Kd(value));
-            }
-            let mut value = material.ks;
-            if ui
-                .add(egui::Slider::new(&mut value, 0.0..=2.0).text("Ks"))
-                .changed()
-            {
-                send(MaterialField::Ks(value));
-            }
-            let mut value = material.shininess.max(1.0);
-            let slider = egui::Slider::new(&mut value, 1.0..=1024.0)
-                .logarithmic(true)
-                .text(t(text_id!("panel.shininess")));
-            if ui.add(slider).changed() {
-                send(MaterialField::Shininess(value));
-            }
-
+            ui.heading(texts.get(text_id!("panel.material")));
+            target_choice(ui, &mut panel, selected, &objects, texts);
+            material_section(ui, material, target, texts, &mut edits);
             ui.separator();
-            ui.heading(t(text_id!("panel.light")));
-            let mut light_edit = |field| {
-                edits.write(Edit::Light(field));
-            };
-            let mut on = light.on;
-            if ui
-                .checkbox(&mut on, t(text_id!("panel.light_on")))
-                .changed()
-            {
-                light_edit(LightField::On(on));
-            }
-            let mut color = light.color.to_array();
-            if ui.color_edit_button_rgb(&mut color).changed() {
-                light_edit(LightField::Color(Vec3::from_array(color)));
-            }
-            let mut intensity = light.intensity;
-            if ui
-                .add(
-                    egui::Slider::new(&mut intensity, 0.0..=20.0)
-                        .text(t(text_id!("panel.intensity"))),
-                )
-                .changed()
-            {
-                light_edit(LightField::Intensity(intensity));
-            }
-            let mut attenuation = light.attenuation;
-            ui.horizontal(|ui| {
-                ui.label(t(text_id!("panel.attenuation")));
-                ui.radio_value(
-                    &mut attenuation,
-                    Attenuation::None,
-                    t(text_id!("panel.no_attenuation")),
-                );
-                ui.radio_value(&mut attenuation, Attenuation::InverseDistance, "1/d");
-                if ui
-                    .radio(
-                        matches!(attenuation, Attenuation::Quadratic { .. }),
-                        t(text_id!("panel.quadratic")),
-                    )
-                    .clicked()
-                    && !matches!(attenuation, Attenuation::Quadratic { .. })
-                {
-                    attenuation = Attenuation::DEFAULT_QUADRATIC;
-                }
-            });
-            if let Attenuation::Quadratic {
-                constant,
-                linear,
-                quadratic,
-            } = &mut attenuation
-            {
-                ui.horizontal(|ui| {
-                    ui.add(
-                        egui::DragValue::new(constant)
-                            .speed(0.01)
-                            .range(0.0..=10.0)
-                            .prefix("kc "),
-                    );
-                    ui.add(
-                        egui::DragValue::new(linear)
-                            .speed(0.01)
-                            .range(0.0..=10.0)
-                            .prefix("kl "),
-                    );
-                    ui.add(
-                        egui::DragValue::new(quadratic)
-                            .speed(0.001)
-                            .range(0.0..=10.0)
-                            .prefix("kq "),
-                    );
-                });
-            }
-            if attenuation != light.attenuation && attenuation.coefficients() != Vec3::ZERO {
-                light_edit(LightField::Attenuation(attenuation));
-            }
-
+            ui.heading(texts.get(text_id!("panel.light")));
+            light_section(ui, light, texts, &mut edits);
             ui.separator();
-            ui.heading(t(text_id!("panel.formula")));
-            let mut mode = settings.shading;
-            ui.horizontal(|ui| {
-                ui.label(t(text_id!("panel.shading")));
-                for m in ShadingMode::ALL {
-                    ui.radio_value(&mut mode, m, t(shading_label(m)));
-                }
-            });
-            if mode != settings.shading {
-                edits.write(Edit::Shading(mode));
-            }
-            let mut options: LightingOptions = settings.options;
-            ui.horizontal(|ui| {
-                ui.checkbox(&mut options.ambient, t(text_id!("term.ambient")));
-                ui.checkbox(&mut options.diffuse, t(text_id!("term.diffuse")));
-                ui.checkbox(&mut options.specular, t(text_id!("term.specular")));
-            });
-            ui.horizontal(|ui| {
-                ui.label(t(text_id!("panel.specular_model")));
-                ui.radio_value(
-                    &mut options.specular_model,
-                    SpecularModel::Phong,
-                    t(text_id!("panel.phong_specular")),
-                );
-                ui.radio_value(
-                    &mut options.specular_model,
-                    SpecularModel::BlinnPhong,
-                    t(text_id!("panel.blinn_phong_specular")),
-                );
-            });
-            if options != settings.options {
-                edits.write(Edit::Options(options));
-            }
-            // One term a line, never wrapped: a term is not cut in the middle of a vector.
-            for line in formula_lines(material, light, &settings.options, &texts) {
-                ui.add(egui::Label::new(egui::RichText::new(line).monospace()).extend());
-            }
-            if ui.button(t(text_id!("panel.reset"))).clicked() {
-                edits.write(Edit::Reset);
-            }
+            ui.heading(texts.get(text_id!("panel.formula")));
+            formula_section(ui, material, light, &settings, texts, &mut edits);
             if let Some(path) = &screenshot.0 {
                 ui.separator();
                 ui.label(texts.fill(text_id!("panel.screenshot"), &[&path.display()]));
             }
             ui.separator();
-            ui.monospace(frame_time_text(&diagnostics, &texts));
+            ui.monospace(frame_time_text(&diagnostics, texts));
         });
     Ok(())
+}
+
+/// Whether edits go to all objects or to the one a click selected.
+fn target_choice(
+    ui: &mut egui::Ui,
+    panel: &mut PanelState,
+    selected: Option<Entity>,
+    objects: &PanelObjects,
+    texts: &Texts,
+) {
+    ui.horizontal(|ui| {
+        let all = texts.get(text_id!("panel.all_objects"));
+        ui.radio_value(&mut panel.selected_only, false, all);
+        let name = selected
+            .and_then(|e| objects.get(e).ok())
+            .and_then(|(_, name, _)| name.map(|n| texts.object_name(n)))
+            .unwrap_or_else(|| texts.get(text_id!("panel.click_an_object")).into());
+        ui.add_enabled_ui(selected.is_some(), |ui| {
+            let label = texts.fill(text_id!("panel.selected"), &[&name]);
+            ui.radio_value(&mut panel.selected_only, true, label);
+        });
+    });
+}
+
+/// `C`, `Ka`, `Kd`, `Ks` and `n` of the material shown.
+fn material_section(
+    ui: &mut egui::Ui,
+    material: &PhongMaterial,
+    target: EditTarget,
+    texts: &Texts,
+    edits: &mut MessageWriter<Edit>,
+) {
+    let mut send = |field| {
+        edits.write(Edit::Material(target, field));
+    };
+    let mut color = material.color.truncate().to_array();
+    if ui.color_edit_button_rgb(&mut color).changed() {
+        send(MaterialField::Color(Vec3::from_array(color)));
+    }
+    type Slider<'a> = (f32, RangeInclusive<f32>, &'a str, fn(f32) -> MaterialField);
+    let sliders: [Slider; 4] = [
+        (material.ka, limits::COEFFICIENT, "Ka", MaterialField::Ka),
+        (material.kd, limits::COEFFICIENT, "Kd", MaterialField::Kd),
+        (material.ks, limits::COEFFICIENT, "Ks", MaterialField::Ks),
+        (
+            material.shininess,
+            limits::SHININESS,
+            texts.get(text_id!("panel.shininess")),
+            MaterialField::Shininess,
+        ),
+    ];
+    for (mut value, range, label, field) in sliders {
+        if ui.add(bounded(&mut value, range).text(label)).changed() {
+            send(field(value));
+        }
+    }
+}
+
+/// The light: on/off, colour, intensity and attenuation.
+fn light_section(
+    ui: &mut egui::Ui,
+    light: &PhongLight,
+    texts: &Texts,
+    edits: &mut MessageWriter<Edit>,
+) {
+    let mut send = |field| {
+        edits.write(Edit::Light(field));
+    };
+    let mut on = light.on;
+    if ui
+        .checkbox(&mut on, texts.get(text_id!("panel.light_on")))
+        .changed()
+    {
+        send(LightField::On(on));
+    }
+    let mut color = light.color.to_array();
+    if ui.color_edit_button_rgb(&mut color).changed() {
+        send(LightField::Color(Vec3::from_array(color)));
+    }
+    let mut intensity = light.intensity;
+    let slider =
+        bounded(&mut intensity, limits::INTENSITY).text(texts.get(text_id!("panel.intensity")));
+    if ui.add(slider).changed() {
+        send(LightField::Intensity(intensity));
+    }
+    let attenuation = attenuation_choice(ui, light.attenuation, texts);
+    if attenuation != light.attenuation && attenuation.coefficients() != Vec3::ZERO {
+        send(LightField::Attenuation(attenuation));
+    }
+}
+
+/// None, `1/d` or quadratic, with the quadratic's three constants.
+fn attenuation_choice(ui: &mut egui::Ui, current: Attenuation, texts: &Texts) -> Attenuation {
+    let mut attenuation = current;
+    ui.horizontal(|ui| {
+        ui.label(texts.get(text_id!("panel.attenuation")));
+        let none = texts.get(text_id!("panel.no_attenuation"));
+        ui.radio_value(&mut attenuation, Attenuation::None, none);
+        ui.radio_value(&mut attenuation, Attenuation::InverseDistance, "1/d");
+        let quadratic = matches!(attenuation, Attenuation::Quadratic { .. });
+        if ui
+            .radio(quadratic, texts.get(text_id!("panel.quadratic")))
+            .clicked()
+            && !quadratic
+        {
+            attenuation = Attenuation::DEFAULT_QUADRATIC;
+        }
+    });
+    if let Attenuation::Quadratic {
+        constant,
+        linear,
+        quadratic,
+    } = &mut attenuation
+    {
+        ui.horizontal(|ui| {
+            for (value, speed, prefix) in [
+                (constant, 0.01, "kc "),
+                (linear, 0.01, "kl "),
+                (quadratic, 0.001, "kq "),
+            ] {
+                let drag = egui::DragValue::new(value)
+                    .speed(speed)
+                    .range(limits::ATTENUATION_CONSTANT)
+                    .prefix(prefix);
+                ui.add(drag);
+            }
+        });
+    }
+    attenuation
+}
+
+/// The shading mode, the term switches, the specular model, the formula with the current
+/// numbers, and the reset.
+fn formula_section(
+    ui: &mut egui::Ui,
+    material: &PhongMaterial,
+    light: &PhongLight,
+    settings: &LightingSettings,
+    texts: &Texts,
+    edits: &mut MessageWriter<Edit>,
+) {
+    let t = |id| texts.get(id);
+    let mut mode = settings.shading;
+    ui.horizontal(|ui| {
+        ui.label(t(text_id!("panel.shading")));
+        for m in ShadingMode::ALL {
+            ui.radio_value(&mut mode, m, t(shading_label(m)));
+        }
+    });
+    if mode != settings.shading {
+        edits.write(Edit::Shading(mode));
+    }
+    let mut options: LightingOptions = settings.options;
+    ui.horizontal(|ui| {
+        ui.checkbox(&mut options.ambient, t(text_id!("term.ambient")));
+        ui.checkbox(&mut options.diffuse, t(text_id!("term.diffuse")));
+        ui.checkbox(&mut options.specular, t(text_id!("term.specular")));
+    });
+    ui.horizontal(|ui| {
+        ui.label(t(text_id!("panel.specular_model")));
+        let models = [
+            (SpecularModel::Phong, text_id!("panel.phong_specular")),
+            (
+                SpecularModel::BlinnPhong,
+                text_id!("panel.blinn_phong_specular"),
+            ),
+        ];
+        for (model, label) in models {
+            ui.radio_value(&mut options.specular_model, model, t(label));
+        }
+    });
+    if options != settings.options {
+        edits.write(Edit::Options(options));
+    }
+    // One term a line, never wrapped: a term is not cut in the middle of a vector.
+    for line in formula_lines(material, light, &settings.options, texts) {
+        ui.add(egui::Label::new(egui::RichText::new(line).monospace()).extend());
+    }
+    if ui.button(t(text_id!("panel.reset"))).clicked() {
+        edits.write(Edit::Reset);
+    }
+}
+
+/// A slider over the whole range the command line accepts ([`limits`]); logarithmic, so the
+/// everyday values near 0…1 get most of its length.
+fn bounded(value: &mut f32, range: RangeInclusive<f32>) -> egui::Slider<'_> {
+    egui::Slider::new(value, range)
+        .logarithmic(true)
+        .smallest_positive(0.01)
 }
 
 /// Bevy's frame-time diagnostics, smoothed: "frame 16.7 ms (60 fps)". The window draws only
