@@ -29,8 +29,9 @@ use crate::{
 /// `Tab` through the built-in scenes and its own), `render --scene NAME --keys … --state F`
 /// (with the fields of its `add_scene_report`), `keys` and `bench`. `plugins` is anything
 /// [`App::add_plugins`] takes that can be cloned, such as a plugin function or a tuple of them;
-/// `phong-lab` itself is `main_with(())`. Call it first in `main`, before any thread is
-/// started: a headless command sets one environment variable for the Vulkan driver.
+/// `phong-lab` itself is `main_with(())`. Call it first in `main`, before starting threads: a
+/// headless command sets one environment variable for the Vulkan driver (see
+/// [`HeadlessApp::new`](crate::headless::HeadlessApp::new)).
 pub fn main_with<M>(plugins: impl Plugins<M> + Clone) -> ExitCode {
     let extend = move |app: &mut App| {
         app.add_plugins(plugins.clone());
@@ -52,7 +53,7 @@ pub fn main_with<M>(plugins: impl Plugins<M> + Clone) -> ExitCode {
         }
     };
     if matches!(cli.command, Some(Command::Render(_) | Command::Bench(_))) {
-        quiet_headless_vulkan();
+        crate::headless::no_display_to_select();
     }
     match cli.command {
         Some(Command::Keys(args)) => report(
@@ -73,18 +74,6 @@ pub fn main_with<M>(plugins: impl Plugins<M> + Clone) -> ExitCode {
             Ok(())
         })),
         None => report(open_window(cli, &extend)),
-    }
-}
-
-/// Mesa's device-select Vulkan layer looks for the desktop's GPU by connecting to the Wayland
-/// display, and without `XDG_RUNTIME_DIR` (a server, CI, ssh) libwayland prints an `error:`
-/// line for each Vulkan instance. A headless command has no display to match: the layer is
-/// switched off (its documented `NODEVICE_SELECT`), unless the person set that variable.
-fn quiet_headless_vulkan() {
-    if std::env::var_os("NODEVICE_SELECT").is_none() {
-        // SAFETY: called at the start of `main_with`, before any thread of ours or Bevy's
-        // exists, so nothing reads the environment concurrently.
-        unsafe { std::env::set_var("NODEVICE_SELECT", "1") };
     }
 }
 

@@ -115,6 +115,21 @@ pub fn simulation_default_plugins() -> bevy::app::PluginGroupBuilder {
         .disable::<bevy::gizmos_render::GizmoRenderPlugin>()
 }
 
+/// Switches Mesa's device-select layer off for this process (see [`HeadlessApp::new`]), once,
+/// before the first Vulkan instance.
+pub(crate) fn no_display_to_select() {
+    static ONCE: std::sync::Once = std::sync::Once::new();
+    ONCE.call_once(|| {
+        if std::env::var_os("NODEVICE_SELECT").is_none() {
+            // SAFETY: the environment is written once, before this process's one render app
+            // (lavapipe allows one) creates a Vulkan instance, so the Vulkan loader, the only C
+            // code that reads this variable, is not reading concurrently; Rust's own readers
+            // take the same lock as `set_var`.
+            unsafe { std::env::set_var("NODEVICE_SELECT", "1") };
+        }
+    });
+}
+
 /// Bevy's plugins for a simulation, added without a word in the log. Built without a renderer,
 /// Bevy's render plugin says once per process that `ClearColor` has no render app to be
 /// extracted to (an ERROR): a simulation renders nothing by design, so that build is kept out
@@ -159,7 +174,13 @@ pub struct HeadlessApp {
 impl HeadlessApp {
     /// Builds a rendering app: `configure` adds the plugins, resources and state of the scene
     /// to show. One per process (lavapipe).
+    ///
+    /// It renders into an image, never onto a display, so it switches Mesa's device-select
+    /// Vulkan layer off (`NODEVICE_SELECT=1`, unless that is set already): the layer looks
+    /// for the desktop's GPU through the Wayland display, and without `XDG_RUNTIME_DIR` (a
+    /// server, CI, ssh) libwayland prints an `error:` line for each Vulkan instance.
     pub fn new(width: u32, height: u32, configure: impl FnOnce(&mut App)) -> Self {
+        no_display_to_select();
         Self::build(Renderer::Gpu, width, height, configure)
     }
 
