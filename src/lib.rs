@@ -23,8 +23,11 @@
 //! App::new().add_plugins((DefaultPlugins, PhongLabPlugin)).add_systems(Startup, setup).run();
 //! ```
 //!
-//! (That sphere lives outside any scene, so it stays on screen whichever scene `Tab` shows; a
-//! scene of one's own is `examples/my_scene.rs`.)
+//! (That sphere lives outside any scene, so it stays on screen whichever scene `Tab` shows.)
+//!
+//! A scene of one's own is a plugin built from [`scenes::kit`] and registered with
+//! [`scenes::SceneAppExt`]; [`main_with`] then gives it phong-lab's whole command line (the
+//! window, `render --keys --state`, `keys`, `bench`): see `examples/my_scene.rs`.
 //!
 //! The modules, each depending only on those listed before it:
 //!
@@ -34,12 +37,12 @@
 //! - [`material`]: [`PhongMaterial`](material::PhongMaterial), [`PhongLight`](material::PhongLight),
 //!   the light markers and the shading settings.
 //! - [`input`]: the key table, keymaps as data, the keys every scene shares, key scripts.
-//! - [`scenes`]: the open list of scenes ([`scenes::SceneAppExt`]), the built-in ones, the
-//!   shared light keys.
+//! - [`scenes`]: the open list of scenes ([`scenes::SceneAppExt`]), the kit they are built
+//!   from ([`scenes::kit`]), the built-in ones, the shared light keys.
 //! - [`lab`]: the lighting lab's edits and the formula inspector's numbers.
-//! - [`ui`]: the window's interface (bevy_egui).
+//! - the window's interface (bevy_egui), which [`app::window_app`] adds.
 //! - [`headless`]: build the app without a window, step it frame by frame, read its pixels.
-//! - [`app`]: the plugins composed, and the windowed app.
+//! - [`app`]: the plugins composed, and the windowed app; [`main_with`]: the command line.
 #![deny(missing_docs)]
 
 pub mod app;
@@ -57,7 +60,7 @@ pub mod scenes;
 pub mod schedule;
 pub mod seeded;
 pub mod text;
-pub mod ui;
+mod ui;
 
 pub use app::PhongLabPlugin;
 pub use command::main_with;

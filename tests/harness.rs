@@ -247,7 +247,7 @@ fn isolated_fails_for_a_name_that_matches_no_test() {
 fn the_inspector_computes_what_each_shading_mode_draws() {
     isolated(
         "the_inspector_computes_what_each_shading_mode_draws",
-        || the_inspector_computes_what_each_shading_mode_draws_in(),
+        the_inspector_computes_what_each_shading_mode_draws_in,
     );
 }
 

@@ -52,7 +52,7 @@ pub struct PhongShaders {
 }
 
 /// Adds the materials, the light buffer and the shaders.
-pub fn plugin(app: &mut App) {
+pub(crate) fn plugin(app: &mut App) {
     embed_shader(
         app,
         "phong_lighting.wgsl",

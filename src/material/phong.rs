@@ -52,7 +52,7 @@ pub struct PhongMaterial {
 pub struct PhongMaterialKey {
     /// The material's [`PhongMaterial::wireframe`].
     pub wireframe: bool,
-    /// The material's [`PhongMaterial::shading`].
+    /// Where the material evaluates the formula (the app keeps it at [`LightingSettings`]'s mode).
     pub shading: ShadingMode,
 }
 

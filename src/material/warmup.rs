@@ -30,7 +30,7 @@ impl WarmupMaterials {
 }
 
 /// Adds the warm-up to an app (the window does).
-pub fn plugin(app: &mut App) {
+pub(crate) fn plugin(app: &mut App) {
     app.init_resource::<WarmupMaterials>()
         .add_observer(warm_up_for_camera);
 }

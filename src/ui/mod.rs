@@ -27,7 +27,7 @@ use crate::{
 };
 
 /// The egui overlay; only the windowed app adds it (headless renders show the scene alone).
-pub fn plugin(app: &mut App) {
+pub(crate) fn plugin(app: &mut App) {
     redraw::plugin(app);
     app.add_plugins(EguiPlugin::default())
         .add_observer(attach_overlay_to_scene_camera)
