@@ -236,6 +236,48 @@ fn the_inspector_agrees_with_the_formula_and_the_pixel() {
     );
 }
 
+#[test]
+fn a_simulation_logs_no_warning_or_error() {
+    isolated(
+        "a_simulation_logs_no_warning_or_error",
+        a_simulation_logs_no_warning_or_error_in,
+    );
+}
+
+/// What an outside crate's test sees: with a logger installed (as a rendering app's
+/// `LogPlugin` installs one for the whole process), building and running an app that renders
+/// nothing logs no WARN or ERROR. In a process of its own, because Bevy says some of what it
+/// would say only once per process.
+fn a_simulation_logs_no_warning_or_error_in() {
+    use bevy::log::{
+        tracing::{self, Event, Level, Subscriber},
+        tracing_subscriber::{Layer, layer::Context, prelude::*, registry},
+    };
+    use std::sync::{Arc, Mutex};
+    struct Loud(Arc<Mutex<Vec<String>>>);
+    impl<S: Subscriber> Layer<S> for Loud {
+        fn on_event(&self, event: &Event<'_>, _: Context<'_, S>) {
+            let meta = event.metadata();
+            if *meta.level() <= Level::WARN {
+                let line = format!("{} {} ({})", meta.level(), meta.target(), meta.name());
+                self.0.lock().unwrap().push(line);
+            }
+        }
+    }
+    let loud = Arc::new(Mutex::new(Vec::new()));
+    tracing::subscriber::set_global_default(registry().with(Loud(loud.clone())))
+        .expect("the first logger of this process");
+    let mut app = HeadlessApp::simulation(|app| {
+        app.add_plugins(PhongLabPlugin).insert_state(probe::SCENE);
+    });
+    app.step_frames(30);
+    app.tap(&KeyStroke::key(phong_lab::input::keys::KeyName::Tab));
+    app.step_frames(30);
+    tracing::warn!("the logger hears warnings");
+    let lines = loud.lock().unwrap().clone();
+    assert_eq!(lines.len(), 1, "{lines:#?}");
+}
+
 /// `isolated` with a name that matches no test fails instead of passing with nothing run.
 #[test]
 #[should_panic(expected = "ran no test")]
