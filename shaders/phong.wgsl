@@ -1,13 +1,15 @@
 // PhongMaterial: the course's formula in world space, in the lecture's three shading modes,
 // chosen by a shader def: SHADING_FLAT (one colour per triangle, from the face normal),
 // SHADING_GOURAUD (the formula per vertex, colours interpolated), or neither: Phong shading
-// (normals interpolated, the formula per pixel).
+// (normals interpolated, the formula per pixel). TEXTURED: C = texel(u, v) ⊙ colour at each
+// pixel; flat shading then multiplies its triangle's I by each pixel's C, Gouraud shading
+// interpolates the vertices' I and multiplies by the pixel's C.
 #import bevy_pbr::{
     mesh_functions,
     mesh_view_bindings::view,
     view_transformations::position_world_to_clip,
 }
-#import phong_lab::lighting::{SurfaceCoefficients, shade, for_target}
+#import phong_lab::lighting::{SurfaceCoefficients, shade, total_intensity, for_target}
 
 // Mirrors the `#[uniform(0)]` fields of `PhongMaterial`.
 struct PhongMaterial {
@@ -20,11 +22,18 @@ struct PhongMaterial {
 
 @group(#{MATERIAL_BIND_GROUP}) @binding(0) var<uniform> material: PhongMaterial;
 // Binding 1, the light buffer, is declared by phong_lab::lighting.
+#ifdef TEXTURED
+@group(#{MATERIAL_BIND_GROUP}) @binding(2) var base_texture: texture_2d<f32>;
+@group(#{MATERIAL_BIND_GROUP}) @binding(3) var base_sampler: sampler;
+#endif
 
 struct Vertex {
     @builtin(instance_index) instance_index: u32,
     @location(0) position: vec3<f32>,
     @location(1) normal: vec3<f32>,
+#ifdef TEXTURED
+    @location(2) uv: vec2<f32>,
+#endif
 }
 
 struct VertexOutput {
@@ -36,7 +45,11 @@ struct VertexOutput {
     @location(2) @interpolate(flat) flat_position: vec3<f32>,
 #endif
 #ifdef SHADING_GOURAUD
+    // Untextured: the vertex's clamp(I ⊙ C), as the lecture's Gouraud shading; textured: its I.
     @location(2) vertex_color: vec3<f32>,
+#endif
+#ifdef TEXTURED
+    @location(3) uv: vec2<f32>,
 #endif
 }
 
@@ -55,10 +68,19 @@ fn vertex(vertex: Vertex) -> VertexOutput {
 #ifdef SHADING_FLAT
     out.flat_position = world_position.xyz;
 #endif
+#ifdef TEXTURED
+    out.uv = vertex.uv;
+#endif
 #ifdef SHADING_GOURAUD
+#ifdef TEXTURED
+    out.vertex_color = total_intensity(
+        surface(), out.world_position, out.world_normal, view_direction(out.world_position)
+    );
+#else
     out.vertex_color = shade(
         surface(), out.world_position, out.world_normal, view_direction(out.world_position)
     );
+#endif
 #endif
     return out;
 }
@@ -77,10 +99,23 @@ fn surface() -> SurfaceCoefficients {
     );
 }
 
+// The surface at a pixel: its C is the texel there times the material colour when textured.
+fn surface_at(in: VertexOutput) -> SurfaceCoefficients {
+    var s = surface();
+#ifdef TEXTURED
+    s.color = textureSample(base_texture, base_sampler, in.uv).rgb * s.color;
+#endif
+    return s;
+}
+
 @fragment
 fn fragment(in: VertexOutput) -> @location(0) vec4<f32> {
 #ifdef SHADING_GOURAUD
+#ifdef TEXTURED
+    return for_target(in.vertex_color * surface_at(in).color);
+#else
     return for_target(in.vertex_color);
+#endif
 #else ifdef SHADING_FLAT
     // The triangle's plane from the screen-space derivatives of the position, turned to face
     // the viewer (only front faces are drawn).
@@ -89,10 +124,10 @@ fn fragment(in: VertexOutput) -> @location(0) vec4<f32> {
     if dot(face, v) < 0.0 {
         face = -face;
     }
-    return for_target(shade(surface(), in.flat_position, face, v));
+    return for_target(shade(surface_at(in), in.flat_position, face, v));
 #else
     let color = shade(
-        surface(), in.world_position, in.world_normal, view_direction(in.world_position)
+        surface_at(in), in.world_position, in.world_normal, view_direction(in.world_position)
     );
     return for_target(color);
 #endif

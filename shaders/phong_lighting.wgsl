@@ -105,9 +105,9 @@ fn light_intensity(
     return intensity;
 }
 
-// clamp(I ⊙ C, 0, 1) summed over every light of the light buffer. `normal` need not be unit
-// length.
-fn shade(
+// I summed over every light of the light buffer, before the object colour. `normal` need not
+// be unit length.
+fn total_intensity(
     surface: SurfaceCoefficients,
     position: vec3<f32>,
     normal: vec3<f32>,
@@ -121,6 +121,17 @@ fn shade(
     for (var i = 0u; i < count; i += 1u) {
         intensity += light_intensity(surface, i, options, position, n, v);
     }
+    return intensity;
+}
+
+// clamp(I ⊙ C, 0, 1).
+fn shade(
+    surface: SurfaceCoefficients,
+    position: vec3<f32>,
+    normal: vec3<f32>,
+    view_direction: vec3<f32>,
+) -> vec3<f32> {
+    let intensity = total_intensity(surface, position, normal, view_direction);
     return clamp(intensity * surface.color, vec3(0.0), vec3(1.0));
 }
 

@@ -1,7 +1,7 @@
 //! The command line: `phong-lab [--scene NAME]` opens the window; `phong-lab render ...` renders
 //! one image headless; `phong-lab keys` prints the key tables.
 
-use std::{ops::RangeInclusive, path::PathBuf};
+use std::{ops::RangeInclusive, path::PathBuf, sync::Arc};
 
 use bevy::math::{UVec2, Vec3};
 use clap::{Args, CommandFactory, FromArgMatches, Parser, Subcommand, ValueEnum};
@@ -11,8 +11,12 @@ use crate::{
     input::script::{KeyScript, parse_script},
     lighting::{Attenuation, LightingOptions, SpecularModel, SurfaceCoefficients, limits},
     material::{LightingSettings, PhongLight, ShadingMode},
-    scenes::{Scene, probe::ProbeSettings},
+    scenes::{
+        Scene,
+        probe::{ProbeSettings, ProbeTexture},
+    },
     text::Lang,
+    texture::{self, Texture, TextureFilter},
 };
 
 #[derive(Parser, Debug)]
@@ -404,6 +408,61 @@ pub struct ProbeArgs {
     /// The sphere's tessellation: a UV sphere of SECTORS × STACKS.
     #[arg(long, value_name = "SECTORS,STACKS", value_parser = parse_sphere)]
     pub sphere: Option<UVec2>,
+    /// A texture on the sphere, C = texel ⊙ object colour: `checker`, `earth` or a PNG file's
+    /// path (the sphere turns its poles to ±y).
+    #[arg(long, value_name = "checker|earth|FILE.png")]
+    pub texture: Option<String>,
+    /// How the texture is read between texels.
+    #[arg(long, value_enum)]
+    pub filter: Option<FilterArg>,
+}
+
+/// `--filter`: how a texture is read between its texels.
+#[derive(ValueEnum, Debug, Clone, Copy, PartialEq, Eq)]
+pub enum FilterArg {
+    /// The texel under the point.
+    Nearest,
+    /// Bilinear: the four texels around the point.
+    Linear,
+    /// Trilinear over the mip chain.
+    Mipmap,
+}
+
+impl From<FilterArg> for TextureFilter {
+    fn from(arg: FilterArg) -> Self {
+        match arg {
+            FilterArg::Nearest => TextureFilter::Nearest,
+            FilterArg::Linear => TextureFilter::Linear,
+            FilterArg::Mipmap => TextureFilter::Mipmap,
+        }
+    }
+}
+
+impl ProbeArgs {
+    /// The texture `--texture` names, read with `--filter` (`linear` unless given), or the
+    /// one-line error for a file that cannot be read or is not a PNG image.
+    pub fn texture(&self) -> Result<Option<ProbeTexture>, String> {
+        let filter = self.filter.map_or_else(TextureFilter::default, Into::into);
+        let Some(name) = &self.texture else {
+            return match self.filter {
+                Some(_) => Err("error: --filter reads a texture: give --texture too".into()),
+                None => Ok(None),
+            };
+        };
+        let texture = match texture::builtin(name) {
+            Some(texture) => texture,
+            None => {
+                let bad =
+                    |why: String| format!("error: invalid value for '--texture': {name}: {why}");
+                let bytes = std::fs::read(name).map_err(|e| bad(e.to_string()))?;
+                Texture::from_png(&bytes).map_err(|e| bad(e.to_string()))?
+            }
+        };
+        Ok(Some(ProbeTexture {
+            texture: Arc::new(texture),
+            filter,
+        }))
+    }
 }
 
 impl From<&ProbeArgs> for ProbeSettings {
@@ -432,6 +491,8 @@ impl From<&ProbeArgs> for ProbeSettings {
             },
             show_marker: false,
             sphere: args.sphere.unwrap_or(defaults.sphere),
+            // Read (and checked) by `ProbeArgs::texture`, which can fail.
+            texture: None,
         }
     }
 }

@@ -33,7 +33,8 @@
 //!
 //! - [`lighting`]: the formula on the CPU, shared by the tests, the inspector and the docs;
 //!   [`schedule`]: the app-wide [`AppSet`] order every module's systems join; [`text`]: every
-//!   word the window shows, in English and Korean.
+//!   word the window shows, in English and Korean; [`texture`]: images as the formula reads
+//!   them (texels, filters, the mip chain).
 //! - [`material`]: [`PhongMaterial`](material::PhongMaterial), [`PhongLight`](material::PhongLight),
 //!   the light markers and the shading settings.
 //! - [`input`]: the key table, keymaps as data, the keys every scene shares, key scripts.
@@ -60,6 +61,7 @@ pub mod scenes;
 pub mod schedule;
 pub mod seeded;
 pub mod text;
+pub mod texture;
 mod ui;
 
 pub use app::PhongLabPlugin;

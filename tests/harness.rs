@@ -278,6 +278,104 @@ fn a_simulation_logs_no_warning_or_error_in() {
     assert_eq!(lines.len(), 1, "{lines:#?}");
 }
 
+#[test]
+fn mipmap_calms_a_far_floor_at_a_grazing_angle() {
+    isolated(
+        "mipmap_calms_a_far_floor_at_a_grazing_angle",
+        mipmap_calms_a_far_floor_at_a_grazing_angle_in,
+    );
+}
+
+/// A checkered floor seen at a grazing angle, unlit (pixel = C = texel): far away many texels
+/// fall in one pixel, and `linear` (which reads the full image) aliases into noise where
+/// `mipmap` reads a level whose texels are pixel-sized averages. The band of rows below the
+/// horizon has markedly less pixel-to-pixel variance with `mipmap`.
+fn mipmap_calms_a_far_floor_at_a_grazing_angle_in() {
+    use bevy::mesh::VertexAttributeValues;
+    use phong_lab::texture::{TextureFilter, builtin};
+    const WIDTH: u32 = 192;
+    const HEIGHT: u32 = 128;
+    let probe = ProbeSettings {
+        camera_position: Vec3::new(0.0, 0.6, 12.0),
+        light: PhongLight {
+            on: false,
+            ..default()
+        },
+        surface: SurfaceCoefficients {
+            color: Vec3::ONE,
+            ka: 1.0,
+            ..default()
+        },
+        ..default()
+    };
+    let mut harness = HeadlessApp::new(WIDTH, HEIGHT, |app| {
+        app.add_plugins(PhongLabPlugin)
+            .insert_resource(probe.clone())
+            .insert_state(probe::SCENE);
+    });
+    harness.step();
+    let checker = builtin("checker").unwrap();
+    let world = harness.world_mut();
+    let images: Vec<Handle<Image>> = [TextureFilter::Linear, TextureFilter::Mipmap]
+        .map(|filter| {
+            world
+                .resource_mut::<Assets<Image>>()
+                .add(checker.to_image(filter))
+        })
+        .into();
+    // A 400 × 400 floor with the checker repeated 50 times each way.
+    let mut floor = Plane3d::default().mesh().size(400.0, 400.0).build();
+    if let Some(VertexAttributeValues::Float32x2(uvs)) = floor.attribute_mut(Mesh::ATTRIBUTE_UV_0) {
+        uvs.iter_mut()
+            .for_each(|uv| *uv = [uv[0] * 50.0, uv[1] * 50.0]);
+    }
+    let floor = world.resource_mut::<Assets<Mesh>>().add(floor);
+    let sphere = world
+        .query::<(Entity, &Name)>()
+        .iter(world)
+        .find(|(_, name)| name.as_str() == "probe sphere")
+        .map(|(entity, _)| entity)
+        .unwrap();
+    let material = world
+        .get::<MeshMaterial3d<PhongMaterial>>(sphere)
+        .unwrap()
+        .0
+        .clone();
+    world
+        .entity_mut(sphere)
+        .insert((Mesh3d(floor), Transform::from_xyz(0.0, -0.5, 0.0)));
+    let mut roughness = Vec::new();
+    for image in images {
+        let world = harness.world_mut();
+        let mut materials = world.resource_mut::<Assets<PhongMaterial>>();
+        materials.get_mut(&material).unwrap().texture = Some(image);
+        harness.run_until_ready().unwrap();
+        let shot = harness.capture().unwrap();
+        // The horizon is where the floor's pixels start; the band is the 12 rows below it.
+        let horizon = (0..HEIGHT)
+            .find(|&y| shot.get_pixel(WIDTH / 2, y).0[..3] != [0, 0, 0])
+            .expect("the floor is seen");
+        let luma = |x: u32, y: u32| {
+            let p = shot.get_pixel(x, y).0;
+            (p[0] as f64 + p[1] as f64 + p[2] as f64) / 3.0
+        };
+        let mut sum = 0.0;
+        let mut count = 0.0;
+        for y in horizon + 2..horizon + 14 {
+            for x in 0..WIDTH - 1 {
+                sum += (luma(x + 1, y) - luma(x, y)).powi(2);
+                count += 1.0;
+            }
+        }
+        roughness.push(sum / count);
+    }
+    let (linear, mipmap) = (roughness[0], roughness[1]);
+    assert!(
+        mipmap < 0.25 * linear,
+        "pixel-to-pixel variance far away: linear {linear:.1}, mipmap {mipmap:.1}"
+    );
+}
+
 /// `isolated` with a name that matches no test fails instead of passing with nothing run.
 #[test]
 #[should_panic(expected = "ran no test")]

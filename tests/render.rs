@@ -1439,3 +1439,154 @@ fn a_long_render_uses_no_more_memory_than_a_short_one() {
         "3000 frames peak at {long} KiB, 300 frames at {short} KiB"
     );
 }
+
+/// 8 × 4 texels, each its own colour (none black), written as a PNG for `--texture FILE`.
+fn small_texture() -> (PathBuf, phong_lab::texture::Texture) {
+    let bytes: Vec<u8> = (0..32u32)
+        .flat_map(|i| {
+            [
+                (37 * i + 40) % 256,
+                (91 * i + 60) % 256,
+                (53 * i + 80) % 256,
+                255,
+            ]
+            .map(|c| c as u8)
+        })
+        .collect();
+    let path = out_path("small-texture");
+    image::RgbaImage::from_raw(8, 4, bytes.clone())
+        .unwrap()
+        .save(&path)
+        .unwrap();
+    (path, phong_lab::texture::Texture::from_rgba8(8, 4, &bytes))
+}
+
+/// The probe lit from the side, with a white object so that `C` is the texel.
+fn textured_settings() -> ProbeSettings {
+    ProbeSettings {
+        light_position: Vec3::new(2.0, 3.0, 4.0),
+        light: light(Vec3::ONE, 4.0, Attenuation::InverseDistance),
+        surface: SurfaceCoefficients {
+            color: Vec3::ONE,
+            ks: 0.5,
+            shininess: 32.0,
+            ..SurfaceCoefficients::default()
+        },
+        sphere: bevy::math::UVec2::new(48, 24),
+        ..ProbeSettings::default()
+    }
+}
+
+/// Renders the textured probe and holds it to the untextured parity bar against the textured
+/// reference: 99.5 % of the interior pixels within 2/255, none beyond 16/255.
+fn assert_textured_probe_matches(
+    name: &str,
+    texture_arg: &str,
+    texture: &phong_lab::texture::Texture,
+    filter: phong_lab::texture::TextureFilter,
+    size: u32,
+) {
+    let settings = textured_settings();
+    let mut args = probe_args(&settings);
+    args.push("--sphere=48,24".into());
+    args.push(format!("--texture={texture_arg}"));
+    args.push(format!("--filter={}", filter.name()));
+    let rendered = render(name, &args, size, size);
+    let reference = common::textured_probe_reference(&settings, texture, filter, size, size);
+    let result = compare(&reference, &rendered, 0.3, 2);
+    assert!(result.compared > 1000, "{name}: {result:?}");
+    assert!(
+        result.fraction_within() >= 0.995 && result.max_difference <= 16,
+        "{name}: {:.4} within 2/255, max difference {} at {:?} (image {})",
+        result.fraction_within(),
+        result.max_difference,
+        result.worst_pixel,
+        out_path(name).display()
+    );
+}
+
+#[test]
+fn textured_parity_nearest_and_linear_magnified() {
+    use phong_lab::texture::TextureFilter;
+    let (path, texture) = small_texture();
+    let path = path.display().to_string();
+    // 8 texels round the sphere: each covers some 40 pixels across.
+    for filter in [TextureFilter::Nearest, TextureFilter::Linear] {
+        let name = format!("texture-magnified-{}", filter.name());
+        assert_textured_probe_matches(&name, &path, &texture, filter, 200);
+    }
+}
+
+#[test]
+fn textured_parity_nearest_and_linear_minified() {
+    use phong_lab::texture::{TextureFilter, builtin};
+    let earth = builtin("earth").unwrap();
+    // 720 texels round a sphere some 230 pixels round: about 3 texels a pixel.
+    for filter in [TextureFilter::Nearest, TextureFilter::Linear] {
+        let name = format!("texture-minified-{}", filter.name());
+        assert_textured_probe_matches(&name, "earth", &earth, filter, 100);
+    }
+}
+
+/// With the lighting off (`Ka = 1`, the light off: I = 1) and `nearest`, a pixel is `C`, and
+/// `C` is a texel: every pixel of the sphere is one of the texture's texels byte for byte.
+#[test]
+fn unlit_nearest_pixels_are_the_texels_bytes() {
+    let (path, texture) = small_texture();
+    let texels: Vec<[u8; 3]> = texture.levels()[0]
+        .texels
+        .iter()
+        .map(|t| [t[0], t[1], t[2]])
+        .collect();
+    let rendered = render(
+        "texture-unlit",
+        &[
+            format!("--texture={}", path.display()),
+            "--filter=nearest".into(),
+            "--ka=1".into(),
+            "--light-off".into(),
+            "--object-color=1,1,1".into(),
+        ],
+        SIZE,
+        SIZE,
+    );
+    let sphere: Vec<[u8; 3]> = rendered
+        .pixels()
+        .map(|p| p.0)
+        .filter(|p| *p != [0, 0, 0])
+        .collect();
+    assert!(sphere.len() > 3000, "{} sphere pixels", sphere.len());
+    let strangers: Vec<_> = sphere.iter().filter(|p| !texels.contains(p)).collect();
+    assert!(
+        strangers.is_empty(),
+        "not texels: {:?}",
+        &strangers[..strangers.len().min(5)]
+    );
+    // And most of the texture is seen.
+    let seen = texels.iter().filter(|t| sphere.contains(t)).count();
+    assert!(seen >= 8, "{seen} of 32 texels");
+}
+
+/// A bad `--texture` gets one line and exit status 2 before any GPU work.
+#[test]
+fn a_texture_that_is_not_a_png_is_refused() {
+    let readme = concat!(env!("CARGO_MANIFEST_DIR"), "/README.md");
+    for (texture, expected) in [
+        (readme, "not a PNG image"),
+        ("/no/such/file.png", "No such file"),
+    ] {
+        let output = Command::new(env!("CARGO_BIN_EXE_phong-lab"))
+            .args(["render", "--width=8", "--height=8", "--out=x.png"])
+            .arg(format!("--texture={texture}"))
+            .env("VK_ICD_FILENAMES", "/nonexistent.json")
+            .output()
+            .unwrap();
+        let stderr = String::from_utf8_lossy(&output.stderr);
+        assert_eq!(output.status.code(), Some(2), "{stderr}");
+        assert_eq!(stderr.lines().count(), 1, "{stderr}");
+        assert!(
+            stderr.starts_with("error: invalid value for '--texture'") && stderr.contains(expected),
+            "{stderr}"
+        );
+    }
+}

@@ -40,6 +40,12 @@ pub struct PhongMaterial {
     /// The shared light buffer (every material binds the same one).
     #[storage(1, read_only)]
     pub(crate) lights: Handle<ShaderBuffer>,
+    /// An image whose texel multiplies `C` at each point: `C = texel(u, v) ⊙ color` (the
+    /// texel's bytes as they are, no gamma; see [`Texture`](crate::texture::Texture)). Its
+    /// sampler is the filter. `None`: `C` is `color` alone.
+    #[texture(2)]
+    #[sampler(3)]
+    pub texture: Option<Handle<Image>>,
     /// Draw the triangles' edges only (lab 15's wire models), still lit by the formula.
     pub wireframe: bool,
     /// Where the formula is evaluated; the app keeps it at [`LightingSettings`]'s mode.
@@ -52,6 +58,8 @@ pub struct PhongMaterial {
 pub struct PhongMaterialKey {
     /// The material's [`PhongMaterial::wireframe`].
     pub wireframe: bool,
+    /// Whether the material has a [`PhongMaterial::texture`] (the mesh's UVs are then read).
+    pub textured: bool,
     /// Where the material evaluates the formula (the app keeps it at [`LightingSettings`]'s mode).
     pub shading: ShadingMode,
 }
@@ -60,6 +68,7 @@ impl From<&PhongMaterial> for PhongMaterialKey {
     fn from(material: &PhongMaterial) -> Self {
         Self {
             wireframe: material.wireframe,
+            textured: material.texture.is_some(),
             shading: material.shading,
         }
     }
@@ -100,6 +109,7 @@ impl From<SurfaceCoefficients> for PhongMaterial {
             ks: s.ks,
             shininess: s.shininess,
             lights: PHONG_LIGHTS_BUFFER,
+            texture: None,
             wireframe: false,
             shading: ShadingMode::Phong,
         }
@@ -110,6 +120,14 @@ impl PhongMaterial {
     /// The lecture's defaults (Ka 0.3, Kd 1, Ks 1, n 128) with the given object colour.
     pub fn with_color(color: Vec3) -> Self {
         Self::from(SurfaceCoefficients { color, ..default() })
+    }
+
+    /// This material with `texture` multiplying its colour.
+    pub fn with_texture(self, texture: Handle<Image>) -> Self {
+        Self {
+            texture: Some(texture),
+            ..self
+        }
     }
 
     /// The material's coefficients as the CPU formula takes them.
@@ -154,10 +172,15 @@ impl Material for PhongMaterial {
             ShadingMode::Gouraud => defs.push("SHADING_GOURAUD".into()),
             ShadingMode::Phong => {}
         }
-        descriptor.vertex.buffers = vec![layout.0.get_layout(&[
+        let mut attributes = vec![
             Mesh::ATTRIBUTE_POSITION.at_shader_location(0),
             Mesh::ATTRIBUTE_NORMAL.at_shader_location(1),
-        ])?];
+        ];
+        if key.bind_group_data.textured {
+            defs.push("TEXTURED".into());
+            attributes.push(Mesh::ATTRIBUTE_UV_0.at_shader_location(2));
+        }
+        descriptor.vertex.buffers = vec![layout.0.get_layout(&attributes)?];
         descriptor.vertex.shader_defs.extend(defs.clone());
         if let Some(fragment) = descriptor.fragment.as_mut() {
             fragment.shader_defs.extend(defs);

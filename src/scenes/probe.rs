@@ -1,4 +1,7 @@
-//! The probe: one smooth unit sphere at the origin and one light, as in the lecture's listings.
+//! The probe: one smooth unit sphere at the origin and one light, as in the lecture's listings;
+//! optionally textured (`render --texture`).
+
+use std::sync::Arc;
 
 use bevy::prelude::*;
 
@@ -7,6 +10,7 @@ use crate::{
     lighting::SurfaceCoefficients,
     material::{LightMarker, PhongLight, PhongMaterial},
     text_id,
+    texture::{Texture, TextureFilter},
 };
 
 /// The probe scene's state (`--scene probe`).
@@ -38,6 +42,24 @@ pub struct ProbeSettings {
     pub show_marker: bool,
     /// The UV sphere's sectors and stacks.
     pub sphere: UVec2,
+    /// A texture on the sphere, if any.
+    pub texture: Option<ProbeTexture>,
+}
+
+/// A texture on the probe's sphere and how it is read. A textured sphere is turned so that its
+/// poles lie on the y axis (Bevy's UV sphere has them on z): `v = 0` at the top, the image
+/// upright and not mirrored seen from outside, `u = 0.75` facing +z.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ProbeTexture {
+    /// The image.
+    pub texture: Arc<Texture>,
+    /// How it is read.
+    pub filter: TextureFilter,
+}
+
+impl ProbeTexture {
+    /// How the textured sphere is turned: its +z pole to +y.
+    pub const SPHERE_ROTATION: Quat = Quat::from_xyzw(-0.70710677, 0.0, 0.0, 0.70710677);
 }
 
 impl Default for ProbeSettings {
@@ -51,6 +73,7 @@ impl Default for ProbeSettings {
             surface: SurfaceCoefficients::default(),
             show_marker: false,
             sphere: UVec2::new(PROBE_SPHERE_SECTORS, PROBE_SPHERE_STACKS),
+            texture: None,
         }
     }
 }
@@ -96,6 +119,7 @@ fn spawn_probe(
     settings: Res<ProbeSettings>,
     mut meshes: ResMut<Assets<Mesh>>,
     mut materials: ResMut<Assets<PhongMaterial>>,
+    mut images: ResMut<Assets<Image>>,
     mut commands: Commands,
 ) {
     let scope = DespawnOnExit(SCENE);
@@ -112,11 +136,18 @@ fn spawn_probe(
     let sphere = Sphere::new(1.0)
         .mesh()
         .uv(settings.sphere.x, settings.sphere.y);
+    let mut material = PhongMaterial::from(settings.surface);
+    let mut transform = Transform::IDENTITY;
+    if let Some(textured) = &settings.texture {
+        let image = images.add(textured.texture.to_image(textured.filter));
+        material = material.with_texture(image);
+        transform.rotation = ProbeTexture::SPHERE_ROTATION;
+    }
     commands.spawn((
         Name::new("probe sphere"),
         Mesh3d(meshes.add(sphere)),
-        MeshMaterial3d(materials.add(PhongMaterial::from(settings.surface))),
-        Transform::IDENTITY,
+        MeshMaterial3d(materials.add(material)),
+        transform,
         scope.clone(),
     ));
     let mut light = commands.spawn((

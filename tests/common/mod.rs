@@ -175,3 +175,134 @@ pub fn compare(
     }
     result
 }
+
+/// The probe's textured sphere as Bevy builds it (its triangles, vertex normals and UVs),
+/// turned as the probe turns it, for a reference that reads the texture where the GPU does.
+pub struct TexturedSphere {
+    positions: Vec<Vec3>,
+    normals: Vec<Vec3>,
+    uvs: Vec<bevy::math::Vec2>,
+    triangles: Vec<[usize; 3]>,
+}
+
+impl TexturedSphere {
+    pub fn new(sectors: u32, stacks: u32) -> Self {
+        use bevy::math::primitives::Sphere;
+        use bevy::mesh::{Indices, Mesh, Meshable, VertexAttributeValues};
+        use phong_lab::scenes::probe::ProbeTexture;
+        let mesh = Sphere::new(1.0).mesh().uv(sectors, stacks);
+        let rotation = ProbeTexture::SPHERE_ROTATION;
+        let vec3s = |attribute| match mesh.attribute(attribute) {
+            Some(VertexAttributeValues::Float32x3(values)) => values
+                .iter()
+                .map(|v| rotation * Vec3::from_array(*v))
+                .collect::<Vec<_>>(),
+            _ => panic!("the sphere has float3 positions and normals"),
+        };
+        let uvs = match mesh.attribute(Mesh::ATTRIBUTE_UV_0) {
+            Some(VertexAttributeValues::Float32x2(values)) => values
+                .iter()
+                .map(|v| bevy::math::Vec2::from_array(*v))
+                .collect(),
+            _ => panic!("the sphere has UVs"),
+        };
+        let indices: Vec<usize> = match mesh.indices() {
+            Some(Indices::U16(i)) => i.iter().map(|&i| i as usize).collect(),
+            Some(Indices::U32(i)) => i.iter().map(|&i| i as usize).collect(),
+            None => panic!("the sphere is indexed"),
+        };
+        Self {
+            positions: vec3s(Mesh::ATTRIBUTE_POSITION),
+            normals: vec3s(Mesh::ATTRIBUTE_NORMAL),
+            uvs,
+            triangles: indices.chunks(3).map(|t| [t[0], t[1], t[2]]).collect(),
+        }
+    }
+
+    /// Where a ray meets the mesh first: the point, the interpolated normal and UV
+    /// (perspective-correct interpolation is the barycentric one on the triangle itself).
+    pub fn hit(&self, origin: Vec3, direction: Vec3) -> Option<(Vec3, Vec3, bevy::math::Vec2)> {
+        // Only rays that come near the sphere can meet its triangles.
+        hit_unit_sphere(origin, direction)?;
+        let mut best: Option<(f32, usize, Vec3)> = None;
+        for (index, [a, b, c]) in self.triangles.iter().enumerate() {
+            let p0 = self.positions[*a];
+            let (e1, e2) = (self.positions[*b] - p0, self.positions[*c] - p0);
+            let p = direction.cross(e2);
+            let det = e1.dot(p);
+            if det.abs() < 1e-12 {
+                continue;
+            }
+            let s = origin - p0;
+            let u = s.dot(p) / det;
+            let q = s.cross(e1);
+            let v = direction.dot(q) / det;
+            let t = e2.dot(q) / det;
+            if u < 0.0 || v < 0.0 || u + v > 1.0 || t <= 0.0 {
+                continue;
+            }
+            if best.is_none_or(|(best_t, _, _)| t < best_t) {
+                best = Some((t, index, Vec3::new(1.0 - u - v, u, v)));
+            }
+        }
+        let (t, index, w) = best?;
+        let [a, b, c] = self.triangles[index];
+        let normal = self.normals[a] * w.x + self.normals[b] * w.y + self.normals[c] * w.z;
+        let uv = self.uvs[a] * w.x + self.uvs[b] * w.y + self.uvs[c] * w.z;
+        Some((origin + t * direction, normal, uv))
+    }
+}
+
+/// The textured probe's reference: each pixel's ray meets the mesh, the texture is read at
+/// the interpolated UV with `filter` (level 0), `C = texel ⊙ object colour`, and the library's
+/// CPU formula lights it. Pixels whose `nearest` texel is a float's width from a texel edge
+/// are left out (`None`): there either texel is right.
+pub fn textured_probe_reference(
+    settings: &ProbeSettings,
+    texture: &phong_lab::texture::Texture,
+    filter: phong_lab::texture::TextureFilter,
+    width: u32,
+    height: u32,
+) -> Reference {
+    use phong_lab::{lighting::SurfaceCoefficients, texture::TextureFilter};
+    let sphere = TexturedSphere::new(settings.sphere.x, settings.sphere.y);
+    let lights = [settings.light.sample(settings.light_position)];
+    let size = texture.size();
+    let mut pixels = Vec::with_capacity((width * height) as usize);
+    for y in 0..height {
+        for x in 0..width {
+            let (origin, direction) = pixel_ray(settings, width, height, x, y);
+            pixels.push(
+                sphere
+                    .hit(origin, direction)
+                    .and_then(|(point, normal, uv)| {
+                        let texel = uv * size;
+                        let edge = (texel - texel.round()).abs().min_element();
+                        if filter == TextureFilter::Nearest && edge < 1e-3 {
+                            return None;
+                        }
+                        let read = texture.sample(uv, filter, 0.0).value.truncate();
+                        let surface = SurfaceCoefficients {
+                            color: read * settings.surface.color,
+                            ..settings.surface
+                        };
+                        let view = (origin - point).normalize();
+                        let color = shade_with(
+                            &LightingOptions::default(),
+                            &surface,
+                            &lights,
+                            point,
+                            normal,
+                            view,
+                        );
+                        Some((to_8bit(color), normal.normalize().dot(view)))
+                    }),
+            );
+        }
+    }
+    Reference {
+        width,
+        height,
+        pixels,
+    }
+}
