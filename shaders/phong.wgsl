@@ -3,7 +3,7 @@
 // SHADING_GOURAUD (the formula per vertex, colours interpolated), or neither: Phong shading
 // (normals interpolated, the formula per pixel). TEXTURED: C = texel(u, v) ⊙ colour at each
 // pixel; flat shading then multiplies its triangle's I by each pixel's C, Gouraud shading
-// interpolates the vertices' I and multiplies by the pixel's C.
+// interpolates the vertices' I and multiplies by the pixel's C. UNLIT: the pixel is C.
 #import bevy_pbr::{
     mesh_functions,
     mesh_view_bindings::view,
@@ -110,7 +110,9 @@ fn surface_at(in: VertexOutput) -> SurfaceCoefficients {
 
 @fragment
 fn fragment(in: VertexOutput) -> @location(0) vec4<f32> {
-#ifdef SHADING_GOURAUD
+#ifdef UNLIT
+    return for_target(surface_at(in).color);
+#else ifdef SHADING_GOURAUD
 #ifdef TEXTURED
     return for_target(in.vertex_color * surface_at(in).color);
 #else

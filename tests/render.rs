@@ -1110,7 +1110,7 @@ fn the_largest_accepted_values_saturate_as_the_formula_does() {
 fn every_key_of_every_scene_and_every_switch_logs_no_warning() {
     use phong_lab::{
         input::keymap::Binding,
-        scenes::{crane, light_controls::light_keys, snow, solar},
+        scenes::{crane, light_controls::light_keys, snow, solar, texture_lab},
     };
     fn tokens<A>(keys: &[Binding<A>]) -> String {
         keys.iter()
@@ -1121,10 +1121,11 @@ fn every_key_of_every_scene_and_every_switch_logs_no_warning() {
         tokens(&light_keys(solar::LIGHT_KEYS)) + &tokens(solar::SOLAR_KEYS),
         tokens(&light_keys(crane::LIGHT_KEYS)) + &tokens(crane::CRANE_KEYS),
         tokens(&light_keys(snow::LIGHT_KEYS)) + &tokens(snow::SNOW_KEYS),
+        tokens(texture_lab::TEXTURE_LAB_KEYS),
         String::new(),
     ];
-    // Solar → crane → snow → probe → solar, each scene's keys pressed in it; the shading
-    // modes and the specular model switched in each.
+    // Solar → crane → snow → texture → probe → solar, each scene's keys pressed in it; the
+    // shading modes and the specular model switched in each.
     let mut script = String::new();
     for keys in &scenes {
         script += keys;
@@ -1215,7 +1216,7 @@ fn an_unknown_scene_is_refused_before_the_gpu_is_looked_for() {
         assert_eq!(output.status.code(), Some(2), "{args:?}: {stderr}");
         assert_eq!(
             stderr.trim_end(),
-            "error: invalid value for '--scene': unknown scene 'nowhere'; the scenes are solar, crane, snow, probe",
+            "error: invalid value for '--scene': unknown scene 'nowhere'; the scenes are solar, crane, snow, texture, probe",
             "{args:?}"
         );
     }

@@ -48,6 +48,8 @@ pub struct PhongMaterial {
     pub texture: Option<Handle<Image>>,
     /// Draw the triangles' edges only (lab 15's wire models), still lit by the formula.
     pub wireframe: bool,
+    /// Lighting off: the pixel is `C` itself (lab 23's unlit look), whatever the lights.
+    pub unlit: bool,
     /// Where the formula is evaluated; the app keeps it at [`LightingSettings`]'s mode.
     pub(crate) shading: ShadingMode,
 }
@@ -60,6 +62,8 @@ pub struct PhongMaterialKey {
     pub wireframe: bool,
     /// Whether the material has a [`PhongMaterial::texture`] (the mesh's UVs are then read).
     pub textured: bool,
+    /// The material's [`PhongMaterial::unlit`].
+    pub unlit: bool,
     /// Where the material evaluates the formula (the app keeps it at [`LightingSettings`]'s mode).
     pub shading: ShadingMode,
 }
@@ -69,6 +73,7 @@ impl From<&PhongMaterial> for PhongMaterialKey {
         Self {
             wireframe: material.wireframe,
             textured: material.texture.is_some(),
+            unlit: material.unlit,
             shading: material.shading,
         }
     }
@@ -111,6 +116,7 @@ impl From<SurfaceCoefficients> for PhongMaterial {
             lights: PHONG_LIGHTS_BUFFER,
             texture: None,
             wireframe: false,
+            unlit: false,
             shading: ShadingMode::Phong,
         }
     }
@@ -176,6 +182,9 @@ impl Material for PhongMaterial {
             Mesh::ATTRIBUTE_POSITION.at_shader_location(0),
             Mesh::ATTRIBUTE_NORMAL.at_shader_location(1),
         ];
+        if key.bind_group_data.unlit {
+            defs.push("UNLIT".into());
+        }
         if key.bind_group_data.textured {
             defs.push("TEXTURED".into());
             attributes.push(Mesh::ATTRIBUTE_UV_0.at_shader_location(2));

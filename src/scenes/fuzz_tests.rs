@@ -247,6 +247,6 @@ fn a_long_run_keeps_every_scenes_counts() {
         app.step_frames(3);
         frame += 4;
     }
-    assert_eq!(first.len(), 4, "every scene visited");
+    assert_eq!(first.len(), 5, "every scene visited");
     assert!(checked >= 40, "{checked} checks");
 }

@@ -2,7 +2,7 @@
 //! state, [`Scene`]; every entity a scene spawns carries `DespawnOnExit(its scene)`, so
 //! leaving a scene leaves nothing behind.
 //!
-//! The built-in scenes (solar, crane, snow, probe, in `Tab` order) are plugins that use the
+//! The built-in scenes (solar, crane, snow, texture, probe, in `Tab` order) are plugins that use the
 //! same public API as a scene of one's own: see `examples/my_scene.rs`.
 
 pub mod crane;
@@ -19,6 +19,7 @@ pub mod solar;
 pub mod status;
 #[cfg(test)]
 mod test_support;
+pub mod texture_lab;
 
 use bevy::{
     core_pipeline::tonemapping::{DebandDither, Tonemapping},
@@ -36,7 +37,13 @@ pub(super) fn plugin(app: &mut App) {
     light_controls::plugin(app);
     kit::plugin(app);
     // The built-in scenes, in `Tab` order.
-    app.add_plugins((solar::plugin, crane::plugin, snow::plugin, probe::plugin));
+    app.add_plugins((
+        solar::plugin,
+        crane::plugin,
+        snow::plugin,
+        texture_lab::plugin,
+        probe::plugin,
+    ));
 }
 
 /// A camera that shows the formula's value unchanged: no tone mapping, no dithering and no
@@ -54,7 +61,9 @@ pub fn formula_camera() -> impl Bundle {
 mod tests {
     use bevy::prelude::*;
 
-    use super::{Scene, SceneRegistry, crane, probe, snow, solar, test_support::counts};
+    use super::{
+        Scene, SceneRegistry, crane, probe, snow, solar, test_support::counts, texture_lab,
+    };
     use crate::{
         PhongLabPlugin,
         headless::{HeadlessApp, KeyStroke},
@@ -76,12 +85,18 @@ mod tests {
             seen.push(*app.world().resource::<State<Scene>>().get());
         }
         assert_eq!(
-            &seen[..4],
-            &[crane::SCENE, snow::SCENE, probe::SCENE, solar::SCENE]
+            &seen[..5],
+            &[
+                crane::SCENE,
+                snow::SCENE,
+                texture_lab::SCENE,
+                probe::SCENE,
+                solar::SCENE
+            ]
         );
-        // Ten switches through four scenes end two past the start; two more come back.
-        assert_eq!(*seen.last().unwrap(), snow::SCENE);
-        for _ in 0..2 {
+        // Ten switches through five scenes end at the start; five more come back again.
+        assert_eq!(*seen.last().unwrap(), solar::SCENE);
+        for _ in 0..5 {
             app.tap(&tab);
             app.step_frames(3);
         }
@@ -99,12 +114,15 @@ mod tests {
             app.add_plugins(PhongLabPlugin);
         });
         let registry = app.world().resource::<SceneRegistry>();
-        assert_eq!(registry.names(), ["solar", "crane", "snow", "probe"]);
+        assert_eq!(
+            registry.names(),
+            ["solar", "crane", "snow", "texture", "probe"]
+        );
         assert_eq!(registry.find("snow").unwrap(), snow::SCENE);
         let error = registry.find("moon").unwrap_err().to_string();
         assert_eq!(
             error,
-            "unknown scene 'moon'; the scenes are solar, crane, snow, probe"
+            "unknown scene 'moon'; the scenes are solar, crane, snow, texture, probe"
         );
         for info in registry.scenes() {
             assert!(!info.title.is_empty());
@@ -122,7 +140,7 @@ mod tests {
                     .add_plugins(PhongLabPlugin)
                     .insert_state(solar::SCENE);
             });
-            for _ in 0..4 {
+            for _ in 0..5 {
                 // Motions on and a colour changed, so the lines show more than the start.
                 for token in ["r", "c", "Space", "t", "b"] {
                     app.tap(&KeyName::from_token(token).unwrap().stroke().unwrap());
@@ -136,7 +154,12 @@ mod tests {
                     .clone();
                 assert!(lines.len() >= 2, "{scene}: {lines:?}");
                 for (label, value) in &lines {
-                    let english_word = |text: &str| text.chars().any(|c| c.is_ascii_alphabetic());
+                    // Two Latin letters in a row make a word; one alone (x, y, z, n) is notation.
+                    let english_word = |text: &str| {
+                        text.as_bytes()
+                            .windows(2)
+                            .any(|w| w[0].is_ascii_alphabetic() && w[1].is_ascii_alphabetic())
+                    };
                     match lang {
                         Lang::Ko => assert!(
                             label.chars().any(is_hangul)
@@ -167,7 +190,7 @@ mod tests {
             app.add_plugins(PhongLabPlugin).insert_state(solar::SCENE);
         });
         let korean = Texts::new(Lang::Ko);
-        for _ in 0..4 {
+        for _ in 0..5 {
             app.step_frames(2);
             let world = app.world_mut();
             let names: Vec<String> = world

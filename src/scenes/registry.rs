@@ -328,7 +328,7 @@ mod tests {
         let registry = app.world().resource::<SceneRegistry>();
         assert_eq!(
             registry.names(),
-            ["solar", "crane", "snow", "probe", "test_scene"]
+            ["solar", "crane", "snow", "texture", "probe", "test_scene"]
         );
         let info = registry.get(TEST_SCENE).unwrap();
         assert_eq!(info.title, "A test scene");
@@ -356,7 +356,7 @@ mod tests {
         app.tap(&KeyStroke::key(KeyName::Tab));
         app.step();
         assert_eq!(*app.world().resource::<State<Scene>>().get(), solar::SCENE);
-        for _ in 0..3 {
+        for _ in 0..4 {
             app.tap(&KeyStroke::key(KeyName::Tab));
         }
         app.step();

@@ -153,7 +153,8 @@ impl Texts {
     /// number the name ends in kept (`planet-2` is "행성-2" in Korean, `flake 12` "눈송이 12");
     /// a name no table has is shown as it is.
     pub fn object_name(&self, name: &str) -> String {
-        let stem = name.trim_end_matches(|c: char| c.is_ascii_digit());
+        // A number or a capital letter at the end is the object's own ("planet-2", "cube face A").
+        let stem = name.trim_end_matches(|c: char| c.is_ascii_digit() || c.is_ascii_uppercase());
         let stem = stem.strip_suffix(['-', ' ']).unwrap_or(stem);
         let id = format!("object.{}", stem.replace(' ', "_"));
         match self.get(&id) {
@@ -325,6 +326,7 @@ mod tests {
         assert_eq!(ko.object_name("planet-2"), "행성-2");
         assert_eq!(ko.object_name("flake 12"), "눈송이 12");
         assert_eq!(ko.object_name("lower body"), "아래 몸체");
+        assert_eq!(ko.object_name("cube face C"), "정육면체 면 C");
         assert_eq!(ko.object_name("my cube"), "my cube");
         assert_eq!(Texts::new(Lang::En).object_name("moon-3"), "moon-3");
     }
