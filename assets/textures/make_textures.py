@@ -1,5 +1,7 @@
 """Makes the texture lab's images (labs.md §8): face-a.png … face-f.png, 256 × 256, a large
-white letter A…F on its own colour, and background.png, lab 25's full-screen background.
+white letter A…F on its own colour, and background.png, lab 25's full-screen background; and
+the solar scene's bodies other than the earth: sun.png, planet-2.png, planet-3.png and
+moon.png, 512 × 256 equirectangular maps (north at the top), from seeded noise.
 
 The letters are drawn with Ubuntu Light, the Latin font egui ships and the app's window shows
 (epaint_default_fonts, found in the cargo registry). Needs Pillow: pip install pillow.
@@ -70,7 +72,76 @@ def background():
     image.save(os.path.join(HERE, "background.png"), optimize=True)
 
 
+class Noise:
+    """Value noise on a grid that wraps east–west, from a fixed seed: the same file every time."""
+
+    def __init__(self, seed, cells_x, cells_y):
+        self.cells_x, self.cells_y = cells_x, cells_y
+        state = seed
+        self.values = []
+        for _ in range(cells_x * (cells_y + 1)):
+            state = (state * 1103515245 + 12345) % 2**31
+            self.values.append(state / 2**31)
+
+    def at(self, u, v):
+        x, y = u * self.cells_x, v * self.cells_y
+        x0, y0 = int(x), min(int(y), self.cells_y - 1)
+        tx, ty = x - x0, y - y0
+        tx, ty = tx * tx * (3 - 2 * tx), ty * ty * (3 - 2 * ty)
+
+        def value(i, j):
+            return self.values[(j * self.cells_x) + (i % self.cells_x)]
+
+        top = value(x0, y0) * (1 - tx) + value(x0 + 1, y0) * tx
+        bottom = value(x0, y0 + 1) * (1 - tx) + value(x0 + 1, y0 + 1) * tx
+        return top * (1 - ty) + bottom * ty
+
+    def fractal(self, u, v, octaves, layers):
+        return sum(layer.at(u, v) * 0.5**i for i, layer in enumerate(layers[:octaves])) / sum(
+            0.5**i for i in range(octaves)
+        )
+
+
+def body(name, colour_of, seed):
+    width, height = 512, 256
+    layers = [Noise(seed + i, 8 * 2**i, 4 * 2**i) for i in range(4)]
+    image = Image.new("RGBA", (width, height))
+    pixels = image.load()
+    for y in range(height):
+        for x in range(width):
+            u, v = x / width, y / height
+            n = layers[0].fractal(u, v, 4, layers)
+            pixels[x, y] = tuple(max(0, min(255, int(c))) for c in colour_of(n, v)) + (255,)
+    image.save(os.path.join(HERE, f"{name}.png"), optimize=True)
+
+
+def sun(n, v):
+    return (255, 150 + 100 * n, 30 + 60 * n)
+
+
+def banded_green(n, v):
+    # Bands along the latitude, wobbled by the noise: a gas giant's look.
+    import math
+
+    band = 0.5 + 0.5 * math.sin(v * 28 + n * 4)
+    return (40 + 60 * band, 120 + 100 * band, 60 + 40 * n)
+
+
+def red(n, v):
+    dark = 1.0 if n < 0.45 else 0.0
+    return (200 - 70 * dark + 40 * n, 80 - 30 * dark + 30 * n, 50 + 20 * n)
+
+
+def moon(n, v):
+    grey = 110 + 120 * n
+    return (grey, grey, grey * 1.03)
+
+
 if __name__ == "__main__":
     for letter, colour in FACES.items():
         face(letter, colour)
     background()
+    body("sun", sun, 101)
+    body("planet-2", banded_green, 202)
+    body("planet-3", red, 303)
+    body("moon", moon, 404)

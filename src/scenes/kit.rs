@@ -23,7 +23,7 @@ use crate::{
 pub mod prelude {
     pub use super::{
         CameraOrbit, Floor, LightStart, ReportedBody, add_lit_scene, bodies_json,
-        camera_orbit_json, round_sphere, scene_camera,
+        camera_orbit_json, globe, round_sphere, scene_camera,
     };
     pub use crate::{
         AppSet,
@@ -203,6 +203,21 @@ impl LightStart {
 /// A UV sphere fine enough that its outline looks round (48 × 24).
 pub fn round_sphere(radius: f32) -> Mesh {
     Sphere::new(radius).mesh().uv(48, 24)
+}
+
+/// Turns Bevy's UV sphere (its poles on ±z) so that the poles are on ±y: a map's top edge
+/// (`v = 0`) at the north pole (+y), upright and not mirrored seen from outside, `u = 0.75`
+/// facing +z.
+pub const POLES_ON_Y: Quat = Quat::from_xyzw(
+    -std::f32::consts::FRAC_1_SQRT_2,
+    0.0,
+    0.0,
+    std::f32::consts::FRAC_1_SQRT_2,
+);
+
+/// A [`round_sphere`] to wrap an equirectangular map round: its poles on ±y ([`POLES_ON_Y`]).
+pub fn globe(radius: f32) -> Mesh {
+    round_sphere(radius).rotated_by(POLES_ON_Y)
 }
 
 /// A body `--state` lists as `{ name, position }` under `bodies` (see [`bodies_json`]).

@@ -59,7 +59,7 @@ pub struct ProbeTexture {
 
 impl ProbeTexture {
     /// How the textured sphere is turned: its +z pole to +y.
-    pub const SPHERE_ROTATION: Quat = Quat::from_xyzw(-0.70710677, 0.0, 0.0, 0.70710677);
+    pub const SPHERE_ROTATION: Quat = super::kit::POLES_ON_Y;
 }
 
 impl Default for ProbeSettings {

@@ -8,7 +8,10 @@
 use std::f32::consts::{FRAC_PI_2, FRAC_PI_4, TAU};
 
 use super::kit::prelude::*;
-use crate::material::warmup::PipelineWarmup;
+use crate::{
+    material::warmup::PipelineWarmup,
+    texture::{EARTH_PNG, Texture, TextureFilter},
+};
 use bevy::{camera::ScalingMode, prelude::*, transform::TransformSystems};
 
 /// The solar scene's state (`--scene solar`).
@@ -74,6 +77,8 @@ pub enum SolarAction {
     MoveX(Sign),
     /// `Space`: the planets and moons revolve / stand still.
     ToggleAnimation,
+    /// `t` / `T`: the bodies' textures on / off.
+    ToggleTextures,
 }
 
 use KeyName::Char;
@@ -110,7 +115,29 @@ pub const SOLAR_KEYS: &[Binding<SolarAction>] = &[
         A::ToggleAnimation,
         text_id!("solar.animation"),
     ),
+    Binding::once(Char('t'), A::ToggleTextures, text_id!("solar.textures")),
+    Binding::once(Char('T'), A::ToggleTextures, text_id!("solar.textures")),
 ];
+
+/// Each body's map (512 × 256 equirectangular, north at the top, from
+/// `assets/textures/make_textures.py`; the earth's is Natural Earth's, see
+/// [`EARTH_PNG`](crate::texture::EARTH_PNG)).
+pub const SUN_PNG: &[u8] = include_bytes!("../../assets/textures/sun.png");
+/// The second planet's map.
+pub const PLANET_2_PNG: &[u8] = include_bytes!("../../assets/textures/planet-2.png");
+/// The third planet's map.
+pub const PLANET_3_PNG: &[u8] = include_bytes!("../../assets/textures/planet-3.png");
+/// The moons' map.
+pub const MOON_PNG: &[u8] = include_bytes!("../../assets/textures/moon.png");
+
+/// A body's two looks: its plain colour, and its map (`t`), which then is its whole `C`.
+#[derive(Component, Clone, Debug)]
+pub struct BodyLook {
+    /// The colour without a texture (lab 20's look).
+    pub plain: Vec3,
+    /// The map, read with `mipmap` (the bodies are small on screen).
+    pub map: Handle<Image>,
+}
 
 /// The state the keys change that is not in a transform. All off at the start: lab 20's
 /// bodies stand still, solid, in perspective.
@@ -122,6 +149,8 @@ pub struct SolarState {
     pub wireframe: bool,
     /// `p` / `P`: orthographic projection.
     pub orthographic: bool,
+    /// `t` / `T`: the bodies wear their maps (off at the start, as lab 20 looks).
+    pub textures: bool,
 }
 
 /// The root of everything the keys move: the sun and the orbits.
@@ -157,7 +186,7 @@ pub fn plugin(app: &mut App) {
         .add_systems(
             Update,
             (
-                apply_actions.in_set(AppSet::Control),
+                (apply_actions, dress_bodies).in_set(AppSet::Control),
                 revolve_bodies.in_set(AppSet::Simulation),
                 status.in_set(AppSet::Presentation).after(light_status),
             )
@@ -175,8 +204,18 @@ pub fn plugin(app: &mut App) {
 fn spawn_solar_system(
     mut meshes: ResMut<Assets<Mesh>>,
     mut materials: ResMut<Assets<PhongMaterial>>,
+    mut images: ResMut<Assets<Image>>,
     mut commands: Commands,
 ) {
+    let mut map = |png: &[u8]| {
+        let texture = Texture::from_png(png).expect("the built-in maps are PNGs");
+        images.add(texture.to_image(TextureFilter::Mipmap))
+    };
+    let maps = [SUN_PNG, EARTH_PNG, PLANET_2_PNG, PLANET_3_PNG, MOON_PNG].map(&mut map);
+    let look = |plain: Vec3, map: &Handle<Image>| BodyLook {
+        plain,
+        map: map.clone(),
+    };
     commands.insert_resource(SolarState::default());
     let scope = DespawnOnExit(SCENE);
     let mut material = |color: Vec3, shininess: f32| {
@@ -204,12 +243,14 @@ fn spawn_solar_system(
             scope.clone(),
         ))
         .id();
+    let sun_color = Vec3::new(1.0, 0.75, 0.2);
     let sun = commands
         .spawn((
             Name::new("sun"),
             ReportedBody,
-            Mesh3d(meshes.add(round_sphere(SUN_RADIUS))),
-            MeshMaterial3d(material(Vec3::new(1.0, 0.75, 0.2), 32.0)),
+            look(sun_color, &maps[0]),
+            Mesh3d(meshes.add(globe(SUN_RADIUS))),
+            MeshMaterial3d(material(sun_color, 32.0)),
             ChildOf(root),
         ))
         .id();
@@ -223,9 +264,10 @@ fn spawn_solar_system(
         ))
         .id();
 
-    let planet_mesh = meshes.add(round_sphere(PLANET_RADIUS));
-    let moon_mesh = meshes.add(round_sphere(MOON_RADIUS));
-    let moon_material = material(Vec3::new(0.8, 0.8, 0.85), 16.0);
+    let planet_mesh = meshes.add(globe(PLANET_RADIUS));
+    let moon_mesh = meshes.add(globe(MOON_RADIUS));
+    let moon_color = Vec3::new(0.8, 0.8, 0.85);
+    let moon_material = material(moon_color, 16.0);
     for (index, (planet_name, moon_name, tilt, color)) in PLANETS.into_iter().enumerate() {
         // A third of a turn apart, so no two planets meet where the planes cross.
         let phase = index as f32 * TAU / 3.0;
@@ -235,12 +277,16 @@ fn spawn_solar_system(
             (planet_name, tilt, phase),
             (planet_mesh.clone(), material(color, 64.0)),
         );
-        spawn_moon(
+        commands
+            .entity(planet)
+            .insert(look(color, &maps[1 + index]));
+        let moon = spawn_moon(
             &mut commands,
             planet,
             moon_name,
             (moon_mesh.clone(), moon_material.clone()),
         );
+        commands.entity(moon).insert(look(moon_color, &maps[4]));
     }
 
     let light = LightStart {
@@ -299,13 +345,13 @@ fn spawn_planet(
         .id()
 }
 
-/// A moon on its orbit about `planet`, in the planet's own plane.
+/// A moon on its orbit about `planet`, in the planet's own plane; returns the moon.
 fn spawn_moon(
     commands: &mut Commands,
     planet: Entity,
     name: &'static str,
     (mesh, material): (Handle<Mesh>, Handle<PhongMaterial>),
-) {
+) -> Entity {
     let plane = commands
         .spawn((
             OrbitPlane {
@@ -326,14 +372,41 @@ fn spawn_moon(
             ChildOf(plane),
         ))
         .id();
-    commands.spawn((
-        Name::new(name),
-        ReportedBody,
-        Mesh3d(mesh),
-        MeshMaterial3d(material),
-        Transform::from_xyz(MOON_ORBIT_RADIUS, 0.0, 0.0),
-        ChildOf(pivot),
-    ));
+    commands
+        .spawn((
+            Name::new(name),
+            ReportedBody,
+            Mesh3d(mesh),
+            MeshMaterial3d(material),
+            Transform::from_xyz(MOON_ORBIT_RADIUS, 0.0, 0.0),
+            ChildOf(pivot),
+        ))
+        .id()
+}
+
+/// Each body wears its map (`C` = the map's texel: the material colour goes white) while
+/// `textures` is on, its plain colour while it is off.
+fn dress_bodies(
+    state: Res<SolarState>,
+    bodies: Query<(&BodyLook, &MeshMaterial3d<PhongMaterial>)>,
+    mut materials: ResMut<Assets<PhongMaterial>>,
+) {
+    if !state.is_changed() {
+        return;
+    }
+    for (look, handle) in &bodies {
+        let (color, texture) = match state.textures {
+            true => (Vec3::ONE, Some(look.map.clone())),
+            false => (look.plain, None),
+        };
+        if let Some(material) = materials.get(handle)
+            && (material.texture != texture || material.color.truncate() != color)
+            && let Some(mut material) = materials.get_mut(handle)
+        {
+            material.texture = texture;
+            material.color = color.extend(1.0);
+        }
+    }
 }
 
 #[allow(clippy::too_many_arguments)]
@@ -386,6 +459,7 @@ fn apply_actions(
             A::MoveY(sign) => move_root(&mut root, Vec3::Y * sign.value()),
             A::MoveX(sign) => move_root(&mut root, Vec3::X * sign.value()),
             A::ToggleAnimation => state.animating = !state.animating,
+            A::ToggleTextures => state.textures = !state.textures,
         }
     }
 }
@@ -471,15 +545,21 @@ fn status(state: Res<SolarState>, texts: Res<Texts>, mut lines: ResMut<StatusLin
             text_id!("value.solid"),
         ),
     );
+    lines.push(
+        texts.get(text_id!("status.texture")),
+        either(state.textures, text_id!("value.on"), text_id!("value.off")),
+    );
 }
 
-/// The scene's part of `--state`: `wireframe`, `animating` and every body's world position.
+/// The scene's part of `--state`: `wireframe`, `animating`, `textures` and every body's world
+/// position.
 fn report(world: &mut World) -> serde_json::Map<String, Value> {
     let state = world.resource::<SolarState>().clone();
     let bodies = bodies_json(world, str::to_string);
     let mut map = serde_json::Map::new();
     map.insert("wireframe".into(), json!(state.wireframe));
     map.insert("animating".into(), json!(state.animating));
+    map.insert("textures".into(), json!(state.textures));
     map.insert("bodies".into(), bodies);
     map
 }

@@ -410,3 +410,59 @@ fn a_planets_revolution_is_its_orbit_planes_rotation() {
     let expected = tilt * Quat::from_rotation_y(turned) * tilt.inverse() * start;
     assert_close(body(&mut app, "planet-2"), expected, "planet-2");
 }
+
+/// `t` dresses every body in its map (C = the texel: the colour goes white), the earth in
+/// Natural Earth's 720 × 360 map; `T` brings the plain colours back as they started.
+#[test]
+fn t_puts_the_maps_on_and_shift_t_takes_them_off() {
+    let mut app = solar();
+    let looks = |app: &mut HeadlessApp| {
+        let world = app.world_mut();
+        let bodies: Vec<(String, Handle<PhongMaterial>)> = world
+            .query_filtered::<(&Name, &MeshMaterial3d<PhongMaterial>), With<BodyLook>>()
+            .iter(world)
+            .map(|(name, m)| (name.to_string(), m.0.clone()))
+            .collect();
+        let materials = world.resource::<Assets<PhongMaterial>>();
+        let images = world.resource::<Assets<Image>>();
+        let mut looks: Vec<(String, Vec3, Option<UVec2>)> = bodies
+            .into_iter()
+            .map(|(name, handle)| {
+                let m = materials.get(&handle).unwrap();
+                let size = m.texture.as_ref().map(|t| images.get(t).unwrap().size());
+                (name, m.color.truncate(), size)
+            })
+            .collect();
+        looks.sort_by(|a, b| a.0.cmp(&b.0));
+        looks
+    };
+    let start = looks(&mut app);
+    assert_eq!(start.len(), 7, "the sun, three planets, three moons");
+    assert!(
+        start
+            .iter()
+            .all(|(_, color, map)| map.is_none() && *color != Vec3::ONE)
+    );
+    assert!(!state(&app).textures);
+    keys(&mut app, "t");
+    assert!(state(&app).textures);
+    let dressed = looks(&mut app);
+    assert!(
+        dressed
+            .iter()
+            .all(|(_, color, map)| *color == Vec3::ONE && map.is_some())
+    );
+    let earth = dressed
+        .iter()
+        .find(|(name, _, _)| name == "planet-1")
+        .unwrap();
+    assert_eq!(
+        earth.2,
+        Some(UVec2::new(720, 360)),
+        "the earth wears earth.png"
+    );
+    let report = crate::scenes::report::scene_report(app.world_mut(), 0);
+    assert_eq!(report["textures"], true);
+    keys(&mut app, "T");
+    assert_eq!(looks(&mut app), start, "the plain colours are back");
+}

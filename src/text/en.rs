@@ -58,6 +58,10 @@ pub(super) const TEXTS: &[(&str, &str)] = &[
     ("solar.move_y", "move everything up / down"),
     ("solar.move_x", "move everything left / right"),
     ("solar.animation", "planets and moons revolve / stand still"),
+    (
+        "solar.textures",
+        "textures on / off (the earth: Natural Earth's map)",
+    ),
     ("status.planets_and_moons", "planets and moons"),
     ("status.projection", "projection"),
     ("value.orthographic", "orthographic"),

@@ -56,6 +56,7 @@ pub(super) const TEXTS: &[(&str, &str)] = &[
     ("solar.move_y", "모든 객체를 위 / 아래로 이동"),
     ("solar.move_x", "모든 객체를 왼쪽 / 오른쪽으로 이동"),
     ("solar.animation", "행성과 달 공전 / 멈춤"),
+    ("solar.textures", "텍스처 켜기 / 끄기 (지구는 세계 지도)"),
     ("status.planets_and_moons", "행성과 달"),
     ("status.projection", "투영"),
     ("value.orthographic", "직교"),
