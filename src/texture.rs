@@ -238,6 +238,24 @@ impl Texture {
         TextureRead { value, texels }
     }
 
+    /// The texture a GPU image made by [`Texture::to_image`] holds, and the filter its sampler
+    /// reads it with; `None` for an image of another format or without its bytes.
+    pub fn from_image(image: &Image) -> Option<(Texture, TextureFilter)> {
+        if image.texture_descriptor.format != TextureFormat::Rgba8Unorm {
+            return None;
+        }
+        let (width, height) = (image.width(), image.height());
+        let top = image.data.as_ref()?.get(..(width * height * 4) as usize)?;
+        let filter = match &image.sampler {
+            ImageSampler::Descriptor(d) if d.mag_filter == ImageFilterMode::Nearest => {
+                TextureFilter::Nearest
+            }
+            _ if image.texture_descriptor.mip_level_count > 1 => TextureFilter::Mipmap,
+            _ => TextureFilter::Linear,
+        };
+        Some((Texture::from_rgba8(width, height, top), filter))
+    }
+
     /// The GPU image of this texture read with `filter`: 8-bit RGBA stored as it is (unorm,
     /// not sRGB), repeating; `mipmap` carries the whole chain, the others the image alone.
     pub fn to_image(&self, filter: TextureFilter) -> Image {
@@ -255,7 +273,8 @@ impl Texture {
             size,
             TextureDimension::D2,
             TextureFormat::Rgba8Unorm,
-            RenderAssetUsages::RENDER_WORLD,
+            // Kept in the main world too: the inspector reads the texels the GPU was given.
+            RenderAssetUsages::default(),
         );
         image.texture_descriptor.mip_level_count = levels.len() as u32;
         image.data = Some(
@@ -395,6 +414,10 @@ mod tests {
         assert_eq!(linear.texture_descriptor.mip_level_count, 1);
         assert_eq!(linear.data.unwrap()[..4], RED);
         assert!(Texture::from_png(b"not a png").is_err());
+        for filter in TextureFilter::ALL {
+            let (back, read_with) = Texture::from_image(&checker.to_image(filter)).unwrap();
+            assert_eq!((back, read_with), (checker.clone(), filter));
+        }
     }
 
     #[test]

@@ -376,6 +376,109 @@ fn mipmap_calms_a_far_floor_at_a_grazing_angle_in() {
     );
 }
 
+#[test]
+fn the_inspector_reads_the_texture_where_the_gpu_does() {
+    isolated(
+        "the_inspector_reads_the_texture_where_the_gpu_does",
+        the_inspector_reads_the_texture_where_the_gpu_does_in,
+    );
+}
+
+/// The earth's map on the probe, minified (about two texels a pixel), lit: with each filter,
+/// the inspector's value for a pixel — the formula with C = the texel it read — is what the GPU
+/// drew there, and it says what it read: one texel for `nearest`, four weighing 1 for
+/// `linear`, levels above the image for `mipmap`.
+fn the_inspector_reads_the_texture_where_the_gpu_does_in() {
+    use phong_lab::{
+        scenes::probe::ProbeTexture,
+        texture::{TextureFilter, builtin},
+    };
+    let earth = std::sync::Arc::new(builtin("earth").unwrap());
+    let probe = ProbeSettings {
+        texture: Some(ProbeTexture {
+            texture: earth.clone(),
+            filter: TextureFilter::Nearest,
+        }),
+        surface: SurfaceCoefficients {
+            color: Vec3::ONE,
+            ..settings().surface
+        },
+        ..settings()
+    };
+    let mut harness = HeadlessApp::new(SIZE, SIZE, |app| {
+        app.add_plugins(PhongLabPlugin)
+            .insert_resource(probe.clone())
+            .insert_state(probe::SCENE);
+    });
+    harness.run_until_ready().unwrap();
+    let material = harness
+        .world_mut()
+        .query::<&MeshMaterial3d<PhongMaterial>>()
+        .iter(harness.world())
+        .next()
+        .unwrap()
+        .0
+        .clone();
+    for filter in TextureFilter::ALL {
+        let world = harness.world_mut();
+        let image = world
+            .resource_mut::<Assets<Image>>()
+            .add(earth.to_image(filter));
+        let mut materials = world.resource_mut::<Assets<PhongMaterial>>();
+        materials.get_mut(&material).unwrap().texture = Some(image);
+        harness.step();
+        harness.run_until_ready().unwrap();
+        let shot = harness.capture().unwrap();
+        let (mut compared, mut close) = (0, 0);
+        let mut worst = 0;
+        for y in (24..SIZE - 24).step_by(7) {
+            for x in (24..SIZE - 24).step_by(7) {
+                let (origin, direction) = pixel_ray(&probe, SIZE, SIZE, x, y);
+                harness.world_mut().write_message(InspectRay {
+                    ray: Ray3d::new(origin, Dir3::new(direction).unwrap()),
+                    pixel: UVec2::new(x, y),
+                });
+                harness.step();
+                let Some(point) = harness.world().resource::<Inspection>().0.clone() else {
+                    continue;
+                };
+                let texture = point.texture.clone().expect("the sphere is textured");
+                assert_eq!(texture.filter, filter);
+                let texels = &texture.read.texels;
+                let weight: f32 = texels.iter().map(|t| t.3).sum();
+                assert!((weight - 1.0).abs() < 1e-4, "{filter:?}: weights {weight}");
+                match filter {
+                    TextureFilter::Nearest => assert_eq!(texels.len(), 1),
+                    TextureFilter::Linear => {
+                        assert!(texels.len() == 4 && texels.iter().all(|t| t.0 == 0))
+                    }
+                    TextureFilter::Mipmap => assert!(
+                        texture.lod > 0.5 && texels.iter().any(|t| t.0 >= 1),
+                        "minified: lod {}",
+                        texture.lod
+                    ),
+                }
+                let got = shot.get_pixel(x, y).0;
+                let shaded = point.shaded_8bit();
+                let difference = (0..3).map(|c| got[c].abs_diff(shaded[c])).max().unwrap();
+                worst = worst.max(difference);
+                compared += 1;
+                if difference <= 2 {
+                    close += 1;
+                }
+            }
+        }
+        // Measured: every point within 1/255 with each filter (the level of detail from the
+        // pixel's 2 × 2 quad, as the GPU takes it).
+        let fraction = close as f32 / compared as f32;
+        assert!(compared >= 60, "{filter:?}: {compared} points");
+        assert!(
+            fraction >= 0.98 && worst <= 8,
+            "{filter:?}: {close} of {compared} within 2/255, worst {worst}"
+        );
+    }
+}
+
 /// `isolated` with a name that matches no test fails instead of passing with nothing run.
 #[test]
 #[should_panic(expected = "ran no test")]

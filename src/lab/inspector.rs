@@ -5,7 +5,7 @@
 //! the face's normal), Gouraud shading at the triangle's vertices and blends the colours.
 
 use bevy::{
-    mesh::Indices,
+    mesh::{Indices, VertexAttributeValues},
     picking::mesh_picking::ray_cast::{MeshRayCast, MeshRayCastSettings},
     prelude::*,
 };
@@ -14,10 +14,11 @@ use crate::{
     AppSet,
     lighting::{
         LightSample, LightingOptions, PhongTerms, SurfaceCoefficients, displayed, phong_terms_with,
-        shade_with, to_8bit,
+        to_8bit, total_intensity,
     },
     material::{LightingSettings, PhongLight, PhongMaterial, ShadingMode, warmup::PipelineWarmup},
     scenes::Scene,
+    texture::{Texture, TextureFilter, TextureRead},
 };
 
 /// Asks the inspector to look at the first lit object along a ray (a click sends one through
@@ -39,8 +40,13 @@ pub struct InspectedPoint {
     pub pixel: UVec2,
     /// Where the ray hit, in world space.
     pub position: Vec3,
-    /// The object's material there.
+    /// The object's material there; its colour is the formula's `C` at the point (the texel
+    /// times the material colour when the object is textured).
     pub surface: SurfaceCoefficients,
+    /// What the texture gave there, when the object is textured.
+    pub texture: Option<TexturePoint>,
+    /// The material is drawn unlit: the pixel is `C`.
+    pub unlit: bool,
     /// The lighting lab's switches the formula was evaluated with.
     pub options: LightingOptions,
     /// The shading mode the scene was drawn in.
@@ -96,11 +102,14 @@ fn byte_difference(a: [u8; 3], b: [u8; 3]) -> [i16; 3] {
 /// viewer is, so that only the position and the normal change between the modes.
 struct Shader<'a> {
     options: LightingOptions,
+    /// Its colour is `C` at the pixel.
     surface: SurfaceCoefficients,
     lights: &'a [LightSample],
     /// The camera's position, or `None` for an orthographic camera looking along `-back`.
     eye: Option<Vec3>,
     back: Vec3,
+    textured: bool,
+    unlit: bool,
 }
 
 impl Shader<'_> {
@@ -108,9 +117,9 @@ impl Shader<'_> {
         self.eye.map_or(self.back, |eye| eye - position)
     }
 
-    fn shade(&self, position: Vec3, normal: Vec3) -> Vec3 {
+    fn intensity(&self, position: Vec3, normal: Vec3) -> Vec3 {
         let view = self.view(position);
-        shade_with(
+        total_intensity(
             &self.options,
             &self.surface,
             self.lights,
@@ -118,6 +127,10 @@ impl Shader<'_> {
             normal,
             view,
         )
+    }
+
+    fn shade(&self, position: Vec3, normal: Vec3) -> Vec3 {
+        displayed(self.intensity(position, normal), self.surface.color)
     }
 
     /// What `mode` computes for the pixel whose surface point is `point`, on the triangle
@@ -131,6 +144,9 @@ impl Shader<'_> {
         normals: Option<[Vec3; 3]>,
         weights: Vec3,
     ) -> Vec3 {
+        if self.unlit {
+            return self.surface.color.clamp(Vec3::ZERO, Vec3::ONE);
+        }
         match (mode, normals) {
             (ShadingMode::Flat, _) => {
                 // The shader takes the plane from the position's screen-space derivatives and
@@ -144,6 +160,14 @@ impl Shader<'_> {
                 }
                 self.shade(first, face)
             }
+            // Textured, the vertices' I is blended and multiplied by the pixel's C; untextured,
+            // the vertices' colours are blended, as the lecture's Gouraud shading does.
+            (ShadingMode::Gouraud, Some(normals)) if self.textured => {
+                let blended: Vec3 = (0..3)
+                    .map(|i| weights[i] * self.intensity(corners[i], normals[i]))
+                    .sum();
+                displayed(blended, self.surface.color)
+            }
             (ShadingMode::Gouraud, Some(normals)) => (0..3)
                 .map(|i| weights[i] * self.shade(corners[i], normals[i]))
                 .sum(),
@@ -152,10 +176,8 @@ impl Shader<'_> {
     }
 }
 
-/// The hit triangle's three vertex normals, in world space (the inverse-transpose normal
-/// matrix, as the shader's), from the mesh's normals and indices.
-fn vertex_normals(mesh: &Mesh, triangle: usize, normal_matrix: Mat3) -> Option<[Vec3; 3]> {
-    let normals = mesh.attribute(Mesh::ATTRIBUTE_NORMAL)?.as_float3()?;
+/// The hit triangle's three vertex indices in the mesh.
+fn triangle_corners(mesh: &Mesh, triangle: usize) -> Option<[usize; 3]> {
     let corner = |k: usize| -> Option<usize> {
         let i = triangle * 3 + k;
         match mesh.indices() {
@@ -164,11 +186,97 @@ fn vertex_normals(mesh: &Mesh, triangle: usize, normal_matrix: Mat3) -> Option<[
             None => Some(i),
         }
     };
-    let normal = |k| {
-        let n = Vec3::from(*normals.get(corner(k)?)?);
+    Some([corner(0)?, corner(1)?, corner(2)?])
+}
+
+/// The hit triangle's three vertex normals, in world space (the inverse-transpose normal
+/// matrix, as the shader's), from the mesh's normals and indices.
+fn vertex_normals(mesh: &Mesh, triangle: usize, normal_matrix: Mat3) -> Option<[Vec3; 3]> {
+    let normals = mesh.attribute(Mesh::ATTRIBUTE_NORMAL)?.as_float3()?;
+    let corners = triangle_corners(mesh, triangle)?;
+    let normal = |k: usize| {
+        let n = Vec3::from(*normals.get(corners[k])?);
         Some((normal_matrix * n).normalize_or_zero())
     };
     Some([normal(0)?, normal(1)?, normal(2)?])
+}
+
+/// The hit triangle's three vertex UVs.
+fn vertex_uvs(mesh: &Mesh, triangle: usize) -> Option<[Vec2; 3]> {
+    let VertexAttributeValues::Float32x2(uvs) = mesh.attribute(Mesh::ATTRIBUTE_UV_0)? else {
+        return None;
+    };
+    let corners = triangle_corners(mesh, triangle)?;
+    let uv = |k: usize| uvs.get(corners[k]).map(|uv| Vec2::from(*uv));
+    Some([uv(0)?, uv(1)?, uv(2)?])
+}
+
+/// The UV where a ray meets the plane of the triangle `corners` (world space) with vertex UVs
+/// `uvs`, from the barycentric coordinates of that point on the plane.
+fn uv_on_plane(ray: Ray3d, corners: [Vec3; 3], uvs: [Vec2; 3]) -> Option<Vec2> {
+    let (e1, e2) = (corners[1] - corners[0], corners[2] - corners[0]);
+    let plane = InfinitePlane3d::new(e1.cross(e2));
+    let distance = ray.intersect_plane(corners[0], plane)?;
+    let d = ray.get_point(distance) - corners[0];
+    let (d11, d12, d22) = (e1.dot(e1), e1.dot(e2), e2.dot(e2));
+    let (d1, d2) = (d.dot(e1), d.dot(e2));
+    let det = d11 * d22 - d12 * d12;
+    if det.abs() < f32::EPSILON {
+        return None;
+    }
+    let v = (d22 * d1 - d12 * d2) / det;
+    let w = (d11 * d2 - d12 * d1) / det;
+    Some(uvs[0] * (1.0 - v - w) + uvs[1] * v + uvs[2] * w)
+}
+
+/// What the material's texture gives at the hit: the UV, the level of detail and the read.
+/// The level of detail is the GPU's: from the UVs where the rays through the pixel's quad
+/// (`quad`: its top-left pixel, the one right of it, the one below) meet the triangle's plane,
+/// the larger of the two steps in texels, as `log2`.
+fn texture_point(
+    image: &Image,
+    material_color: Vec3,
+    uv: Vec2,
+    triangle: ([Vec3; 3], Option<[Vec2; 3]>),
+    quad: [Option<Ray3d>; 3],
+) -> Option<TexturePoint> {
+    let (texture, filter) = Texture::from_image(image)?;
+    let size = texture.size();
+    let (corners, uvs) = triangle;
+    let uv_at = |ray: Option<Ray3d>| uv_on_plane(ray?, corners, uvs?);
+    let [origin, right, down] = quad.map(uv_at);
+    let step = |next: Option<Vec2>| Some(((next? - origin?) * size).length());
+    let texels_per_pixel = step(right).unwrap_or(0.0).max(step(down).unwrap_or(0.0));
+    let lod = if texels_per_pixel > 1.0 {
+        texels_per_pixel.log2()
+    } else {
+        0.0
+    };
+    Some(TexturePoint {
+        uv,
+        filter,
+        lod,
+        read: texture.sample(uv, filter, lod),
+        material_color,
+    })
+}
+
+/// What a texture gave at the inspected point: where it was read, how, and the texels it
+/// weighed (`nearest`: one; `linear`: four with their weights; `mipmap`: four in each of the two
+/// levels around the level of detail).
+#[derive(Clone, Debug, PartialEq)]
+pub struct TexturePoint {
+    /// The interpolated texture coordinates.
+    pub uv: Vec2,
+    /// The filter the material's image is read with.
+    pub filter: TextureFilter,
+    /// The level of detail, `log2` of texels per pixel, from the UV's change to the next
+    /// pixel right and down (what `mipmap` reads by; 0 when magnified).
+    pub lod: f32,
+    /// The value read and the texels it weighed.
+    pub read: TextureRead,
+    /// The material's own colour, which the texel multiplies.
+    pub material_color: Vec3,
 }
 
 /// The inspector's current point, if any.
@@ -193,8 +301,9 @@ fn inspect(
     objects: Query<(&MeshMaterial3d<PhongMaterial>, &Mesh3d), Without<PipelineWarmup>>,
     materials: Res<Assets<PhongMaterial>>,
     meshes: Res<Assets<Mesh>>,
+    images: Res<Assets<Image>>,
     lights: Query<(&PhongLight, &GlobalTransform)>,
-    cameras: Query<(&GlobalTransform, &Projection), With<Camera3d>>,
+    cameras: Query<(&Camera, &GlobalTransform, &Projection), With<Camera3d>>,
     transforms: Query<&GlobalTransform>,
     lighting: Res<LightingSettings>,
     mut inspection: ResMut<Inspection>,
@@ -208,15 +317,14 @@ fn inspect(
         inspection.0 = None;
         return;
     };
-    let Ok((material, mesh)) = objects.get(entity) else {
+    let (Ok((material, mesh)), Some((camera, eye, projection)), Ok(transform)) = (
+        objects.get(entity),
+        cameras.iter().next(),
+        transforms.get(entity),
+    ) else {
         return;
     };
-    let Some(surface) = materials.get(material).map(PhongMaterial::coefficients) else {
-        return;
-    };
-    let (Some((camera, projection)), Ok(transform)) =
-        (cameras.iter().next(), transforms.get(entity))
-    else {
+    let (Some(material), mesh) = (materials.get(material), meshes.get(mesh)) else {
         return;
     };
     // Bevy's ray cast turns the interpolated normal with the model matrix itself, which is
@@ -225,6 +333,29 @@ fn inspect(
     let model = Mat3::from(transform.affine().matrix3);
     let normal_matrix = model.inverse().transpose();
     let normal = (normal_matrix * (model.inverse() * hit.normal)).normalize_or_zero();
+    let corners = hit.triangle.unwrap_or([hit.point; 3]);
+    let triangle = hit.triangle_index.zip(mesh);
+    // The rays through the pixel's 2 × 2 quad, whose differences the GPU takes for the
+    // texture's level of detail: its top-left pixel, the one right of it and the one below.
+    let quad = request.pixel & !UVec2::ONE;
+    let beside = [UVec2::ZERO, UVec2::X, UVec2::Y].map(|step| {
+        let scale = camera.target_scaling_factor().unwrap_or(1.0);
+        let cursor = ((quad + step).as_vec2() + 0.5) / scale;
+        camera.viewport_to_world(eye, cursor).ok()
+    });
+    let texture = material
+        .texture
+        .as_ref()
+        .and_then(|image| images.get(image))
+        .zip(hit.uv)
+        .and_then(|(image, uv)| {
+            let uvs = triangle.and_then(|(t, mesh)| vertex_uvs(mesh, t));
+            texture_point(image, material.color.truncate(), uv, (corners, uvs), beside)
+        });
+    let mut surface = material.coefficients();
+    if let Some(texture) = &texture {
+        surface.color = texture.read.value.truncate() * texture.material_color;
+    }
     let samples: Vec<LightSample> = lights
         .iter()
         .map(|(light, transform)| light.sample(transform.translation()))
@@ -233,32 +364,33 @@ fn inspect(
         options: lighting.options,
         surface,
         lights: &samples,
-        eye: (!matches!(projection, Projection::Orthographic(_))).then(|| camera.translation()),
-        back: camera.back().as_vec3(),
+        eye: (!matches!(projection, Projection::Orthographic(_))).then(|| eye.translation()),
+        back: eye.back().as_vec3(),
+        textured: texture.is_some(),
+        unlit: material.unlit,
     };
     let view = shader.view(hit.point);
     let terms: Vec<PhongTerms> = samples
         .iter()
         .map(|sample| phong_terms_with(&shader.options, &surface, sample, hit.point, normal, view))
         .collect();
-    let normals = hit
-        .triangle_index
-        .zip(meshes.get(mesh))
-        .and_then(|(triangle, mesh)| vertex_normals(mesh, triangle, normal_matrix));
-    let corners = hit.triangle.unwrap_or([hit.point; 3]);
+    let normals = triangle.and_then(|(t, mesh)| vertex_normals(mesh, t, normal_matrix));
+    let weights = hit.barycentric_coords;
     let shaded = shader.mode_value(
         lighting.shading,
         hit.point,
         normal,
         corners,
         normals,
-        hit.barycentric_coords,
+        weights,
     );
     let mut point = InspectedPoint {
         entity,
         pixel: request.pixel,
         position: hit.point,
         surface,
+        texture,
+        unlit: material.unlit,
         options: shader.options,
         shading: lighting.shading,
         terms,

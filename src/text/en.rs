@@ -229,6 +229,9 @@ pub(super) const TEXTS: &[(&str, &str)] = &[
     ("inspector.mode_value", "{0} computes"),
     ("inspector.mode_loss", "{0} − Phong, 8-bit"),
     ("inspector.reading", "reading…"),
+    ("inspector.mip_level", "mip level"),
+    ("inspector.texel", "texel ({0}, {1}), level {2}"),
+    ("inspector.texture_color", "C = texel × colour"),
     (
         "inspector.not_phong",
         "The rows above are the formula at this point, per pixel (Phong shading). {0} computes it elsewhere: flat once per triangle, at its first vertex with the face's normal; Gouraud at the vertices, blending the colours. \"{0} − Phong\" is what the mode loses here.",

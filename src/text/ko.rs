@@ -224,6 +224,9 @@ pub(super) const TEXTS: &[(&str, &str)] = &[
     ("inspector.mode_value", "{0} 계산값"),
     ("inspector.mode_loss", "{0} − 퐁, 8비트"),
     ("inspector.reading", "읽는 중…"),
+    ("inspector.mip_level", "밉맵 단계"),
+    ("inspector.texel", "텍셀 ({0}, {1}), 단계 {2}"),
+    ("inspector.texture_color", "C = 텍셀 × 색"),
     (
         "inspector.not_phong",
         "위의 값은 이 점에서 픽셀마다 계산한 공식입니다 (퐁 셰이딩). {0} 셰이딩은 다른 곳에서 계산합니다: 플랫 셰이딩은 삼각형마다 한 번, 첫 꼭짓점에서 면의 법선으로; 고라우드 셰이딩은 꼭짓점마다 계산하고 색을 보간합니다. \"{0} − 퐁\"이 이 모드가 잃는 값입니다.",

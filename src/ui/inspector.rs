@@ -10,11 +10,12 @@ use bevy::{
 use bevy_egui::{EguiContexts, egui, input::EguiWantsInput};
 
 use crate::{
-    lab::inspector::{InspectRay, InspectedPoint, Inspection},
+    lab::inspector::{InspectRay, InspectedPoint, Inspection, TexturePoint},
     lighting::{PhongTerms, SpecularModel},
     material::ShadingMode,
     text::Texts,
     text_id,
+    texture::TextureFilter,
 };
 
 /// A left click on the scene (not on the overlay) inspects the point under the cursor.
@@ -125,6 +126,41 @@ pub(super) fn inspector_window(
     Ok(())
 }
 
+/// What the texture gave: the UV, the filter (and the level of detail for `mipmap`), each
+/// texel read with its weight, and the resulting `C`.
+fn texture_rows(row: &mut impl FnMut(&str, String), texture: &TexturePoint, texts: &Texts) {
+    let vec = |v: Vec3| format!("({:.3}, {:.3}, {:.3})", v.x, v.y, v.z);
+    row(
+        "u, v",
+        format!("({:.4}, {:.4})", texture.uv.x, texture.uv.y),
+    );
+    let filter = match texture.filter {
+        TextureFilter::Nearest => text_id!("value.nearest"),
+        TextureFilter::Linear => text_id!("value.linear"),
+        TextureFilter::Mipmap => text_id!("value.mipmap"),
+    };
+    row(
+        texts.get(text_id!("status.filter")),
+        texts.get(filter).into(),
+    );
+    if texture.filter == TextureFilter::Mipmap {
+        row(
+            texts.get(text_id!("inspector.mip_level")),
+            format!("{:.2}", texture.lod),
+        );
+    }
+    for (level, [x, y], bytes, weight) in &texture.read.texels {
+        row(
+            &texts.fill(text_id!("inspector.texel"), &[&x, &y, &level]),
+            format!("{bytes:?} × {weight:.3}"),
+        );
+    }
+    row(
+        texts.get(text_id!("inspector.texture_color")),
+        vec(texture.read.value.truncate() * texture.material_color),
+    );
+}
+
 /// The table: the vectors, the dot products, the distance, each term, the formula's value,
 /// what the shading mode computes, and the GPU's pixel beside it.
 fn formula_rows(ui: &mut egui::Ui, point: &InspectedPoint, t: &PhongTerms, texts: &Texts) {
@@ -151,6 +187,9 @@ fn formula_rows(ui: &mut egui::Ui, point: &InspectedPoint, t: &PhongTerms, texts
     row("Ka·Ia", vec(t.ambient));
     row("Ip·att·Kd·(N·L)", vec(t.diffuse));
     row("Ip·att·Ks·(…)^n", vec(t.specular));
+    if let Some(texture) = &point.texture {
+        texture_rows(&mut row, texture, texts);
+    }
     row("I", vec(point.intensity()));
     row("clamp(I × C)", vec(point.formula));
     let f = point.formula_8bit();
