@@ -236,7 +236,8 @@ pub fn plugin(app: &mut App) {
             (
                 apply_actions.in_set(AppSet::Control),
                 turn.in_set(AppSet::Simulation),
-                (show_state, fit_background, status).in_set(AppSet::Presentation),
+                (show_state, fit_background, status.after(light_status))
+                    .in_set(AppSet::Presentation),
             )
                 .run_if(in_state(SCENE)),
         );

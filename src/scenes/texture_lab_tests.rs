@@ -313,3 +313,33 @@ fn every_face_shows_its_image_upright_and_unmirrored_from_outside() {
         }
     }
 }
+
+/// The help overlay lists the lab's state under the light's: shape, turning, texture,
+/// lighting, filter, background and camera distance, as the keys leave them.
+#[test]
+fn the_help_overlay_shows_the_labs_state() {
+    let mut app = lab();
+    keys(&mut app, "c f");
+    app.step();
+    let lines = app
+        .world()
+        .resource::<crate::scenes::status::StatusLines>()
+        .0
+        .clone();
+    let value = |label: &str| {
+        lines
+            .iter()
+            .find(|(l, _)| l == label)
+            .map(|(_, v)| v.clone())
+            .unwrap_or_else(|| panic!("no {label} line in {lines:?}"))
+    };
+    assert_eq!(value("shape"), "pyramid");
+    assert_eq!(value("turning"), "about y +");
+    assert_eq!(value("filter"), "mipmap");
+    assert_eq!(value("background"), "off");
+    assert_eq!(value("camera distance"), "6.0");
+    assert!(
+        lines.iter().any(|(l, _)| l == "light colour"),
+        "the light's lines first"
+    );
+}

@@ -147,7 +147,7 @@ pub(super) const TEXTS: &[(&str, &str)] = &[
     ("texture.lighting", "lighting on / off (off: pixel = C)"),
     (
         "texture.filter",
-        "filter: next / previous (nearest → linear → mipmap)",
+        "filter: next / previous (nearest, linear, mipmap, in turn)",
     ),
     ("texture.background", "background image on / off (lab 25)"),
     ("texture.camera", "camera nearer / farther (2.5…30)"),
