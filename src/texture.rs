@@ -246,14 +246,7 @@ impl Texture {
         }
         let (width, height) = (image.width(), image.height());
         let top = image.data.as_ref()?.get(..(width * height * 4) as usize)?;
-        let filter = match &image.sampler {
-            ImageSampler::Descriptor(d) if d.mag_filter == ImageFilterMode::Nearest => {
-                TextureFilter::Nearest
-            }
-            _ if image.texture_descriptor.mip_level_count > 1 => TextureFilter::Mipmap,
-            _ => TextureFilter::Linear,
-        };
-        Some((Texture::from_rgba8(width, height, top), filter))
+        Some((Texture::from_rgba8(width, height, top), filter_of(image)))
     }
 
     /// The GPU image of this texture read with `filter`: 8-bit RGBA stored as it is (unorm,
@@ -298,6 +291,18 @@ impl Texture {
             ..ImageSamplerDescriptor::default()
         });
         image
+    }
+}
+
+/// The filter an image made by [`Texture::to_image`] is read with, from its sampler and its
+/// mip chain.
+pub fn filter_of(image: &Image) -> TextureFilter {
+    match &image.sampler {
+        ImageSampler::Descriptor(d) if d.mag_filter == ImageFilterMode::Nearest => {
+            TextureFilter::Nearest
+        }
+        _ if image.texture_descriptor.mip_level_count > 1 => TextureFilter::Mipmap,
+        _ => TextureFilter::Linear,
     }
 }
 

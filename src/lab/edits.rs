@@ -14,7 +14,10 @@ use crate::{
     },
     material::{LightingSettings, PhongLight, PhongMaterial, ShadingMode, warmup::PipelineWarmup},
     scenes::Scene,
+    texture::TextureFilter,
 };
+
+use super::textures::{TextureLibrary, TextureSource};
 
 /// Which objects a material edit applies to.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -38,6 +41,8 @@ pub enum MaterialField {
     Ks(f32),
     /// `n`.
     Shininess(f32),
+    /// The texture: which image and how it is read, or `None` for off (`C` is the colour).
+    Texture(Option<(TextureSource, TextureFilter)>),
 }
 
 /// A light's property, with its new value.
@@ -137,6 +142,8 @@ impl MaterialField {
             MaterialField::Kd(v) => material.kd = clamp_to(v, &limits::COEFFICIENT),
             MaterialField::Ks(v) => material.ks = clamp_to(v, &limits::COEFFICIENT),
             MaterialField::Shininess(v) => material.shininess = clamp_to(v, &limits::SHININESS),
+            // Resolved to an image by `edit_materials`, which knows the images.
+            MaterialField::Texture(_) => {}
         }
     }
 }
@@ -169,6 +176,31 @@ impl LightField {
     }
 }
 
+/// What a material edit needs besides the materials: the images and the texture library.
+struct Textures<'a> {
+    images: &'a mut Assets<Image>,
+    library: &'a mut TextureLibrary,
+}
+
+impl Textures<'_> {
+    /// Applies `field` to `material`; a texture edit gets its image here. `before` is the
+    /// material as it was before the first edit (its texture is the object's own image).
+    fn apply(
+        &mut self,
+        field: MaterialField,
+        material: &mut PhongMaterial,
+        before: Option<&PhongMaterial>,
+    ) {
+        let MaterialField::Texture(choice) = field else {
+            field.apply(material);
+            return;
+        };
+        let own = before.and_then(|m| m.texture.as_ref());
+        material.texture = choice
+            .and_then(|(source, filter)| self.library.image(source, filter, own, self.images));
+    }
+}
+
 /// The objects the formula lights, without the pipeline warm-up's.
 type LitObjects<'w, 's> =
     Query<'w, 's, (Entity, &'static mut MeshMaterial3d<PhongMaterial>), Without<PipelineWarmup>>;
@@ -183,11 +215,23 @@ fn apply_edits(
     mut settings: ResMut<LightingSettings>,
     startup: Option<Res<StartupSettings>>,
     mut originals: ResMut<Originals>,
+    (mut images, mut library): (ResMut<Assets<Image>>, ResMut<TextureLibrary>),
 ) {
     for edit in edits.read() {
         match *edit {
             Edit::Material(target, field) => {
-                edit_materials(target, field, &mut objects, &mut materials, &mut originals);
+                let mut textures = Textures {
+                    images: &mut images,
+                    library: &mut library,
+                };
+                let edit = (target, field);
+                edit_materials(
+                    edit,
+                    &mut objects,
+                    &mut materials,
+                    &mut originals,
+                    &mut textures,
+                );
             }
             Edit::Light(field) => {
                 for (entity, mut light) in &mut lights {
@@ -234,11 +278,11 @@ fn apply_edits(
 /// A material edit: every material of the targets once, even when several objects share it;
 /// one object that shares its material gets a copy of its own first.
 fn edit_materials(
-    target: EditTarget,
-    field: MaterialField,
+    (target, field): (EditTarget, MaterialField),
     objects: &mut LitObjects,
     materials: &mut Assets<PhongMaterial>,
     originals: &mut Originals,
+    textures: &mut Textures,
 ) {
     let targets: Vec<Entity> = match target {
         EditTarget::All => objects.iter().map(|(e, _)| e).collect(),
@@ -251,12 +295,13 @@ fn edit_materials(
         };
         let id = handle.id();
         remember(originals, materials, entity, &handle.0);
+        let before = originals.assets.get(&id).cloned();
         let shared = objects.iter().filter(|(_, h)| h.id() == id).count() > 1;
         if matches!(target, EditTarget::Object(_)) && shared {
             let Some(mut copy) = materials.get(id).cloned() else {
                 continue;
             };
-            field.apply(&mut copy);
+            textures.apply(field, &mut copy, before.as_ref());
             let new = materials.add(copy);
             if let Ok((_, mut handle)) = objects.get_mut(entity) {
                 handle.0 = new;
@@ -264,7 +309,7 @@ fn edit_materials(
         } else if !edited.contains(&id) {
             edited.push(id);
             if let Some(mut material) = materials.get_mut(id) {
-                field.apply(&mut material);
+                textures.apply(field, &mut material, before.as_ref());
             }
         }
     }
@@ -409,5 +454,71 @@ mod tests {
             assert!(!accepts(option, outside), "--{option}={outside}");
         }
         assert_eq!((material.kd, material.ks), (0.0, 0.0));
+    }
+
+    /// The panel's texture section as edits, on the texture lab's faces: a built-in image with
+    /// a filter, off, each face's own image again with another filter (its own letters, the
+    /// whole mip chain), and the reset back to the very images the scene made.
+    #[test]
+    fn texture_edits_choose_the_image_and_the_filter() {
+        use crate::{
+            lab::textures::TextureSource,
+            scenes::texture_lab::{self, Face},
+            texture::{Texture, TextureFilter, filter_of},
+        };
+        let mut app = HeadlessApp::simulation(|app| {
+            app.add_plugins(PhongLabPlugin)
+                .insert_state(texture_lab::SCENE);
+        });
+        app.step_frames(2);
+        let faces = |app: &mut HeadlessApp| {
+            let world = app.world_mut();
+            let handles: Vec<Handle<PhongMaterial>> = world
+                .query_filtered::<&MeshMaterial3d<PhongMaterial>, With<Face>>()
+                .iter(world)
+                .map(|m| m.0.clone())
+                .collect();
+            let materials = world.resource::<Assets<PhongMaterial>>();
+            handles
+                .iter()
+                .map(|h| materials.get(h).unwrap().texture.clone())
+                .collect::<Vec<_>>()
+        };
+        let start = faces(&mut app);
+        let texture = |app: &HeadlessApp, handle: &Handle<Image>| {
+            let images = app.world().resource::<Assets<Image>>();
+            let image = images.get(handle).unwrap();
+            (Texture::from_image(image).unwrap().0, filter_of(image))
+        };
+        let edit = |app: &mut HeadlessApp, choice| {
+            let field = MaterialField::Texture(choice);
+            app.world_mut()
+                .write_message(Edit::Material(EditTarget::All, field));
+            app.step();
+            faces(app)
+        };
+        let checker = edit(
+            &mut app,
+            Some((TextureSource::Builtin("checker"), TextureFilter::Nearest)),
+        );
+        let expected = crate::texture::builtin("checker").unwrap();
+        for handle in &checker {
+            let (read, filter) = texture(&app, handle.as_ref().unwrap());
+            assert!(
+                read == expected && filter == TextureFilter::Nearest,
+                "the checker, nearest"
+            );
+        }
+        assert!(edit(&mut app, None).iter().all(Option::is_none), "off");
+        let own = edit(&mut app, Some((TextureSource::Own, TextureFilter::Mipmap)));
+        for (now, before) in own.iter().zip(&start) {
+            let (now, before) = (now.as_ref().unwrap(), before.as_ref().unwrap());
+            let (letters, filter) = texture(&app, now);
+            assert_eq!(filter, TextureFilter::Mipmap);
+            assert!(letters == texture(&app, before).0, "the face's own letter");
+        }
+        app.world_mut().write_message(Edit::Reset);
+        app.step();
+        assert_eq!(faces(&mut app), start, "the scene's own images again");
     }
 }

@@ -4,10 +4,12 @@
 
 pub mod edits;
 pub mod inspector;
+pub mod textures;
 
 use bevy::prelude::*;
 
 pub(super) fn plugin(app: &mut App) {
     edits::plugin(app);
     inspector::plugin(app);
+    textures::plugin(app);
 }

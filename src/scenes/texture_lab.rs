@@ -325,7 +325,7 @@ fn spawn_background(world: &mut World, camera: Entity) {
         .add(Rectangle::new(1.0, 1.0));
     let material = PhongMaterial {
         unlit: true,
-        ..PhongMaterial::with_color(Vec3::ONE).with_texture(image)
+        ..PhongMaterial::from(SURFACE).with_texture(image)
     };
     let material = world.resource_mut::<Assets<PhongMaterial>>().add(material);
     world.spawn((
@@ -525,12 +525,14 @@ fn turn(time: Res<Time>, mut state: ResMut<TextureLab>) {
     }
 }
 
-/// Carries the state to the entities: the shape's rotation and faces, the materials, the
-/// camera's distance and the background.
-#[allow(clippy::type_complexity)]
+/// Carries the state to the entities: the shape's rotation and faces, the camera's distance
+/// and the background every time it changes; the faces' materials only when `t`, `l` or `f`
+/// changed what they show, so the control panel's edits of them stay until then.
+#[allow(clippy::type_complexity, clippy::too_many_arguments)]
 fn show_state(
     state: Res<TextureLab>,
     face_images: Option<Res<FaceImages>>,
+    mut shown_looks: Local<Option<(bool, bool, TextureFilter)>>,
     mut root: Query<&mut Transform, With<ShapeRoot>>,
     mut faces: Query<(&Face, &mut Visibility, &MeshMaterial3d<PhongMaterial>)>,
     mut camera: Query<&mut Transform, (With<TextureLabCamera>, Without<ShapeRoot>)>,
@@ -549,22 +551,21 @@ fn show_state(
     for mut transform in &mut root {
         transform.rotation = rotation;
     }
+    let looks = (state.texture, state.lighting, state.filter);
+    // A scene entered again starts from its own looks.
+    let looks_changed = state.is_added() || *shown_looks != Some(looks);
+    *shown_looks = Some(looks);
     for (face, mut shown, handle) in &mut faces {
         shown.set_if_neq(visibility(face.shape == state.shape));
-        let texture = state
-            .texture
-            .then(|| face_images.image(face.image, state.filter));
-        if let Some(material) = materials.get(handle)
-            && (material.texture != texture || material.unlit == state.lighting)
-            && let Some(mut material) = materials.get_mut(handle)
-        {
-            material.texture = texture;
+        if looks_changed && let Some(mut material) = materials.get_mut(handle) {
+            material.texture = state
+                .texture
+                .then(|| face_images.image(face.image, state.filter));
             material.unlit = !state.lighting;
         }
     }
     for mut transform in &mut camera {
-        let wanted = camera_at(state.camera_distance);
-        transform.set_if_neq(wanted);
+        transform.set_if_neq(camera_at(state.camera_distance));
     }
     for mut shown in &mut background {
         shown.set_if_neq(visibility(state.background));

@@ -13,11 +13,13 @@ use crate::{
     lab::{
         edits::{Edit, EditTarget, LightField, MaterialField},
         inspector::Inspection,
+        textures::{TextureLibrary, TextureSource},
     },
     lighting::{Attenuation, LightingOptions, SpecularModel, limits},
     material::{LightingSettings, PhongLight, PhongMaterial, ShadingMode, warmup::PipelineWarmup},
     text::Texts,
     text_id,
+    texture::TextureFilter,
 };
 
 /// Whether the panel is open, and whether edits go to the selected object or to all.
@@ -49,6 +51,7 @@ pub(super) fn control_panel(
     settings: Res<LightingSettings>,
     screenshot: Res<super::screenshot::LastScreenshot>,
     diagnostics: Res<DiagnosticsStore>,
+    (images, library): (Res<Assets<Image>>, Res<TextureLibrary>),
     texts: Res<Texts>,
     mut edits: MessageWriter<Edit>,
 ) -> Result {
@@ -79,6 +82,11 @@ pub(super) fn control_panel(
             ui.heading(texts.get(text_id!("panel.material")));
             target_choice(ui, &mut panel, selected, &objects, texts);
             material_section(ui, material, target, texts, &mut edits);
+            let shows = material
+                .texture
+                .as_ref()
+                .and_then(|image| library.describe(image, &images));
+            texture_section(ui, shows, target, texts, &mut edits);
             ui.separator();
             ui.heading(texts.get(text_id!("panel.light")));
             light_section(ui, light, texts, &mut edits);
@@ -148,6 +156,49 @@ fn material_section(
         if ui.add(bounded(&mut value, range).text(label)).changed() {
             send(field(value));
         }
+    }
+}
+
+/// The texture: on or off, which image (the object's own, or a built-in one) and the filter.
+fn texture_section(
+    ui: &mut egui::Ui,
+    shows: Option<(TextureSource, TextureFilter)>,
+    target: EditTarget,
+    texts: &Texts,
+    edits: &mut MessageWriter<Edit>,
+) {
+    let t = |id| texts.get(id);
+    let mut choice = shows;
+    ui.horizontal(|ui| {
+        let mut on = choice.is_some();
+        if ui.checkbox(&mut on, t(text_id!("panel.texture"))).changed() {
+            choice = on.then_some((TextureSource::Own, TextureFilter::Linear));
+        }
+        if let Some((source, _)) = &mut choice {
+            for option in TextureSource::ALL {
+                let label = match option {
+                    TextureSource::Own => t(text_id!("panel.own_image")),
+                    TextureSource::Builtin("earth") => t(text_id!("panel.earth")),
+                    TextureSource::Builtin(_) => t(text_id!("panel.checker")),
+                };
+                ui.radio_value(source, option, label);
+            }
+        }
+    });
+    if let Some((_, filter)) = &mut choice {
+        ui.horizontal(|ui| {
+            ui.label(t(text_id!("status.filter")));
+            for (option, label) in [
+                (TextureFilter::Nearest, text_id!("value.nearest")),
+                (TextureFilter::Linear, text_id!("value.linear")),
+                (TextureFilter::Mipmap, text_id!("value.mipmap")),
+            ] {
+                ui.radio_value(filter, option, t(label));
+            }
+        });
+    }
+    if choice != shows {
+        edits.write(Edit::Material(target, MaterialField::Texture(choice)));
     }
 }
 
