@@ -9,10 +9,12 @@ rows = [json.loads(line) for line in open(sys.argv[1]) if line.strip()]
 command = sys.argv[2] if len(sys.argv) > 2 else "benches/run.sh"
 
 
-def find(material, bodies, shading="phong", lights=1):
+def find(material, bodies, shading="phong", lights=1, texture=None):
     for row in rows:
-        if (row["material"], row["bodies"], row["lights"]) == (material, bodies, lights) and (
-            material == "standard" or row["shading"] == shading
+        if (
+            (row["material"], row["bodies"], row["lights"]) == (material, bodies, lights)
+            and (material == "standard" or row["shading"] == shading)
+            and row.get("texture") == texture
         ):
             return row
     return None
@@ -55,6 +57,56 @@ for bodies in (1, 100, 2500, 10000):
             f'{s["median_frame_ms"]:.1f} ({s["p95_frame_ms"]:.1f}) | '
             f'{p["median_frame_ms"] / s["median_frame_ms"]:.2f} |'
         )
+lines += [
+    "",
+    "## PhongMaterial against the floor, one light",
+    "",
+    "The floor is `--material unlit`: the same mesh path (one mesh, the same grid and camera) with",
+    "a material that does no work, the position only and one constant colour. No material can go",
+    "below it here; Phong ÷ floor is what the formula costs on top of drawing the spheres at all.",
+    "",
+    "| bodies | PhongMaterial | floor | Phong ÷ floor | StandardMaterial ÷ floor |",
+    "| --- | --- | --- | --- | --- |",
+]
+for bodies in (1, 100, 2500, 10000):
+    p, f, s = find("phong", bodies), find("unlit", bodies), find("standard", bodies)
+    if p and f and s:
+        lines.append(
+            f'| {bodies:,} | {p["median_frame_ms"]:.1f} | {f["median_frame_ms"]:.1f} | '
+            f'{p["median_frame_ms"] / f["median_frame_ms"]:.2f} | '
+            f'{s["median_frame_ms"] / f["median_frame_ms"]:.2f} |'
+        )
+p, f, s = find("phong", 10000), find("unlit", 10000), find("standard", 10000)
+if p and f and s:
+    lines += [
+        "",
+        f'At N = 10,000 the floor itself takes {f["median_frame_ms"] / s["median_frame_ms"]:.2f} × '
+        "StandardMaterial's time: most of a frame there is Bevy's mesh path on lavapipe (the "
+        "per-object work every material shares), not the material, so Phong ÷ Standard cannot "
+        f'go below that bound; Phong is {p["median_frame_ms"] / f["median_frame_ms"]:.2f} × the floor.',
+    ]
+lines += [
+    "",
+    "## Textured PhongMaterial, 100 bodies (the 256 × 256 checker)",
+    "",
+    "| texture | PhongMaterial | ÷ untextured | ÷ nearest |",
+    "| --- | --- | --- | --- |",
+]
+phong_100 = find("phong", 100)
+nearest = find("phong", 100, texture="checker (nearest)")
+for label, texture in (
+    ("none", None),
+    ("nearest", "checker (nearest)"),
+    ("linear", "checker (linear)"),
+    ("mipmap", "checker (mipmap)"),
+):
+    r = find("phong", 100, texture=texture)
+    if r and phong_100 and nearest:
+        lines.append(
+            f'| {label} | {r["median_frame_ms"]:.1f} ({r["p95_frame_ms"]:.1f}) | '
+            f'{r["median_frame_ms"] / phong_100["median_frame_ms"]:.2f} | '
+            f'{r["median_frame_ms"] / nearest["median_frame_ms"]:.2f} |'
+        )
 lines += ["", "## Shading modes, 100 bodies", "", "| shading | PhongMaterial | ratio to Phong shading |", "| --- | --- | --- |"]
 phong100 = find("phong", 100)
 for shading in ("flat", "gouraud", "phong"):
@@ -90,7 +142,11 @@ except ImportError:
     print("matplotlib is missing: BENCHMARKS.md written, docs/bench.png not", file=sys.stderr)
     sys.exit(0)
 fig, ax = plt.subplots(figsize=(6, 4), dpi=100)
-for material, label in (("phong", "PhongMaterial"), ("standard", "StandardMaterial + PointLight")):
+for material, label in (
+    ("phong", "PhongMaterial"),
+    ("standard", "StandardMaterial + PointLight"),
+    ("unlit", "floor (a material that does no work)"),
+):
     points = [(b, find(material, b)) for b in (1, 100, 2500, 10000)]
     points = [(b, r["median_frame_ms"]) for b, r in points if r]
     ax.plot([b for b, _ in points], [t for _, t in points], marker="o", label=label)

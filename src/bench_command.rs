@@ -9,12 +9,23 @@ use std::time::{Duration, Instant};
 use bevy::prelude::*;
 use serde_json::json;
 
+use bevy::{
+    mesh::MeshVertexBufferLayoutRef,
+    pbr::{MaterialPipeline, MaterialPipelineKey},
+    render::render_resource::{
+        AsBindGroup, RenderPipelineDescriptor, SpecializedMeshPipelineError,
+    },
+    shader::ShaderRef,
+};
+
 use crate::{
     PhongLabPlugin,
     cli::{BenchArgs, BenchMaterial},
     headless::HeadlessApp,
+    material::embed_shader,
     material::{LightingSettings, PhongLight, PhongMaterial},
     scenes::{Scene, SceneAppExt, formula_camera},
+    texture::{self, TextureFilter},
 };
 
 /// The stress scene's state; it is registered only in the bench's app.
@@ -32,6 +43,47 @@ struct StressScene {
     bodies: u32,
     lights: u32,
     material: BenchMaterial,
+    /// A texture on PhongMaterial's spheres, read with a filter.
+    texture: Option<(String, TextureFilter)>,
+}
+
+/// The bench's floor: the mesh path every material takes, and nothing else (see
+/// `shaders/unlit.wgsl`).
+#[derive(Asset, TypePath, AsBindGroup, Clone, Debug, Default)]
+struct UnlitMaterial {}
+
+const UNLIT_SHADER_PATH: &str = "embedded://phong_lab/shaders/unlit.wgsl";
+
+impl Material for UnlitMaterial {
+    fn vertex_shader() -> ShaderRef {
+        UNLIT_SHADER_PATH.into()
+    }
+
+    fn fragment_shader() -> ShaderRef {
+        UNLIT_SHADER_PATH.into()
+    }
+
+    fn enable_prepass() -> bool {
+        false
+    }
+
+    fn enable_shadows() -> bool {
+        false
+    }
+
+    fn specialize(
+        _pipeline: &MaterialPipeline,
+        descriptor: &mut RenderPipelineDescriptor,
+        layout: &MeshVertexBufferLayoutRef,
+        _key: MaterialPipelineKey<Self>,
+    ) -> Result<(), SpecializedMeshPipelineError> {
+        descriptor.vertex.buffers = vec![
+            layout
+                .0
+                .get_layout(&[Mesh::ATTRIBUTE_POSITION.at_shader_location(0)])?,
+        ];
+        Ok(())
+    }
 }
 
 /// The grid: `columns × rows` places, centred on the origin in the plane z = 0.
@@ -52,11 +104,14 @@ fn grid(bodies: u32) -> (Vec<Vec3>, f32) {
     (places, extent)
 }
 
+#[allow(clippy::too_many_arguments)]
 fn spawn_stress(
     stress: Res<StressScene>,
     mut meshes: ResMut<Assets<Mesh>>,
     mut phong: ResMut<Assets<PhongMaterial>>,
     mut standard: ResMut<Assets<StandardMaterial>>,
+    mut unlit: ResMut<Assets<UnlitMaterial>>,
+    mut images: ResMut<Assets<Image>>,
     mut commands: Commands,
 ) {
     let scope = DespawnOnExit(SCENE);
@@ -72,7 +127,15 @@ fn spawn_stress(
     let color = Vec3::new(1.0, 0.5, 0.3);
     match stress.material {
         BenchMaterial::Phong => {
-            let material = phong.add(PhongMaterial::with_color(color));
+            let mut material = PhongMaterial::with_color(color);
+            if let Some((name, filter)) = &stress.texture {
+                let texture = texture::builtin(name).expect("the bench's textures are built in");
+                material = material.with_texture(images.add(texture.to_image(*filter)));
+            }
+            spawn_grid(&mut commands, mesh, phong.add(material), places);
+        }
+        BenchMaterial::Unlit => {
+            let material = unlit.add(UnlitMaterial::default());
             spawn_grid(&mut commands, mesh, material, places);
         }
         BenchMaterial::Standard => {
@@ -95,7 +158,8 @@ fn spawn_stress(
         let place = Vec3::new(radius * angle.cos(), radius * angle.sin(), 4.0);
         let transform = Transform::from_translation(place);
         match stress.material {
-            BenchMaterial::Phong => {
+            // The floor has no lights to read; a Phong light costs it nothing.
+            BenchMaterial::Phong | BenchMaterial::Unlit => {
                 let light = PhongLight::default().with_intensity(distance / stress.lights as f32);
                 commands.spawn((light, transform, scope.clone()));
             }
@@ -137,14 +201,17 @@ pub fn run(args: &BenchArgs, extend: &dyn Fn(&mut App)) -> Result<serde_json::Va
         bodies: args.bodies,
         lights: args.lights,
         material: args.material,
+        texture: args.texture.clone().map(|name| (name, args.filter.into())),
     };
+    let stress_texture = stress.texture.clone();
     let settings = LightingSettings {
         shading: args.shading.into(),
         ..default()
     };
     let start = Instant::now();
     let mut harness = HeadlessApp::new(args.width, args.height, |app| {
-        app.add_plugins(PhongLabPlugin);
+        app.add_plugins((PhongLabPlugin, MaterialPlugin::<UnlitMaterial>::default()));
+        embed_shader(app, "unlit.wgsl", include_bytes!("../shaders/unlit.wgsl"));
         extend(app);
         app.insert_resource(settings)
             .insert_resource(stress)
@@ -178,7 +245,9 @@ pub fn run(args: &BenchArgs, extend: &dyn Fn(&mut App)) -> Result<serde_json::Va
         "material": match args.material {
             BenchMaterial::Phong => "phong",
             BenchMaterial::Standard => "standard",
+            BenchMaterial::Unlit => "unlit",
         },
+        "texture": stress_texture.as_ref().map(|(name, filter)| format!("{name} ({})", filter.name())),
         "shading": settings.shading.name(),
         "bodies": args.bodies,
         "lights": args.lights,

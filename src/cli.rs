@@ -308,6 +308,9 @@ pub enum BenchMaterial {
     Phong,
     /// Bevy's PBR (StandardMaterial, PointLight without shadows).
     Standard,
+    /// The floor: the same mesh path with a material that does no work (the position only,
+    /// one constant colour).
+    Unlit,
 }
 
 #[derive(Args, Debug, Clone, PartialEq)]
@@ -330,6 +333,12 @@ pub struct BenchArgs {
     /// The image's height in pixels, 1..=8192.
     #[arg(long, value_name = "H", default_value_t = 512, value_parser = parse_size)]
     pub height: u32,
+    /// A texture on PhongMaterial's spheres: `checker` or `earth` (the others ignore it).
+    #[arg(long, value_name = "checker|earth", value_parser = ["checker", "earth"])]
+    pub texture: Option<String>,
+    /// How the texture is read.
+    #[arg(long, value_enum, default_value_t = FilterArg::Linear)]
+    pub filter: FilterArg,
     /// How many frames to time (after the warm-up), 1..=10000.
     #[arg(long, value_name = "F", default_value_t = 60, value_parser = clap::value_parser!(u32).range(1..=10_000))]
     pub frames: u32,

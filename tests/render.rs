@@ -1027,16 +1027,24 @@ fn snow_floor_and_flakes_match_the_formula_and_the_marker_shows_the_light_colour
     );
 }
 
-/// `phong-lab bench` on a tiny case, for both materials: one line of JSON with every field.
+/// `phong-lab bench` on a tiny case, for each material and a textured one: one line of JSON
+/// with every field.
 /// (No timing is asserted: that is what `benches/run.sh` measures.)
 #[test]
 fn the_bench_command_prints_one_json_line_with_every_field() {
-    for material in ["phong", "standard"] {
+    for (material, texture) in [
+        ("phong", None),
+        ("standard", None),
+        ("unlit", None),
+        ("phong", Some("checker")),
+    ] {
+        let texture_args = texture.map(|t| vec!["--texture", t, "--filter", "mipmap"]);
         let output = Command::new(env!("CARGO_BIN_EXE_phong-lab"))
             .args([
                 "bench", "--bodies", "4", "--frames", "3", "--width", "64", "--height", "64",
             ])
             .args(["--material", material])
+            .args(texture_args.unwrap_or_default())
             .output()
             .expect("the phong-lab binary runs");
         assert!(
@@ -1060,7 +1068,9 @@ fn the_bench_command_prints_one_json_line_with_every_field() {
             assert!(ms > 0.0, "{field}: {ms}");
         }
         assert!(line["p95_frame_ms"].as_f64() >= line["median_frame_ms"].as_f64());
-        assert_eq!(line.as_object().unwrap().len(), 11, "{line}");
+        let expected_texture = texture.map(|t| format!("{t} (mipmap)"));
+        assert_eq!(line["texture"], serde_json::json!(expected_texture));
+        assert_eq!(line.as_object().unwrap().len(), 12, "{line}");
     }
 }
 

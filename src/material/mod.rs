@@ -93,7 +93,7 @@ pub(crate) fn plugin(app: &mut App) {
 /// Registers `shaders/NAME` under `embedded://phong_lab/shaders/NAME`. Bevy's embedded watcher
 /// watches it at `shaders/NAME` below the project root (`CARGO_MANIFEST_DIR`, which
 /// `cargo run` sets), so saving the file reloads it while the app runs from the source tree.
-fn embed_shader(app: &mut App, name: &str, source: &'static [u8]) {
+pub(crate) fn embed_shader(app: &mut App, name: &str, source: &'static [u8]) {
     let watched_path = Path::new("shaders").join(name);
     let asset_path = Path::new("phong_lab/shaders").join(name);
     app.world_mut()
