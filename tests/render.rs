@@ -108,7 +108,17 @@ fn assert_probe_matches_with(
     args.extend(extra.iter().map(|a| a.to_string()));
     let rendered = render(name, &args, SIZE, SIZE);
     let reference = common::probe_reference_with(options, &settings, SIZE, SIZE);
-    let result = compare(&reference, &rendered, 0.3, 2);
+    assert_meets_the_parity_bar(name, &reference, &rendered);
+}
+
+/// The parity bar: on the sphere's pixels with N·V > 0.3 (more than 1,000 of them), 99.5 %
+/// within 2/255 of the reference in every channel and none beyond 16/255.
+fn assert_meets_the_parity_bar(
+    name: &str,
+    reference: &common::Reference,
+    rendered: &image::RgbImage,
+) {
+    let result = compare(reference, rendered, 0.3, 2);
     assert!(
         result.compared > 1000,
         "{name}: too few sphere pixels: {result:?}"
@@ -709,34 +719,10 @@ fn coarse_sphere() -> CoarseSphere {
     }
 }
 
-/// The nearest triangle a ray meets, with its barycentric coordinates (Möller–Trumbore).
+/// The nearest triangle a ray meets, with its barycentric coordinates.
 fn hit_triangle(sphere: &CoarseSphere, origin: Vec3, direction: Vec3) -> Option<(usize, Vec3)> {
-    let mut best: Option<(f32, usize, Vec3)> = None;
-    for (index, [a, b, c]) in sphere.triangles.iter().enumerate() {
-        let (p0, p1, p2) = (
-            sphere.positions[*a],
-            sphere.positions[*b],
-            sphere.positions[*c],
-        );
-        let (e1, e2) = (p1 - p0, p2 - p0);
-        let p = direction.cross(e2);
-        let det = e1.dot(p);
-        if det.abs() < 1e-9 {
-            continue;
-        }
-        let s = origin - p0;
-        let u = s.dot(p) / det;
-        let q = s.cross(e1);
-        let v = direction.dot(q) / det;
-        let t = e2.dot(q) / det;
-        if u < 0.0 || v < 0.0 || u + v > 1.0 || t <= 0.0 {
-            continue;
-        }
-        if best.is_none_or(|(best_t, _, _)| t < best_t) {
-            best = Some((t, index, Vec3::new(1.0 - u - v, u, v)));
-        }
-    }
-    best.map(|(_, index, barycentric)| (index, barycentric))
+    common::nearest_triangle(&sphere.positions, &sphere.triangles, origin, direction)
+        .map(|(_, index, barycentric)| (index, barycentric))
 }
 
 fn coarse_settings() -> ProbeSettings {
@@ -1504,16 +1490,7 @@ fn assert_textured_probe_matches(
     args.push(format!("--filter={}", filter.name()));
     let rendered = render(name, &args, size, size);
     let reference = common::textured_probe_reference(&settings, texture, filter, size, size);
-    let result = compare(&reference, &rendered, 0.3, 2);
-    assert!(result.compared > 1000, "{name}: {result:?}");
-    assert!(
-        result.fraction_within() >= 0.995 && result.max_difference <= 16,
-        "{name}: {:.4} within 2/255, max difference {} at {:?} (image {})",
-        result.fraction_within(),
-        result.max_difference,
-        result.worst_pixel,
-        out_path(name).display()
-    );
+    assert_meets_the_parity_bar(name, &reference, &rendered);
 }
 
 #[test]

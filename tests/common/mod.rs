@@ -224,33 +224,44 @@ impl TexturedSphere {
     pub fn hit(&self, origin: Vec3, direction: Vec3) -> Option<(Vec3, Vec3, bevy::math::Vec2)> {
         // Only rays that come near the sphere can meet its triangles.
         hit_unit_sphere(origin, direction)?;
-        let mut best: Option<(f32, usize, Vec3)> = None;
-        for (index, [a, b, c]) in self.triangles.iter().enumerate() {
-            let p0 = self.positions[*a];
-            let (e1, e2) = (self.positions[*b] - p0, self.positions[*c] - p0);
-            let p = direction.cross(e2);
-            let det = e1.dot(p);
-            if det.abs() < 1e-12 {
-                continue;
-            }
-            let s = origin - p0;
-            let u = s.dot(p) / det;
-            let q = s.cross(e1);
-            let v = direction.dot(q) / det;
-            let t = e2.dot(q) / det;
-            if u < 0.0 || v < 0.0 || u + v > 1.0 || t <= 0.0 {
-                continue;
-            }
-            if best.is_none_or(|(best_t, _, _)| t < best_t) {
-                best = Some((t, index, Vec3::new(1.0 - u - v, u, v)));
-            }
-        }
-        let (t, index, w) = best?;
+        let (t, index, w) = nearest_triangle(&self.positions, &self.triangles, origin, direction)?;
         let [a, b, c] = self.triangles[index];
         let normal = self.normals[a] * w.x + self.normals[b] * w.y + self.normals[c] * w.z;
         let uv = self.uvs[a] * w.x + self.uvs[b] * w.y + self.uvs[c] * w.z;
         Some((origin + t * direction, normal, uv))
     }
+}
+
+/// The nearest triangle a ray meets (Möller–Trumbore): its distance along the ray, its index
+/// and the barycentric coordinates of the hit.
+pub fn nearest_triangle(
+    positions: &[Vec3],
+    triangles: &[[usize; 3]],
+    origin: Vec3,
+    direction: Vec3,
+) -> Option<(f32, usize, Vec3)> {
+    let mut best: Option<(f32, usize, Vec3)> = None;
+    for (index, [a, b, c]) in triangles.iter().enumerate() {
+        let p0 = positions[*a];
+        let (e1, e2) = (positions[*b] - p0, positions[*c] - p0);
+        let p = direction.cross(e2);
+        let det = e1.dot(p);
+        if det.abs() < 1e-9 {
+            continue;
+        }
+        let s = origin - p0;
+        let u = s.dot(p) / det;
+        let q = s.cross(e1);
+        let v = direction.dot(q) / det;
+        let t = e2.dot(q) / det;
+        if u < 0.0 || v < 0.0 || u + v > 1.0 || t <= 0.0 {
+            continue;
+        }
+        if best.is_none_or(|(best_t, _, _)| t < best_t) {
+            best = Some((t, index, Vec3::new(1.0 - u - v, u, v)));
+        }
+    }
+    best
 }
 
 /// The textured probe's reference: each pixel's ray meets the mesh, the texture is read at
