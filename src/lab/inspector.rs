@@ -6,7 +6,7 @@
 
 use bevy::{
     mesh::{Indices, VertexAttributeValues},
-    picking::mesh_picking::ray_cast::{MeshRayCast, MeshRayCastSettings},
+    picking::mesh_picking::ray_cast::{MeshRayCast, MeshRayCastSettings, RayMeshHit},
     prelude::*,
 };
 
@@ -229,6 +229,53 @@ fn uv_on_plane(ray: Ray3d, corners: [Vec3; 3], uvs: [Vec2; 3]) -> Option<Vec2> {
     Some(uvs[0] * (1.0 - v - w) + uvs[1] * v + uvs[2] * w)
 }
 
+/// The rays through the pixel's 2 × 2 quad, whose differences the GPU takes for a texture's
+/// level of detail: its top-left pixel, the one right of it and the one below.
+fn quad_rays(camera: &Camera, eye: &GlobalTransform, pixel: UVec2) -> [Option<Ray3d>; 3] {
+    let quad = pixel & !UVec2::ONE;
+    let scale = camera.target_scaling_factor().unwrap_or(1.0);
+    [UVec2::ZERO, UVec2::X, UVec2::Y].map(|step| {
+        let cursor = ((quad + step).as_vec2() + 0.5) / scale;
+        camera.viewport_to_world(eye, cursor).ok()
+    })
+}
+
+/// The material's coefficients at a hit, its colour the formula's `C` there (the texel times
+/// the material colour when textured), and what the texture gave.
+fn surface_at_hit(
+    material: &PhongMaterial,
+    images: &Assets<Image>,
+    hit: &RayMeshHit,
+    triangle: Option<(usize, &Mesh)>,
+    quad: [Option<Ray3d>; 3],
+) -> (SurfaceCoefficients, Option<TexturePoint>) {
+    let corners = hit.triangle.unwrap_or([hit.point; 3]);
+    let texture = material
+        .texture
+        .as_ref()
+        .and_then(|image| images.get(image))
+        .zip(hit.uv)
+        .and_then(|(image, uv)| {
+            let uvs = triangle.and_then(|(t, mesh)| vertex_uvs(mesh, t));
+            texture_point(image, material.color.truncate(), uv, (corners, uvs), quad)
+        });
+    let mut surface = material.coefficients();
+    if let Some(texture) = &texture {
+        surface.color = texture.read.value.truncate() * texture.material_color;
+    }
+    (surface, texture)
+}
+
+/// The normal at a hit and the normal matrix of the object's transform. Bevy's ray cast turns
+/// the interpolated normal with the model matrix itself, which is wrong under non-uniform
+/// scale (the crane's arms): this undoes it and uses the inverse transpose, as the shader does.
+fn hit_normal(transform: &GlobalTransform, ray_cast_normal: Vec3) -> (Vec3, Mat3) {
+    let model = Mat3::from(transform.affine().matrix3);
+    let normal_matrix = model.inverse().transpose();
+    let normal = (normal_matrix * (model.inverse() * ray_cast_normal)).normalize_or_zero();
+    (normal, normal_matrix)
+}
+
 /// What the material's texture gives at the hit: the UV, the level of detail and the read.
 /// The level of detail is the GPU's: from the UVs where the rays through the pixel's quad
 /// (`quad`: its top-left pixel, the one right of it, the one below) meet the triangle's plane,
@@ -327,35 +374,11 @@ fn inspect(
     let (Some(material), mesh) = (materials.get(material), meshes.get(mesh)) else {
         return;
     };
-    // Bevy's ray cast turns the interpolated normal with the model matrix itself, which is
-    // wrong under non-uniform scale (the crane's arms): undo it and use the inverse transpose,
-    // as the shader does.
-    let model = Mat3::from(transform.affine().matrix3);
-    let normal_matrix = model.inverse().transpose();
-    let normal = (normal_matrix * (model.inverse() * hit.normal)).normalize_or_zero();
+    let (normal, normal_matrix) = hit_normal(transform, hit.normal);
     let corners = hit.triangle.unwrap_or([hit.point; 3]);
     let triangle = hit.triangle_index.zip(mesh);
-    // The rays through the pixel's 2 × 2 quad, whose differences the GPU takes for the
-    // texture's level of detail: its top-left pixel, the one right of it and the one below.
-    let quad = request.pixel & !UVec2::ONE;
-    let beside = [UVec2::ZERO, UVec2::X, UVec2::Y].map(|step| {
-        let scale = camera.target_scaling_factor().unwrap_or(1.0);
-        let cursor = ((quad + step).as_vec2() + 0.5) / scale;
-        camera.viewport_to_world(eye, cursor).ok()
-    });
-    let texture = material
-        .texture
-        .as_ref()
-        .and_then(|image| images.get(image))
-        .zip(hit.uv)
-        .and_then(|(image, uv)| {
-            let uvs = triangle.and_then(|(t, mesh)| vertex_uvs(mesh, t));
-            texture_point(image, material.color.truncate(), uv, (corners, uvs), beside)
-        });
-    let mut surface = material.coefficients();
-    if let Some(texture) = &texture {
-        surface.color = texture.read.value.truncate() * texture.material_color;
-    }
+    let quad = quad_rays(camera, eye, request.pixel);
+    let (surface, texture) = surface_at_hit(material, &images, &hit, triangle, quad);
     let samples: Vec<LightSample> = lights
         .iter()
         .map(|(light, transform)| light.sample(transform.translation()))

@@ -207,33 +207,18 @@ fn spawn_solar_system(
     mut images: ResMut<Assets<Image>>,
     mut commands: Commands,
 ) {
-    let mut map = |png: &[u8]| {
+    let maps = [SUN_PNG, EARTH_PNG, PLANET_2_PNG, PLANET_3_PNG, MOON_PNG].map(|png| {
         let texture = Texture::from_png(png).expect("the built-in maps are PNGs");
         images.add(texture.to_image(TextureFilter::Mipmap))
-    };
-    let maps = [SUN_PNG, EARTH_PNG, PLANET_2_PNG, PLANET_3_PNG, MOON_PNG].map(&mut map);
-    let look = |plain: Vec3, map: &Handle<Image>| BodyLook {
-        plain,
-        map: map.clone(),
-    };
+    });
     commands.insert_resource(SolarState::default());
     let scope = DespawnOnExit(SCENE);
-    let mut material = |color: Vec3, shininess: f32| {
-        materials.add(PhongMaterial::from(SurfaceCoefficients {
-            color,
-            shininess,
-            ks: 0.6,
-            ..default()
-        }))
-    };
-
     let camera = Transform::from_translation(CAMERA_START).looking_at(Vec3::ZERO, Vec3::Y);
     commands.spawn((
         SolarCamera,
         scene_camera("solar camera", camera),
         scope.clone(),
     ));
-
     let root = commands
         .spawn((
             Name::new("solar system"),
@@ -248,9 +233,9 @@ fn spawn_solar_system(
         .spawn((
             Name::new("sun"),
             ReportedBody,
-            look(sun_color, &maps[0]),
+            BodyLook::new(sun_color, &maps[0]),
             Mesh3d(meshes.add(globe(SUN_RADIUS))),
-            MeshMaterial3d(material(sun_color, 32.0)),
+            MeshMaterial3d(body_material(&mut materials, sun_color, 32.0)),
             ChildOf(root),
         ))
         .id();
@@ -263,38 +248,79 @@ fn spawn_solar_system(
             ChildOf(root),
         ))
         .id();
-
-    let planet_mesh = meshes.add(globe(PLANET_RADIUS));
-    let moon_mesh = meshes.add(globe(MOON_RADIUS));
-    let moon_color = Vec3::new(0.8, 0.8, 0.85);
-    let moon_material = material(moon_color, 16.0);
-    for (index, (planet_name, moon_name, tilt, color)) in PLANETS.into_iter().enumerate() {
-        // A third of a turn apart, so no two planets meet where the planes cross.
-        let phase = index as f32 * TAU / 3.0;
-        let planet = spawn_planet(
-            &mut commands,
-            orbits,
-            (planet_name, tilt, phase),
-            (planet_mesh.clone(), material(color, 64.0)),
-        );
-        commands
-            .entity(planet)
-            .insert(look(color, &maps[1 + index]));
-        let moon = spawn_moon(
-            &mut commands,
-            planet,
-            moon_name,
-            (moon_mesh.clone(), moon_material.clone()),
-        );
-        commands.entity(moon).insert(look(moon_color, &maps[4]));
-    }
-
+    spawn_planets(&mut commands, orbits, &mut meshes, &mut materials, &maps);
     let light = LightStart {
         light: PhongLight::default().with_intensity(LIGHT_INTENSITY),
         rig: LightRig::about_y(RevolutionCentre::Entity(sun)),
         position: LIGHT_START,
     };
     commands.spawn((light.spawn(), scope));
+}
+
+/// A body's material: its colour and shininess, the scene's specular coefficient.
+fn body_material(
+    materials: &mut Assets<PhongMaterial>,
+    color: Vec3,
+    shininess: f32,
+) -> Handle<PhongMaterial> {
+    materials.add(PhongMaterial::from(SurfaceCoefficients {
+        color,
+        shininess,
+        ks: 0.6,
+        ..default()
+    }))
+}
+
+impl BodyLook {
+    fn new(plain: Vec3, map: &Handle<Image>) -> Self {
+        Self {
+            plain,
+            map: map.clone(),
+        }
+    }
+}
+
+/// The three planets on their orbits in the group `orbits`, each with its moon; `maps` are the
+/// sun's, the planets' and the moons' maps, in that order.
+fn spawn_planets(
+    commands: &mut Commands,
+    orbits: Entity,
+    meshes: &mut Assets<Mesh>,
+    materials: &mut Assets<PhongMaterial>,
+    maps: &[Handle<Image>; 5],
+) {
+    let planet_mesh = meshes.add(globe(PLANET_RADIUS));
+    let moon_mesh = meshes.add(globe(MOON_RADIUS));
+    let moon_color = Vec3::new(0.8, 0.8, 0.85);
+    let moon_material = body_material(materials, moon_color, 16.0);
+    for (index, (planet_name, moon_name, tilt, color)) in PLANETS.into_iter().enumerate() {
+        // A third of a turn apart, so no two planets meet where the planes cross.
+        let phase = index as f32 * TAU / 3.0;
+        let planet_orbit = Orbit {
+            plane: Quat::from_rotation_z(tilt),
+            radius: PLANET_ORBIT_RADIUS,
+            deg_per_s: PLANET_DEG_PER_S,
+            phase,
+        };
+        let material = body_material(materials, color, 64.0);
+        let planet_body = (planet_name, planet_mesh.clone(), material);
+        let planet = spawn_orbiting(commands, orbits, planet_orbit, planet_body);
+        commands
+            .entity(planet)
+            .insert(BodyLook::new(color, &maps[1 + index]));
+        // A moon's orbit lies in its planet's own plane.
+        let moon_orbit = Orbit {
+            plane: Quat::IDENTITY,
+            radius: MOON_ORBIT_RADIUS,
+            deg_per_s: MOON_DEG_PER_S,
+            phase: 0.0,
+        };
+        let moon_body = (moon_name, moon_mesh.clone(), moon_material.clone());
+        let moon = spawn_orbiting(commands, planet, moon_orbit, moon_body);
+        commands
+            .entity(moon)
+            .insert(BodyLook::new(moon_color, &maps[4]));
+    }
 }
 
 /// The planets: name, its moon's name, the tilt of its orbit's plane about z, its colour.
@@ -304,31 +330,40 @@ const PLANETS: [(&str, &str, f32, Vec3); 3] = [
     ("planet-3", "moon-3", -FRAC_PI_4, Vec3::new(0.95, 0.3, 0.3)),
 ];
 
-/// A planet on its orbit's plane (tilted about z), carried round by a pivot that starts at
-/// `phase`; returns the planet.
-fn spawn_planet(
+/// A body's circular orbit: the plane's rotation, the radius, the speed while animating and
+/// where on the circle it starts.
+struct Orbit {
+    plane: Quat,
+    radius: f32,
+    deg_per_s: f32,
+    phase: f32,
+}
+
+/// A body on its orbit about `parent`: the orbit's plane, the pivot that turns in it, and the
+/// body on the pivot's x axis; returns the body.
+fn spawn_orbiting(
     commands: &mut Commands,
-    orbits: Entity,
-    (name, tilt, phase): (&'static str, f32, f32),
-    (mesh, material): (Handle<Mesh>, Handle<PhongMaterial>),
+    parent: Entity,
+    orbit: Orbit,
+    (name, mesh, material): (&'static str, Handle<Mesh>, Handle<PhongMaterial>),
 ) -> Entity {
     let plane = commands
         .spawn((
             Name::new(format!("{name} orbit")),
             OrbitPlane {
-                radius: PLANET_ORBIT_RADIUS,
+                radius: orbit.radius,
             },
-            Transform::from_rotation(Quat::from_rotation_z(tilt)),
+            Transform::from_rotation(orbit.plane),
             Visibility::default(),
-            ChildOf(orbits),
+            ChildOf(parent),
         ))
         .id();
     let pivot = commands
         .spawn((
             Revolution {
-                deg_per_s: PLANET_DEG_PER_S,
+                deg_per_s: orbit.deg_per_s,
             },
-            Transform::from_rotation(Quat::from_rotation_y(phase)),
+            Transform::from_rotation(Quat::from_rotation_y(orbit.phase)),
             Visibility::default(),
             ChildOf(plane),
         ))
@@ -339,46 +374,7 @@ fn spawn_planet(
             ReportedBody,
             Mesh3d(mesh),
             MeshMaterial3d(material),
-            Transform::from_xyz(PLANET_ORBIT_RADIUS, 0.0, 0.0),
-            ChildOf(pivot),
-        ))
-        .id()
-}
-
-/// A moon on its orbit about `planet`, in the planet's own plane; returns the moon.
-fn spawn_moon(
-    commands: &mut Commands,
-    planet: Entity,
-    name: &'static str,
-    (mesh, material): (Handle<Mesh>, Handle<PhongMaterial>),
-) -> Entity {
-    let plane = commands
-        .spawn((
-            OrbitPlane {
-                radius: MOON_ORBIT_RADIUS,
-            },
-            Transform::IDENTITY,
-            Visibility::default(),
-            ChildOf(planet),
-        ))
-        .id();
-    let pivot = commands
-        .spawn((
-            Revolution {
-                deg_per_s: MOON_DEG_PER_S,
-            },
-            Transform::IDENTITY,
-            Visibility::default(),
-            ChildOf(plane),
-        ))
-        .id();
-    commands
-        .spawn((
-            Name::new(name),
-            ReportedBody,
-            Mesh3d(mesh),
-            MeshMaterial3d(material),
-            Transform::from_xyz(MOON_ORBIT_RADIUS, 0.0, 0.0),
+            Transform::from_xyz(orbit.radius, 0.0, 0.0),
             ChildOf(pivot),
         ))
         .id()
