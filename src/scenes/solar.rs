@@ -121,7 +121,7 @@ pub const SOLAR_KEYS: &[Binding<SolarAction>] = &[
 
 /// Each body's map (512 × 256 equirectangular, north at the top, from
 /// `assets/textures/make_textures.py`; the earth's is Natural Earth's, see
-/// [`EARTH_PNG`](crate::texture::EARTH_PNG)).
+/// [`EARTH_PNG`]).
 pub const SUN_PNG: &[u8] = include_bytes!("../../assets/textures/sun.png");
 /// The second planet's map.
 pub const PLANET_2_PNG: &[u8] = include_bytes!("../../assets/textures/planet-2.png");
