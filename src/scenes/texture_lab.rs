@@ -291,7 +291,9 @@ fn spawn_texture_lab(
         (Shape::Pyramid, pyramid_faces()),
     ] {
         for (image, mesh) in faces {
-            let texture = face_images[image][1].clone();
+            // The start's filter (linear), in `TextureFilter::ALL`'s order.
+            let filter = TextureFilter::ALL.iter().position(|f| *f == state.filter);
+            let texture = face_images[image][filter.unwrap_or(1)].clone();
             let material = PhongMaterial::from(SURFACE).with_texture(texture);
             let name = match shape {
                 Shape::Cube => "cube face",
