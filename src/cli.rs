@@ -334,7 +334,7 @@ pub struct BenchArgs {
     #[arg(long, value_name = "H", default_value_t = 512, value_parser = parse_size)]
     pub height: u32,
     /// A texture on PhongMaterial's spheres: `checker` or `earth` (the others ignore it).
-    #[arg(long, value_name = "checker|earth", value_parser = ["checker", "earth"])]
+    #[arg(long, value_name = "checker|earth", value_parser = clap::builder::PossibleValuesParser::new(texture::BUILTIN))]
     pub texture: Option<String>,
     /// How the texture is read.
     #[arg(long, value_enum, default_value_t = FilterArg::Linear)]

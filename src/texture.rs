@@ -310,8 +310,11 @@ pub fn filter_of(image: &Image) -> TextureFilter {
 /// equirectangular, north up (see `assets/textures/NOTICE.md`).
 pub const EARTH_PNG: &[u8] = include_bytes!("../assets/textures/earth.png");
 
-/// The built-in images by name: `checker` (8 × 8 squares of 32 texels, light grey and blue)
-/// and `earth` ([`EARTH_PNG`]).
+/// The names of the built-in images, which [`builtin`] makes.
+pub const BUILTIN: [&str; 2] = ["checker", "earth"];
+
+/// The built-in images by name ([`BUILTIN`]): `checker` (8 × 8 squares of 32 texels, light
+/// grey and blue) and `earth` ([`EARTH_PNG`]).
 pub fn builtin(name: &str) -> Option<Texture> {
     match name {
         "checker" => Some(Texture::checker(

@@ -433,13 +433,7 @@ fn the_inspector_reads_the_texture_where_the_gpu_does_in() {
         let mut worst = 0;
         for y in (24..SIZE - 24).step_by(7) {
             for x in (24..SIZE - 24).step_by(7) {
-                let (origin, direction) = pixel_ray(&probe, SIZE, SIZE, x, y);
-                harness.world_mut().write_message(InspectRay {
-                    ray: Ray3d::new(origin, Dir3::new(direction).unwrap()),
-                    pixel: UVec2::new(x, y),
-                });
-                harness.step();
-                let Some(point) = harness.world().resource::<Inspection>().0.clone() else {
+                let Some(point) = inspect_pixel(&mut harness, &probe, x, y) else {
                     continue;
                 };
                 let texture = point.texture.clone().expect("the sphere is textured");
@@ -477,6 +471,23 @@ fn the_inspector_reads_the_texture_where_the_gpu_does_in() {
             "{filter:?}: {close} of {compared} within 2/255, worst {worst}"
         );
     }
+}
+
+/// A click on pixel (x, y) of the probe's camera, as the window sends one: what the inspector
+/// found there, if the ray hit a lit object.
+fn inspect_pixel(
+    harness: &mut HeadlessApp,
+    probe: &ProbeSettings,
+    x: u32,
+    y: u32,
+) -> Option<phong_lab::lab::inspector::InspectedPoint> {
+    let (origin, direction) = pixel_ray(probe, SIZE, SIZE, x, y);
+    harness.world_mut().write_message(InspectRay {
+        ray: Ray3d::new(origin, Dir3::new(direction).unwrap()),
+        pixel: UVec2::new(x, y),
+    });
+    harness.step();
+    harness.world().resource::<Inspection>().0.clone()
 }
 
 /// `isolated` with a name that matches no test fails instead of passing with nothing run.
@@ -524,13 +535,7 @@ fn the_inspector_computes_what_each_shading_mode_draws_in() {
                 if mode == ShadingMode::Flat && !inside_facet {
                     continue;
                 }
-                let (origin, direction) = pixel_ray(&probe, SIZE, SIZE, x, y);
-                harness.world_mut().write_message(InspectRay {
-                    ray: Ray3d::new(origin, Dir3::new(direction).unwrap()),
-                    pixel: UVec2::new(x, y),
-                });
-                harness.step();
-                let Some(point) = harness.world().resource::<Inspection>().0.clone() else {
+                let Some(point) = inspect_pixel(&mut harness, &probe, x, y) else {
                     continue;
                 };
                 assert_eq!(point.shading, mode);

@@ -22,8 +22,8 @@ impl TextureSource {
     /// The choices the control panel offers.
     pub const ALL: [TextureSource; 3] = [
         TextureSource::Own,
-        TextureSource::Builtin("checker"),
-        TextureSource::Builtin("earth"),
+        TextureSource::Builtin(texture::BUILTIN[0]),
+        TextureSource::Builtin(texture::BUILTIN[1]),
     ];
 }
 
