@@ -12,5 +12,5 @@ const OFF_COLOR: vec3<f32> = vec3(0.25, 0.25, 0.25);
 fn fragment(in: VertexOutput) -> @location(0) vec4<f32> {
     let light = phong_lights.lights[min(light_slot, #{MAX_PHONG_LIGHTS}u - 1u)];
     let color = select(OFF_COLOR, clamp(light.color.rgb, vec3(0.0), vec3(1.0)), light.position.w > 0.5);
-    return for_target(color);
+    return for_target(color, 1.0);
 }

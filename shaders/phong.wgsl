@@ -4,6 +4,7 @@
 // (normals interpolated, the formula per pixel). TEXTURED: C = texel(u, v) ⊙ colour at each
 // pixel; flat shading then multiplies its triangle's I by each pixel's C, Gouraud shading
 // interpolates the vertices' I and multiplies by the pixel's C. UNLIT: the pixel is C.
+// TRANSLUCENT: the pixel's alpha (texel alpha × colour alpha) blends it over what is behind.
 #import bevy_pbr::{
     mesh_functions,
     mesh_view_bindings::view,
@@ -99,24 +100,37 @@ fn surface() -> SurfaceCoefficients {
     );
 }
 
-// The surface at a pixel: its C is the texel there times the material colour when textured.
-fn surface_at(in: VertexOutput) -> SurfaceCoefficients {
-    var s = surface();
+// The pixel's C and alpha: the material's colour, times the texel there when textured.
+fn base_color(in: VertexOutput) -> vec4<f32> {
 #ifdef TEXTURED
-    s.color = textureSample(base_texture, base_sampler, in.uv).rgb * s.color;
+    return textureSample(base_texture, base_sampler, in.uv) * material.color;
+#else
+    return material.color;
 #endif
-    return s;
+}
+
+// What the pixel's alpha does: a translucent material blends by it (the pipeline's blend is
+// α·source + (1 − α)·behind), an opaque one covers what is behind whatever its alpha.
+fn coverage(alpha: f32) -> f32 {
+#ifdef TRANSLUCENT
+    return alpha;
+#else
+    return 1.0;
+#endif
 }
 
 @fragment
 fn fragment(in: VertexOutput) -> @location(0) vec4<f32> {
+    let base = base_color(in);
+    var s = surface();
+    s.color = base.rgb;
 #ifdef UNLIT
-    return for_target(surface_at(in).color);
+    let color = base.rgb;
 #else ifdef SHADING_GOURAUD
 #ifdef TEXTURED
-    return for_target(in.vertex_color * surface_at(in).color);
+    let color = in.vertex_color * base.rgb;
 #else
-    return for_target(in.vertex_color);
+    let color = in.vertex_color;
 #endif
 #else ifdef SHADING_FLAT
     // The triangle's plane from the screen-space derivatives of the position, turned to face
@@ -126,11 +140,9 @@ fn fragment(in: VertexOutput) -> @location(0) vec4<f32> {
     if dot(face, v) < 0.0 {
         face = -face;
     }
-    return for_target(shade(surface_at(in), in.flat_position, face, v));
+    let color = shade(s, in.flat_position, face, v);
 #else
-    let color = shade(
-        surface_at(in), in.world_position, in.world_normal, view_direction(in.world_position)
-    );
-    return for_target(color);
+    let color = shade(s, in.world_position, in.world_normal, view_direction(in.world_position));
 #endif
+    return for_target(color, coverage(base.a));
 }

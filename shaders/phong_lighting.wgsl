@@ -2,6 +2,9 @@
 //
 //     I     = Ka·Ia + (Ip / d) · ( Kd·max(N·L, 0) + Ks·max(V·R, 0)^n )
 //     pixel = clamp(I ⊙ C, 0, 1)
+//
+// A directional light has L = −D everywhere and no 1/d; a spot multiplies the diffuse and
+// specular terms by its cone factor (see `LightKind` in src/lighting.rs).
 #define_import_path phong_lab::lighting
 
 // Same values as TOUCHING_DISTANCE and MIN_ATTENUATION_DENOMINATOR in src/lighting.rs.
@@ -18,7 +21,14 @@ struct PhongLight {
     ambient: vec4<f32>,
     // xyz: kc, kl, kq of 1 / (kc + kl·d + kq·d²); every attenuation mode is one of these.
     attenuation: vec4<f32>,
+    // xyz: D, unit length, in world space; w: the kind (0 point, 1 directional, 2 spot).
+    direction: vec4<f32>,
+    // x, y: a spot's cos inner, cos outer.
+    cone: vec4<f32>,
 }
+
+const DIRECTIONAL_LIGHT: f32 = 1.0;
+const SPOT_LIGHT: f32 = 2.0;
 
 struct PhongLights {
     count: u32,
@@ -57,6 +67,16 @@ fn specular_power(v_dot_r: f32, shininess: f32) -> f32 {
     return pow(v_dot_r, shininess);
 }
 
+// A spot's clamp((cos θ − cos outer) / (cos inner − cos outer), 0, 1); a hard step when the
+// two cones are one.
+fn cone(cos_theta: f32, cos_inner: f32, cos_outer: f32) -> f32 {
+    let width = cos_inner - cos_outer;
+    if width <= 0.0 {
+        return select(0.0, 1.0, cos_theta >= cos_outer);
+    }
+    return clamp((cos_theta - cos_outer) / width, 0.0, 1.0);
+}
+
 fn direction_or(v: vec3<f32>, fallback: vec3<f32>) -> vec3<f32> {
     let len = length(v);
     if len > 0.0 {
@@ -79,7 +99,9 @@ fn light_intensity(
     let to_light = light.position.xyz - position;
     let distance = length(to_light);
     var l = n;
-    if distance >= TOUCHING_DISTANCE {
+    if light.direction.w == DIRECTIONAL_LIGHT {
+        l = -light.direction.xyz;
+    } else if distance >= TOUCHING_DISTANCE {
         l = to_light / distance;
     }
     let n_dot_l = dot(n, l);
@@ -88,10 +110,17 @@ fn light_intensity(
     if options.y == BLINN_PHONG {
         highlight = dot(n, direction_or(l + v, n));
     }
-    let k = light.attenuation.xyz;
-    let denominator = k.x + k.y * distance + k.z * distance * distance;
-    let attenuation = 1.0 / max(denominator, MIN_ATTENUATION_DENOMINATOR);
-    let lit = light.color.rgb * light.color.w * light.position.w * attenuation;
+    var attenuation = 1.0;
+    if light.direction.w != DIRECTIONAL_LIGHT {
+        let k = light.attenuation.xyz;
+        let denominator = k.x + k.y * distance + k.z * distance * distance;
+        attenuation = 1.0 / max(denominator, MIN_ATTENUATION_DENOMINATOR);
+    }
+    var spot = 1.0;
+    if light.direction.w == SPOT_LIGHT {
+        spot = cone(dot(-l, light.direction.xyz), light.cone.x, light.cone.y);
+    }
+    let lit = light.color.rgb * light.color.w * light.position.w * attenuation * spot;
     var intensity = vec3(0.0);
     if (options.x & AMBIENT_TERM) != 0u {
         intensity += surface.ka * light.ambient.rgb;
@@ -135,15 +164,15 @@ fn shade(
     return clamp(intensity * surface.color, vec3(0.0), vec3(1.0));
 }
 
-// What to write so that the target holds round(255 · value): the person sees the formula's
-// value, not its gamma twin. An sRGB target (a window's swapchain) encodes what it is given,
+// What to write so that the target holds round(255 · value), with `alpha` for the blend: the
+// person sees the formula's value, not its gamma twin. An sRGB target (a window's swapchain) encodes what it is given,
 // so it gets the sRGB decoding of the value; a plain unorm target stores it as it is.
-fn for_target(value: vec3<f32>) -> vec4<f32> {
+fn for_target(value: vec3<f32>, alpha: f32) -> vec4<f32> {
     let c = clamp(value, vec3(0.0), vec3(1.0));
 #ifdef SRGB_TARGET
     let stored = select(pow((c + 0.055) / 1.055, vec3(2.4)), c / 12.92, c <= vec3(0.04045));
-    return vec4(stored, 1.0);
+    return vec4(stored, alpha);
 #else
-    return vec4(c, 1.0);
+    return vec4(c, alpha);
 #endif
 }

@@ -64,6 +64,7 @@ pub fn window_app(settings: material::LightingSettings) -> App {
         PhongLabPlugin,
         ui::plugin,
         material::warmup::plugin,
+        material::window_plugin,
         FrameTimeDiagnosticsPlugin::default(),
     ))
     .insert_resource(scenes::probe::ProbeSettings::windowed())

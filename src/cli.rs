@@ -3,13 +3,15 @@
 
 use std::{ops::RangeInclusive, path::PathBuf, sync::Arc};
 
-use bevy::math::{UVec2, Vec3};
+use bevy::math::{UVec2, Vec2, Vec3};
 use clap::{Args, CommandFactory, FromArgMatches, Parser, Subcommand, ValueEnum};
 
 use crate::{
     input::keys::script_key_names,
     input::script::{KeyScript, parse_script},
-    lighting::{Attenuation, LightingOptions, SpecularModel, SurfaceCoefficients, limits},
+    lighting::{
+        Attenuation, LightKind, LightingOptions, SpecularModel, SurfaceCoefficients, limits,
+    },
     material::{LightingSettings, PhongLight, ShadingMode},
     scenes::{
         Scene,
@@ -424,6 +426,62 @@ pub struct ProbeArgs {
     /// How the texture is read between texels.
     #[arg(long, value_enum)]
     pub filter: Option<FilterArg>,
+    /// The light's kind: a point light, a directional light along --light-dir, or a spot at
+    /// --light-pos shining along --light-dir with the cone of --spot.
+    #[arg(long, value_enum)]
+    pub light_kind: Option<LightKindArg>,
+    /// The direction D a directional light or a spot shines along (not zero); default: from the
+    /// light's position towards the sphere's centre.
+    #[arg(long, value_name = "X,Y,Z", value_parser = parse_direction, allow_hyphen_values = true)]
+    pub light_dir: Option<Vec3>,
+    /// A spot's inner and outer angles, degrees off its axis, 0 ≤ INNER ≤ OUTER ≤ 90; the
+    /// light is whole inside INNER and gone beyond OUTER (INNER = OUTER: a hard edge).
+    #[arg(long, value_name = "INNER,OUTER", value_parser = parse_spot, allow_hyphen_values = true)]
+    pub spot: Option<Vec2>,
+}
+
+/// `--light-kind`: the probe light's kind.
+#[derive(ValueEnum, Debug, Clone, Copy, PartialEq, Eq)]
+pub enum LightKindArg {
+    /// Light from a point, falling off with the distance (the lecture's).
+    Point,
+    /// Light along one direction everywhere, no distance factor.
+    Directional,
+    /// A point light within a cone.
+    Spot,
+}
+
+/// A spot's angles when `--spot` is not given.
+pub const DEFAULT_SPOT_DEG: Vec2 = Vec2::new(15.0, 25.0);
+
+impl ProbeArgs {
+    /// The light's kind as `--light-kind`, `--light-dir` and `--spot` set it, for a light at
+    /// `light_position`; an option that the kind does not use is an error.
+    pub fn light_kind(&self, light_position: Vec3) -> Result<LightKind, String> {
+        let kind = self.light_kind.unwrap_or(LightKindArg::Point);
+        if self.spot.is_some() && kind != LightKindArg::Spot {
+            return Err("error: --spot shapes a spotlight: give --light-kind spot too".into());
+        }
+        if self.light_dir.is_some() && kind == LightKindArg::Point {
+            return Err(
+                "error: --light-dir aims a directional light or a spot: give --light-kind too"
+                    .into(),
+            );
+        }
+        let direction = self
+            .light_dir
+            .unwrap_or_else(|| (-light_position).try_normalize().unwrap_or(Vec3::NEG_Z));
+        let spot = self.spot.unwrap_or(DEFAULT_SPOT_DEG);
+        Ok(match kind {
+            LightKindArg::Point => LightKind::Point,
+            LightKindArg::Directional => LightKind::Directional { direction },
+            LightKindArg::Spot => LightKind::Spot {
+                direction,
+                inner_deg: spot.x,
+                outer_deg: spot.y,
+            },
+        })
+    }
 }
 
 /// `--filter`: how a texture is read between its texels.
@@ -474,22 +532,27 @@ impl ProbeArgs {
     }
 }
 
-impl From<&ProbeArgs> for ProbeSettings {
+impl TryFrom<&ProbeArgs> for ProbeSettings {
+    type Error = String;
+
     /// The probe as the arguments set it up: every option not given keeps
-    /// [`ProbeSettings::default`]'s value.
-    fn from(args: &ProbeArgs) -> Self {
+    /// [`ProbeSettings::default`]'s value. Fails with the one line to print for options that do
+    /// not go together or a texture file that cannot be read.
+    fn try_from(args: &ProbeArgs) -> Result<Self, String> {
         let defaults = ProbeSettings::default();
         let surface = defaults.surface;
-        ProbeSettings {
+        let light_position = args.light_pos.unwrap_or(defaults.light_position);
+        Ok(ProbeSettings {
             camera_position: args.camera.unwrap_or(defaults.camera_position),
             fov_degrees: args.fov.unwrap_or(defaults.fov_degrees),
-            light_position: args.light_pos.unwrap_or(defaults.light_position),
+            light_position,
             light: PhongLight {
                 color: args.light_color.unwrap_or(defaults.light.color),
                 intensity: args.light_intensity.unwrap_or(defaults.light.intensity),
                 on: !args.light_off,
                 ambient: defaults.light.ambient,
                 attenuation: args.attenuation(defaults.light.attenuation),
+                kind: args.light_kind(light_position)?,
             },
             surface: SurfaceCoefficients {
                 color: args.object_color.unwrap_or(surface.color),
@@ -500,9 +563,44 @@ impl From<&ProbeArgs> for ProbeSettings {
             },
             show_marker: false,
             sphere: args.sphere.unwrap_or(defaults.sphere),
-            // Read (and checked) by `ProbeArgs::texture`, which can fail.
-            texture: None,
-        }
+            texture: args.texture()?,
+        })
+    }
+}
+
+fn parse_direction(s: &str) -> Result<Vec3, String> {
+    let direction = parse_position(s)?;
+    if direction.length() > 0.0 {
+        Ok(direction)
+    } else {
+        Err("a direction must not be zero".into())
+    }
+}
+
+fn parse_spot(s: &str) -> Result<Vec2, String> {
+    let parts: Vec<&str> = s.split(',').collect();
+    let [inner, outer] = parts.as_slice() else {
+        return Err("expected INNER,OUTER in degrees, like 15,25".into());
+    };
+    let parse = |p: &str| {
+        p.trim()
+            .parse::<f32>()
+            .ok()
+            .filter(|v| v.is_finite())
+            .ok_or_else(|| format!("'{p}' is not a number"))
+    };
+    let (inner, outer) = (parse(inner)?, parse(outer)?);
+    let range = limits::SPOT_ANGLE;
+    if !(range.contains(&inner) && range.contains(&outer)) {
+        Err(format!(
+            "each angle must be between {} and {} degrees",
+            range.start(),
+            range.end()
+        ))
+    } else if inner > outer {
+        Err("the inner angle must not be larger than the outer one".into())
+    } else {
+        Ok(Vec2::new(inner, outer))
     }
 }
 
@@ -698,7 +796,7 @@ mod tests {
         };
         assert_eq!(args.scene, "probe");
         assert_eq!(args.lighting.settings(), LightingSettings::default());
-        let probe = ProbeSettings::from(&args.probe);
+        let probe = ProbeSettings::try_from(&args.probe).unwrap();
         assert_eq!(probe.camera_position, Vec3::new(0.0, 0.0, 5.0));
         assert_eq!(probe.fov_degrees, 45.0);
         assert_eq!(probe.light_position, Vec3::new(0.0, 0.0, 5.0));
@@ -720,7 +818,10 @@ mod tests {
             panic!("expected render");
         };
         assert_eq!(
-            ProbeSettings::from(&args.probe).light.attenuation,
+            ProbeSettings::try_from(&args.probe)
+                .unwrap()
+                .light
+                .attenuation,
             Attenuation::DEFAULT_QUADRATIC
         );
     }

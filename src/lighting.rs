@@ -7,6 +7,11 @@
 //! pixel = clamp(I ⊙ C, 0, 1)
 //! ```
 //!
+//! A light is a point light (the lecture's), a directional one (`L = −D/|D|` everywhere, no
+//! `1/d`) or a spotlight (a point light whose diffuse and specular terms are multiplied by its
+//! cone factor); see [`LightKind`]. A translucent pixel is blended over what is behind it by
+//! [`blend_over`].
+//!
 //! Colours here are the formula's values (0..1 per channel), shown on screen as
 //! `round(255 · value)`: they are not sRGB-decoded anywhere.
 
@@ -135,28 +140,135 @@ impl Default for SurfaceCoefficients {
     }
 }
 
-/// One point light as the formula sees it.
+/// What kind of light: where `L` comes from and what multiplies `Ip` (labs.md §9).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Default)]
+#[serde(rename_all = "kebab-case", tag = "kind")]
+pub enum LightKind {
+    /// 점 조명: `L` towards the light's position, `Ip` times the distance factor.
+    #[default]
+    Point,
+    /// 방향성 조명: light along `direction` everywhere, `L = −direction/|direction|`; no
+    /// position and no distance factor (`Ip/d` becomes `Ip`).
+    Directional {
+        /// `D`, where the light travels; any length but zero.
+        direction: Vec3,
+    },
+    /// 스포트라이트: a point light shining along `direction`, its diffuse and specular terms
+    /// times [`LightKind::cone_factor`].
+    Spot {
+        /// `D`, the cone's axis; any length but zero.
+        direction: Vec3,
+        /// Degrees off the axis inside which the light is whole (`0 < inner ≤ outer`).
+        inner_deg: f32,
+        /// Degrees off the axis beyond which the light is gone (`outer < 90`).
+        outer_deg: f32,
+    },
+}
+
+impl LightKind {
+    /// The kind's name as the command line and `--state` spell it.
+    pub fn name(self) -> &'static str {
+        match self {
+            LightKind::Point => "point",
+            LightKind::Directional { .. } => "directional",
+            LightKind::Spot { .. } => "spot",
+        }
+    }
+
+    /// `D`, normalized, for the kinds that have one.
+    pub fn direction(self) -> Option<Vec3> {
+        match self {
+            LightKind::Point => None,
+            LightKind::Directional { direction } | LightKind::Spot { direction, .. } => {
+                Some(direction_or(direction, Vec3::NEG_Y))
+            }
+        }
+    }
+
+    /// The same kind with its direction `D` turned by `rotation` (a light's world rotation).
+    pub fn rotated(self, rotation: bevy::math::Quat) -> Self {
+        match self {
+            LightKind::Point => self,
+            LightKind::Directional { direction } => LightKind::Directional {
+                direction: rotation * direction,
+            },
+            LightKind::Spot {
+                direction,
+                inner_deg,
+                outer_deg,
+            } => LightKind::Spot {
+                direction: rotation * direction,
+                inner_deg,
+                outer_deg,
+            },
+        }
+    }
+
+    /// A spot's `clamp((cos θ − cos outer) / (cos inner − cos outer), 0, 1)`, `cos θ = (−L)·D`
+    /// for the unit vector `l` towards the light: 1 inside the inner cone, 0 outside the outer
+    /// one; inner = outer is a hard edge. 1 for the other kinds.
+    pub fn cone_factor(self, l: Vec3) -> f32 {
+        let LightKind::Spot {
+            inner_deg,
+            outer_deg,
+            ..
+        } = self
+        else {
+            return 1.0;
+        };
+        let axis = self.direction().unwrap_or(Vec3::NEG_Y);
+        let (cos_inner, cos_outer) = spot_cosines(inner_deg, outer_deg);
+        cone(-l.dot(axis), cos_inner, cos_outer)
+    }
+}
+
+/// `(cos inner, cos outer)` of a spot's angles in degrees.
+pub fn spot_cosines(inner_deg: f32, outer_deg: f32) -> (f32, f32) {
+    (inner_deg.to_radians().cos(), outer_deg.to_radians().cos())
+}
+
+/// The cone factor for `cos θ` (the shader's `cone`): a hard step where the cosines meet.
+fn cone(cos_theta: f32, cos_inner: f32, cos_outer: f32) -> f32 {
+    let width = cos_inner - cos_outer;
+    if width <= 0.0 {
+        if cos_theta >= cos_outer { 1.0 } else { 0.0 }
+    } else {
+        ((cos_theta - cos_outer) / width).clamp(0.0, 1.0)
+    }
+}
+
+/// One light as the formula sees it.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize)]
 pub struct LightSample {
-    /// Where the light is, in world space.
+    /// Where the light is, in world space (unused by a directional light).
     pub position: Vec3,
     /// `Ip`: the light's colour times its intensity; zero when the light is off.
     pub radiance: Vec3,
     /// `Ia`: by default the light's colour (not times the intensity), kept when it is off.
     pub ambient: Vec3,
-    /// How `Ip` falls off with the distance `d`.
+    /// How `Ip` falls off with the distance `d` (unused by a directional light).
     pub attenuation: Attenuation,
+    /// Point, directional or spot, with its direction in world space.
+    pub kind: LightKind,
 }
 
 impl LightSample {
-    /// A light as the course sets it up: `Ia` = its colour, `Ip` = colour × intensity when on.
+    /// A point light as the course sets it up: `Ia` = its colour, `Ip` = colour × intensity
+    /// when on.
     pub fn new(position: Vec3, color: Vec3, intensity: f32, on: bool) -> Self {
         Self {
             position,
             radiance: if on { color * intensity } else { Vec3::ZERO },
             ambient: color,
             attenuation: Attenuation::default(),
+            kind: LightKind::Point,
         }
+    }
+
+    /// The same light of another kind.
+    pub fn with_kind(mut self, kind: LightKind) -> Self {
+        self.kind = kind;
+        self
     }
 
     /// The same light with another attenuation.
@@ -172,7 +284,7 @@ impl LightSample {
 pub struct PhongTerms {
     /// `N`, the unit normal.
     pub n: Vec3,
-    /// `L`, the unit vector to the light.
+    /// `L`, the unit vector to the light (`−D/|D|` for a directional light).
     pub l: Vec3,
     /// `V`, the unit vector to the camera.
     pub v: Vec3,
@@ -180,21 +292,23 @@ pub struct PhongTerms {
     pub r: Vec3,
     /// The half vector `normalize(L + V)` (Blinn-Phong).
     pub h: Vec3,
-    /// `d`, the distance to the light.
-    pub distance: f32,
+    /// `d`, the distance to the light; `None` for a directional light, which has no position.
+    pub distance: Option<f32>,
     /// `N·L`.
     pub n_dot_l: f32,
     /// `V·R`.
     pub v_dot_r: f32,
     /// `N·H`.
     pub n_dot_h: f32,
-    /// The factor on `Ip`: `1/d` by default.
+    /// The distance factor on `Ip`: `1/d` by default; 1 for a directional light.
     pub attenuation: f32,
+    /// A spot's cone factor on the diffuse and specular terms; 1 for the other kinds.
+    pub cone: f32,
     /// `Ka·Ia`
     pub ambient: Vec3,
-    /// `Ip·att·Kd·max(N·L, 0)`
+    /// `Ip·att·cone·Kd·max(N·L, 0)`
     pub diffuse: Vec3,
-    /// `Ip·att·Ks·max(V·R, 0)^n` (or `max(N·H, 0)^n` for Blinn-Phong)
+    /// `Ip·att·cone·Ks·max(V·R, 0)^n` (or `max(N·H, 0)^n` for Blinn-Phong)
     pub specular: Vec3,
 }
 
@@ -262,12 +376,18 @@ pub fn phong_terms_with(
 ) -> PhongTerms {
     let n = direction_or(normal, Vec3::Z);
     let v = direction_or(view_direction, n);
-    let to_light = light.position - position;
-    let distance = to_light.length();
-    let l = if distance < TOUCHING_DISTANCE {
-        n
-    } else {
-        to_light / distance
+    let (l, distance) = match light.kind {
+        LightKind::Directional { direction } => (-direction_or(direction, -n), None),
+        LightKind::Point | LightKind::Spot { .. } => {
+            let to_light = light.position - position;
+            let distance = to_light.length();
+            let l = if distance < TOUCHING_DISTANCE {
+                n
+            } else {
+                to_light / distance
+            };
+            (l, Some(distance))
+        }
     };
     // reflect(-L, N) = -L + 2(N·L)N
     let n_dot_l = n.dot(l);
@@ -275,8 +395,9 @@ pub fn phong_terms_with(
     let v_dot_r = v.dot(r);
     let h = direction_or(l + v, n);
     let n_dot_h = n.dot(h);
-    let attenuation = light.attenuation.factor(distance);
-    let lit = light.radiance * attenuation;
+    let attenuation = distance.map_or(1.0, |d| light.attenuation.factor(d));
+    let cone = light.kind.cone_factor(l);
+    let lit = light.radiance * attenuation * cone;
     let highlight = match options.specular_model {
         SpecularModel::Phong => v_dot_r,
         SpecularModel::BlinnPhong => n_dot_h,
@@ -292,6 +413,7 @@ pub fn phong_terms_with(
         v_dot_r,
         n_dot_h,
         attenuation,
+        cone,
         ambient: surface.ka * light.ambient,
         diffuse: lit * surface.kd * n_dot_l.max(0.0),
         specular: lit * surface.ks * specular_power(highlight, surface.shininess),
@@ -352,6 +474,13 @@ pub fn displayed(intensity: Vec3, color: Vec3) -> Vec3 {
     (intensity * color).clamp(Vec3::ZERO, Vec3::ONE)
 }
 
+/// A translucent pixel over what is behind it: `α·clamp(value) + (1 − α)·behind` (the blend
+/// the pipeline does, on the displayed values).
+pub fn blend_over(value: Vec3, alpha: f32, behind: Vec3) -> Vec3 {
+    let alpha = alpha.clamp(0.0, 1.0);
+    value.clamp(Vec3::ZERO, Vec3::ONE) * alpha + behind * (1.0 - alpha)
+}
+
 /// The 8-bit pixel the person sees for a formula value: `round(255 · clamp(value))`.
 pub fn to_8bit(color: Vec3) -> [u8; 3] {
     let c = color.clamp(Vec3::ZERO, Vec3::ONE) * 255.0;
@@ -376,6 +505,8 @@ pub mod limits {
     pub const ATTENUATION_CONSTANT: RangeInclusive<f32> = 0.0..=10_000.0;
     /// Each coordinate of a position the command line sets (camera, light).
     pub const COORDINATE: RangeInclusive<f32> = -10_000.0..=10_000.0;
+    /// A spot's inner and outer angles, degrees off its axis (inner ≤ outer).
+    pub const SPOT_ANGLE: RangeInclusive<f32> = 0.0..=90.0;
 
     /// `value` brought into `range` (NaN becomes the range's start).
     pub fn clamp_to(value: f32, range: &RangeInclusive<f32>) -> f32 {
@@ -469,7 +600,7 @@ mod tests {
         };
         let light = LightSample::new(Vec3::new(3.0, 0.0, 5.0), WHITE, 5.0, true);
         let t = phong_terms(&surface, &light, Vec3::Z, Vec3::Z, Vec3::new(0.0, 0.0, 4.0));
-        assert!((t.distance - 5.0).abs() < 1e-6);
+        assert!((t.distance.unwrap() - 5.0).abs() < 1e-6);
         assert!((t.l - Vec3::new(0.6, 0.0, 0.8)).length() < 1e-6);
         assert!((t.r - Vec3::new(-0.6, 0.0, 0.8)).length() < 1e-6);
         assert!((t.n_dot_l - 0.8).abs() < 1e-6);
@@ -604,5 +735,124 @@ mod tests {
     fn eight_bit_rounding() {
         assert_eq!(to_8bit(Vec3::new(0.5, 1.5, -1.0)), [128, 255, 0]);
         assert_eq!(to_8bit(Vec3::splat(1.0 / 255.0)), [1, 1, 1]);
+    }
+
+    fn lit_diffuse(light: LightSample, position: Vec3) -> f32 {
+        phong_terms(
+            &full_diffuse_only(WHITE),
+            &light,
+            position,
+            Vec3::Y,
+            Vec3::Y,
+        )
+        .intensity()
+        .x
+    }
+
+    #[test]
+    fn a_directional_light_is_the_same_everywhere_and_has_no_distance_factor() {
+        // D = (0, −2, 0): straight down on a floor facing up, N·L = 1 at any point.
+        let light = LightSample::new(Vec3::new(0.0, 100.0, 0.0), WHITE, 0.8, true).with_kind(
+            LightKind::Directional {
+                direction: Vec3::new(0.0, -2.0, 0.0),
+            },
+        );
+        for x in [-50.0, 0.0, 7.0] {
+            let t = phong_terms(
+                &full_diffuse_only(WHITE),
+                &light,
+                Vec3::new(x, 0.0, 3.0),
+                Vec3::Y,
+                Vec3::Y,
+            );
+            assert_eq!(t.l, Vec3::Y);
+            assert_eq!(t.distance, None);
+            assert_eq!(t.attenuation, 1.0);
+            assert!(
+                (t.intensity().x - 0.8).abs() < 1e-6,
+                "{x}: {}",
+                t.intensity().x
+            );
+        }
+        // 45° off the normal: N·L = cos 45°.
+        let slanted = light.with_kind(LightKind::Directional {
+            direction: Vec3::new(-1.0, -1.0, 0.0),
+        });
+        assert!((lit_diffuse(slanted, Vec3::ZERO) - 0.8 * 0.5f32.sqrt()).abs() < 1e-6);
+    }
+
+    /// A spot 1 above the origin pointing straight down; the point at x = tan θ is θ off the axis.
+    fn spot_at(inner_deg: f32, outer_deg: f32, theta_deg: f32) -> f32 {
+        let light = LightSample::new(Vec3::Y, WHITE, 1.0, true)
+            .with_attenuation(Attenuation::None)
+            .with_kind(LightKind::Spot {
+                direction: Vec3::NEG_Y,
+                inner_deg,
+                outer_deg,
+            });
+        let x = theta_deg.to_radians().tan();
+        let t = phong_terms(
+            &full_diffuse_only(WHITE),
+            &light,
+            Vec3::new(x, 0.0, 0.0),
+            Vec3::Y,
+            Vec3::Y,
+        );
+        t.cone
+    }
+
+    #[test]
+    fn a_spot_is_whole_inside_its_inner_cone_soft_between_and_dark_outside() {
+        assert!((spot_at(10.0, 30.0, 5.0) - 1.0).abs() < 1e-6);
+        // (cos 20° − cos 30°) / (cos 10° − cos 30°), worked out by hand.
+        assert!((spot_at(10.0, 30.0, 20.0) - 0.6202).abs() < 1e-3);
+        assert_eq!(spot_at(10.0, 30.0, 35.0), 0.0);
+        // inner = outer: a hard edge.
+        assert_eq!(spot_at(20.0, 20.0, 19.5), 1.0);
+        assert_eq!(spot_at(20.0, 20.0, 20.5), 0.0);
+    }
+
+    #[test]
+    fn outside_a_spots_cone_only_the_ambient_term_remains() {
+        let light = LightSample::new(Vec3::Y, WHITE, 3.0, true).with_kind(LightKind::Spot {
+            direction: Vec3::NEG_Y,
+            inner_deg: 5.0,
+            outer_deg: 10.0,
+        });
+        let surface = SurfaceCoefficients::default();
+        let t = phong_terms(&surface, &light, Vec3::new(1.0, 0.0, 0.0), Vec3::Y, Vec3::Y);
+        assert_eq!(t.diffuse + t.specular, Vec3::ZERO);
+        assert_eq!(t.ambient, Vec3::splat(surface.ka));
+    }
+
+    #[test]
+    fn a_lights_direction_turns_with_its_rotation() {
+        let kind = LightKind::Spot {
+            direction: Vec3::Z,
+            inner_deg: 15.0,
+            outer_deg: 25.0,
+        };
+        let turned = kind.rotated(bevy::math::Quat::from_rotation_y(
+            std::f32::consts::FRAC_PI_2,
+        ));
+        assert!(turned.direction().unwrap().distance(Vec3::X) < 1e-6);
+        assert_eq!(
+            LightKind::Point.rotated(bevy::math::Quat::IDENTITY),
+            LightKind::Point
+        );
+    }
+
+    #[test]
+    fn a_translucent_pixel_blends_over_what_is_behind() {
+        let behind = Vec3::new(0.0, 0.0, 1.0);
+        assert_eq!(
+            blend_over(Vec3::new(1.0, 0.0, 0.0), 0.25, behind),
+            Vec3::new(0.25, 0.0, 0.75)
+        );
+        // The formula's value is clamped before it is blended.
+        assert_eq!(
+            blend_over(Vec3::splat(4.0), 0.5, Vec3::ZERO),
+            Vec3::splat(0.5)
+        );
     }
 }

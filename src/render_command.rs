@@ -91,8 +91,7 @@ pub fn run(args: &RenderArgs, extend: &dyn Fn(&mut App)) -> Result<u32, RenderEr
     validate(args)?;
     // A mistyped scene is refused before any GPU work.
     check_scene(&args.scene, extend).map_err(RenderError::BadArgument)?;
-    let mut probe = ProbeSettings::from(&args.probe);
-    probe.texture = args.probe.texture().map_err(RenderError::BadArgument)?;
+    let probe = ProbeSettings::try_from(&args.probe).map_err(RenderError::BadArgument)?;
     crate::app::check_gpu().map_err(RenderError::NoGpu)?;
     let mut unknown_scene = None;
     let mut harness = HeadlessApp::new(args.width, args.height, |app| {

@@ -8,7 +8,9 @@ use std::{path::PathBuf, process::Command};
 use bevy::math::Vec3;
 use common::{compare, probe_reference};
 use phong_lab::{
-    lighting::{Attenuation, LightingOptions, SpecularModel, SurfaceCoefficients, to_8bit},
+    lighting::{
+        Attenuation, LightKind, LightingOptions, SpecularModel, SurfaceCoefficients, to_8bit,
+    },
     material::PhongLight,
     scenes::probe::ProbeSettings,
 };
@@ -54,6 +56,22 @@ fn probe_args(settings: &ProbeSettings) -> Vec<String> {
         } => {
             args.push("--attenuation=quadratic".into());
             args.push(format!("--quadratic={constant},{linear},{quadratic}"));
+        }
+    }
+    match light.kind {
+        LightKind::Point => {}
+        LightKind::Directional { direction } => {
+            args.push("--light-kind=directional".into());
+            args.push(format!("--light-dir={}", csv(direction)));
+        }
+        LightKind::Spot {
+            direction,
+            inner_deg,
+            outer_deg,
+        } => {
+            args.push("--light-kind=spot".into());
+            args.push(format!("--light-dir={}", csv(direction)));
+            args.push(format!("--spot={inner_deg},{outer_deg}"));
         }
     }
     args
@@ -140,6 +158,72 @@ fn light(color: Vec3, intensity: f32, attenuation: Attenuation) -> PhongLight {
         attenuation,
         ..PhongLight::default()
     }
+}
+
+fn with_kind(light_position: Vec3, kind: LightKind) -> ProbeSettings {
+    ProbeSettings {
+        light_position,
+        light: PhongLight {
+            kind,
+            ..ProbeSettings::default().light
+        },
+        ..ProbeSettings::default()
+    }
+}
+
+#[test]
+fn parity_directional_light() {
+    // From the upper right, front: a terminator across the sphere and a highlight off-centre.
+    let kind = LightKind::Directional {
+        direction: Vec3::new(-1.0, -0.6, -0.8),
+    };
+    // The position is where the light entity stands; a directional light ignores it.
+    assert_probe_matches("directional", with_kind(Vec3::new(0.0, -30.0, 2.0), kind));
+    assert_probe_matches_with(
+        "directional-blinn",
+        with_kind(Vec3::new(0.0, 0.0, 5.0), kind),
+        &LightingOptions {
+            specular_model: SpecularModel::BlinnPhong,
+            ..LightingOptions::default()
+        },
+        &["--specular=blinn-phong"],
+    );
+}
+
+#[test]
+fn parity_spot_with_a_soft_edge_crossing_the_sphere() {
+    let kind = LightKind::Spot {
+        direction: Vec3::new(0.1, 0.05, -1.0),
+        inner_deg: 8.0,
+        outer_deg: 14.0,
+    };
+    assert_probe_matches("spot-soft", with_kind(Vec3::new(0.0, 0.0, 3.0), kind));
+}
+
+#[test]
+fn parity_spot_with_a_hard_edge() {
+    let kind = LightKind::Spot {
+        direction: Vec3::new(-0.3, 0.1, -1.0),
+        inner_deg: 15.0,
+        outer_deg: 15.0,
+    };
+    let settings = with_kind(Vec3::new(1.0, 0.0, 3.0), kind);
+    assert_probe_matches("spot-hard", settings.clone());
+    // The edge crosses the sphere: some of its pixels are lit and some are not.
+    let reference = common::probe_reference(&settings, SIZE, SIZE);
+    let ambient_only = to_8bit(settings.surface.color * settings.surface.ka);
+    let (lit, dark) = reference
+        .pixels
+        .iter()
+        .flatten()
+        .fold((0, 0), |(lit, dark), (pixel, _)| {
+            if *pixel == ambient_only {
+                (lit, dark + 1)
+            } else {
+                (lit + 1, dark)
+            }
+        });
+    assert!(lit > 500 && dark > 500, "lit {lit}, dark {dark}");
 }
 
 #[test]
@@ -420,7 +504,27 @@ fn bad_arguments_get_one_line_and_exit_status_2() {
             vec!["--width", "8", "--height", "8", "--out", "x.png", "--bogus"],
             "--bogus",
         ),
-    ] {
+    ]
+    .into_iter()
+    .chain(
+        [
+            (
+                vec!["--light-kind", "directional", "--light-dir", "0,0,0"],
+                "--light-dir",
+            ),
+            (vec!["--light-kind", "spot", "--spot", "30,20"], "--spot"),
+            (vec!["--light-kind", "spot", "--spot", "10,95"], "--spot"),
+            (vec!["--light-kind", "spot", "--spot", "-5,10"], "--spot"),
+            (vec!["--light-kind", "sun"], "--light-kind"),
+            (vec!["--spot", "10,20"], "--spot"),
+            (vec!["--light-dir", "0,-1,0"], "--light-dir"),
+        ]
+        .map(|(light, name)| {
+            let mut args = vec!["--width", "8", "--height", "8", "--out", "x.png"];
+            args.extend(light);
+            (args, name)
+        }),
+    ) {
         let output = Command::new(env!("CARGO_BIN_EXE_phong-lab"))
             .arg("render")
             .args(&args)

@@ -9,10 +9,13 @@ use bevy::{
 use serde::Serialize;
 
 use super::{LightingSettings, MAX_PHONG_LIGHTS};
-use crate::lighting::{Attenuation, LightSample, LightingOptions, SpecularModel};
+use crate::lighting::{
+    Attenuation, LightKind, LightSample, LightingOptions, SpecularModel, spot_cosines,
+};
 
-/// A point light of the course's formula. Put it on an entity with a [`Transform`]; its world
-/// position, colour and state reach the shader on the frame they change.
+/// A light of the course's formula: point, directional or spot ([`LightKind`]). Put it on an
+/// entity with a [`Transform`]; its world position, its direction turned by the entity's world
+/// rotation, its colour and state reach the shader on the frame they change.
 #[derive(Component, Clone, Debug, PartialEq, Serialize)]
 #[require(Transform, Visibility)]
 pub struct PhongLight {
@@ -24,8 +27,11 @@ pub struct PhongLight {
     pub on: bool,
     /// `Ia`; `None` means the light's colour (not times the intensity), as in the lecture.
     pub ambient: Option<Vec3>,
-    /// How `Ip` falls off with the distance `d`.
+    /// How `Ip` falls off with the distance `d` (a directional light has none).
     pub attenuation: Attenuation,
+    /// Point, directional or spot; a direction here is in the entity's own frame, so a spot on
+    /// a moving body turns with it.
+    pub kind: LightKind,
 }
 
 impl Default for PhongLight {
@@ -36,6 +42,7 @@ impl Default for PhongLight {
             on: true,
             ambient: None,
             attenuation: Attenuation::default(),
+            kind: LightKind::Point,
         }
     }
 }
@@ -60,13 +67,25 @@ impl PhongLight {
         }
     }
 
-    /// The light as the CPU formula takes it, at a world position.
+    /// The light as the CPU formula takes it, at a world position, its direction as it is
+    /// (an unrotated light's).
     pub fn sample(&self, position: Vec3) -> LightSample {
         LightSample {
             position,
             radiance: self.radiance(),
             ambient: self.ambient_color(),
             attenuation: self.attenuation,
+            kind: self.kind,
+        }
+    }
+
+    /// The light as the CPU formula takes it on an entity placed at `transform`, as the shader
+    /// gets it.
+    pub fn world_sample(&self, transform: &GlobalTransform) -> LightSample {
+        let (_, rotation, translation) = transform.to_scale_rotation_translation();
+        LightSample {
+            kind: self.kind.rotated(rotation),
+            ..self.sample(translation)
         }
     }
 }
@@ -87,16 +106,32 @@ pub(crate) struct GpuPhongLight {
     pub ambient: Vec4,
     /// xyz: `kc, kl, kq`.
     pub attenuation: Vec4,
+    /// xyz: `D` in world space, unit length; w: the kind (0 point, 1 directional, 2 spot).
+    pub direction: Vec4,
+    /// x, y: a spot's cos inner, cos outer.
+    pub cone: Vec4,
 }
 
 impl GpuPhongLight {
-    /// The light at a world position, packed for the shader.
-    pub fn new(light: &PhongLight, position: Vec3) -> Self {
+    /// The light on an entity placed at `transform`, packed for the shader.
+    pub fn new(light: &PhongLight, transform: &GlobalTransform) -> Self {
+        let sample = light.world_sample(transform);
+        let (kind, cone) = match light.kind {
+            LightKind::Point => (0.0, Vec2::ZERO),
+            LightKind::Directional { .. } => (1.0, Vec2::ZERO),
+            LightKind::Spot {
+                inner_deg,
+                outer_deg,
+                ..
+            } => (2.0, Vec2::from(spot_cosines(inner_deg, outer_deg))),
+        };
         Self {
-            position: position.extend(if light.on { 1.0 } else { 0.0 }),
+            position: sample.position.extend(if light.on { 1.0 } else { 0.0 }),
             color: light.color.extend(light.intensity),
             ambient: light.ambient_color().extend(0.0),
             attenuation: light.attenuation.coefficients().extend(0.0),
+            direction: sample.kind.direction().unwrap_or(Vec3::ZERO).extend(kind),
+            cone: cone.extend(0.0).extend(0.0),
         }
     }
 }
@@ -203,7 +238,7 @@ fn upload_lights(
         ..default()
     };
     for (light, transform, slot) in &lights {
-        data.lights[slot.0 as usize] = GpuPhongLight::new(light, transform.translation());
+        data.lights[slot.0 as usize] = GpuPhongLight::new(light, transform);
         data.count = data.count.max(slot.0 + 1);
     }
     if uploaded.as_ref() == Some(&data) {

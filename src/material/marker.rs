@@ -9,14 +9,17 @@ use bevy::{
         storage::ShaderBuffer,
     },
     shader::ShaderRef,
+    transform::TransformSystems,
 };
 
-use super::{LightSlot, MARKER_SHADER_PATH, PHONG_LIGHTS_BUFFER, shader_defs};
+use super::{LightSlot, MARKER_SHADER_PATH, PHONG_LIGHTS_BUFFER, PhongLight, shader_defs};
+use crate::lighting::LightKind;
 
 /// What a marker shows while its light is off (mirrors `OFF_COLOR` in `light_marker.wgsl`).
 pub const LIGHT_OFF_MARKER_COLOR: Vec3 = Vec3::splat(0.25);
 
-/// Put on a [`PhongLight`](super::PhongLight) entity to draw a small sphere at the light. The
+/// Put on a [`PhongLight`] entity to draw a small sphere at the light (a directional light: an
+/// arrow along its direction at the top right of the view, as it has no position). The
 /// marker reads the light's colour and state from the light buffer, so it follows every change
 /// without its material being touched.
 #[derive(Component, Clone, Copy, Debug)]
@@ -70,35 +73,142 @@ impl Material for LightMarkerMaterial {
     }
 }
 
-/// The marker entity spawned for a light (a child of it). The app only asks whether a light
-/// has one; the tests follow it to the marker.
+/// The marker entity spawned for a light (a child of it), and whether it is a directional
+/// light's arrow. The app only asks whether a light has one; the tests follow it to the marker.
 #[derive(Component)]
-pub(crate) struct MarkerEntity(#[cfg_attr(not(test), allow(dead_code))] pub Entity);
+pub(crate) struct MarkerEntity(#[cfg_attr(not(test), allow(dead_code))] pub Entity, bool);
+
+/// A directional light's marker: an arrow along `D`, kept at the top right of the view.
+#[derive(Component)]
+struct DirectionArrow;
+
+/// How far in front of the camera the arrow stands, and its length there.
+const ARROW_DEPTH: f32 = 8.0;
+const ARROW_LENGTH: f32 = 1.4;
 
 pub(super) fn plugin(app: &mut App) {
-    app.add_systems(PostUpdate, spawn_markers);
+    app.add_systems(
+        PostUpdate,
+        (
+            respawn_markers_of_changed_kind,
+            spawn_markers,
+            place_direction_arrows.after(TransformSystems::Propagate),
+        )
+            .chain(),
+    );
+}
+
+fn is_directional(light: &PhongLight) -> bool {
+    matches!(light.kind, LightKind::Directional { .. })
+}
+
+/// A light that changed between directional and not gets the other marker.
+fn respawn_markers_of_changed_kind(
+    lights: Query<(Entity, &PhongLight, &MarkerEntity), Changed<PhongLight>>,
+    mut commands: Commands,
+) {
+    for (light, phong, marker) in &lights {
+        if is_directional(phong) != marker.1 {
+            commands.entity(marker.0).despawn();
+            commands.entity(light).remove::<MarkerEntity>();
+        }
+    }
 }
 
 fn spawn_markers(
-    lights: Query<(Entity, &LightMarker, &LightSlot), Without<MarkerEntity>>,
+    lights: Query<(Entity, &PhongLight, &LightMarker, &LightSlot), Without<MarkerEntity>>,
     mut meshes: ResMut<Assets<Mesh>>,
     mut materials: ResMut<Assets<LightMarkerMaterial>>,
     mut commands: Commands,
 ) {
-    for (light, marker, slot) in &lights {
-        let mesh = meshes.add(Sphere::new(marker.radius).mesh().uv(16, 8));
+    for (light, phong, marker, slot) in &lights {
+        let directional = is_directional(phong);
+        let mesh = if directional {
+            arrow_mesh()
+        } else {
+            Sphere::new(marker.radius).mesh().uv(16, 8)
+        };
         let material = materials.add(LightMarkerMaterial {
             light_slot: slot.0,
             lights: PHONG_LIGHTS_BUFFER,
         });
-        let child = commands
-            .spawn((
-                Name::new("light marker"),
-                Mesh3d(mesh),
-                MeshMaterial3d(material),
-                ChildOf(light),
-            ))
-            .id();
-        commands.entity(light).insert(MarkerEntity(child));
+        let mut child = commands.spawn((
+            Name::new("light marker"),
+            Mesh3d(meshes.add(mesh)),
+            MeshMaterial3d(material),
+            ChildOf(light),
+        ));
+        if directional {
+            child.insert(DirectionArrow);
+        }
+        let child = child.id();
+        commands
+            .entity(light)
+            .insert(MarkerEntity(child, directional));
+    }
+}
+
+/// An arrow along +y from the origin: a shaft and a cone for its head.
+fn arrow_mesh() -> Mesh {
+    let head = 0.3 * ARROW_LENGTH;
+    let shaft = ARROW_LENGTH - head;
+    let mut arrow = Cylinder::new(0.03 * ARROW_LENGTH, shaft)
+        .mesh()
+        .build()
+        .translated_by(Vec3::Y * shaft / 2.0);
+    let cone = Cone::new(0.09 * ARROW_LENGTH, head)
+        .mesh()
+        .build()
+        .translated_by(Vec3::Y * (shaft + head / 2.0));
+    arrow
+        .merge(&cone)
+        .expect("Bevy's cylinder and cone have the same attributes");
+    arrow
+}
+
+/// Puts each directional light's arrow at the top right of the view, pointing along its world
+/// `D`: a directional light has no position to show.
+fn place_direction_arrows(
+    cameras: Query<
+        (&Camera, &GlobalTransform, &Projection),
+        (With<Camera3d>, Without<DirectionArrow>),
+    >,
+    lights: Query<(&PhongLight, &GlobalTransform), Without<DirectionArrow>>,
+    mut arrows: Query<(&ChildOf, &mut Transform, &mut GlobalTransform), With<DirectionArrow>>,
+) {
+    let Some((_, view, projection)) = cameras
+        .iter()
+        .filter(|(camera, ..)| camera.is_active)
+        .max_by_key(|(camera, ..)| camera.order)
+    else {
+        return;
+    };
+    let (half_width, half_height) = match projection {
+        Projection::Perspective(p) => {
+            let half_height = ARROW_DEPTH * (p.fov / 2.0).tan();
+            (half_height * p.aspect_ratio, half_height)
+        }
+        _ => (ARROW_DEPTH, ARROW_DEPTH),
+    };
+    for (parent, mut local, mut global) in &mut arrows {
+        let Ok((light, light_transform)) = lights.get(parent.parent()) else {
+            continue;
+        };
+        let Some(direction) = light.kind.rotated(light_transform.rotation()).direction() else {
+            continue;
+        };
+        // The arrow's middle at 75 % of the way to the view's right and top edges.
+        let middle = view.transform_point(Vec3::new(
+            0.75 * half_width,
+            0.7 * half_height,
+            -ARROW_DEPTH,
+        ));
+        let rotation = Quat::from_rotation_arc(Vec3::Y, direction);
+        let placed = Transform::from_translation(middle - rotation * Vec3::Y * ARROW_LENGTH / 2.0)
+            .with_rotation(rotation);
+        *global = GlobalTransform::from(placed);
+        *local =
+            GlobalTransform::from(light_transform.affine().inverse() * placed.compute_affine())
+                .compute_transform();
     }
 }

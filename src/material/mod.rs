@@ -13,7 +13,10 @@ pub mod shader_guard;
 pub mod warmup;
 
 use bevy::{
-    asset::io::embedded::EmbeddedAssetRegistry, prelude::*, render::render_resource::TextureFormat,
+    asset::io::embedded::EmbeddedAssetRegistry,
+    camera::{CompositingSpace, RenderTarget},
+    prelude::*,
+    render::render_resource::TextureFormat,
     shader::ShaderDefVal,
 };
 use std::path::Path;
@@ -88,6 +91,30 @@ pub(crate) fn plugin(app: &mut App) {
             PostUpdate,
             phong::apply_shading_mode.before(bevy::asset::AssetEventSystems),
         );
+}
+
+/// In the window, cameras that draw to it blend in display space (see
+/// [`composite_in_display_space`]).
+pub(crate) fn window_plugin(app: &mut App) {
+    app.add_observer(composite_in_display_space);
+}
+
+/// A camera drawing to the window gets `CompositingSpace::Srgb`: its main texture then holds
+/// the bytes the window shows (`Rgba8Unorm`), so a translucent pixel is `α·value + (1 − α)·behind`
+/// on those bytes, as in an offscreen render, instead of a blend of their sRGB decodings.
+fn composite_in_display_space(
+    add: On<Add, Camera3d>,
+    cameras: Query<&RenderTarget>,
+    mut commands: Commands,
+) {
+    if matches!(
+        cameras.get(add.entity),
+        Ok(RenderTarget::Window(_)) | Err(_)
+    ) {
+        commands
+            .entity(add.entity)
+            .insert_if_new(CompositingSpace::Srgb);
+    }
 }
 
 /// Registers `shaders/NAME` under `embedded://phong_lab/shaders/NAME`. Bevy's embedded watcher

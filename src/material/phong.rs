@@ -22,7 +22,8 @@ use crate::lighting::SurfaceCoefficients;
 #[derive(Asset, TypePath, AsBindGroup, Debug, Clone)]
 #[bind_group_data(PhongMaterialKey)]
 pub struct PhongMaterial {
-    /// `C`, the object's colour (alpha unused).
+    /// `C`, the object's colour; its alpha is used by a [`translucent`](Self::translucent)
+    /// material only.
     #[uniform(0)]
     pub color: Vec4,
     /// `Ka`.
@@ -50,6 +51,11 @@ pub struct PhongMaterial {
     pub wireframe: bool,
     /// Lighting off: the pixel is `C` itself (lab 23's unlit look), whatever the lights.
     pub unlit: bool,
+    /// Blend over what is behind: `pixel = α·clamp(I ⊙ C) + (1 − α)·behind`, with α the texel's
+    /// alpha times `color`'s. Bevy draws such materials after the opaque ones, each mesh back to
+    /// front from the camera (by its centre's depth), without writing depth. An opaque
+    /// material covers what is behind whatever its alpha.
+    pub translucent: bool,
     /// Where the formula is evaluated; the app keeps it at [`LightingSettings`]'s mode.
     pub(crate) shading: ShadingMode,
 }
@@ -64,6 +70,8 @@ pub struct PhongMaterialKey {
     pub textured: bool,
     /// The material's [`PhongMaterial::unlit`].
     pub unlit: bool,
+    /// The material's [`PhongMaterial::translucent`].
+    pub translucent: bool,
     /// Where the material evaluates the formula (the app keeps it at [`LightingSettings`]'s mode).
     pub shading: ShadingMode,
 }
@@ -74,6 +82,7 @@ impl From<&PhongMaterial> for PhongMaterialKey {
             wireframe: material.wireframe,
             textured: material.texture.is_some(),
             unlit: material.unlit,
+            translucent: material.translucent,
             shading: material.shading,
         }
     }
@@ -117,6 +126,7 @@ impl From<SurfaceCoefficients> for PhongMaterial {
             texture: None,
             wireframe: false,
             unlit: false,
+            translucent: false,
             shading: ShadingMode::Phong,
         }
     }
@@ -157,6 +167,14 @@ impl Material for PhongMaterial {
         PHONG_SHADER_PATH.into()
     }
 
+    fn alpha_mode(&self) -> AlphaMode {
+        if self.translucent {
+            AlphaMode::Blend
+        } else {
+            AlphaMode::Opaque
+        }
+    }
+
     // No shadows and no prepass: the course's formula has neither.
     fn enable_prepass() -> bool {
         false
@@ -184,6 +202,9 @@ impl Material for PhongMaterial {
         ];
         if key.bind_group_data.unlit {
             defs.push("UNLIT".into());
+        }
+        if key.bind_group_data.translucent {
+            defs.push("TRANSLUCENT".into());
         }
         if key.bind_group_data.textured {
             defs.push("TEXTURED".into());

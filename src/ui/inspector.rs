@@ -179,7 +179,7 @@ fn formula_rows(ui: &mut egui::Ui, point: &InspectedPoint, t: &PhongTerms, texts
         SpecularModel::Phong => row("V·R", format!("{:.4}", t.v_dot_r)),
         SpecularModel::BlinnPhong => row("N·H", format!("{:.4}", t.n_dot_h)),
     }
-    row("d", format!("{:.4}", t.distance));
+    row("d", t.distance.map_or("—".into(), |d| format!("{d:.4}")));
     row(
         texts.get(text_id!("panel.attenuation")),
         format!("{:.4}", t.attenuation),
