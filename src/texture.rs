@@ -31,6 +31,23 @@ impl TextureFilter {
         TextureFilter::Mipmap,
     ];
 
+    /// Its place in [`TextureFilter::ALL`].
+    pub fn index(self) -> usize {
+        match self {
+            TextureFilter::Nearest => 0,
+            TextureFilter::Linear => 1,
+            TextureFilter::Mipmap => 2,
+        }
+    }
+
+    /// The filter after this one in [`TextureFilter::ALL`] (`f`), or before it (`F`), going
+    /// round.
+    pub fn cycled(self, forward: bool) -> Self {
+        let n = Self::ALL.len();
+        let step = if forward { 1 } else { n - 1 };
+        Self::ALL[(self.index() + step) % n]
+    }
+
     /// Its name on the command line and in `--state`.
     pub fn name(self) -> &'static str {
         match self {

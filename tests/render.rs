@@ -1210,7 +1210,7 @@ fn the_largest_accepted_values_saturate_as_the_formula_does() {
 fn every_key_of_every_scene_and_every_switch_logs_no_warning() {
     use phong_lab::{
         input::keymap::Binding,
-        scenes::{crane, light_controls::light_keys, snow, solar, texture_lab},
+        scenes::{crane, light_controls::light_keys, snow, solar, texture_lab, winter},
     };
     fn tokens<A>(keys: &[Binding<A>]) -> String {
         keys.iter()
@@ -1222,9 +1222,10 @@ fn every_key_of_every_scene_and_every_switch_logs_no_warning() {
         tokens(&light_keys(crane::LIGHT_KEYS)) + &tokens(crane::CRANE_KEYS),
         tokens(&light_keys(snow::LIGHT_KEYS)) + &tokens(snow::SNOW_KEYS),
         tokens(texture_lab::TEXTURE_LAB_KEYS),
+        tokens(winter::WINTER_LIGHT_KEYS) + &tokens(winter::WINTER_KEYS),
         String::new(),
     ];
-    // Solar → crane → snow → texture → probe → solar, each scene's keys pressed in it; the
+    // Solar → crane → snow → texture → winter → probe → solar, each scene's keys pressed in it; the
     // shading modes and the specular model switched in each.
     let mut script = String::new();
     for keys in &scenes {
@@ -1316,7 +1317,7 @@ fn an_unknown_scene_is_refused_before_the_gpu_is_looked_for() {
         assert_eq!(output.status.code(), Some(2), "{args:?}: {stderr}");
         assert_eq!(
             stderr.trim_end(),
-            "error: invalid value for '--scene': unknown scene 'nowhere'; the scenes are solar, crane, snow, texture, probe",
+            "error: invalid value for '--scene': unknown scene 'nowhere'; the scenes are solar, crane, snow, texture, winter, probe",
             "{args:?}"
         );
     }

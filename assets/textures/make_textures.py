@@ -1,7 +1,9 @@
 """Makes the texture lab's images (labs.md §8): face-a.png … face-f.png, 256 × 256, a large
 white letter A…F on its own colour, and background.png, lab 25's full-screen background; and
 the solar scene's bodies other than the earth: sun.png, planet-2.png, planet-3.png and
-moon.png, 512 × 256 equirectangular maps (north at the top), from seeded noise.
+moon.png, 512 × 256 equirectangular maps (north at the top), from seeded noise; and lab 24's
+winter scene (§9): snow.png, 128 × 128 snow that tiles both ways, and ice.png, 128 × 128 ice
+whose alpha lies between 0.3 and 0.8 (its background is background.png).
 
 The letters are drawn with Ubuntu Light, the Latin font egui ships and the app's window shows
 (epaint_default_fonts, found in the cargo registry). Needs Pillow: pip install pillow.
@@ -75,8 +77,8 @@ def background():
 class Noise:
     """Value noise on a grid that wraps east–west, from a fixed seed: the same file every time."""
 
-    def __init__(self, seed, cells_x, cells_y):
-        self.cells_x, self.cells_y = cells_x, cells_y
+    def __init__(self, seed, cells_x, cells_y, tiles=False):
+        self.cells_x, self.cells_y, self.tiles = cells_x, cells_y, tiles
         state = seed
         self.values = []
         for _ in range(cells_x * (cells_y + 1)):
@@ -90,6 +92,8 @@ class Noise:
         tx, ty = tx * tx * (3 - 2 * tx), ty * ty * (3 - 2 * ty)
 
         def value(i, j):
+            if self.tiles:
+                j %= self.cells_y
             return self.values[(j * self.cells_x) + (i % self.cells_x)]
 
         top = value(x0, y0) * (1 - tx) + value(x0 + 1, y0) * tx
@@ -137,6 +141,28 @@ def moon(n, v):
     return (grey, grey, grey * 1.03)
 
 
+def tiling(name, size, seed, pixel_of):
+    layers = [Noise(seed + i, 4 * 2**i, 4 * 2**i, tiles=True) for i in range(4)]
+    image = Image.new("RGBA", (size, size))
+    pixels = image.load()
+    for y in range(size):
+        for x in range(size):
+            n = layers[0].fractal(x / size, y / size, 4, layers)
+            pixels[x, y] = tuple(max(0, min(255, int(round(c)))) for c in pixel_of(n))
+    image.save(os.path.join(HERE, f"{name}.png"), optimize=True)
+
+
+def snow(n):
+    # Bright snow with faint blue-grey drifts.
+    grey = 215 + 40 * n
+    return (grey - 12 * (1 - n), grey - 6 * (1 - n), grey + 4, 255)
+
+
+def ice(n):
+    # Pale cyan ice, clearer (alpha 0.3) where the noise is low, cloudier (0.8) where high.
+    return (150 + 80 * n, 210 + 40 * n, 240 + 15 * n, 255 * (0.3 + 0.5 * n))
+
+
 if __name__ == "__main__":
     for letter, colour in FACES.items():
         face(letter, colour)
@@ -145,3 +171,5 @@ if __name__ == "__main__":
     body("planet-2", banded_green, 202)
     body("planet-3", red, 303)
     body("moon", moon, 404)
+    tiling("snow", 128, 505, snow)
+    tiling("ice", 128, 606, ice)

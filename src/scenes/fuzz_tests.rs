@@ -14,6 +14,7 @@ use super::{
     light_controls::{LightRig, RevolutionCentre, light_keys},
     snow, solar,
     test_support::counts,
+    texture_lab, winter,
 };
 use crate::{
     PhongLabPlugin,
@@ -36,6 +37,8 @@ fn key_pool() -> Vec<KeyName> {
     pool.extend(names(solar::SOLAR_KEYS));
     pool.extend(names(crane::CRANE_KEYS));
     pool.extend(names(snow::SNOW_KEYS));
+    pool.extend(names(texture_lab::TEXTURE_LAB_KEYS));
+    pool.extend(names(winter::WINTER_KEYS));
     pool.extend([KeyName::F(1), KeyName::F(3), KeyName::F(4)]);
     pool.sort_by_key(|key| key.token());
     pool.dedup();
@@ -86,6 +89,23 @@ fn check(app: &mut HeadlessApp, entry_radius: Option<f32>) -> Result<(), String>
             let on_floor = (p.y - crane::LOWER_BODY_SIZE.y / 2.0).abs() < 1e-4;
             if !on_floor || p.x.abs() > crane::lower_body_limit() + 1e-4 {
                 return Err(format!("the crane left the floor: {p}"));
+            }
+        }
+    }
+    if scene == winter::SCENE {
+        let height = world.resource::<winter::WinterState>().camera_height;
+        let (low, high) = winter::CAMERA_HEIGHT_RANGE;
+        if !(low - 1e-4..=high + 1e-4).contains(&height) {
+            return Err(format!("winter camera height {height}"));
+        }
+        for transform in world
+            .query_filtered::<&Transform, With<winter::WinterFlake>>()
+            .iter(world)
+        {
+            let p = transform.translation;
+            let half = winter::GROUND_HALF_SIZE + 1e-3;
+            if !(-1e-3..=winter::SNOW_TOP + 1e-3).contains(&p.y) || p.x.abs() > half {
+                return Err(format!("a winter flake left the scene: {p}"));
             }
         }
     }
@@ -247,6 +267,6 @@ fn a_long_run_keeps_every_scenes_counts() {
         app.step_frames(3);
         frame += 4;
     }
-    assert_eq!(first.len(), 5, "every scene visited");
+    assert_eq!(first.len(), 6, "every scene visited");
     assert!(checked >= 40, "{checked} checks");
 }

@@ -94,7 +94,7 @@ mod tests {
 
     #[test]
     fn keys_in_korean_has_hangul_and_every_key_of_the_labs_tables() {
-        for scene in ["solar", "crane", "snow", "texture", "probe"] {
+        for scene in ["solar", "crane", "snow", "texture", "winter", "probe"] {
             let tables = keys(Some(scene), LangArg::Ko);
             assert!(tables.chars().any(is_hangul), "{scene}:\n{tables}");
             for key in spec_keys(scene)
@@ -112,7 +112,7 @@ mod tests {
     fn keys_in_english_has_no_hangul_and_lists_every_scene() {
         let tables = keys(None, LangArg::En);
         assert!(!tables.chars().any(is_hangul), "{tables}");
-        for scene in ["solar", "crane", "snow", "texture", "probe"] {
+        for scene in ["solar", "crane", "snow", "texture", "winter", "probe"] {
             assert!(tables.contains(&format!("`--scene {scene}`")), "{scene}");
         }
         assert!(tables.contains("| `c` / `C` | light colour: next / previous (held: repeats) |"));
@@ -134,7 +134,7 @@ mod tests {
         .unwrap_err();
         assert_eq!(
             error,
-            "error: invalid value for '--scene': unknown scene 'moon'; the scenes are solar, crane, snow, texture, probe"
+            "error: invalid value for '--scene': unknown scene 'moon'; the scenes are solar, crane, snow, texture, winter, probe"
         );
     }
 

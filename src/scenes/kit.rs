@@ -22,7 +22,7 @@ use crate::{
 /// formula's types, texts and the `--state` JSON.
 pub mod prelude {
     pub use super::{
-        CameraOrbit, Floor, LightStart, ReportedBody, add_lit_scene, bodies_json,
+        Backdrop, CameraOrbit, Floor, LightStart, ReportedBody, add_lit_scene, bodies_json,
         camera_orbit_json, globe, round_sphere, scene_camera,
     };
     pub use crate::{
@@ -65,7 +65,57 @@ pub fn add_lit_scene<'a, A: Copy + Send + Sync + 'static>(
 }
 
 pub(super) fn plugin(app: &mut App) {
-    app.add_systems(Update, orbit_cameras.in_set(AppSet::Simulation));
+    app.add_systems(Update, orbit_cameras.in_set(AppSet::Simulation))
+        .add_systems(Update, fit_backdrops.in_set(AppSet::Presentation));
+}
+
+/// A picture behind everything, filling the view (labs 24 and 25's backgrounds): an unlit
+/// quad, a child of the camera at [`Backdrop::DISTANCE`] in front of it, sized to the view's
+/// shape every frame.
+#[derive(Component, Clone, Copy, Debug, Default)]
+pub struct Backdrop;
+
+impl Backdrop {
+    /// How far in front of its camera the backdrop stands (inside every scene's far plane,
+    /// beyond every object).
+    pub const DISTANCE: f32 = 100.0;
+
+    /// The backdrop showing `image` unlit (its bytes as they are), named "background"; spawn
+    /// it with `ChildOf(camera)`.
+    pub fn spawn(
+        image: Handle<Image>,
+        meshes: &mut Assets<Mesh>,
+        materials: &mut Assets<PhongMaterial>,
+    ) -> impl Bundle + use<> {
+        let material = PhongMaterial {
+            unlit: true,
+            ..PhongMaterial::with_color(Vec3::ONE).with_texture(image)
+        };
+        (
+            Name::new("background"),
+            Backdrop,
+            Mesh3d(meshes.add(Rectangle::new(1.0, 1.0))),
+            MeshMaterial3d(materials.add(material)),
+            Transform::from_xyz(0.0, 0.0, -Self::DISTANCE),
+        )
+    }
+}
+
+/// Each backdrop fills its camera's view exactly at its distance, whatever the window's shape.
+fn fit_backdrops(
+    cameras: Query<&Projection>,
+    mut backdrops: Query<(&ChildOf, &mut Transform), With<Backdrop>>,
+) {
+    for (parent, mut transform) in &mut backdrops {
+        let Ok(Projection::Perspective(perspective)) = cameras.get(parent.parent()) else {
+            continue;
+        };
+        let height = 2.0 * Backdrop::DISTANCE * (perspective.fov / 2.0).tan();
+        let scale = Vec3::new(height * perspective.aspect_ratio, height, 1.0);
+        if transform.scale != scale {
+            transform.scale = scale;
+        }
+    }
 }
 
 /// A perspective [`formula_camera`] named `name` at `transform`; add the scene's own marker

@@ -2,7 +2,7 @@
 //! state, [`Scene`]; every entity a scene spawns carries `DespawnOnExit(its scene)`, so
 //! leaving a scene leaves nothing behind.
 //!
-//! The built-in scenes (solar, crane, snow, texture, probe, in `Tab` order) are plugins that use the
+//! The built-in scenes (solar, crane, snow, texture, winter, probe, in `Tab` order) are plugins that use the
 //! same public API as a scene of one's own: see `examples/my_scene.rs`.
 
 pub mod crane;
@@ -20,6 +20,7 @@ pub mod status;
 #[cfg(test)]
 mod test_support;
 pub mod texture_lab;
+pub mod winter;
 
 use bevy::{
     core_pipeline::tonemapping::{DebandDither, Tonemapping},
@@ -42,6 +43,7 @@ pub(super) fn plugin(app: &mut App) {
         crane::plugin,
         snow::plugin,
         texture_lab::plugin,
+        winter::plugin,
         probe::plugin,
     ));
 }
@@ -62,7 +64,7 @@ mod tests {
     use bevy::prelude::*;
 
     use super::{
-        Scene, SceneRegistry, crane, probe, snow, solar, test_support::counts, texture_lab,
+        Scene, SceneRegistry, crane, probe, snow, solar, test_support::counts, texture_lab, winter,
     };
     use crate::{
         PhongLabPlugin,
@@ -79,24 +81,25 @@ mod tests {
         let start = counts(&mut app);
         let tab = KeyStroke::key(KeyName::Tab);
         let mut seen = Vec::new();
-        for _ in 0..10 {
+        for _ in 0..12 {
             app.tap(&tab);
             app.step_frames(3);
             seen.push(*app.world().resource::<State<Scene>>().get());
         }
         assert_eq!(
-            &seen[..5],
+            &seen[..6],
             &[
                 crane::SCENE,
                 snow::SCENE,
                 texture_lab::SCENE,
+                winter::SCENE,
                 probe::SCENE,
                 solar::SCENE
             ]
         );
-        // Ten switches through five scenes end at the start; five more come back again.
+        // Twelve switches through six scenes end at the start; six more come back again.
         assert_eq!(*seen.last().unwrap(), solar::SCENE);
-        for _ in 0..5 {
+        for _ in 0..6 {
             app.tap(&tab);
             app.step_frames(3);
         }
@@ -116,13 +119,13 @@ mod tests {
         let registry = app.world().resource::<SceneRegistry>();
         assert_eq!(
             registry.names(),
-            ["solar", "crane", "snow", "texture", "probe"]
+            ["solar", "crane", "snow", "texture", "winter", "probe"]
         );
         assert_eq!(registry.find("snow").unwrap(), snow::SCENE);
         let error = registry.find("moon").unwrap_err().to_string();
         assert_eq!(
             error,
-            "unknown scene 'moon'; the scenes are solar, crane, snow, texture, probe"
+            "unknown scene 'moon'; the scenes are solar, crane, snow, texture, winter, probe"
         );
         for info in registry.scenes() {
             assert!(!info.title.is_empty());

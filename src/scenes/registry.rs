@@ -328,7 +328,15 @@ mod tests {
         let registry = app.world().resource::<SceneRegistry>();
         assert_eq!(
             registry.names(),
-            ["solar", "crane", "snow", "texture", "probe", "test_scene"]
+            [
+                "solar",
+                "crane",
+                "snow",
+                "texture",
+                "winter",
+                "probe",
+                "test_scene"
+            ]
         );
         let info = registry.get(TEST_SCENE).unwrap();
         assert_eq!(info.title, "A test scene");
@@ -356,7 +364,7 @@ mod tests {
         app.tap(&KeyStroke::key(KeyName::Tab));
         app.step();
         assert_eq!(*app.world().resource::<State<Scene>>().get(), solar::SCENE);
-        for _ in 0..4 {
+        for _ in 0..5 {
             app.tap(&KeyStroke::key(KeyName::Tab));
         }
         app.step();

@@ -4,7 +4,7 @@
 use bevy::prelude::*;
 use serde_json::{Value, json};
 
-use super::{Scene, SceneRegistry};
+use super::{Scene, SceneRegistry, light_controls::LightRig};
 use crate::material::PhongLight;
 
 /// A vector as a JSON array `[x, y, z]`.
@@ -20,18 +20,24 @@ pub fn scene_report(world: &mut World, frame: u32) -> Value {
     report.insert("scene".into(), json!(scene.name()));
     report.insert("frame".into(), json!(frame));
 
-    let light = world
-        .query::<(&PhongLight, &GlobalTransform)>()
+    // The scene's main light: the one the light keys control, when there is one (the crane
+    // has its headlamp too).
+    let mut lights: Vec<_> = world
+        .query::<(&PhongLight, &GlobalTransform, Has<LightRig>)>()
         .iter(world)
-        .next()
-        .map(|(light, transform)| {
-            json!({
-                "position": vec3_json(transform.translation()),
-                "color": vec3_json(light.color),
-                "on": light.on,
-                "intensity": light.intensity,
-            })
-        });
+        .collect();
+    lights.sort_by_key(|(_, _, keyed)| !keyed);
+    let light = lights.first().map(|(light, transform, _)| {
+        let sample = light.world_sample(transform);
+        json!({
+            "position": vec3_json(transform.translation()),
+            "color": vec3_json(light.color),
+            "on": light.on,
+            "intensity": light.intensity,
+            "kind": light.kind.name(),
+            "direction": sample.kind.direction().map(vec3_json),
+        })
+    });
     report.insert("light".into(), light.unwrap_or(Value::Null));
 
     let camera = world

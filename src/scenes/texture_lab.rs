@@ -33,8 +33,6 @@ pub const SURFACE: SurfaceCoefficients = SurfaceCoefficients {
     ks: 0.5,
     shininess: 32.0,
 };
-/// The background's distance in front of the camera: behind everything the camera can see.
-pub const BACKGROUND_DISTANCE: f32 = 100.0;
 
 /// The face images A…F (`assets/textures/face-a.png` …, made by `make_textures.py`).
 pub const FACE_PNGS: [&[u8]; 6] = [
@@ -199,8 +197,7 @@ impl FaceImages {
     }
 
     fn image(&self, face: usize, filter: TextureFilter) -> Handle<Image> {
-        let index = TextureFilter::ALL.iter().position(|f| *f == filter);
-        self.faces[face][index.unwrap_or(1)].clone()
+        self.faces[face][filter.index()].clone()
     }
 }
 
@@ -217,10 +214,6 @@ pub struct Face {
     pub image: usize,
 }
 
-/// Lab 25's background: a quad that fills the camera's view, behind everything.
-#[derive(Component)]
-pub struct Background;
-
 /// The scene's camera.
 #[derive(Component)]
 pub struct TextureLabCamera;
@@ -236,8 +229,7 @@ pub fn plugin(app: &mut App) {
             (
                 apply_actions.in_set(AppSet::Control),
                 turn.in_set(AppSet::Simulation),
-                (show_state, fit_background, status.after(light_status))
-                    .in_set(AppSet::Presentation),
+                (show_state, status.after(light_status)).in_set(AppSet::Presentation),
             )
                 .run_if(in_state(SCENE)),
         );
@@ -291,9 +283,7 @@ fn spawn_texture_lab(
         (Shape::Pyramid, pyramid_faces()),
     ] {
         for (image, mesh) in faces {
-            // The start's filter (linear), in `TextureFilter::ALL`'s order.
-            let filter = TextureFilter::ALL.iter().position(|f| *f == state.filter);
-            let texture = face_images[image][filter.unwrap_or(1)].clone();
+            let texture = face_images[image][state.filter.index()].clone();
             let material = PhongMaterial::from(SURFACE).with_texture(texture);
             let name = match shape {
                 Shape::Cube => "cube face",
@@ -313,8 +303,7 @@ fn spawn_texture_lab(
     commands.spawn((LightStart::new(light, LIGHT_POSITION).spawn(), scope));
 }
 
-/// The background quad, a child of the camera, drawn unlit with lab 25's image; hidden at the
-/// start. [`fit_background`] sizes it to the view.
+/// Lab 25's background, a [`Backdrop`] of the camera, hidden at the start.
 fn spawn_background(world: &mut World, camera: Entity) {
     let Some(image) = world
         .get_resource::<FaceImages>()
@@ -322,23 +311,11 @@ fn spawn_background(world: &mut World, camera: Entity) {
     else {
         return;
     };
-    let quad = world
-        .resource_mut::<Assets<Mesh>>()
-        .add(Rectangle::new(1.0, 1.0));
-    let material = PhongMaterial {
-        unlit: true,
-        ..PhongMaterial::from(SURFACE).with_texture(image)
-    };
-    let material = world.resource_mut::<Assets<PhongMaterial>>().add(material);
-    world.spawn((
-        Name::new("background"),
-        Background,
-        Mesh3d(quad),
-        MeshMaterial3d(material),
-        Transform::from_xyz(0.0, 0.0, -BACKGROUND_DISTANCE),
-        Visibility::Hidden,
-        ChildOf(camera),
-    ));
+    let backdrop = world.resource_scope(|world, mut meshes: Mut<Assets<Mesh>>| {
+        let mut materials = world.resource_mut::<Assets<PhongMaterial>>();
+        Backdrop::spawn(image, &mut meshes, &mut materials)
+    });
+    world.spawn((backdrop, Visibility::Hidden, ChildOf(camera)));
 }
 
 fn visibility(shown: bool) -> Visibility {
@@ -499,12 +476,7 @@ fn apply_actions(
             A::Stop => state.turning = None,
             A::ToggleTexture => state.texture = !state.texture,
             A::ToggleLighting => state.lighting = !state.lighting,
-            A::Filter(sign) => {
-                let all = TextureFilter::ALL;
-                let index = all.iter().position(|f| *f == state.filter).unwrap_or(1);
-                let step = if sign == Plus { 1 } else { all.len() - 1 };
-                state.filter = all[(index + step) % all.len()];
-            }
+            A::Filter(sign) => state.filter = state.filter.cycled(sign == Plus),
             A::ToggleBackground => state.background = !state.background,
             A::Camera(sign) => {
                 // `+` brings the camera nearer.
@@ -538,7 +510,7 @@ fn show_state(
     mut root: Query<&mut Transform, With<ShapeRoot>>,
     mut faces: Query<(&Face, &mut Visibility, &MeshMaterial3d<PhongMaterial>)>,
     mut camera: Query<&mut Transform, (With<TextureLabCamera>, Without<ShapeRoot>)>,
-    mut background: Query<&mut Visibility, (With<Background>, Without<Face>)>,
+    mut background: Query<&mut Visibility, (With<Backdrop>, Without<Face>)>,
     mut materials: ResMut<Assets<PhongMaterial>>,
 ) {
     let Some(face_images) = face_images else {
@@ -571,23 +543,6 @@ fn show_state(
     }
     for mut shown in &mut background {
         shown.set_if_neq(visibility(state.background));
-    }
-}
-
-/// The background quad fills the view exactly at its distance, whatever the window's shape.
-fn fit_background(
-    cameras: Query<&Projection, With<TextureLabCamera>>,
-    mut backgrounds: Query<&mut Transform, With<Background>>,
-) {
-    let Some(Projection::Perspective(perspective)) = cameras.iter().next() else {
-        return;
-    };
-    let height = 2.0 * BACKGROUND_DISTANCE * (perspective.fov / 2.0).tan();
-    let scale = Vec3::new(height * perspective.aspect_ratio, height, 1.0);
-    for mut transform in &mut backgrounds {
-        if transform.scale != scale {
-            transform.scale = scale;
-        }
     }
 }
 

@@ -186,7 +186,7 @@ fn b_shows_the_background_and_plus_minus_move_the_camera_within_bounds() {
     keys(&mut app, "b");
     let world = app.world_mut();
     let visible = world
-        .query_filtered::<&InheritedVisibility, With<Background>>()
+        .query_filtered::<&InheritedVisibility, With<Backdrop>>()
         .single(world)
         .unwrap()
         .get();

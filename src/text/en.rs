@@ -166,6 +166,20 @@ pub(super) const TEXTS: &[(&str, &str)] = &[
     ("value.mipmap", "mipmap"),
     ("status.background", "background"),
     ("status.camera_distance", "camera distance"),
+    // Winter (lab 24).
+    ("winter.title", "Winter (lab 24)"),
+    ("winter.camera_height", "camera down / up by 0.1 (0.5…10)"),
+    (
+        "winter.camera_turn",
+        "camera turns 10° about the y axis + / −",
+    ),
+    (
+        "winter.light_turn",
+        "directional light turns 15° about the y axis + / −",
+    ),
+    ("status.light_direction", "light direction"),
+    ("status.camera", "camera"),
+    ("value.camera_height_turn", "height {0}, turned {1}°"),
     // Probe.
     ("probe.title", "Probe: one sphere, one light"),
     // The names of the objects a click selects (see `Texts::object_name`).
@@ -186,6 +200,14 @@ pub(super) const TEXTS: &[(&str, &str)] = &[
     ("object.cube_face", "cube face"),
     ("object.pyramid_face", "pyramid face"),
     ("object.background", "background"),
+    ("object.ground", "ground"),
+    ("object.snowman_base", "snowman base"),
+    ("object.snowman_middle", "snowman middle"),
+    ("object.snowman_head", "snowman head"),
+    ("object.eye", "eye"),
+    ("object.button", "button"),
+    ("object.nose", "nose"),
+    ("object.ice_cube", "ice cube"),
     // The control panel (F2).
     ("panel.title", "Lighting lab (F2)"),
     ("panel.material", "Material"),

@@ -161,6 +161,23 @@ pub(super) const TEXTS: &[(&str, &str)] = &[
     ("value.mipmap", "밉맵"),
     ("status.background", "배경"),
     ("status.camera_distance", "카메라 거리"),
+    // 겨울 (실습 24).
+    ("winter.title", "겨울 장면 (실습 24)"),
+    (
+        "winter.camera_height",
+        "카메라를 0.1씩 아래로 / 위로 (0.5…10)",
+    ),
+    (
+        "winter.camera_turn",
+        "카메라가 y축에 대해 10°씩 양 / 음 방향으로 회전",
+    ),
+    (
+        "winter.light_turn",
+        "방향성 조명의 방향이 y축에 대해 15°씩 양 / 음 방향으로 회전",
+    ),
+    ("status.light_direction", "조명 방향"),
+    ("status.camera", "카메라"),
+    ("value.camera_height_turn", "높이 {0}, 회전 {1}°"),
     // 프로브.
     ("probe.title", "프로브: 구 하나, 조명 하나"),
     // 클릭으로 고르는 객체의 이름.
@@ -181,6 +198,14 @@ pub(super) const TEXTS: &[(&str, &str)] = &[
     ("object.cube_face", "정육면체 면"),
     ("object.pyramid_face", "피라미드 면"),
     ("object.background", "배경"),
+    ("object.ground", "땅"),
+    ("object.snowman_base", "눈사람 아래"),
+    ("object.snowman_middle", "눈사람 가운데"),
+    ("object.snowman_head", "눈사람 머리"),
+    ("object.eye", "눈"),
+    ("object.button", "단추"),
+    ("object.nose", "코"),
+    ("object.ice_cube", "얼음 정육면체"),
     // 조절 패널 (F2).
     ("panel.title", "조명 실습실 (F2)"),
     ("panel.material", "재질"),
