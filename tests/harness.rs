@@ -24,11 +24,14 @@ use phong_lab::{
         edits::{Edit, EditTarget, LightField, MaterialField},
         inspector::{InspectRay, Inspection},
     },
-    lighting::{LightingOptions, SpecularModel, SurfaceCoefficients, shade_with, to_8bit},
+    lighting::{
+        LightingOptions, SpecularModel, SurfaceCoefficients, blend_over, shade, shade_with, to_8bit,
+    },
     material::{
         LightingSettings, PhongLight, PhongMaterial, PhongShaders, shader_guard::ShaderStatus,
     },
-    scenes::{formula_camera, probe, probe::ProbeSettings},
+    scenes::{formula_camera, kit::Backdrop, probe, probe::ProbeSettings},
+    texture::{Texture, TextureFilter},
 };
 
 const SIZE: u32 = 128;
@@ -237,6 +240,169 @@ fn the_inspector_agrees_with_the_formula_and_the_pixel() {
 }
 
 #[test]
+fn translucent_cubes_blend_back_to_front_from_either_side() {
+    isolated(
+        "translucent_cubes_blend_back_to_front_from_either_side",
+        translucent_cubes_blend_back_to_front_from_either_side_in,
+    );
+}
+
+/// The two translucent cubes' centres and half side; the nearer one changes with the camera.
+const CUBES: [Vec3; 2] = [Vec3::new(-0.3, 0.0, 0.0), Vec3::new(0.3, 0.15, 1.2)];
+const CUBE_HALF: f32 = 0.5;
+/// The backdrop's colour, the cubes' texel (its alpha 153 = 0.6) and their colour's alpha.
+const BEHIND: [u8; 4] = [40, 160, 70, 255];
+const ICE_TEXEL: [u8; 4] = [200, 230, 255, 153];
+const CUBE_ALPHAS: [f32; 2] = [0.75, 0.5];
+
+/// Where a ray enters an axis-aligned cube, and the face's outward normal there.
+fn enters_cube(origin: Vec3, direction: Vec3, centre: Vec3) -> Option<(f32, Vec3)> {
+    let (low, high) = (centre - CUBE_HALF, centre + CUBE_HALF);
+    let (mut near, mut far, mut normal) = (f32::MIN, f32::MAX, Vec3::ZERO);
+    for axis in 0..3 {
+        let (o, d) = (origin[axis], direction[axis]);
+        let (a, b) = ((low[axis] - o) / d, (high[axis] - o) / d);
+        let (t0, t1) = (a.min(b), a.max(b));
+        if t0 > near {
+            near = t0;
+            normal = Vec3::ZERO;
+            normal[axis] = -d.signum();
+        }
+        far = far.min(t1);
+    }
+    (near <= far && near > 0.0).then_some((near, normal))
+}
+
+fn translucent_cubes_blend_back_to_front_from_either_side_in() {
+    let mut harness = harness();
+    harness.step();
+    let world = harness.world_mut();
+    let sphere = world
+        .query::<(Entity, &Name)>()
+        .iter(world)
+        .find(|(_, name)| name.as_str() == "probe sphere")
+        .map(|(entity, _)| entity)
+        .unwrap();
+    world.entity_mut(sphere).despawn();
+    let ice = Texture::from_rgba8(1, 1, &ICE_TEXEL).to_image(TextureFilter::Nearest);
+    let behind = Texture::from_rgba8(1, 1, &BEHIND).to_image(TextureFilter::Nearest);
+    let (ice, behind) = {
+        let mut images = world.resource_mut::<Assets<Image>>();
+        (images.add(ice), images.add(behind))
+    };
+    let cube = world
+        .resource_mut::<Assets<Mesh>>()
+        .add(Cuboid::from_length(2.0 * CUBE_HALF));
+    for (centre, alpha) in CUBES.into_iter().zip(CUBE_ALPHAS) {
+        let material = PhongMaterial::from(settings().surface)
+            .with_texture(ice.clone())
+            .with_alpha(alpha);
+        let material = world.resource_mut::<Assets<PhongMaterial>>().add(material);
+        world.spawn((
+            Mesh3d(cube.clone()),
+            MeshMaterial3d(material),
+            Transform::from_translation(centre),
+            DespawnOnExit(probe::SCENE),
+        ));
+    }
+    let camera = world
+        .query_filtered::<Entity, With<Camera3d>>()
+        .single(world)
+        .unwrap();
+    let backdrop = world.resource_scope(|world, mut meshes: Mut<Assets<Mesh>>| {
+        let mut materials = world.resource_mut::<Assets<PhongMaterial>>();
+        Backdrop::spawn(behind, &mut meshes, &mut materials)
+    });
+    world.spawn((backdrop, ChildOf(camera)));
+    for camera_position in [Vec3::new(1.5, 1.0, 5.0), Vec3::new(-1.0, 1.2, -5.0)] {
+        let view = ProbeSettings {
+            camera_position,
+            ..settings()
+        };
+        let world = harness.world_mut();
+        *world.get_mut::<Transform>(camera).unwrap() = view.camera_transform();
+        harness.run_until_ready().unwrap();
+        let image = harness.capture().unwrap();
+        let rendered = image::DynamicImage::ImageRgba8(image).into_rgb8();
+        let (reference, overlapping) = blended_cubes_reference(&view);
+        let result = common::compare(&reference, &rendered, 0.5, 2);
+        assert!(result.compared > 1000, "{camera_position}: {result:?}");
+        assert!(
+            overlapping > 200,
+            "{camera_position}: {overlapping} pixels see both cubes"
+        );
+        assert!(
+            result.fraction_within() >= 0.995 && result.max_difference <= 16,
+            "from {camera_position}: {:.4} within 2/255, worst {} at {:?}",
+            result.fraction_within(),
+            result.max_difference,
+            result.worst_pixel
+        );
+    }
+}
+
+/// Each pixel: the backdrop, then the cubes the ray passes through from the far one to the near
+/// one, each `α·clamp(I ⊙ C) + (1 − α)·behind` with C = texel ⊙ colour and α = texel alpha ×
+/// colour alpha. Pixels on a cube's outline (a neighbour sees other faces) are left out. With
+/// how many pixels see both cubes.
+fn blended_cubes_reference(view: &ProbeSettings) -> (common::Reference, usize) {
+    let light = view.light.sample(view.light_position);
+    let texel = Vec4::from_array(ICE_TEXEL.map(|b| f32::from(b) / 255.0));
+    let faces = |x: u32, y: u32| {
+        let (origin, direction) = pixel_ray(view, SIZE, SIZE, x, y);
+        CUBES
+            .map(|c| enters_cube(origin, direction, c).map(|(t, n)| (t, n, origin + t * direction)))
+    };
+    let (mut pixels, mut overlapping) = (Vec::new(), 0);
+    for y in 0..SIZE {
+        for x in 0..SIZE {
+            let hits = faces(x, y);
+            overlapping += usize::from(hits.iter().all(Option::is_some));
+            let key = |h: [Option<(f32, Vec3, Vec3)>; 2]| h.map(|h| h.map(|(_, n, _)| n));
+            let inside = [(1, 0), (-1, 0), (0, 1), (0, -1)].iter().all(|(dx, dy)| {
+                let (nx, ny) = (x as i32 + dx, y as i32 + dy);
+                (0..SIZE as i32).contains(&nx)
+                    && (0..SIZE as i32).contains(&ny)
+                    && key(faces(nx as u32, ny as u32)) == key(hits)
+            });
+            let mut order: Vec<(usize, (f32, Vec3, Vec3))> = hits
+                .iter()
+                .enumerate()
+                .filter_map(|(i, h)| h.map(|h| (i, h)))
+                .collect();
+            order.sort_by(|a, b| b.1.0.total_cmp(&a.1.0));
+            let mut color = Vec3::from_slice(&BEHIND.map(|b| f32::from(b) / 255.0)[..3]);
+            for (index, (_, normal, point)) in &order {
+                let surface = SurfaceCoefficients {
+                    color: texel.truncate() * view.surface.color,
+                    ..view.surface
+                };
+                let value = shade(
+                    &surface,
+                    &[light],
+                    *point,
+                    *normal,
+                    view.camera_position - *point,
+                );
+                color = blend_over(value, texel.w * CUBE_ALPHAS[*index], color);
+            }
+            let counted = if inside && !order.is_empty() {
+                1.0
+            } else {
+                0.0
+            };
+            pixels.push(Some((to_8bit(color), counted)));
+        }
+    }
+    let reference = common::Reference {
+        width: SIZE,
+        height: SIZE,
+        pixels,
+    };
+    (reference, overlapping)
+}
+
+#[test]
 fn a_simulation_logs_no_warning_or_error() {
     isolated(
         "a_simulation_logs_no_warning_or_error",
@@ -292,7 +458,7 @@ fn mipmap_calms_a_far_floor_at_a_grazing_angle() {
 /// horizon has markedly less pixel-to-pixel variance with `mipmap`.
 fn mipmap_calms_a_far_floor_at_a_grazing_angle_in() {
     use bevy::mesh::VertexAttributeValues;
-    use phong_lab::texture::{TextureFilter, builtin};
+    use phong_lab::texture::builtin;
     const WIDTH: u32 = 192;
     const HEIGHT: u32 = 128;
     let probe = ProbeSettings {
@@ -782,7 +948,7 @@ fn the_inspector_agrees_with_the_formula_and_the_pixel_in(harness: &mut Headless
     let t = &point.terms[0];
     assert!(
         (t.n_dot_l - t.n.dot(t.l)).abs() < 1e-5
-            && (t.distance - (position - point.position).length()).abs() < 1e-4
+            && (t.distance.unwrap() - (position - point.position).length()).abs() < 1e-4
     );
     let got = image.get_pixel(x, y).0;
     let formula = point.formula_8bit();

@@ -146,6 +146,14 @@ impl PhongMaterial {
         }
     }
 
+    /// This material [`translucent`](Self::translucent), its colour's alpha `alpha` (which
+    /// multiplies its texel's).
+    pub fn with_alpha(mut self, alpha: f32) -> Self {
+        self.color.w = alpha;
+        self.translucent = true;
+        self
+    }
+
     /// The material's coefficients as the CPU formula takes them.
     pub fn coefficients(&self) -> SurfaceCoefficients {
         SurfaceCoefficients {
