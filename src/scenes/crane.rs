@@ -8,6 +8,7 @@
 
 use super::kit::prelude::*;
 use super::report::vec3_json;
+use crate::{lighting::LightKind, material::LightMarker};
 use bevy::prelude::*;
 
 /// The crane scene's state (`--scene crane`).
@@ -93,6 +94,8 @@ pub enum CraneAction {
     CameraTurn(Sign),
     /// `a` / `A`: the camera orbits the centre's y axis (again: stop).
     CameraOrbit(Sign),
+    /// `h` / `H`: the headlamp on ↔ off.
+    ToggleHeadlamp,
     /// `Backspace`: everything back to the start.
     Reset,
 }
@@ -150,6 +153,8 @@ pub const CRANE_KEYS: &[Binding<CraneAction>] = &[
         A::CameraOrbit(Minus),
         text_id!("crane.camera_orbit"),
     ),
+    Binding::once(Char('h'), A::ToggleHeadlamp, text_id!("crane.headlamp")),
+    Binding::once(Char('H'), A::ToggleHeadlamp, text_id!("crane.headlamp")),
     Binding::once(KeyName::Backspace, A::Reset, text_id!("crane.reset")),
 ];
 
@@ -178,6 +183,35 @@ pub struct LowerBody;
 /// The middle body, which `n` turns.
 #[derive(Component)]
 pub struct MiddleBody;
+
+/// The headlamp (`labs.md` §9): a spotlight on the middle body's front (+z) face, a child of
+/// the middle body so it turns with it, off at the start; `h` / `H` switch it.
+#[derive(Component)]
+pub struct Headlamp;
+
+/// Where the headlamp sits in the middle body's frame: on its front face.
+pub const HEADLAMP_POSITION: Vec3 = Vec3::new(0.0, 0.0, MIDDLE_BODY_SIZE.z / 2.0 + 0.05);
+/// How far below the middle body's front it points, degrees.
+pub const HEADLAMP_DOWN_DEG: f32 = 20.0;
+/// Its inner and outer cone, degrees.
+pub const HEADLAMP_CONE_DEG: (f32, f32) = (15.0, 25.0);
+/// Its intensity.
+pub const HEADLAMP_INTENSITY: f32 = 4.0;
+
+/// The headlamp as it starts: a white spot along the front, 20° down, off.
+pub fn headlamp() -> PhongLight {
+    let down = HEADLAMP_DOWN_DEG.to_radians();
+    PhongLight {
+        intensity: HEADLAMP_INTENSITY,
+        on: false,
+        kind: LightKind::Spot {
+            direction: Vec3::new(0.0, -down.sin(), down.cos()),
+            inner_deg: HEADLAMP_CONE_DEG.0,
+            outer_deg: HEADLAMP_CONE_DEG.1,
+        },
+        ..PhongLight::default()
+    }
+}
 
 /// A solid part of the crane (the lower and middle bodies and the two arms), for gameplay: a
 /// box of `size` in the entity's own units, centred on its origin, so that its world extent is
@@ -296,6 +330,14 @@ fn spawn_crane(
             ChildOf(lower),
         ))
         .id();
+    commands.spawn((
+        Name::new("headlamp"),
+        Headlamp,
+        headlamp(),
+        LightMarker { radius: 0.08 },
+        Transform::from_translation(HEADLAMP_POSITION),
+        ChildOf(middle),
+    ));
     let arm_material = materials.add(PhongMaterial::with_color(Vec3::new(0.3, 0.5, 0.95)));
     for (name, side) in [("left arm", 1.0), ("right arm", -1.0)] {
         let pivot = commands
@@ -326,6 +368,7 @@ fn apply_actions(
     mut motion: ResMut<CraneMotion>,
     mut arm_angle: ResMut<ArmAngle>,
     mut lights: Query<(&LightStart, &mut PhongLight, &mut LightRig, &mut Transform)>,
+    mut headlamps: Query<&mut PhongLight, (With<Headlamp>, Without<LightStart>)>,
     mut camera: Query<(&mut Transform, &mut CameraOrbit), (With<CraneCamera>, Without<PhongLight>)>,
     mut lower: Query<&mut Transform, (With<LowerBody>, Without<CraneCamera>, Without<PhongLight>)>,
     mut middle: Query<
@@ -368,10 +411,18 @@ fn apply_actions(
                     transform.rotate_y(sign.value() * CAMERA_TURN_STEP_DEG.to_radians());
                 }
             }
+            A::ToggleHeadlamp => {
+                for mut lamp in &mut headlamps {
+                    lamp.on = !lamp.on;
+                }
+            }
             A::Reset => {
                 *motion = CraneMotion::default();
                 for (start, mut light, mut rig, mut transform) in &mut lights {
                     start.restore(&mut light, &mut rig, &mut transform);
+                }
+                for mut lamp in &mut headlamps {
+                    *lamp = headlamp();
                 }
                 *arm_angle = ArmAngle::default();
                 for (mut transform, mut orbit) in &mut camera {
@@ -444,6 +495,7 @@ fn status(
     motion: Res<CraneMotion>,
     arm_angle: Res<ArmAngle>,
     orbits: Query<&CameraOrbit>,
+    headlamps: Query<&PhongLight, With<Headlamp>>,
     texts: Res<Texts>,
     mut lines: ResMut<StatusLines>,
 ) {
@@ -472,10 +524,19 @@ fn status(
             motion_of(orbit.turning),
         );
     }
+    for lamp in &headlamps {
+        let on = if lamp.on {
+            text_id!("value.on")
+        } else {
+            text_id!("value.off")
+        };
+        lines.push(label(text_id!("status.headlamp")), label(on).to_string());
+    }
 }
 
 /// The scene's part of `--state`: `crane` { `lower_body`, `middle_yaw_deg`,
-/// `arm_angles_deg`: [left, right], `moving` }.
+/// `arm_angles_deg`: [left, right], `moving` } and `headlamp` { `on`, `position`, `direction` }
+/// in world space.
 fn report(world: &mut World) -> serde_json::Map<String, Value> {
     let motion = world.resource::<CraneMotion>().clone();
     let arm_angle = world.resource::<ArmAngle>().0;
@@ -497,7 +558,20 @@ fn report(world: &mut World) -> serde_json::Map<String, Value> {
         .next()
         .and_then(|rig| rig.revolving);
     let camera_orbit = camera_orbit_json(world);
+    let headlamp = world
+        .query_filtered::<(&PhongLight, &GlobalTransform), With<Headlamp>>()
+        .iter(world)
+        .next()
+        .map(|(lamp, transform)| {
+            let sample = lamp.world_sample(transform);
+            json!({
+                "on": lamp.on,
+                "position": vec3_json(sample.position),
+                "direction": sample.kind.direction().map(vec3_json),
+            })
+        });
     let mut map = serde_json::Map::new();
+    map.insert("headlamp".into(), headlamp.unwrap_or(Value::Null));
     map.insert(
         "crane".into(),
         json!({

@@ -311,3 +311,85 @@ fn backspace_restores_the_start_state_exactly() {
     app.step_frames(10);
     assert_eq!(snapshot(&mut app), start, "and nothing moves afterwards");
 }
+
+fn headlamp_state(app: &mut HeadlessApp) -> (PhongLight, Vec3, Vec3) {
+    let world = app.world_mut();
+    let (lamp, transform) = world
+        .query_filtered::<(&PhongLight, &GlobalTransform), With<Headlamp>>()
+        .single(world)
+        .unwrap();
+    let sample = lamp.world_sample(transform);
+    (
+        lamp.clone(),
+        sample.position,
+        sample.kind.direction().unwrap(),
+    )
+}
+
+#[test]
+fn h_switches_the_headlamp_a_spot_on_the_middle_body_pointing_20_degrees_down() {
+    let mut app = crane();
+    let (lamp, position, direction) = headlamp_state(&mut app);
+    assert!(!lamp.on, "off at the start");
+    assert_eq!((lamp.color, lamp.intensity), (Vec3::ONE, 4.0));
+    let LightKind::Spot {
+        inner_deg,
+        outer_deg,
+        ..
+    } = lamp.kind
+    else {
+        panic!("the headlamp is a spot: {:?}", lamp.kind);
+    };
+    assert_eq!((inner_deg, outer_deg), (15.0, 25.0));
+    // On the middle body's front face (+z), pointing along its front and 20° down.
+    let middle = transform_of::<MiddleBody>(&mut app);
+    let lower = transform_of::<LowerBody>(&mut app);
+    let front = lower.translation.y + middle.translation.y;
+    assert!((position.y - front).abs() < 1e-5 && position.z > MIDDLE_BODY_SIZE.z / 2.0 - 1e-5);
+    let down = 20f32.to_radians();
+    assert!(
+        direction.distance(Vec3::new(0.0, -down.sin(), down.cos())) < 1e-5,
+        "{direction}"
+    );
+    keys(&mut app, "h");
+    assert!(headlamp_state(&mut app).0.on);
+    keys(&mut app, "H");
+    assert!(!headlamp_state(&mut app).0.on);
+    // The main light's keys leave it alone.
+    keys(&mut app, "h m c");
+    let (lamp, ..) = headlamp_state(&mut app);
+    assert!(lamp.on && lamp.color == Vec3::ONE);
+    assert!(!light(&mut app).0.on);
+}
+
+#[test]
+fn the_headlamp_turns_with_the_middle_body_and_is_in_the_state() {
+    let mut app = crane();
+    keys(&mut app, "h n wait=89 n");
+    let yaw = transform_of::<MiddleBody>(&mut app)
+        .rotation
+        .to_euler(EulerRot::YXZ)
+        .0;
+    let (_, position, direction) = headlamp_state(&mut app);
+    let turned = Quat::from_rotation_y(yaw);
+    let down = 20f32.to_radians();
+    let expected = turned * Vec3::new(0.0, -down.sin(), down.cos());
+    assert!(yaw.to_degrees() > 80.0, "{}", yaw.to_degrees());
+    assert!(
+        direction.distance(expected) < 1e-5,
+        "{direction} against {expected}"
+    );
+    assert!(position.x > 0.5, "on the turned front: {position}");
+    let report = snapshot(&mut app);
+    assert_eq!(report["headlamp"]["on"], true);
+    let reported: Vec<f32> =
+        serde_json::from_value(report["headlamp"]["direction"].clone()).unwrap();
+    assert!(Vec3::from_slice(&reported).distance(expected) < 1e-5);
+    let reported: Vec<f32> =
+        serde_json::from_value(report["headlamp"]["position"].clone()).unwrap();
+    assert!(Vec3::from_slice(&reported).distance(position) < 1e-5);
+    // The main light is what the report's `light` is.
+    assert!(report["light"]["position"][0].as_f64().unwrap() > 3.9);
+    keys(&mut app, "Backspace");
+    assert!(!headlamp_state(&mut app).0.on, "Backspace switches it off");
+}

@@ -98,6 +98,11 @@ pub(super) const TEXTS: &[(&str, &str)] = &[
         "crane.camera_orbit",
         "camera orbits the centre's y axis + / − (again: stop)",
     ),
+    (
+        "crane.headlamp",
+        "headlamp on / off (a spotlight on the middle body)",
+    ),
+    ("status.headlamp", "headlamp"),
     ("crane.reset", "reset every motion and the camera"),
     ("status.lower_body", "lower body"),
     ("status.middle_body", "middle body"),

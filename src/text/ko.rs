@@ -99,6 +99,11 @@ pub(super) const TEXTS: &[(&str, &str)] = &[
         "crane.camera_orbit",
         "카메라가 화면 중심의 y축에 대해 양 / 음 방향으로 공전 (한 번 더: 멈춤)",
     ),
+    (
+        "crane.headlamp",
+        "헤드램프 켜기 / 끄기 (중간 몸체의 스포트라이트)",
+    ),
+    ("status.headlamp", "헤드램프"),
     ("crane.reset", "모든 움직임과 카메라를 처음 상태로"),
     ("status.lower_body", "아래 몸체"),
     ("status.middle_body", "중간 몸체"),
