@@ -10,7 +10,8 @@ use crate::{
     input::keys::script_key_names,
     input::script::{KeyScript, parse_script},
     lighting::{
-        Attenuation, LightKind, LightingOptions, SpecularModel, SurfaceCoefficients, limits,
+        Attenuation, DEFAULT_SPOT_DEG, LightKind, LightingOptions, SpecularModel,
+        SurfaceCoefficients, limits,
     },
     material::{LightingSettings, PhongLight, ShadingMode},
     scenes::{
@@ -435,7 +436,8 @@ pub struct ProbeArgs {
     #[arg(long, value_name = "X,Y,Z", value_parser = parse_direction, allow_hyphen_values = true)]
     pub light_dir: Option<Vec3>,
     /// A spot's inner and outer angles, degrees off its axis, 0 ≤ INNER ≤ OUTER ≤ 90; the
-    /// light is whole inside INNER and gone beyond OUTER (INNER = OUTER: a hard edge).
+    /// light is whole inside INNER and gone beyond OUTER (INNER = OUTER: a hard edge); default
+    /// 15,25.
     #[arg(long, value_name = "INNER,OUTER", value_parser = parse_spot, allow_hyphen_values = true)]
     pub spot: Option<Vec2>,
 }
@@ -450,9 +452,6 @@ pub enum LightKindArg {
     /// A point light within a cone.
     Spot,
 }
-
-/// A spot's angles when `--spot` is not given.
-pub const DEFAULT_SPOT_DEG: Vec2 = Vec2::new(15.0, 25.0);
 
 impl ProbeArgs {
     /// The light's kind as `--light-kind`, `--light-dir` and `--spot` set it, for a light at
@@ -471,7 +470,7 @@ impl ProbeArgs {
         let direction = self
             .light_dir
             .unwrap_or_else(|| (-light_position).try_normalize().unwrap_or(Vec3::NEG_Z));
-        let spot = self.spot.unwrap_or(DEFAULT_SPOT_DEG);
+        let spot = self.spot.unwrap_or(Vec2::from(DEFAULT_SPOT_DEG));
         Ok(match kind {
             LightKindArg::Point => LightKind::Point,
             LightKindArg::Directional => LightKind::Directional { direction },

@@ -222,6 +222,10 @@ impl LightKind {
     }
 }
 
+/// A spot's (inner, outer) angles in degrees where none are given (the command line's
+/// `--spot`, a light the panel turns into a spot).
+pub const DEFAULT_SPOT_DEG: (f32, f32) = (15.0, 25.0);
+
 /// `(cos inner, cos outer)` of a spot's angles in degrees.
 pub fn spot_cosines(inner_deg: f32, outer_deg: f32) -> (f32, f32) {
     (inner_deg.to_radians().cos(), outer_deg.to_radians().cos())
@@ -302,8 +306,9 @@ pub struct PhongTerms {
     pub n_dot_h: f32,
     /// The distance factor on `Ip`: `1/d` by default; 1 for a directional light.
     pub attenuation: f32,
-    /// A spot's cone factor on the diffuse and specular terms; 1 for the other kinds.
-    pub cone: f32,
+    /// A spot's cone factor on the diffuse and specular terms; `None` for the other kinds,
+    /// which have no cone.
+    pub cone: Option<f32>,
     /// `Ka·Ia`
     pub ambient: Vec3,
     /// `Ip·att·cone·Kd·max(N·L, 0)`
@@ -396,8 +401,8 @@ pub fn phong_terms_with(
     let h = direction_or(l + v, n);
     let n_dot_h = n.dot(h);
     let attenuation = distance.map_or(1.0, |d| light.attenuation.factor(d));
-    let cone = light.kind.cone_factor(l);
-    let lit = light.radiance * attenuation * cone;
+    let cone = matches!(light.kind, LightKind::Spot { .. }).then(|| light.kind.cone_factor(l));
+    let lit = light.radiance * attenuation * cone.unwrap_or(1.0);
     let highlight = match options.specular_model {
         SpecularModel::Phong => v_dot_r,
         SpecularModel::BlinnPhong => n_dot_h,
@@ -798,7 +803,7 @@ mod tests {
             Vec3::Y,
             Vec3::Y,
         );
-        t.cone
+        t.cone.expect("a spot has a cone factor")
     }
 
     #[test]

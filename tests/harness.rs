@@ -21,7 +21,7 @@ use phong_lab::{
     PhongLabPlugin,
     headless::{FRAME_TIME, HeadlessApp, KeyStroke},
     lab::{
-        edits::{Edit, EditTarget, LightField, MaterialField},
+        edits::{Edit, EditTarget, LightField, LightTarget, MaterialField},
         inspector::{InspectRay, Inspection},
     },
     lighting::{
@@ -656,6 +656,75 @@ fn inspect_pixel(
     harness.world().resource::<Inspection>().0.clone()
 }
 
+#[test]
+fn the_inspector_shows_each_light_kinds_factors_beside_the_gpus_pixel() {
+    isolated(
+        "the_inspector_shows_each_light_kinds_factors_beside_the_gpus_pixel",
+        the_inspector_shows_each_light_kinds_factors_beside_the_gpus_pixel_in,
+    );
+}
+
+fn the_inspector_shows_each_light_kinds_factors_beside_the_gpus_pixel_in() {
+    use phong_lab::lighting::LightKind;
+    let spot = LightKind::Spot {
+        direction: Vec3::new(-0.3, -0.45, -0.8),
+        inner_deg: 6.0,
+        outer_deg: 16.0,
+    };
+    let directional = LightKind::Directional {
+        direction: Vec3::new(-1.0, -0.5, -1.0),
+    };
+    for kind in [spot, directional] {
+        let probe = ProbeSettings {
+            light: PhongLight {
+                kind,
+                ..settings().light
+            },
+            ..settings()
+        };
+        let mut harness = HeadlessApp::new(SIZE, SIZE, |app| {
+            app.add_plugins(PhongLabPlugin)
+                .insert_resource(probe.clone())
+                .insert_state(probe::SCENE);
+        });
+        harness.run_until_ready().unwrap();
+        let shot = harness.capture().unwrap();
+        let (mut compared, mut soft) = (0, 0);
+        for y in (20..SIZE - 20).step_by(6) {
+            for x in (20..SIZE - 20).step_by(6) {
+                let Some(point) = inspect_pixel(&mut harness, &probe, x, y) else {
+                    continue;
+                };
+                let terms = &point.terms[0];
+                match kind {
+                    LightKind::Directional { direction } => {
+                        assert_eq!((terms.distance, terms.cone), (None, None));
+                        assert!(terms.l.distance(-direction.normalize()) < 1e-5);
+                        assert_eq!(terms.attenuation, 1.0);
+                    }
+                    _ => {
+                        let cone = terms.cone.expect("a spot's factor");
+                        soft += usize::from(cone > 0.01 && cone < 0.99);
+                        assert!(terms.distance.is_some());
+                    }
+                }
+                let gpu = shot.get_pixel(x, y).0;
+                let formula = point.formula_8bit();
+                let difference = (0..3).map(|c| gpu[c].abs_diff(formula[c])).max().unwrap();
+                assert!(
+                    difference <= 2,
+                    "{kind:?} at ({x}, {y}): {gpu:?} against {formula:?}"
+                );
+                compared += 1;
+            }
+        }
+        assert!(compared > 60, "{compared}");
+        if matches!(kind, LightKind::Spot { .. }) {
+            assert!(soft > 5, "{soft} points in the spot's soft edge");
+        }
+    }
+}
+
 /// `isolated` with a name that matches no test fails instead of passing with nothing run.
 #[test]
 #[should_panic(expected = "ran no test")]
@@ -825,8 +894,8 @@ fn panel_edits_change_the_render_as_the_formula_predicts_in(harness: &mut Headle
         Edit::Material(EditTarget::All, MaterialField::Kd(surface.kd)),
         Edit::Material(EditTarget::All, MaterialField::Ks(surface.ks)),
         Edit::Material(EditTarget::All, MaterialField::Shininess(surface.shininess)),
-        Edit::Light(LightField::Color(light.color)),
-        Edit::Light(LightField::Intensity(light.intensity)),
+        Edit::Light(LightTarget::All, LightField::Color(light.color)),
+        Edit::Light(LightTarget::All, LightField::Intensity(light.intensity)),
         Edit::Options(options),
     ] {
         harness.world_mut().write_message(edit);

@@ -9,7 +9,7 @@ use crate::{
     AppSet,
     input::{GlobalAction, keymap::Triggered},
     lighting::{
-        Attenuation, LightingOptions, SpecularModel,
+        Attenuation, LightKind, LightingOptions, SpecularModel,
         limits::{self, clamp_to},
     },
     material::{LightingSettings, PhongLight, PhongMaterial, ShadingMode, warmup::PipelineWarmup},
@@ -56,6 +56,18 @@ pub enum LightField {
     On(bool),
     /// How it falls off with distance.
     Attenuation(Attenuation),
+    /// Point, directional or spot, with its direction and cone: a zero direction keeps the
+    /// one it had, and a spot's angles are kept within 0…90° with inner ≤ outer.
+    Kind(LightKind),
+}
+
+/// Which lights a [`LightField`] edit changes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum LightTarget {
+    /// Every light.
+    All,
+    /// One light (the crane's headlamp, say, and not its main light).
+    One(Entity),
 }
 
 /// One change to the formula's inputs.
@@ -63,8 +75,8 @@ pub enum LightField {
 pub enum Edit {
     /// A material field of all objects or of one.
     Material(EditTarget, MaterialField),
-    /// A field of every light.
-    Light(LightField),
+    /// A field of every light or of one.
+    Light(LightTarget, LightField),
     /// The shading mode.
     Shading(ShadingMode),
     /// The next shading mode (`F3`).
@@ -172,6 +184,38 @@ impl LightField {
                 }
             }
             LightField::Attenuation(attenuation) => light.attenuation = attenuation,
+            LightField::Kind(kind) => light.kind = bounded_kind(kind, light.kind),
+        }
+    }
+}
+
+/// `kind` with a usable direction (a zero or non-finite one keeps `before`'s, or points down)
+/// and a spot's angles within [`limits::SPOT_ANGLE`], inner ≤ outer.
+fn bounded_kind(kind: LightKind, before: LightKind) -> LightKind {
+    let fallback = before.direction().unwrap_or(Vec3::NEG_Y);
+    let usable = |d: Vec3| {
+        if d.is_finite() && d.length() > 0.0 {
+            d
+        } else {
+            fallback
+        }
+    };
+    match kind {
+        LightKind::Point => kind,
+        LightKind::Directional { direction } => LightKind::Directional {
+            direction: usable(direction),
+        },
+        LightKind::Spot {
+            direction,
+            inner_deg,
+            outer_deg,
+        } => {
+            let outer = clamp_to(outer_deg, &limits::SPOT_ANGLE);
+            LightKind::Spot {
+                direction: usable(direction),
+                inner_deg: clamp_to(inner_deg, &limits::SPOT_ANGLE).min(outer),
+                outer_deg: outer,
+            }
         }
     }
 }
@@ -233,8 +277,11 @@ fn apply_edits(
                     &mut textures,
                 );
             }
-            Edit::Light(field) => {
+            Edit::Light(target, field) => {
                 for (entity, mut light) in &mut lights {
+                    if target != LightTarget::All && target != LightTarget::One(entity) {
+                        continue;
+                    }
                     originals
                         .lights
                         .entry(entity)
@@ -403,7 +450,7 @@ mod tests {
                 .write_message(Edit::Material(EditTarget::All, field));
         }
         app.world_mut()
-            .write_message(Edit::Light(LightField::Intensity(1e9)));
+            .write_message(Edit::Light(LightTarget::All, LightField::Intensity(1e9)));
         app.step();
         let world = app.world_mut();
         let handle = world
@@ -520,5 +567,71 @@ mod tests {
         app.world_mut().write_message(Edit::Reset);
         app.step();
         assert_eq!(faces(&mut app), start, "the scene's own images again");
+    }
+
+    fn lights(app: &mut HeadlessApp) -> Vec<(String, PhongLight)> {
+        let world = app.world_mut();
+        let mut lights: Vec<(String, PhongLight)> = world
+            .query::<(&Name, &PhongLight)>()
+            .iter(world)
+            .map(|(name, light)| (name.to_string(), light.clone()))
+            .collect();
+        lights.sort_by(|a, b| a.0.cmp(&b.0));
+        lights
+    }
+
+    #[test]
+    fn a_kind_edit_changes_the_one_light_it_names_within_the_bounds() {
+        use crate::scenes::crane;
+        let mut app = HeadlessApp::simulation(|app| {
+            app.add_plugins(PhongLabPlugin).insert_state(crane::SCENE);
+        });
+        app.step_frames(2);
+        let before = lights(&mut app);
+        let world = app.world_mut();
+        let headlamp = world
+            .query_filtered::<Entity, With<crane::Headlamp>>()
+            .single(world)
+            .unwrap();
+        let old_direction = crane::headlamp().kind.direction().unwrap();
+        // A zero direction keeps the old one; the angles are brought into 0…90 with inner ≤ outer.
+        let kind = LightKind::Spot {
+            direction: Vec3::ZERO,
+            inner_deg: 120.0,
+            outer_deg: 200.0,
+        };
+        world.write_message(Edit::Light(
+            LightTarget::One(headlamp),
+            LightField::Kind(kind),
+        ));
+        app.step();
+        let after = lights(&mut app);
+        assert_eq!(
+            after[1], before[1],
+            "the main light ({}) is left alone",
+            after[1].0
+        );
+        assert_eq!(after[0].0, "headlamp");
+        let LightKind::Spot {
+            direction,
+            inner_deg,
+            outer_deg,
+        } = after[0].1.kind
+        else {
+            panic!("{:?}", after[0].1.kind);
+        };
+        assert!(direction.normalize().distance(old_direction) < 1e-6);
+        assert_eq!((inner_deg, outer_deg), (90.0, 90.0));
+        // Every light at once; Reset brings both back.
+        let directional = LightKind::Directional {
+            direction: Vec3::new(1.0, -1.0, 0.0),
+        };
+        let world = app.world_mut();
+        world.write_message(Edit::Light(LightTarget::All, LightField::Kind(directional)));
+        app.step();
+        assert!(lights(&mut app).iter().all(|(_, l)| l.kind == directional));
+        app.world_mut().write_message(Edit::Reset);
+        app.step();
+        assert_eq!(lights(&mut app), before);
     }
 }

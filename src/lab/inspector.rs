@@ -381,7 +381,7 @@ fn inspect(
     let (surface, texture) = surface_at_hit(material, &images, &hit, triangle, quad);
     let samples: Vec<LightSample> = lights
         .iter()
-        .map(|(light, transform)| light.sample(transform.translation()))
+        .map(|(light, transform)| light.world_sample(transform))
         .collect();
     let shader = Shader {
         options: lighting.options,

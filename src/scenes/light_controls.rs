@@ -288,7 +288,8 @@ fn revolve_lights(
     }
 }
 
-/// Starts each frame's status lines with the light's; a scene adds its own lines in
+/// Starts each frame's status lines with the light's: those the light keys control (with a
+/// [`LightRig`]) when there are any, every light otherwise. A scene adds its own lines in
 /// [`AppSet::Presentation`], `.after(light_status)`.
 pub fn light_status(
     mut status: ResMut<StatusLines>,
@@ -296,7 +297,8 @@ pub fn light_status(
     lights: Query<(&PhongLight, Option<&LightRig>)>,
 ) {
     status.0.clear();
-    for (light, rig) in &lights {
+    let keyed = lights.iter().any(|(_, rig)| rig.is_some());
+    for (light, rig) in lights.iter().filter(|(_, rig)| rig.is_some() || !keyed) {
         let c = light.color;
         status.push(
             texts.get(text_id!("status.light_colour")),
@@ -372,7 +374,7 @@ mod tests {
         use crate::{
             PhongLabPlugin,
             headless::{HeadlessApp, KeyStroke},
-            lab::edits::{Edit, LightField},
+            lab::edits::{Edit, LightField, LightTarget},
             scenes::crane,
         };
         let mut app = HeadlessApp::simulation(|app| {
@@ -389,8 +391,10 @@ mod tests {
                 .clone()
         };
         assert!(status(&app).starts_with("white "), "{}", status(&app));
-        app.world_mut()
-            .write_message(Edit::Light(LightField::Color(Vec3::new(1.0, 0.8, 0.1))));
+        app.world_mut().write_message(Edit::Light(
+            LightTarget::All,
+            LightField::Color(Vec3::new(1.0, 0.8, 0.1)),
+        ));
         app.step();
         assert!(
             status(&app).starts_with("custom (1.00, 0.80, 0.10)"),
@@ -399,7 +403,11 @@ mod tests {
         );
         app.tap(&KeyStroke::letter('c'));
         let world = app.world_mut();
-        let color = world.query::<&PhongLight>().single(world).unwrap().color;
+        let color = world
+            .query_filtered::<&PhongLight, With<LightRig>>()
+            .single(world)
+            .unwrap()
+            .color;
         assert_eq!(
             color, LIGHT_PALETTE[2].color,
             "yellow is nearest: next is cyan"

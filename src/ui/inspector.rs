@@ -171,7 +171,11 @@ fn formula_rows(ui: &mut egui::Ui, point: &InspectedPoint, t: &PhongTerms, texts
         ui.end_row();
     };
     row("N", vec(t.n));
-    row("L", vec(t.l));
+    // A directional light's L is −D everywhere: it has no position to point at.
+    match t.distance {
+        Some(_) => row("L", vec(t.l)),
+        None => row("L = −D", vec(t.l)),
+    }
     row("V", vec(t.v));
     row("R", vec(t.r));
     row("N·L", format!("{:.4}", t.n_dot_l));
@@ -179,14 +183,31 @@ fn formula_rows(ui: &mut egui::Ui, point: &InspectedPoint, t: &PhongTerms, texts
         SpecularModel::Phong => row("V·R", format!("{:.4}", t.v_dot_r)),
         SpecularModel::BlinnPhong => row("N·H", format!("{:.4}", t.n_dot_h)),
     }
-    row("d", t.distance.map_or("—".into(), |d| format!("{d:.4}")));
-    row(
-        texts.get(text_id!("panel.attenuation")),
-        format!("{:.4}", t.attenuation),
-    );
+    match t.distance {
+        Some(d) => {
+            row("d", format!("{d:.4}"));
+            row(
+                texts.get(text_id!("panel.attenuation")),
+                format!("{:.4}", t.attenuation),
+            );
+        }
+        None => row(
+            texts.get(text_id!("panel.attenuation")),
+            texts.get(text_id!("inspector.no_distance")).into(),
+        ),
+    }
+    if let Some(cone) = t.cone {
+        row(texts.get(text_id!("inspector.cone")), format!("{cone:.4}"));
+    }
     row("Ka·Ia", vec(t.ambient));
-    row("Ip·att·Kd·(N·L)", vec(t.diffuse));
-    row("Ip·att·Ks·(…)^n", vec(t.specular));
+    // The factors on Ip as this light has them: no `att` without a distance, a cone for a spot.
+    let factors = match (t.distance, t.cone) {
+        (None, _) => "Ip",
+        (Some(_), None) => "Ip·att",
+        (Some(_), Some(_)) => "Ip·att·cone",
+    };
+    row(&format!("{factors}·Kd·(N·L)"), vec(t.diffuse));
+    row(&format!("{factors}·Ks·(…)^n"), vec(t.specular));
     if let Some(texture) = &point.texture {
         texture_rows(&mut row, texture, texts);
     }

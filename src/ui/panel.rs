@@ -11,22 +11,24 @@ use bevy_egui::{EguiContexts, egui};
 
 use crate::{
     lab::{
-        edits::{Edit, EditTarget, LightField, MaterialField},
+        edits::{Edit, EditTarget, LightField, LightTarget, MaterialField},
         inspector::Inspection,
         textures::{TextureLibrary, TextureSource},
     },
-    lighting::{Attenuation, LightingOptions, SpecularModel, limits},
+    lighting::{Attenuation, DEFAULT_SPOT_DEG, LightKind, LightingOptions, SpecularModel, limits},
     material::{LightingSettings, PhongLight, PhongMaterial, ShadingMode, warmup::PipelineWarmup},
     text::Texts,
     text_id,
     texture::TextureFilter,
 };
 
-/// Whether the panel is open, and whether edits go to the selected object or to all.
+/// Whether the panel is open, whether edits go to the selected object or to all, and which
+/// light it edits (the first when none was chosen).
 #[derive(Resource, Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub struct PanelState {
     pub open: bool,
     pub selected_only: bool,
+    pub light: Option<Entity>,
 }
 
 type PanelObjects<'w, 's> = Query<
@@ -47,7 +49,7 @@ pub(super) fn control_panel(
     inspection: Res<Inspection>,
     objects: PanelObjects,
     materials: Res<Assets<PhongMaterial>>,
-    lights: Query<&PhongLight>,
+    lights: Query<(Entity, &PhongLight, Option<&Name>)>,
     settings: Res<LightingSettings>,
     screenshot: Res<super::screenshot::LastScreenshot>,
     diagnostics: Res<DiagnosticsStore>,
@@ -70,7 +72,13 @@ pub(super) fn control_panel(
     let Some(material) = shown.and_then(|(_, _, handle)| materials.get(handle)) else {
         return Ok(());
     };
-    let Some(light) = lights.iter().next() else {
+    let mut lights: Vec<_> = lights.iter().collect();
+    lights.sort_by_key(|(entity, ..)| *entity);
+    let Some(&(light_entity, light, _)) = panel
+        .light
+        .and_then(|chosen| lights.iter().find(|(entity, ..)| *entity == chosen))
+        .or(lights.first())
+    else {
         return Ok(());
     };
     let ctx = contexts.ctx_mut()?;
@@ -89,7 +97,8 @@ pub(super) fn control_panel(
             texture_section(ui, shows, target, texts, &mut edits);
             ui.separator();
             ui.heading(texts.get(text_id!("panel.light")));
-            light_section(ui, light, texts, &mut edits);
+            light_choice(ui, &mut panel, light_entity, &lights, texts);
+            light_section(ui, LightTarget::One(light_entity), light, texts, &mut edits);
             ui.separator();
             ui.heading(texts.get(text_id!("panel.formula")));
             formula_section(ui, material, light, &settings, texts, &mut edits);
@@ -202,15 +211,37 @@ fn texture_section(
     }
 }
 
-/// The light: on/off, colour, intensity and attenuation.
+/// Which light the section edits, when the scene has more than one (the crane's headlamp).
+fn light_choice(
+    ui: &mut egui::Ui,
+    panel: &mut PanelState,
+    shown: Entity,
+    lights: &[(Entity, &PhongLight, Option<&Name>)],
+    texts: &Texts,
+) {
+    if lights.len() < 2 {
+        return;
+    }
+    ui.horizontal(|ui| {
+        for (entity, _, name) in lights {
+            let label = name.map_or_else(|| entity.to_string(), |n| texts.object_name(n));
+            if ui.radio(*entity == shown, label).clicked() {
+                panel.light = Some(*entity);
+            }
+        }
+    });
+}
+
+/// The light: on/off, colour, intensity, attenuation, and its kind with its direction and cone.
 fn light_section(
     ui: &mut egui::Ui,
+    target: LightTarget,
     light: &PhongLight,
     texts: &Texts,
     edits: &mut MessageWriter<Edit>,
 ) {
     let mut send = |field| {
-        edits.write(Edit::Light(field));
+        edits.write(Edit::Light(target, field));
     };
     let mut on = light.on;
     if ui
@@ -232,6 +263,95 @@ fn light_section(
     let attenuation = attenuation_choice(ui, light.attenuation, texts);
     if attenuation != light.attenuation && attenuation.coefficients() != Vec3::ZERO {
         send(LightField::Attenuation(attenuation));
+    }
+    let kind = kind_choice(ui, light.kind, texts);
+    if kind != light.kind {
+        send(LightField::Kind(kind));
+    }
+}
+
+/// Point, directional or spot; a direction `D` (in the light's own frame) for the last two,
+/// and a spot's inner and outer angles. A kind chosen anew starts pointing down, with
+/// [`DEFAULT_SPOT_DEG`]'s cone.
+fn kind_choice(ui: &mut egui::Ui, current: LightKind, texts: &Texts) -> LightKind {
+    let direction = current.direction().unwrap_or(Vec3::NEG_Y);
+    let (inner, outer) = match current {
+        LightKind::Spot {
+            inner_deg,
+            outer_deg,
+            ..
+        } => (inner_deg, outer_deg),
+        _ => DEFAULT_SPOT_DEG,
+    };
+    let kinds = [
+        (LightKind::Point, text_id!("panel.point_light")),
+        (
+            LightKind::Directional { direction },
+            text_id!("panel.directional_light"),
+        ),
+        (
+            LightKind::Spot {
+                direction,
+                inner_deg: inner,
+                outer_deg: outer,
+            },
+            text_id!("panel.spot_light"),
+        ),
+    ];
+    let mut kind = current;
+    ui.horizontal(|ui| {
+        ui.label(texts.get(text_id!("panel.light_kind")));
+        for (choice, label) in kinds {
+            if ui
+                .radio(current.name() == choice.name(), texts.get(label))
+                .clicked()
+            {
+                kind = choice;
+            }
+        }
+    });
+    let (mut d, mut inner, mut outer) = (direction, inner, outer);
+    if current.direction().is_some() {
+        ui.horizontal(|ui| {
+            ui.label(texts.get(text_id!("panel.direction")));
+            for (value, prefix) in [(&mut d.x, "x "), (&mut d.y, "y "), (&mut d.z, "z ")] {
+                ui.add(
+                    egui::DragValue::new(value)
+                        .speed(0.02)
+                        .range(-1.0..=1.0)
+                        .prefix(prefix),
+                );
+            }
+        });
+    }
+    if let LightKind::Spot { .. } = current {
+        ui.horizontal(|ui| {
+            ui.label(texts.get(text_id!("panel.cone")));
+            ui.add(
+                egui::DragValue::new(&mut inner)
+                    .speed(0.5)
+                    .range(limits::SPOT_ANGLE)
+                    .suffix("°"),
+            );
+            ui.add(
+                egui::DragValue::new(&mut outer)
+                    .speed(0.5)
+                    .range(limits::SPOT_ANGLE)
+                    .suffix("°"),
+            );
+        });
+    }
+    if kind != current {
+        return kind;
+    }
+    match current {
+        LightKind::Point => current,
+        LightKind::Directional { .. } => LightKind::Directional { direction: d },
+        LightKind::Spot { .. } => LightKind::Spot {
+            direction: d,
+            inner_deg: inner.min(outer),
+            outer_deg: outer,
+        },
     }
 }
 
@@ -384,7 +504,7 @@ pub fn formula_lines(
 ) -> [String; 4] {
     let ip = light.radiance();
     let ia = light.ambient_color();
-    let attenuation = match light.attenuation {
+    let distance_factor = match light.attenuation {
         Attenuation::None => "1".to_string(),
         Attenuation::InverseDistance => "1/d".to_string(),
         Attenuation::Quadratic {
@@ -392,6 +512,14 @@ pub fn formula_lines(
             linear,
             quadratic,
         } => format!("1/({constant:.2} + {linear:.2}·d + {quadratic:.3}·d²)"),
+    };
+    // A directional light has no distance, so no distance factor; a spot adds its cone's.
+    let attenuation = match light.kind {
+        LightKind::Point => distance_factor,
+        LightKind::Directional { .. } => String::new(),
+        LightKind::Spot { .. } => {
+            format!("{distance_factor}·{}", texts.get(text_id!("formula.cone")))
+        }
     };
     let highlight = match options.specular_model {
         SpecularModel::Phong => "V·R",
@@ -405,7 +533,10 @@ pub fn formula_lines(
             texts.fill(text_id!("formula.term_off"), &[&texts.get(name)])
         }
     };
-    let lit = |factor: String| format!("{}·{attenuation}·{factor}", vector(ip));
+    let lit = |factor: String| match attenuation.as_str() {
+        "" => format!("{}·{factor}", vector(ip)),
+        _ => format!("{}·{attenuation}·{factor}", vector(ip)),
+    };
     [
         format!(
             "I = {}",
@@ -454,6 +585,38 @@ mod tests {
             ..default()
         };
         formula_lines(&material, &light, &options, &Texts::new(lang))
+    }
+
+    #[test]
+    fn the_formula_shows_each_kinds_factors() {
+        let material = PhongMaterial::with_color(Vec3::ONE);
+        let texts = Texts::new(Lang::En);
+        let options = LightingOptions::default();
+        let of = |kind| {
+            let light = PhongLight { kind, ..default() };
+            formula_lines(&material, &light, &options, &texts)
+        };
+        let point = of(LightKind::Point);
+        assert!(
+            point[1].contains("·1/d·") && !point[1].contains("cone"),
+            "{point:?}"
+        );
+        let directional = of(LightKind::Directional {
+            direction: Vec3::NEG_Y,
+        });
+        assert!(
+            !directional[1].contains("1/d") && !directional[2].contains("1/d"),
+            "{directional:?}"
+        );
+        let spot = of(LightKind::Spot {
+            direction: Vec3::NEG_Y,
+            inner_deg: 10.0,
+            outer_deg: 20.0,
+        });
+        assert!(
+            spot[1].contains("1/d·cone·") && spot[2].contains("1/d·cone·"),
+            "{spot:?}"
+        );
     }
 
     /// Each line is a whole term: its brackets close on the line they open on, so a panel
