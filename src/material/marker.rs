@@ -166,13 +166,18 @@ fn arrow_mesh() -> Mesh {
     arrow
 }
 
+/// The 3D cameras, which the arrows stand in front of.
+type ViewCameras<'w, 's> = Query<
+    'w,
+    's,
+    (&'static Camera, &'static GlobalTransform, &'static Projection),
+    (With<Camera3d>, Without<DirectionArrow>),
+>;
+
 /// Puts each directional light's arrow at the top right of the view, pointing along its world
 /// `D`: a directional light has no position to show.
 fn place_direction_arrows(
-    cameras: Query<
-        (&Camera, &GlobalTransform, &Projection),
-        (With<Camera3d>, Without<DirectionArrow>),
-    >,
+    cameras: ViewCameras,
     lights: Query<(&PhongLight, &GlobalTransform), Without<DirectionArrow>>,
     mut arrows: Query<(&ChildOf, &mut Transform, &mut GlobalTransform), With<DirectionArrow>>,
 ) {
