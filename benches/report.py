@@ -9,12 +9,14 @@ rows = [json.loads(line) for line in open(sys.argv[1]) if line.strip()]
 command = sys.argv[2] if len(sys.argv) > 2 else "benches/run.sh"
 
 
-def find(material, bodies, shading="phong", lights=1, texture=None):
+def find(material, bodies, shading="phong", lights=1, texture=None, kind="point", lighting=True):
     for row in rows:
         if (
             (row["material"], row["bodies"], row["lights"]) == (material, bodies, lights)
             and (material == "standard" or row["shading"] == shading)
             and row.get("texture") == texture
+            and row.get("light_kind", "point") == kind
+            and row.get("lighting", True) == lighting
         ):
             return row
     return None
@@ -107,6 +109,35 @@ for label, texture in (
             f'{r["median_frame_ms"] / phong_100["median_frame_ms"]:.2f} | '
             f'{r["median_frame_ms"] / nearest["median_frame_ms"]:.2f} |'
         )
+lines += [
+    "",
+    "## What reading the texture costs by itself, 100 bodies",
+    "",
+    "The same spheres with the lighting off (`--no-lighting`: PhongMaterial's pixel is C, the",
+    "texel times the colour, and no formula): what each filter's read costs on this adapter with",
+    "nothing beside it. The extra time of `mipmap` over `nearest` here is lavapipe's trilinear",
+    "sampling (two levels, eight texels, the level of detail from the pixel's quad), which any",
+    "material that filters this way pays; compare it with the extra time of the lit rows above.",
+    "",
+    "| texture | unlit PhongMaterial | ÷ nearest | − nearest (ms) | lit − nearest (ms) |",
+    "| --- | --- | --- | --- | --- |",
+]
+unlit_nearest = find("phong", 100, texture="checker (nearest)", lighting=False)
+for label, texture in (
+    ("none", None),
+    ("nearest", "checker (nearest)"),
+    ("linear", "checker (linear)"),
+    ("mipmap", "checker (mipmap)"),
+):
+    r = find("phong", 100, texture=texture, lighting=False)
+    lit = find("phong", 100, texture=texture)
+    if r and lit and unlit_nearest and nearest:
+        lines.append(
+            f'| {label} | {r["median_frame_ms"]:.1f} ({r["p95_frame_ms"]:.1f}) | '
+            f'{r["median_frame_ms"] / unlit_nearest["median_frame_ms"]:.2f} | '
+            f'{r["median_frame_ms"] - unlit_nearest["median_frame_ms"]:+.1f} | '
+            f'{lit["median_frame_ms"] - nearest["median_frame_ms"]:+.1f} |'
+        )
 lines += ["", "## Shading modes, 100 bodies", "", "| shading | PhongMaterial | ratio to Phong shading |", "| --- | --- | --- |"]
 phong100 = find("phong", 100)
 for shading in ("flat", "gouraud", "phong"):
@@ -128,6 +159,25 @@ for lights in (1, 4, 8):
     if p and s and phong100:
         lines.append(
             f'| {lights} | {p["median_frame_ms"]:.1f} | {p["median_frame_ms"] / phong100["median_frame_ms"]:.2f} | '
+            f'{s["median_frame_ms"]:.1f} | {p["median_frame_ms"] / s["median_frame_ms"]:.2f} |'
+        )
+lines += [
+    "",
+    "## Light kinds, 100 bodies, one light",
+    "",
+    "A directional light (`L = −D`, no `1/d`) and a spot (a point light times its cone factor,",
+    "25° / 35°) against the point light; StandardMaterial with Bevy's DirectionalLight and",
+    "SpotLight, no shadows.",
+    "",
+    "| kind | PhongMaterial | ÷ point | StandardMaterial | Phong / Standard |",
+    "| --- | --- | --- | --- | --- |",
+]
+for kind in ("point", "directional", "spot"):
+    p, s = find("phong", 100, kind=kind), find("standard", 100, kind=kind)
+    if p and s and phong100:
+        lines.append(
+            f'| {kind} | {p["median_frame_ms"]:.1f} ({p["p95_frame_ms"]:.1f}) | '
+            f'{p["median_frame_ms"] / phong100["median_frame_ms"]:.2f} | '
             f'{s["median_frame_ms"]:.1f} | {p["median_frame_ms"] / s["median_frame_ms"]:.2f} |'
         )
 lines += ["", "![frame time against N, log-log](docs/bench.png)", ""]

@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # The stress-bench matrix in one run: PhongMaterial against Bevy's StandardMaterial and the
 # floor (a material that does no work) at N = 1, 100, 2500, 10000 spheres, textured Phong with
-# each filter at N = 100, the three shading modes at N = 100, and 1, 4, 8 lights at N = 100. Writes target/bench-matrix.jsonl, BENCHMARKS.md and docs/bench.png.
+# each filter at N = 100 (lit and unlit), the light kinds at N = 100, the three shading modes at
+# N = 100, and 1, 4, 8 lights at N = 100. Writes target/bench-matrix.jsonl, BENCHMARKS.md and
+# docs/bench.png.
 #
 #     benches/run.sh            (needs python3 with matplotlib for the plot: pip install matplotlib)
 set -euo pipefail
@@ -23,6 +25,15 @@ for bodies in 1 100 2500 10000; do
 done
 for filter in nearest linear mipmap; do
   run --bodies 100 --material phong --texture checker --filter "$filter"
+done
+run --bodies 100 --material phong --no-lighting
+for filter in nearest linear mipmap; do
+  run --bodies 100 --material phong --no-lighting --texture checker --filter "$filter"
+done
+for kind in directional spot; do
+  for material in phong standard; do
+    run --bodies 100 --material "$material" --light-kind "$kind"
+  done
 done
 for shading in flat gouraud; do
   run --bodies 100 --material phong --shading "$shading"

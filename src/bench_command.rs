@@ -20,8 +20,9 @@ use bevy::{
 
 use crate::{
     PhongLabPlugin,
-    cli::{BenchArgs, BenchMaterial},
+    cli::{BenchArgs, BenchMaterial, LightKindArg},
     headless::HeadlessApp,
+    lighting::LightKind,
     material::embed_shader,
     material::{LightingSettings, PhongLight, PhongMaterial},
     scenes::{Scene, SceneAppExt, formula_camera},
@@ -45,7 +46,16 @@ struct StressScene {
     material: BenchMaterial,
     /// A texture on PhongMaterial's spheres, read with a filter.
     texture: Option<(String, TextureFilter)>,
+    /// The lights' kind.
+    light_kind: LightKindArg,
+    /// PhongMaterial draws its colour unlit.
+    no_lighting: bool,
 }
+
+/// Where the directional lights and the spots shine: at the grid, a little from above left.
+const LIGHT_AIM: Vec3 = Vec3::new(0.2, -0.2, -1.0);
+/// The spots' cone, degrees.
+const SPOT_CONE_DEG: (f32, f32) = (25.0, 35.0);
 
 /// The bench's floor: the mesh path every material takes, and nothing else (see
 /// `shaders/unlit.wgsl`).
@@ -121,13 +131,19 @@ fn spawn_stress(
     commands.spawn((
         formula_camera(),
         Transform::from_xyz(0.0, 0.0, distance).looking_at(Vec3::ZERO, Vec3::Y),
+        // Bevy's point and spot lights want a place to measure shadow detail from (it warns
+        // without one, though no shadows are drawn).
+        bevy::camera::ShadowLodOrigin,
         scope.clone(),
     ));
     let mesh = meshes.add(Sphere::new(1.0).mesh().uv(16, 8));
     let color = Vec3::new(1.0, 0.5, 0.3);
     match stress.material {
         BenchMaterial::Phong => {
-            let mut material = PhongMaterial::with_color(color);
+            let mut material = PhongMaterial {
+                unlit: stress.no_lighting,
+                ..PhongMaterial::with_color(color)
+            };
             if let Some((name, filter)) = &stress.texture {
                 let texture = texture::builtin(name).expect("the bench's textures are built in");
                 material = material.with_texture(images.add(texture.to_image(*filter)));
@@ -157,20 +173,69 @@ fn spawn_stress(
         };
         let place = Vec3::new(radius * angle.cos(), radius * angle.sin(), 4.0);
         let transform = Transform::from_translation(place);
+        let share = 1.0 / stress.lights as f32;
         match stress.material {
             // The floor has no lights to read; a Phong light costs it nothing.
             BenchMaterial::Phong | BenchMaterial::Unlit => {
-                let light = PhongLight::default().with_intensity(distance / stress.lights as f32);
+                let (kind, intensity) = match stress.light_kind {
+                    LightKindArg::Point => (LightKind::Point, distance * share),
+                    // No 1/d: the intensity the point light has at the grid.
+                    LightKindArg::Directional => (
+                        LightKind::Directional {
+                            direction: LIGHT_AIM,
+                        },
+                        share,
+                    ),
+                    LightKindArg::Spot => (
+                        LightKind::Spot {
+                            direction: LIGHT_AIM,
+                            inner_deg: SPOT_CONE_DEG.0,
+                            outer_deg: SPOT_CONE_DEG.1,
+                        },
+                        distance * share,
+                    ),
+                };
+                let light = PhongLight {
+                    kind,
+                    ..PhongLight::default().with_intensity(intensity)
+                };
                 commands.spawn((light, transform, scope.clone()));
             }
             BenchMaterial::Standard => {
-                let light = PointLight {
-                    intensity: 1e5 * distance * distance / stress.lights as f32,
-                    range: 2.0 * (distance + extent),
-                    shadow_maps_enabled: false,
-                    ..default()
+                let aimed = transform.looking_to(LIGHT_AIM, Vec3::Y);
+                match stress.light_kind {
+                    LightKindArg::Point => commands.spawn((
+                        PointLight {
+                            intensity: 1e5 * distance * distance * share,
+                            range: 2.0 * (distance + extent),
+                            shadow_maps_enabled: false,
+                            ..default()
+                        },
+                        transform,
+                        scope.clone(),
+                    )),
+                    LightKindArg::Directional => commands.spawn((
+                        DirectionalLight {
+                            illuminance: 1e4 * share,
+                            shadow_maps_enabled: false,
+                            ..default()
+                        },
+                        aimed,
+                        scope.clone(),
+                    )),
+                    LightKindArg::Spot => commands.spawn((
+                        SpotLight {
+                            intensity: 1e5 * distance * distance * share,
+                            range: 2.0 * (distance + extent),
+                            inner_angle: SPOT_CONE_DEG.0.to_radians(),
+                            outer_angle: SPOT_CONE_DEG.1.to_radians(),
+                            shadow_maps_enabled: false,
+                            ..default()
+                        },
+                        aimed,
+                        scope.clone(),
+                    )),
                 };
-                commands.spawn((light, transform, scope.clone()));
             }
         }
     }
@@ -202,6 +267,8 @@ pub fn run(args: &BenchArgs, extend: &dyn Fn(&mut App)) -> Result<serde_json::Va
         lights: args.lights,
         material: args.material,
         texture: args.texture.clone().map(|name| (name, args.filter.into())),
+        light_kind: args.light_kind,
+        no_lighting: args.no_lighting,
     };
     let stress_texture = stress.texture.clone();
     let settings = LightingSettings {
@@ -251,6 +318,12 @@ pub fn run(args: &BenchArgs, extend: &dyn Fn(&mut App)) -> Result<serde_json::Va
         "shading": settings.shading.name(),
         "bodies": args.bodies,
         "lights": args.lights,
+        "light_kind": match args.light_kind {
+            LightKindArg::Point => "point",
+            LightKindArg::Directional => "directional",
+            LightKindArg::Spot => "spot",
+        },
+        "lighting": !(args.no_lighting && args.material == BenchMaterial::Phong),
         "width": args.width,
         "height": args.height,
         "frames": args.frames,

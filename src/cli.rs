@@ -342,6 +342,14 @@ pub struct BenchArgs {
     /// How the texture is read.
     #[arg(long, value_enum, default_value_t = FilterArg::Linear)]
     pub filter: FilterArg,
+    /// The lights' kind: point lights in front of the grid, directional lights shining at it,
+    /// or spots in front aimed at it (a cone of 25° / 35°).
+    #[arg(long, value_enum, default_value_t = LightKindArg::Point)]
+    pub light_kind: LightKindArg,
+    /// PhongMaterial with its lighting off (the pixel is C): what reading a texture costs
+    /// with no formula beside it.
+    #[arg(long)]
+    pub no_lighting: bool,
     /// How many frames to time (after the warm-up), 1..=10000.
     #[arg(long, value_name = "F", default_value_t = 60, value_parser = clap::value_parser!(u32).range(1..=10_000))]
     pub frames: u32,

@@ -1160,7 +1160,11 @@ fn the_bench_command_prints_one_json_line_with_every_field() {
         assert!(line["p95_frame_ms"].as_f64() >= line["median_frame_ms"].as_f64());
         let expected_texture = texture.map(|t| format!("{t} (mipmap)"));
         assert_eq!(line["texture"], serde_json::json!(expected_texture));
-        assert_eq!(line.as_object().unwrap().len(), 12, "{line}");
+        assert_eq!(
+            (&line["light_kind"], &line["lighting"]),
+            (&"point".into(), &true.into())
+        );
+        assert_eq!(line.as_object().unwrap().len(), 14, "{line}");
     }
 }
 
@@ -1275,6 +1279,24 @@ fn successful_commands_are_quiet_without_xdg_runtime_dir() {
             "--frames=2",
             "--width=32",
             "--height=32",
+        ],
+        vec![
+            "bench",
+            "--bodies=4",
+            "--material=standard",
+            "--light-kind=spot",
+            "--frames=2",
+            "--width=32",
+            "--height=32",
+        ],
+        vec![
+            "render",
+            "--scene=winter",
+            "--width=32",
+            "--height=24",
+            "--out",
+            &out,
+            "--keys=d f wait=2",
         ],
     ] {
         let output = Command::new(env!("CARGO_BIN_EXE_phong-lab"))

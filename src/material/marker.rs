@@ -170,7 +170,11 @@ fn arrow_mesh() -> Mesh {
 type ViewCameras<'w, 's> = Query<
     'w,
     's,
-    (&'static Camera, &'static GlobalTransform, &'static Projection),
+    (
+        &'static Camera,
+        &'static GlobalTransform,
+        &'static Projection,
+    ),
     (With<Camera3d>, Without<DirectionArrow>),
 >;
 
