@@ -187,9 +187,13 @@ pub struct WinterCamera;
 struct WinterImages([[Handle<Image>; 3]; 3]);
 
 /// The textured materials with their image for each filter, so `f` swaps them (by id: the
-/// scene's entities hold the materials, and leaving the scene frees them).
+/// scene's entities hold the materials, and leaving the scene frees them), and the backdrop's
+/// images.
 #[derive(Resource, Default)]
-struct TexturedMaterials(Vec<(AssetId<PhongMaterial>, [Handle<Image>; 3])>);
+struct TexturedMaterials(
+    Vec<(AssetId<PhongMaterial>, [Handle<Image>; 3])>,
+    [Handle<Image>; 3],
+);
 
 /// The flakes as the seed places them: centre, radius, speed and drift.
 pub fn flake_layout() -> Vec<(Vec3, f32, f32, f32)> {
@@ -290,64 +294,63 @@ fn ground_mesh() -> Mesh {
     mesh
 }
 
-fn spawn_winter(world: &mut World) {
-    let images = match world.get_resource::<WinterImages>() {
-        Some(images) => images.clone(),
+/// What the scene's spawn functions share: the commands, the meshes and the scene's scope.
+struct Spawner<'a, 'w, 's> {
+    commands: Commands<'w, 's>,
+    meshes: &'a mut Assets<Mesh>,
+    scope: DespawnOnExit<Scene>,
+}
+
+fn spawn_winter(
+    mut commands: Commands,
+    mut meshes: ResMut<Assets<Mesh>>,
+    mut materials: ResMut<Assets<PhongMaterial>>,
+    mut images: ResMut<Assets<Image>>,
+    made: Option<Res<WinterImages>>,
+) {
+    // Made the first time the scene is shown, then kept: a scene switch makes no new images.
+    let images = match made {
+        Some(made) => made.clone(),
         None => {
-            let made = winter_images(&mut world.resource_mut::<Assets<Image>>());
-            world.insert_resource(made.clone());
+            let made = winter_images(&mut images);
+            commands.insert_resource(made.clone());
             made
         }
     };
     let state = WinterState::default();
-    world.insert_resource(state.clone());
+    commands.insert_resource(state.clone());
     let [snow, ice, background] = images.0;
     let start = state.filter.index();
     let mut textured = TexturedMaterials::default();
-    world.resource_scope(|world, mut meshes: Mut<Assets<Mesh>>| {
-        world.resource_scope(|world, mut materials: Mut<Assets<PhongMaterial>>| {
-            let mut add = |material: PhongMaterial, set: Option<&[Handle<Image>; 3]>| {
-                let material = match set {
-                    Some(set) => material.with_texture(set[start].clone()),
-                    None => material,
-                };
-                let handle = materials.add(material);
-                if let Some(set) = set {
-                    textured.0.push((handle.id(), set.clone()));
-                }
-                handle
-            };
-            let parts = WinterParts {
-                ground: add(surface(Vec3::ONE, 0.2, 16.0), Some(&snow)),
-                snowman: add(surface(Vec3::ONE, 0.3, 32.0), Some(&snow)),
-                black: add(surface(Vec3::splat(0.05), 0.8, 64.0), None),
-                orange: add(surface(Vec3::new(1.0, 0.5, 0.1), 0.5, 32.0), None),
-                ice: add(
-                    PhongMaterial {
-                        translucent: true,
-                        ..surface(Vec3::ONE, 0.8, 64.0)
-                    },
-                    Some(&ice),
-                ),
-                flake: add(surface(Vec3::ONE, 0.0, 1.0), None),
-            };
-            spawn_parts(world, &mut meshes, &parts);
-            let backdrop = Backdrop::spawn(background[start].clone(), &mut meshes, &mut materials);
-            let camera = world
-                .query_filtered::<Entity, With<WinterCamera>>()
-                .single(world)
-                .expect("the winter camera was just spawned");
-            world.spawn((backdrop, ChildOf(camera)));
-            if let Some(backdrop) = world
-                .query_filtered::<&MeshMaterial3d<PhongMaterial>, With<Backdrop>>()
-                .iter(world)
-                .next()
-            {
-                textured.0.push((backdrop.0.id(), background.clone()));
-            }
-        });
-    });
-    world.insert_resource(textured);
+    let mut add = |material: PhongMaterial, set: Option<&[Handle<Image>; 3]>| {
+        let material = match set {
+            Some(set) => material.with_texture(set[start].clone()),
+            None => material,
+        };
+        let handle = materials.add(material);
+        if let Some(set) = set {
+            textured.0.push((handle.id(), set.clone()));
+        }
+        handle
+    };
+    let parts = WinterParts {
+        ground: add(surface(Vec3::ONE, 0.2, 16.0), Some(&snow)),
+        snowman: add(surface(Vec3::ONE, 0.3, 32.0), Some(&snow)),
+        black: add(surface(Vec3::splat(0.05), 0.8, 64.0), None),
+        orange: add(surface(Vec3::new(1.0, 0.5, 0.1), 0.5, 32.0), None),
+        ice: add(surface(Vec3::ONE, 0.8, 64.0).with_alpha(1.0), Some(&ice)),
+        flake: add(surface(Vec3::ONE, 0.0, 1.0), None),
+    };
+    let backdrop = Backdrop::spawn(background[start].clone(), &mut meshes, &mut materials);
+    textured.1 = background;
+    commands.insert_resource(textured);
+    let mut spawner = Spawner {
+        commands,
+        meshes: &mut meshes,
+        scope: DespawnOnExit(SCENE),
+    };
+    let camera = spawn_parts(&mut spawner, &parts);
+    spawner.commands.spawn((backdrop, ChildOf(camera)));
 }
 
 /// The scene's materials, one per look.
@@ -360,29 +363,32 @@ struct WinterParts {
     flake: Handle<PhongMaterial>,
 }
 
-fn spawn_parts(world: &mut World, meshes: &mut Assets<Mesh>, parts: &WinterParts) {
-    let scope = DespawnOnExit(SCENE);
+/// Everything but the backdrop; returns the camera.
+fn spawn_parts(spawner: &mut Spawner, parts: &WinterParts) -> Entity {
+    let scope = spawner.scope.clone();
     let state = WinterState::default();
-    world.spawn((
-        WinterCamera,
-        scene_camera(
-            "winter camera",
-            camera_transform(state.camera_height, state.camera_turn_deg),
-        ),
-        scope.clone(),
-    ));
-    world.spawn((
+    let commands = &mut spawner.commands;
+    let camera = commands
+        .spawn((
+            WinterCamera,
+            scene_camera(
+                "winter camera",
+                camera_transform(state.camera_height, state.camera_turn_deg),
+            ),
+            scope.clone(),
+        ))
+        .id();
+    commands.spawn((
         Name::new("ground"),
         ReportedBody,
-        Mesh3d(meshes.add(ground_mesh())),
+        Mesh3d(spawner.meshes.add(ground_mesh())),
         MeshMaterial3d(parts.ground.clone()),
         Transform::IDENTITY,
         scope.clone(),
     ));
-    spawn_snowman(world, meshes, parts, &scope);
-    let cube = meshes.add(Cuboid::from_length(CUBE_SIDE));
+    let cube = spawner.meshes.add(Cuboid::from_length(CUBE_SIDE));
     for index in 0..CUBE_COUNT {
-        world.spawn((
+        commands.spawn((
             Name::new(format!("ice cube {}", index + 1)),
             IceCube,
             Mesh3d(cube.clone()),
@@ -391,9 +397,9 @@ fn spawn_parts(world: &mut World, meshes: &mut Assets<Mesh>, parts: &WinterParts
             scope.clone(),
         ));
     }
-    let flake = meshes.add(Sphere::new(1.0).mesh().uv(8, 4));
+    let flake = spawner.meshes.add(Sphere::new(1.0).mesh().uv(8, 4));
     for (index, (start, radius, speed, drift)) in flake_layout().into_iter().enumerate() {
-        world.spawn((
+        commands.spawn((
             Name::new(format!("flake {index}")),
             WinterFlake {
                 speed,
@@ -406,20 +412,18 @@ fn spawn_parts(world: &mut World, meshes: &mut Assets<Mesh>, parts: &WinterParts
             scope.clone(),
         ));
     }
-    world.spawn((light_start().spawn(), scope));
+    commands.spawn((light_start().spawn(), scope));
+    spawn_snowman(spawner, parts);
+    camera
 }
 
 /// Three snow spheres, two black eyes and three black buttons, and an orange cone nose
 /// pointing +z.
-fn spawn_snowman(
-    world: &mut World,
-    meshes: &mut Assets<Mesh>,
-    parts: &WinterParts,
-    scope: &DespawnOnExit<Scene>,
-) {
+fn spawn_snowman(spawner: &mut Spawner, parts: &WinterParts) {
+    let (commands, meshes, scope) = (&mut spawner.commands, &mut *spawner.meshes, &spawner.scope);
     let names = ["snowman base", "snowman middle", "snowman head"];
     for ((radius, height), name) in SNOWMAN.into_iter().zip(names) {
-        world.spawn((
+        commands.spawn((
             Name::new(name),
             ReportedBody,
             Mesh3d(meshes.add(globe(radius))),
@@ -443,7 +447,7 @@ fn spawn_snowman(
         ("button", on(SNOWMAN[1], -30.0, 0.0), 0.07),
     ];
     for (name, position, radius) in dots {
-        world.spawn((
+        commands.spawn((
             Name::new(name),
             Mesh3d(dot.clone()),
             MeshMaterial3d(parts.black.clone()),
@@ -453,7 +457,7 @@ fn spawn_snowman(
     }
     let (head_radius, head_height) = SNOWMAN[2];
     let nose_length = 0.35;
-    world.spawn((
+    commands.spawn((
         Name::new("nose"),
         Mesh3d(meshes.add(Cone::new(0.08, nose_length).mesh())),
         MeshMaterial3d(parts.orange.clone()),
@@ -530,6 +534,7 @@ fn show_state(
     textured: Option<Res<TexturedMaterials>>,
     mut shown_filter: Local<Option<TextureFilter>>,
     mut camera: Query<&mut Transform, With<WinterCamera>>,
+    backdrops: Query<&MeshMaterial3d<PhongMaterial>, With<Backdrop>>,
     mut materials: ResMut<Assets<PhongMaterial>>,
 ) {
     if !state.is_changed() {
@@ -549,8 +554,12 @@ fn show_state(
         return;
     }
     *shown_filter = Some(state.filter);
-    for (material, images) in textured.iter().flat_map(|t| t.0.iter()) {
-        if let Some(mut material) = materials.get_mut(*material) {
+    let Some(textured) = textured else {
+        return;
+    };
+    let backdrops = backdrops.iter().map(|m| (m.id(), textured.1.clone()));
+    for (material, images) in textured.0.iter().cloned().chain(backdrops) {
+        if let Some(mut material) = materials.get_mut(material) {
             material.texture = Some(images[state.filter.index()].clone());
         }
     }
