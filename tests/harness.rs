@@ -813,8 +813,8 @@ fn a_broken_shader_edit_is_reported_and_the_last_good_one_stays() {
 fn a_broken_shader_edit_is_reported_and_the_last_good_one_stays_in(harness: &mut HeadlessApp) {
     let source = include_str!("../shaders/phong.wgsl");
     let broken = source.replace(
-        "return for_target(color);",
-        "return for_target(colour_typo);",
+        "return for_target(color, coverage(base.a));",
+        "return for_target(colour_typo, coverage(base.a));",
     );
     assert_ne!(broken, source);
     let handle = harness.world().resource::<PhongShaders>().phong.clone();

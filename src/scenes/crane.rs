@@ -198,12 +198,15 @@ pub const HEADLAMP_CONE_DEG: (f32, f32) = (15.0, 25.0);
 /// Its intensity.
 pub const HEADLAMP_INTENSITY: f32 = 4.0;
 
-/// The headlamp as it starts: a white spot along the front, 20° down, off.
+/// The headlamp as it starts: a white spot along the front, 20° down, off. It gives no ambient
+/// light (`Ia` = 0): the scene's ambient term is the main light's, and the crane looks the same
+/// with the headlamp off as without one.
 pub fn headlamp() -> PhongLight {
     let down = HEADLAMP_DOWN_DEG.to_radians();
     PhongLight {
         intensity: HEADLAMP_INTENSITY,
         on: false,
+        ambient: Some(Vec3::ZERO),
         kind: LightKind::Spot {
             direction: Vec3::new(0.0, -down.sin(), down.cos()),
             inner_deg: HEADLAMP_CONE_DEG.0,

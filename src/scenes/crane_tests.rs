@@ -332,6 +332,11 @@ fn h_switches_the_headlamp_a_spot_on_the_middle_body_pointing_20_degrees_down() 
     let (lamp, position, direction) = headlamp_state(&mut app);
     assert!(!lamp.on, "off at the start");
     assert_eq!((lamp.color, lamp.intensity), (Vec3::ONE, 4.0));
+    assert_eq!(
+        lamp.ambient_color(),
+        Vec3::ZERO,
+        "no ambient light of its own"
+    );
     let LightKind::Spot {
         inner_deg,
         outer_deg,

@@ -8,7 +8,12 @@ mod panel;
 mod redraw;
 mod screenshot;
 
-use bevy::prelude::*;
+use bevy::{
+    camera::CameraOutputMode,
+    core_pipeline::tonemapping::{DebandDither, Tonemapping},
+    prelude::*,
+    render::{render_resource::BlendState, view::Msaa},
+};
 use bevy_egui::{
     EguiContexts, EguiGlobalSettings, EguiPlugin, EguiPrimaryContextPass, PrimaryEguiContext, egui,
     input::EguiWantsInput,
@@ -30,7 +35,7 @@ use crate::{
 pub(crate) fn plugin(app: &mut App) {
     redraw::plugin(app);
     app.add_plugins(EguiPlugin::default())
-        .add_observer(attach_overlay_to_scene_camera)
+        .add_systems(Startup, spawn_interface_camera)
         .init_resource::<panel::PanelState>()
         .init_resource::<screenshot::LastScreenshot>()
         .init_resource::<HelpOverlayEdge>()
@@ -53,8 +58,8 @@ pub(crate) fn plugin(app: &mut App) {
             )
                 .chain(),
         );
-    // Each scene brings its own camera, so the overlay follows whichever one is live, rather
-    // than egui's default of the app's first camera (gone with the first scene).
+    // The overlay has a camera of its own (see `spawn_interface_camera`), not egui's default
+    // of the app's first camera (a scene's, gone with the first scene).
     app.world_mut()
         .resource_mut::<EguiGlobalSettings>()
         .auto_create_primary_context = false;
@@ -68,8 +73,29 @@ fn keyboard_to_text_fields(egui: Option<Res<EguiWantsInput>>, mut taken: ResMut<
     }
 }
 
-fn attach_overlay_to_scene_camera(add: On<Add, Camera3d>, mut commands: Commands) {
-    commands.entity(add.entity).insert(PrimaryEguiContext);
+/// The interface's own camera, over the whole window and above every scene camera: egui draws
+/// into its picture (sRGB, as egui's pipeline is built for), which is laid over the scene's.
+/// The scene cameras keep theirs for the formula's bytes (see
+/// `material::window_plugin`), and a scene with several views keeps one interface.
+fn spawn_interface_camera(mut commands: Commands) {
+    commands.spawn((
+        Name::new("interface camera"),
+        Camera2d,
+        Camera {
+            order: 100,
+            clear_color: ClearColorConfig::Custom(Color::NONE),
+            // egui's picture holds premultiplied colours over transparent black.
+            output_mode: CameraOutputMode::Write {
+                blend_state: Some(BlendState::PREMULTIPLIED_ALPHA_BLENDING),
+                clear_color: ClearColorConfig::None,
+            },
+            ..default()
+        },
+        Tonemapping::None,
+        DebandDither::Disabled,
+        Msaa::Off,
+        PrimaryEguiContext,
+    ));
 }
 
 /// The window-only keys: the control panel and screenshots.
