@@ -4,6 +4,9 @@
 // (normals interpolated, the formula per pixel). TEXTURED: C = texel(u, v) ⊙ colour at each
 // pixel; flat shading then multiplies its triangle's I by each pixel's C, Gouraud shading
 // interpolates the vertices' I and multiplies by the pixel's C. UNLIT: the pixel is C.
+// COMPARE_VIEWS: the three modes side by side, one per view (flat | Gouraud | Phong, left to
+// right): each view's third of the target picks its mode, with the same code as the single
+// modes. FLAT_OUTPUT and GOURAUD_OUTPUT say which modes' interpolants the vertex writes.
 // TRANSLUCENT: the pixel's alpha (texel alpha × colour alpha) blends it over what is behind.
 #import bevy_pbr::{
     mesh_functions,
@@ -41,13 +44,13 @@ struct VertexOutput {
     @builtin(position) clip_position: vec4<f32>,
     @location(0) world_position: vec3<f32>,
     @location(1) world_normal: vec3<f32>,
-#ifdef SHADING_FLAT
+#ifdef FLAT_OUTPUT
     // The triangle's first (provoking) vertex, where flat shading evaluates the formula.
     @location(2) @interpolate(flat) flat_position: vec3<f32>,
 #endif
-#ifdef SHADING_GOURAUD
+#ifdef GOURAUD_OUTPUT
     // Untextured: the vertex's clamp(I ⊙ C), as the lecture's Gouraud shading; textured: its I.
-    @location(2) vertex_color: vec3<f32>,
+    @location(4) vertex_color: vec3<f32>,
 #endif
 #ifdef TEXTURED
     @location(3) uv: vec2<f32>,
@@ -66,24 +69,45 @@ fn vertex(vertex: Vertex) -> VertexOutput {
     // normals perpendicular under non-uniform scale.
     out.world_normal =
         mesh_functions::mesh_normal_local_to_world(vertex.normal, vertex.instance_index);
-#ifdef SHADING_FLAT
+#ifdef FLAT_OUTPUT
     out.flat_position = world_position.xyz;
 #endif
 #ifdef TEXTURED
     out.uv = vertex.uv;
 #endif
-#ifdef SHADING_GOURAUD
-#ifdef TEXTURED
-    out.vertex_color = total_intensity(
-        surface(), out.world_position, out.world_normal, view_direction(out.world_position)
-    );
-#else
-    out.vertex_color = shade(
-        surface(), out.world_position, out.world_normal, view_direction(out.world_position)
-    );
-#endif
+#ifdef GOURAUD_OUTPUT
+    // Comparing, every view's vertices carry it (per vertex, it costs little).
+    out.vertex_color = vertex_formula(out.world_position, out.world_normal);
 #endif
     return out;
+}
+
+const FLAT: u32 = 0u;
+const GOURAUD: u32 = 1u;
+const PHONG: u32 = 2u;
+
+// Which mode this draw computes: the pipeline's, or, comparing, the view's (its third of the
+// target, from the view's viewport).
+fn shading_mode() -> u32 {
+#ifdef COMPARE_VIEWS
+    return u32(clamp(round(view.viewport.x / max(view.viewport.z, 1.0)), 0.0, 2.0));
+#else ifdef SHADING_FLAT
+    return FLAT;
+#else ifdef SHADING_GOURAUD
+    return GOURAUD;
+#else
+    return PHONG;
+#endif
+}
+
+// Gouraud shading's value at a vertex: clamp(I ⊙ C) untextured, I alone when textured (the
+// pixel's texel multiplies it).
+fn vertex_formula(position: vec3<f32>, normal: vec3<f32>) -> vec3<f32> {
+#ifdef TEXTURED
+    return total_intensity(surface(), position, normal, view_direction(position));
+#else
+    return shade(surface(), position, normal, view_direction(position));
+#endif
 }
 
 // V points from the surface to the viewer; an orthographic camera looks along one direction.
@@ -126,23 +150,40 @@ fn fragment(in: VertexOutput) -> @location(0) vec4<f32> {
     s.color = base.rgb;
 #ifdef UNLIT
     let color = base.rgb;
-#else ifdef SHADING_GOURAUD
-#ifdef TEXTURED
-    let color = in.vertex_color * base.rgb;
 #else
-    let color = in.vertex_color;
+#ifdef FLAT_OUTPUT
+    // Taken before any branch: derivatives need every pixel of the quad.
+    let dx = dpdx(in.world_position);
+    let dy = dpdy(in.world_position);
 #endif
-#else ifdef SHADING_FLAT
-    // The triangle's plane from the screen-space derivatives of the position, turned to face
-    // the viewer (only front faces are drawn).
-    let v = view_direction(in.flat_position);
-    var face = normalize(cross(dpdx(in.world_position), dpdy(in.world_position)));
+    let mode = shading_mode();
+    var color = vec3(0.0);
+    if mode == FLAT {
+#ifdef FLAT_OUTPUT
+        color = flat_shading(s, in.flat_position, dx, dy);
+#endif
+    } else if mode == GOURAUD {
+#ifdef GOURAUD_OUTPUT
+#ifdef TEXTURED
+        color = in.vertex_color * base.rgb;
+#else
+        color = in.vertex_color;
+#endif
+#endif
+    } else {
+        color = shade(s, in.world_position, in.world_normal, view_direction(in.world_position));
+    }
+#endif
+    return for_target(color, coverage(base.a));
+}
+
+// The formula at the triangle's first vertex with its plane's normal (from the screen-space
+// derivatives of the position), turned to face the viewer (only front faces are drawn).
+fn flat_shading(s: SurfaceCoefficients, position: vec3<f32>, dx: vec3<f32>, dy: vec3<f32>) -> vec3<f32> {
+    let v = view_direction(position);
+    var face = normalize(cross(dx, dy));
     if dot(face, v) < 0.0 {
         face = -face;
     }
-    let color = shade(s, in.flat_position, face, v);
-#else
-    let color = shade(s, in.world_position, in.world_normal, view_direction(in.world_position));
-#endif
-    return for_target(color, coverage(base.a));
+    return shade(s, position, face, v);
 }

@@ -162,6 +162,11 @@ pub struct LightingArgs {
     /// The specular term: the lecture's (V·R)^n or Blinn-Phong's (N·H)^n.
     #[arg(long, value_enum, default_value_t = SpecularModel::default().into())]
     pub specular: SpecularArg,
+    /// The three shading modes side by side, flat | Gouraud | Phong, one view each from the
+    /// same camera (F5 in the window); a render is then three views wide (--width a multiple
+    /// of 3).
+    #[arg(long)]
+    pub compare: bool,
 }
 
 #[derive(ValueEnum, Debug, Clone, Copy, PartialEq, Eq)]
@@ -259,6 +264,7 @@ impl LightingArgs {
                 specular: self.terms.specular,
                 specular_model: self.specular.into(),
             },
+            compare: self.compare,
         }
     }
 }

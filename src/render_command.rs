@@ -55,6 +55,12 @@ fn validate(args: &RenderArgs) -> Result<(), RenderError> {
                 .into(),
         ));
     }
+    if args.lighting.compare && args.width % 3 != 0 {
+        return Err(RenderError::BadArgument(format!(
+            "error: invalid value for '--width': --compare draws three views of --width ÷ 3 each; {} is not a multiple of 3",
+            args.width
+        )));
+    }
     folder_exists(&args.out, "--out")?;
     if let Some(state) = &args.state {
         folder_exists(state, "--state")?;

@@ -1705,3 +1705,72 @@ fn a_texture_that_is_not_a_png_is_refused() {
         );
     }
 }
+
+/// `render --compare`: one PNG three views wide, each third what a single-mode render of that
+/// size draws, pixel for pixel: the same formula code, chosen at run time instead of when the
+/// pipeline is built, which may round a few pixels (under 2 %) the other way by 1/255 (measured:
+/// the probe's flat and Phong thirds byte for byte, its Gouraud third 126 pixels off by 1).
+/// `--state` is unchanged by `--compare`.
+#[test]
+fn compare_draws_each_mode_in_its_third_as_a_single_mode_render_does() {
+    for scene in ["probe", "crane"] {
+        let extra: Vec<String> = match scene {
+            "probe" => vec!["--sphere=16,8".into(), "--light-pos=2,2,4".into()],
+            _ => vec!["--keys=n wait=20 n".into()],
+        };
+        let state = |name: &str| out_path(name).with_extension("json");
+        let with_state = |name: &str, more: &[&str]| {
+            let mut args = extra.clone();
+            args.push(format!("--state={}", state(name).display()));
+            args.extend(more.iter().map(|a| a.to_string()));
+            args
+        };
+        let name = format!("compare-{scene}");
+        let split = render_scene(scene, &name, &with_state(&name, &["--compare"]), 480, 160);
+        assert_eq!(split.dimensions(), (480, 160));
+        for (index, mode) in ["flat", "gouraud", "phong"].iter().enumerate() {
+            let single_name = format!("compare-{scene}-{mode}");
+            let shading = format!("--shading={mode}");
+            let args = with_state(&single_name, &[&shading]);
+            let single = render_scene(scene, &single_name, &args, 160, 160);
+            let (mut differing, mut worst) = (0, 0);
+            for (x, y, pixel) in single.enumerate_pixels() {
+                let got = split.get_pixel(x + 160 * index as u32, y);
+                let d = (0..3).map(|c| got[c].abs_diff(pixel[c])).max().unwrap();
+                differing += usize::from(d > 0);
+                worst = worst.max(d);
+            }
+            let lit = single.pixels().filter(|p| p.0 != [0, 0, 0]).count();
+            assert!(lit > 1000, "{scene} {mode}: {lit} lit pixels");
+            assert!(
+                differing <= lit / 50 && worst <= 1,
+                "{scene} {mode}: {differing} pixels differ, by up to {worst}"
+            );
+            let mut a: serde_json::Value =
+                serde_json::from_str(&std::fs::read_to_string(state(&name)).unwrap()).unwrap();
+            let mut b: serde_json::Value =
+                serde_json::from_str(&std::fs::read_to_string(state(&single_name)).unwrap())
+                    .unwrap();
+            for report in [&mut a, &mut b] {
+                report.as_object_mut().unwrap().remove("frame");
+            }
+            assert_eq!(a, b, "{scene}: --compare leaves --state as it is");
+        }
+    }
+    let output = Command::new(env!("CARGO_BIN_EXE_phong-lab"))
+        .args([
+            "render",
+            "--compare",
+            "--width=100",
+            "--height=50",
+            "--out=x.png",
+        ])
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert_eq!(output.status.code(), Some(2), "{stderr}");
+    assert!(
+        stderr.contains("--width") && stderr.trim_end().lines().count() == 1,
+        "{stderr}"
+    );
+}

@@ -26,6 +26,8 @@ pub enum GlobalAction {
     NextShadingMode,
     /// The lecture's `(V·R)^n` ↔ Blinn-Phong's `(N·H)^n`.
     ToggleSpecularModel,
+    /// The three shading modes side by side ↔ one view.
+    ToggleCompare,
     /// The control panel (window only).
     TogglePanel,
     /// Save the window as a PNG (window only).
@@ -60,6 +62,11 @@ pub const GLOBAL_KEYS: &[Binding<GlobalAction>] = &[
         KeyName::F(4),
         GlobalAction::ToggleSpecularModel,
         text_id!("key.specular_model"),
+    ),
+    Binding::once(
+        KeyName::F(5),
+        GlobalAction::ToggleCompare,
+        text_id!("key.compare"),
     ),
     Binding::once(
         KeyName::F(12),

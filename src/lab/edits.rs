@@ -85,6 +85,8 @@ pub enum Edit {
     Options(LightingOptions),
     /// `(V·R)^n` ↔ `(N·H)^n` (`F4`).
     ToggleSpecularModel,
+    /// The three shading modes side by side ↔ one view (`F5`).
+    ToggleCompare,
     /// Back to how the scene started: materials and light, and the settings the app started
     /// with (a `--shading` given on the command line included).
     Reset,
@@ -121,7 +123,7 @@ fn remember_startup_settings(settings: Res<LightingSettings>, mut commands: Comm
     commands.insert_resource(StartupSettings(*settings));
 }
 
-/// `F3` and `F4` are edits like the panel's: one path writes the settings.
+/// `F3`, `F4` and `F5` are edits like the panel's: one path writes the settings.
 fn lab_keys(mut triggered: MessageReader<Triggered<GlobalAction>>, mut edits: MessageWriter<Edit>) {
     for Triggered(action) in triggered.read() {
         match action {
@@ -130,6 +132,9 @@ fn lab_keys(mut triggered: MessageReader<Triggered<GlobalAction>>, mut edits: Me
             }
             GlobalAction::ToggleSpecularModel => {
                 edits.write(Edit::ToggleSpecularModel);
+            }
+            GlobalAction::ToggleCompare => {
+                edits.write(Edit::ToggleCompare);
             }
             _ => {}
         }
@@ -292,6 +297,7 @@ fn apply_edits(
             Edit::Shading(mode) => settings.shading = mode,
             Edit::NextShadingMode => settings.shading = settings.shading.next(),
             Edit::Options(options) => settings.options = options,
+            Edit::ToggleCompare => settings.compare = !settings.compare,
             Edit::ToggleSpecularModel => {
                 settings.options.specular_model = match settings.options.specular_model {
                     SpecularModel::Phong => SpecularModel::BlinnPhong,

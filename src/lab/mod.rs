@@ -2,6 +2,7 @@
 //! sends), and the formula inspector's numbers at a point. Both work without a window, so
 //! tests drive them exactly as the panel and a click do.
 
+pub mod compare;
 pub mod edits;
 pub mod inspector;
 pub mod textures;
@@ -9,6 +10,7 @@ pub mod textures;
 use bevy::prelude::*;
 
 pub(super) fn plugin(app: &mut App) {
+    compare::plugin(app);
     edits::plugin(app);
     inspector::plugin(app);
     textures::plugin(app);

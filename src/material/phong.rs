@@ -58,6 +58,8 @@ pub struct PhongMaterial {
     pub translucent: bool,
     /// Where the formula is evaluated; the app keeps it at [`LightingSettings`]'s mode.
     pub(crate) shading: ShadingMode,
+    /// The three modes side by side, one per view; the app keeps it at [`LightingSettings`]'s.
+    pub(crate) compare: bool,
 }
 
 /// What selects one of the material's pipelines.
@@ -74,6 +76,8 @@ pub struct PhongMaterialKey {
     pub translucent: bool,
     /// Where the material evaluates the formula (the app keeps it at [`LightingSettings`]'s mode).
     pub shading: ShadingMode,
+    /// Whether each view picks its own mode ([`LightingSettings::compare`]).
+    pub compare: bool,
 }
 
 impl From<&PhongMaterial> for PhongMaterialKey {
@@ -84,12 +88,13 @@ impl From<&PhongMaterial> for PhongMaterialKey {
             unlit: material.unlit,
             translucent: material.translucent,
             shading: material.shading,
+            compare: material.compare,
         }
     }
 }
 
-/// Keeps every material at the app's shading mode: switching touches each material once, and
-/// the pipeline of each mode is compiled once and cached.
+/// Keeps every material at the app's shading mode (or the three side by side): switching
+/// touches each material once, and the pipeline of each mode is compiled once and cached.
 pub(super) fn apply_shading_mode(
     settings: Res<LightingSettings>,
     warmup: Option<Res<super::warmup::WarmupMaterials>>,
@@ -97,13 +102,16 @@ pub(super) fn apply_shading_mode(
 ) {
     let stale: Vec<AssetId<PhongMaterial>> = materials
         .iter()
-        .filter(|(_, material)| material.shading != settings.shading)
+        .filter(|(_, material)| {
+            (material.shading, material.compare) != (settings.shading, settings.compare)
+        })
         .filter(|(id, _)| !warmup.as_ref().is_some_and(|w| w.contains(*id)))
         .map(|(id, _)| id)
         .collect();
     for id in stale {
         if let Some(mut material) = materials.get_mut(id) {
             material.shading = settings.shading;
+            material.compare = settings.compare;
         }
     }
 }
@@ -128,6 +136,7 @@ impl From<SurfaceCoefficients> for PhongMaterial {
             unlit: false,
             translucent: false,
             shading: ShadingMode::Phong,
+            compare: false,
         }
     }
 }
@@ -199,11 +208,13 @@ impl Material for PhongMaterial {
         key: MaterialPipelineKey<Self>,
     ) -> Result<(), SpecializedMeshPipelineError> {
         let mut defs = shader_defs(key.mesh_key.target_format());
-        match key.bind_group_data.shading {
-            ShadingMode::Flat => defs.push("SHADING_FLAT".into()),
-            ShadingMode::Gouraud => defs.push("SHADING_GOURAUD".into()),
-            ShadingMode::Phong => {}
-        }
+        let modes: &[&str] = match (key.bind_group_data.compare, key.bind_group_data.shading) {
+            (true, _) => &["COMPARE_VIEWS", "FLAT_OUTPUT", "GOURAUD_OUTPUT"],
+            (false, ShadingMode::Flat) => &["SHADING_FLAT", "FLAT_OUTPUT"],
+            (false, ShadingMode::Gouraud) => &["SHADING_GOURAUD", "GOURAUD_OUTPUT"],
+            (false, ShadingMode::Phong) => &[],
+        };
+        defs.extend(modes.iter().map(|&def| def.into()));
         let mut attributes = vec![
             Mesh::ATTRIBUTE_POSITION.at_shader_location(0),
             Mesh::ATTRIBUTE_NORMAL.at_shader_location(1),

@@ -51,4 +51,7 @@ pub struct LightingSettings {
     pub shading: ShadingMode,
     /// Which terms are on, and the specular model.
     pub options: LightingOptions,
+    /// The three modes side by side (`F5`, `render --compare`): flat | Gouraud | Phong, each in
+    /// a third of the view, `shading` aside.
+    pub compare: bool,
 }

@@ -12,6 +12,10 @@ pub(super) const TEXTS: &[(&str, &str)] = &[
         "key.specular_model",
         "specular: Phong (V·R) ↔ Blinn-Phong (N·H)",
     ),
+    (
+        "key.compare",
+        "flat | Gouraud | Phong side by side ↔ one view",
+    ),
     ("key.screenshot", "save a screenshot (window)"),
     // The help overlay and `phong-lab keys`.
     ("help.title", "Keys (F1)"),
