@@ -151,3 +151,99 @@ fn same_projection(a: &Projection, b: &Projection) -> bool {
         _ => false,
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::{
+        PhongLabPlugin,
+        headless::{HeadlessApp, KeyStroke},
+        input::keys::KeyName,
+        scenes::{crane, solar, test_support::counts},
+    };
+
+    /// The scene cameras and views: (mode shown, viewport's x and width), left to right.
+    fn views(app: &mut HeadlessApp) -> Vec<(Option<ShadingMode>, Option<(u32, u32)>)> {
+        let world = app.world_mut();
+        let mut views: Vec<_> = world
+            .query_filtered::<(&Camera, Option<&CompareView>), (With<Camera3d>, Without<PipelineWarmup>)>()
+            .iter(world)
+            .map(|(camera, view)| {
+                let viewport = camera
+                    .viewport
+                    .as_ref()
+                    .map(|v| (v.physical_position.x, v.physical_size.x));
+                (view.map(|v| v.0), viewport)
+            })
+            .collect();
+        views.sort_by_key(|(_, viewport)| *viewport);
+        views
+    }
+
+    #[test]
+    fn f5_splits_the_scene_camera_into_three_thirds_and_back_leaving_nothing() {
+        let mut app = HeadlessApp::simulation(|app| {
+            app.add_plugins(PhongLabPlugin).insert_state(solar::SCENE);
+        });
+        // A target of 300 × 100 (a simulation's is 1 × 1).
+        let world = app.world_mut();
+        let target = world
+            .resource::<crate::headless::HeadlessTarget>()
+            .0
+            .clone();
+        let mut images = world.resource_mut::<Assets<Image>>();
+        images
+            .get_mut(&target)
+            .unwrap()
+            .resize(bevy::render::render_resource::Extent3d {
+                width: 300,
+                height: 100,
+                depth_or_array_layers: 1,
+            });
+        app.step_frames(3);
+        let before = counts(&mut app);
+        assert_eq!(views(&mut app), [(None, None)]);
+        let f5 = KeyStroke::key(KeyName::F(5));
+        app.tap(&f5);
+        app.step_frames(2);
+        let split = [
+            (Some(ShadingMode::Flat), Some((0, 100))),
+            (Some(ShadingMode::Gouraud), Some((100, 100))),
+            (None, Some((200, 100))),
+        ];
+        assert_eq!(views(&mut app), split);
+        // The next scene's camera is split too, and the last one's views went with it.
+        app.tap(&KeyStroke::key(KeyName::Tab));
+        app.step_frames(3);
+        assert_eq!(
+            *app.world().resource::<State<crate::scenes::Scene>>().get(),
+            crane::SCENE
+        );
+        assert_eq!(views(&mut app), split);
+        for _ in 0..5 {
+            app.tap(&KeyStroke::key(KeyName::Tab));
+            app.step_frames(3);
+        }
+        app.tap(&f5);
+        app.step_frames(2);
+        assert_eq!(views(&mut app), [(None, None)]);
+        assert_eq!(
+            counts(&mut app),
+            before,
+            "(entities, meshes, materials, markers)"
+        );
+    }
+
+    #[test]
+    fn each_third_of_the_target_has_its_mode() {
+        assert_eq!(mode_at(0, 300), ShadingMode::Flat);
+        assert_eq!(mode_at(99, 300), ShadingMode::Flat);
+        assert_eq!(mode_at(100, 300), ShadingMode::Gouraud);
+        assert_eq!(mode_at(299, 300), ShadingMode::Phong);
+        let viewport = third(UVec2::new(300, 100), 2);
+        assert_eq!(
+            (viewport.physical_position, viewport.physical_size),
+            (UVec2::new(200, 0), UVec2::new(100, 100))
+        );
+    }
+}

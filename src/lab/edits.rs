@@ -409,6 +409,7 @@ mod tests {
                 specular_model: SpecularModel::BlinnPhong,
                 ..LightingOptions::default()
             },
+            compare: false,
         };
         let mut app = HeadlessApp::simulation(|app| {
             app.add_plugins(PhongLabPlugin)
@@ -425,6 +426,8 @@ mod tests {
         );
         app.tap(&KeyStroke::key(KeyName::F(4)));
         assert_eq!(settings(&app).options.specular_model, SpecularModel::Phong);
+        app.tap(&KeyStroke::key(KeyName::F(5)));
+        assert!(settings(&app).compare, "F5: side by side");
         app.world_mut()
             .write_message(Edit::Options(LightingOptions {
                 ambient: false,

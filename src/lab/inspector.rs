@@ -364,12 +364,24 @@ fn inspect(
         inspection.0 = None;
         return;
     };
-    let (Ok((material, mesh)), Some((camera, eye, projection)), Ok(transform)) = (
-        objects.get(entity),
-        cameras.iter().next(),
-        transforms.get(entity),
-    ) else {
+    // The view the pixel is in: while comparing, each third is a camera of its own.
+    let holds = |camera: &Camera| {
+        camera
+            .physical_viewport_rect()
+            .is_none_or(|rect| rect.contains(request.pixel))
+    };
+    let view_camera = cameras
+        .iter()
+        .filter(|(camera, ..)| camera.is_active && holds(camera))
+        .max_by_key(|(camera, ..)| camera.order);
+    let (Ok((material, mesh)), Some((camera, eye, projection)), Ok(transform)) =
+        (objects.get(entity), view_camera, transforms.get(entity))
+    else {
         return;
+    };
+    let shading = match (lighting.compare, camera.physical_target_size()) {
+        (true, Some(size)) => super::compare::mode_at(request.pixel.x, size.x),
+        _ => lighting.shading,
     };
     let (Some(material), mesh) = (materials.get(material), meshes.get(mesh)) else {
         return;
@@ -399,14 +411,7 @@ fn inspect(
         .collect();
     let normals = triangle.and_then(|(t, mesh)| vertex_normals(mesh, t, normal_matrix));
     let weights = hit.barycentric_coords;
-    let shaded = shader.mode_value(
-        lighting.shading,
-        hit.point,
-        normal,
-        corners,
-        normals,
-        weights,
-    );
+    let shaded = shader.mode_value(shading, hit.point, normal, corners, normals, weights);
     let mut point = InspectedPoint {
         entity,
         pixel: request.pixel,
@@ -415,7 +420,7 @@ fn inspect(
         texture,
         unlit: material.unlit,
         options: shader.options,
-        shading: lighting.shading,
+        shading,
         terms,
         formula: Vec3::ZERO,
         shaded,

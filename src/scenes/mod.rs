@@ -18,7 +18,7 @@ pub mod snow;
 pub mod solar;
 pub mod status;
 #[cfg(test)]
-mod test_support;
+pub(crate) mod test_support;
 pub mod texture_lab;
 pub mod winter;
 

@@ -220,6 +220,9 @@ pub(super) const TEXTS: &[(&str, &str)] = &[
     ("object.nose", "nose"),
     ("object.ice_cube", "ice cube"),
     // The control panel (F2).
+    ("compare.flat", "flat shading"),
+    ("compare.gouraud", "Gouraud shading"),
+    ("compare.phong", "Phong shading"),
     ("panel.title", "Lighting lab (F2)"),
     ("panel.material", "Material"),
     ("panel.all_objects", "all objects"),

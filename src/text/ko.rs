@@ -215,6 +215,9 @@ pub(super) const TEXTS: &[(&str, &str)] = &[
     ("object.nose", "코"),
     ("object.ice_cube", "얼음 정육면체"),
     // 조절 패널 (F2).
+    ("compare.flat", "플랫 셰이딩"),
+    ("compare.gouraud", "고라우드 셰이딩"),
+    ("compare.phong", "퐁 셰이딩"),
     ("panel.title", "조명 실습실 (F2)"),
     ("panel.material", "재질"),
     ("panel.all_objects", "모든 객체"),

@@ -40,7 +40,17 @@ pub(super) fn click_to_inspect(
     else {
         return;
     };
-    let Some((camera, transform)) = cameras.iter().next() else {
+    // The view under the cursor: while comparing, each third is a camera of its own.
+    let Some((camera, transform)) = cameras
+        .iter()
+        .filter(|(camera, _)| {
+            camera.is_active
+                && camera
+                    .logical_viewport_rect()
+                    .is_some_and(|rect| rect.contains(cursor))
+        })
+        .max_by_key(|(camera, _)| camera.order)
+    else {
         return;
     };
     let Ok(ray) = camera.viewport_to_world(transform, cursor) else {

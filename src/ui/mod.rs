@@ -52,6 +52,7 @@ pub(crate) fn plugin(app: &mut App) {
             (
                 fonts::install_fonts,
                 help_overlay,
+                compare_labels,
                 shader_error_banner,
                 panel::control_panel,
                 inspector::inspector_window,
@@ -111,6 +112,43 @@ fn ui_keys(
             GlobalAction::Screenshot => screenshot::take_screenshot(&mut commands, &mut last),
             _ => {}
         }
+    }
+}
+
+/// While comparing, each third of the window says which mode it shows, at its bottom.
+fn compare_labels(
+    mut contexts: EguiContexts,
+    settings: Res<crate::material::LightingSettings>,
+    texts: Res<Texts>,
+) -> Result {
+    if !settings.compare {
+        return Ok(());
+    }
+    let ctx = contexts.ctx_mut()?;
+    let width = ctx.content_rect().width();
+    for (index, mode) in crate::lab::compare::COMPARED_MODES.iter().enumerate() {
+        let centre = width * (2 * index + 1) as f32 / 6.0;
+        egui::Area::new(egui::Id::new(("compare label", index)))
+            .anchor(egui::Align2::CENTER_BOTTOM, [centre - width / 2.0, -12.0])
+            .interactable(false)
+            .show(ctx, |ui| {
+                let label = egui::RichText::new(texts.get(compare_label(*mode)))
+                    .size(18.0)
+                    .color(egui::Color32::WHITE)
+                    .background_color(egui::Color32::from_black_alpha(160));
+                ui.label(label);
+            });
+    }
+    Ok(())
+}
+
+/// The label of a view while comparing: "flat shading", "플랫 셰이딩"…
+pub(crate) fn compare_label(mode: crate::material::ShadingMode) -> &'static str {
+    use crate::material::ShadingMode;
+    match mode {
+        ShadingMode::Flat => text_id!("compare.flat"),
+        ShadingMode::Gouraud => text_id!("compare.gouraud"),
+        ShadingMode::Phong => text_id!("compare.phong"),
     }
 }
 
