@@ -17,6 +17,7 @@ use crate::{
         to_8bit, total_intensity,
     },
     material::{LightingSettings, PhongLight, PhongMaterial, ShadingMode, warmup::PipelineWarmup},
+    scenes::light_controls::LightRig,
     scenes::Scene,
     texture::{Texture, TextureFilter, TextureRead},
 };
@@ -349,7 +350,7 @@ fn inspect(
     materials: Res<Assets<PhongMaterial>>,
     meshes: Res<Assets<Mesh>>,
     images: Res<Assets<Image>>,
-    lights: Query<(&PhongLight, &GlobalTransform)>,
+    lights: Query<(&PhongLight, &GlobalTransform, Has<LightRig>)>,
     cameras: Query<(&Camera, &GlobalTransform, &Projection), With<Camera3d>>,
     transforms: Query<&GlobalTransform>,
     lighting: Res<LightingSettings>,
@@ -391,9 +392,12 @@ fn inspect(
     let triangle = hit.triangle_index.zip(mesh);
     let quad = quad_rays(camera, eye, request.pixel);
     let (surface, texture) = surface_at_hit(material, &images, &hit, triangle, quad);
-    let samples: Vec<LightSample> = lights
+    // The light the keys control first (the crane's main light before its headlamp).
+    let mut lit_by: Vec<_> = lights.iter().collect();
+    lit_by.sort_by_key(|(_, _, keyed)| !keyed);
+    let samples: Vec<LightSample> = lit_by
         .iter()
-        .map(|(light, transform)| light.world_sample(transform))
+        .map(|(light, transform, _)| light.world_sample(transform))
         .collect();
     let shader = Shader {
         options: lighting.options,

@@ -223,6 +223,8 @@ pub(super) const TEXTS: &[(&str, &str)] = &[
     ("compare.flat", "flat shading"),
     ("compare.gouraud", "Gouraud shading"),
     ("compare.phong", "Phong shading"),
+    ("curves.title", "The formula's curves"),
+    ("curves.inspected", "inspected point"),
     ("panel.title", "Lighting lab (F2)"),
     ("panel.material", "Material"),
     ("panel.all_objects", "all objects"),

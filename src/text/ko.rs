@@ -218,6 +218,8 @@ pub(super) const TEXTS: &[(&str, &str)] = &[
     ("compare.flat", "플랫 셰이딩"),
     ("compare.gouraud", "고라우드 셰이딩"),
     ("compare.phong", "퐁 셰이딩"),
+    ("curves.title", "공식의 그래프"),
+    ("curves.inspected", "검사한 점"),
     ("panel.title", "조명 실습실 (F2)"),
     ("panel.material", "재질"),
     ("panel.all_objects", "모든 객체"),

@@ -2,6 +2,7 @@
 //! its keymap, and the state they change), the control panel, the formula inspector,
 //! screenshots, and any shader error.
 
+mod curves;
 mod fonts;
 mod inspector;
 mod panel;

@@ -102,6 +102,18 @@ pub(super) fn control_panel(
             ui.separator();
             ui.heading(texts.get(text_id!("panel.formula")));
             formula_section(ui, material, light, &settings, texts, &mut edits);
+            egui::CollapsingHeader::new(texts.get(text_id!("curves.title")))
+                .default_open(true)
+                .show(ui, |ui| {
+                    super::curves::curves_section(
+                        ui,
+                        material.shininess,
+                        settings.options.specular_model,
+                        light.attenuation,
+                        inspection.0.as_ref(),
+                        texts,
+                    );
+                });
             if let Some(path) = &screenshot.0 {
                 ui.separator();
                 ui.label(texts.fill(text_id!("panel.screenshot"), &[&path.display()]));
