@@ -73,7 +73,7 @@ pub(crate) fn curves_section(
     };
     let plot = |id: &str, x_label: &str| {
         Plot::new(id.to_string())
-            .height(110.0)
+            .height(90.0)
             .width(300.0)
             .allow_drag(false)
             .allow_zoom(false)

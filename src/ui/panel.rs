@@ -86,6 +86,9 @@ pub(super) fn control_panel(
     egui::Window::new(texts.get(text_id!("panel.title")))
         .anchor(egui::Align2::RIGHT_TOP, [-8.0, 8.0])
         .resizable(false)
+        // Taller than a small window with the curves open: it scrolls, and takes the height.
+        .vscroll(true)
+        .min_height(ctx.content_rect().height() - 40.0)
         .show(ctx, |ui| {
             ui.heading(texts.get(text_id!("panel.material")));
             target_choice(ui, &mut panel, selected, &objects, texts);
