@@ -9,9 +9,10 @@ rows = [json.loads(line) for line in open(sys.argv[1]) if line.strip()]
 command = sys.argv[2] if len(sys.argv) > 2 else "benches/run.sh"
 
 
-def find(material, bodies, shading="phong", lights=1, texture=None, kind="point", lighting=True):
+def find(material, bodies, shading="phong", lights=1, texture=None, kind="point", lighting=True, compare=False):
     for row in rows:
         if (
+            row.get("compare", False) == compare and
             (row["material"], row["bodies"], row["lights"]) == (material, bodies, lights)
             and (material == "standard" or row["shading"] == shading)
             and row.get("texture") == texture
@@ -147,6 +148,21 @@ for shading in ("flat", "gouraud", "phong"):
             f'| {shading} | {r["median_frame_ms"]:.1f} ({r["p95_frame_ms"]:.1f}) | '
             f'{r["median_frame_ms"] / phong100["median_frame_ms"]:.2f} |'
         )
+split = find("phong", 100, compare=True)
+if split and phong100:
+    lines += [
+        "",
+        "## The three shading modes side by side (F5, `--compare`), 100 bodies",
+        "",
+        "The same frame split into flat | Gouraud | Phong views, each a third of the image, one",
+        "camera per view (every mesh is drawn three times, each view's pixels a third as many).",
+        "",
+        "| views | PhongMaterial | ratio to one view |",
+        "| --- | --- | --- |",
+        f'| one (Phong shading) | {phong100["median_frame_ms"]:.1f} ({phong100["p95_frame_ms"]:.1f}) | 1.00 |',
+        f'| three side by side | {split["median_frame_ms"]:.1f} ({split["p95_frame_ms"]:.1f}) | '
+        f'{split["median_frame_ms"] / phong100["median_frame_ms"]:.2f} |',
+    ]
 lines += [
     "",
     "## Lights, 100 bodies",

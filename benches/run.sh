@@ -2,7 +2,7 @@
 # The stress-bench matrix in one run: PhongMaterial against Bevy's StandardMaterial and the
 # floor (a material that does no work) at N = 1, 100, 2500, 10000 spheres, textured Phong with
 # each filter at N = 100 (lit and unlit), the light kinds at N = 100, the three shading modes at
-# N = 100, and 1, 4, 8 lights at N = 100. Writes target/bench-matrix.jsonl, BENCHMARKS.md and
+# N = 100, the three side by side (--compare) at N = 100, and 1, 4, 8 lights at N = 100. Writes target/bench-matrix.jsonl, BENCHMARKS.md and
 # docs/bench.png.
 #
 #     benches/run.sh            (needs python3 with matplotlib for the plot: pip install matplotlib)
@@ -35,6 +35,7 @@ for kind in directional spot; do
     run --bodies 100 --material "$material" --light-kind "$kind"
   done
 done
+run --bodies 100 --material phong --compare
 for shading in flat gouraud; do
   run --bodies 100 --material phong --shading "$shading"
 done

@@ -273,6 +273,7 @@ pub fn run(args: &BenchArgs, extend: &dyn Fn(&mut App)) -> Result<serde_json::Va
     let stress_texture = stress.texture.clone();
     let settings = LightingSettings {
         shading: args.shading.into(),
+        compare: args.compare,
         ..default()
     };
     let start = Instant::now();
@@ -316,6 +317,7 @@ pub fn run(args: &BenchArgs, extend: &dyn Fn(&mut App)) -> Result<serde_json::Va
         },
         "texture": stress_texture.as_ref().map(|(name, filter)| format!("{name} ({})", filter.name())),
         "shading": settings.shading.name(),
+        "compare": args.compare,
         "bodies": args.bodies,
         "lights": args.lights,
         "light_kind": match args.light_kind {

@@ -356,6 +356,9 @@ pub struct BenchArgs {
     /// with no formula beside it.
     #[arg(long)]
     pub no_lighting: bool,
+    /// The three shading modes side by side (F5's split), each view a third of the image.
+    #[arg(long)]
+    pub compare: bool,
     /// How many frames to time (after the warm-up), 1..=10000.
     #[arg(long, value_name = "F", default_value_t = 60, value_parser = clap::value_parser!(u32).range(1..=10_000))]
     pub frames: u32,

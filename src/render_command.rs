@@ -55,7 +55,7 @@ fn validate(args: &RenderArgs) -> Result<(), RenderError> {
                 .into(),
         ));
     }
-    if args.lighting.compare && args.width % 3 != 0 {
+    if args.lighting.compare && !args.width.is_multiple_of(3) {
         return Err(RenderError::BadArgument(format!(
             "error: invalid value for '--width': --compare draws three views of --width ÷ 3 each; {} is not a multiple of 3",
             args.width

@@ -1164,7 +1164,8 @@ fn the_bench_command_prints_one_json_line_with_every_field() {
             (&line["light_kind"], &line["lighting"]),
             (&"point".into(), &true.into())
         );
-        assert_eq!(line.as_object().unwrap().len(), 14, "{line}");
+        assert_eq!(line["compare"], false);
+        assert_eq!(line.as_object().unwrap().len(), 15, "{line}");
     }
 }
 

@@ -162,8 +162,11 @@ mod tests {
         scenes::{crane, solar, test_support::counts},
     };
 
-    /// The scene cameras and views: (mode shown, viewport's x and width), left to right.
-    fn views(app: &mut HeadlessApp) -> Vec<(Option<ShadingMode>, Option<(u32, u32)>)> {
+    /// A camera: the mode its view shows (`None`: the scene camera), its viewport's x and width.
+    type View = (Option<ShadingMode>, Option<(u32, u32)>);
+
+    /// The scene cameras and views, left to right.
+    fn views(app: &mut HeadlessApp) -> Vec<View> {
         let world = app.world_mut();
         let mut views: Vec<_> = world
             .query_filtered::<(&Camera, Option<&CompareView>), (With<Camera3d>, Without<PipelineWarmup>)>()

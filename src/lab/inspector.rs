@@ -17,8 +17,8 @@ use crate::{
         to_8bit, total_intensity,
     },
     material::{LightingSettings, PhongLight, PhongMaterial, ShadingMode, warmup::PipelineWarmup},
-    scenes::light_controls::LightRig,
     scenes::Scene,
+    scenes::light_controls::LightRig,
     texture::{Texture, TextureFilter, TextureRead},
 };
 

@@ -18,7 +18,9 @@ const SAMPLES: usize = 181;
 
 /// `max(cos φ, 0)^n` for φ from 0° to 90°: the lecture's `(V·R)^n`, φ the angle between V and R.
 pub(crate) fn specular_curve(shininess: f32) -> Vec<[f64; 2]> {
-    sample(0.0, 90.0, |deg| specular_power(deg.to_radians().cos(), shininess))
+    sample(0.0, 90.0, |deg| {
+        specular_power(deg.to_radians().cos(), shininess)
+    })
 }
 
 /// Blinn's `(N·H)^n` against the same φ: with V and L in one plane with N, the angle between
@@ -52,7 +54,11 @@ fn sample(from: f32, to: f32, f: impl Fn(f32) -> f32) -> Vec<[f64; 2]> {
 /// directional light).
 pub(crate) fn marks(terms: &PhongTerms) -> (f32, f32, Option<f32>) {
     let degrees = |cos: f32| cos.clamp(-1.0, 1.0).acos().to_degrees();
-    (degrees(terms.v_dot_r), degrees(terms.n_dot_l), terms.distance)
+    (
+        degrees(terms.v_dot_r),
+        degrees(terms.n_dot_l),
+        terms.distance,
+    )
 }
 
 /// The three plots, one under the other.
@@ -98,7 +104,10 @@ pub(crate) fn curves_section(
     });
     let label = texts.get(text_id!("panel.attenuation"));
     plot("distance curve", "d").show(ui, |plot| {
-        plot.line(Line::new(label, PlotPoints::from(distance_curve(attenuation))));
+        plot.line(Line::new(
+            label,
+            PlotPoints::from(distance_curve(attenuation)),
+        ));
         mark(plot, marks.and_then(|m| m.2));
     });
 }
@@ -174,7 +183,10 @@ mod tests {
         let light = LightSample::new(Vec3::new(0.0, 2.0, 2.0), Vec3::ONE, 1.0, true);
         let t = phong_terms(&surface, &light, Vec3::ZERO, Vec3::Y, Vec3::Y);
         let (phi, theta, d) = marks(&t);
-        assert!((theta - 45.0).abs() < 1e-3 && (phi - 45.0).abs() < 1e-3, "{phi} {theta}");
+        assert!(
+            (theta - 45.0).abs() < 1e-3 && (phi - 45.0).abs() < 1e-3,
+            "{phi} {theta}"
+        );
         assert!((d.unwrap() - 8f32.sqrt()).abs() < 1e-5);
     }
 }
