@@ -1403,6 +1403,35 @@ fn an_outside_scene_gets_render_keys_and_state_through_main_with() {
         .filter(|p| p.0.iter().any(|&c| c > 20))
         .count();
     assert!(lit > 1000, "the cube is drawn: {lit} lit pixels");
+    // `--compare` splits the outside scene's camera too, without its code doing anything:
+    // three views of the cube, the flat one (a colour per triangle) unlike the Phong one.
+    let split = out_path("my_scene-compare");
+    let output = run(&[
+        "render",
+        "--scene=my_scene",
+        "--width=480",
+        "--height=120",
+        "--compare",
+        "--out",
+        &split.display().to_string(),
+    ]);
+    assert!(
+        output.status.success(),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    let split = image::open(&split).unwrap().into_rgb8();
+    let third = |index: u32| -> Vec<[u8; 3]> {
+        (0..120)
+            .flat_map(|y| (0..160).map(move |x| (x, y)))
+            .map(|(x, y)| split.get_pixel(x + 160 * index, y).0)
+            .collect()
+    };
+    let lit_in = |pixels: &[[u8; 3]]| pixels.iter().filter(|p| p.iter().any(|&c| c > 20)).count();
+    for index in 0..3 {
+        assert!(lit_in(&third(index)) > 1000, "view {index} shows the cube");
+    }
+    assert_ne!(third(0), third(2), "flat and Phong shading differ");
     // `keys` lists the example's scene in Korean too (its own table of texts).
     let keys = run(&["keys", "--scene", "my_scene", "--lang", "ko"]);
     let tables = String::from_utf8_lossy(&keys.stdout);

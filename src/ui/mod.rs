@@ -238,3 +238,26 @@ fn help_overlay(
     edge.0 = shown.map_or(0.0, |shown| shown.response.rect.right());
     Ok(())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::{lab::compare::COMPARED_MODES, text::Lang};
+
+    /// The split's views say, left to right, the modes they show, in English and in the
+    /// lecture's Korean terms.
+    #[test]
+    fn the_views_are_labelled_left_to_right_in_both_languages() {
+        for (lang, expected) in [
+            (
+                Lang::En,
+                ["flat shading", "Gouraud shading", "Phong shading"],
+            ),
+            (Lang::Ko, ["플랫 셰이딩", "고라우드 셰이딩", "퐁 셰이딩"]),
+        ] {
+            let texts = Texts::new(lang);
+            let labels = COMPARED_MODES.map(|mode| texts.get(compare_label(mode)).to_string());
+            assert_eq!(labels, expected);
+        }
+    }
+}
