@@ -22,7 +22,9 @@ fn table(lines: &[HelpLine], texts: &Texts) -> String {
             .iter()
             .map(|key| format!("`{}`", key.label()))
             .collect();
-        out += &format!("| {} | {} |\n", keys.join(" / "), line.action_text(texts));
+        // A `|` in an action (an outside scene's text) would end its table cell.
+        let action = line.action_text(texts).replace('|', "\\|");
+        out += &format!("| {} | {action} |\n", keys.join(" / "));
     }
     out
 }

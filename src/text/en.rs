@@ -14,7 +14,7 @@ pub(super) const TEXTS: &[(&str, &str)] = &[
     ),
     (
         "key.compare",
-        "flat | Gouraud | Phong side by side ↔ one view",
+        "flat, Gouraud and Phong side by side ↔ one view",
     ),
     ("key.screenshot", "save a screenshot (window)"),
     // The help overlay and `phong-lab keys`.

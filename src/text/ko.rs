@@ -10,7 +10,7 @@ pub(super) const TEXTS: &[(&str, &str)] = &[
     ("key.panel", "조절 패널 (창)"),
     ("key.shading", "셰이딩: 플랫 / 고라우드 / 퐁 (차례로)"),
     ("key.specular_model", "거울반사: 퐁 (V·R) ↔ 블린-퐁 (N·H)"),
-    ("key.compare", "플랫 | 고라우드 | 퐁 셰이딩 나란히 ↔ 하나만"),
+    ("key.compare", "플랫, 고라우드, 퐁 셰이딩 나란히 ↔ 하나만"),
     ("key.screenshot", "스크린샷 저장 (창)"),
     // 도움말과 `phong-lab keys`.
     ("help.title", "키 (F1)"),
