@@ -639,10 +639,13 @@ fn crane_floor_and_body_face_match_the_formula_with_the_light_on_and_off() {
     const H: u32 = 200;
     // What labs.md §7 says the key leaves: `c` the next colour (white → yellow) with the light
     // on, `m` the light off; neither moves it from its start at the top right.
+    // And §9's headlamp: `h` on with the main light off, the middle body turned by `n`; the
+    // headlamp as the formula takes it is §9's spot where `--state` says the body put it.
     let yellow = Vec3::new(1.0, 1.0, 0.0);
     for (name, keys, color, on) in [
         ("crane-light-on", "c", yellow, true),
         ("crane-light-off", "m", Vec3::ONE, false),
+        ("crane-headlamp", "m h n wait=30 n", Vec3::ONE, false),
     ] {
         let state_path = out_path(name).with_extension("json");
         let args = [
@@ -662,6 +665,23 @@ fn crane_floor_and_body_face_match_the_formula_with_the_light_on_and_off() {
             ..PhongLight::default()
         }
         .sample(crane::LIGHT_START);
+        let mut lights = vec![light];
+        if state["headlamp"]["on"] == true {
+            let (inner_deg, outer_deg) = crane::HEADLAMP_CONE_DEG;
+            let headlamp = PhongLight {
+                intensity: crane::HEADLAMP_INTENSITY,
+                ambient: Some(Vec3::ZERO),
+                kind: LightKind::Spot {
+                    direction: json_vec3(&state["headlamp"]["direction"]),
+                    inner_deg,
+                    outer_deg,
+                },
+                ..PhongLight::default()
+            };
+            lights.push(headlamp.sample(json_vec3(&state["headlamp"]["position"])));
+        }
+        let headlamp_on = lights.len() == 2;
+        let mut lit_by_headlamp = 0;
         let lower = json_vec3(&state["crane"]["lower_body"]);
         let half = crane::LOWER_BODY_SIZE / 2.0;
         let top = crane::LOWER_BODY_SIZE.y + crane::MIDDLE_BODY_SIZE.y + crane::ARM_SIZE.y;
@@ -692,7 +712,11 @@ fn crane_floor_and_body_face_match_the_formula_with_the_light_on_and_off() {
                     _ => continue,
                 };
                 let view = (origin - point).normalize();
-                let expected = to_8bit(shade(&surface, &[light], point, normal, view));
+                let expected = to_8bit(shade(&surface, &lights, point, normal, view));
+                lit_by_headlamp += usize::from(
+                    headlamp_on
+                        && expected != to_8bit(shade(&surface, &[light], point, normal, view)),
+                );
                 let got = image.get_pixel(x, y).0;
                 for c in 0..3 {
                     assert!(
@@ -705,7 +729,7 @@ fn crane_floor_and_body_face_match_the_formula_with_the_light_on_and_off() {
                     face_pixels += 1;
                 } else {
                     floor_pixels += 1;
-                    if !on {
+                    if !on && !headlamp_on {
                         // Light off: Ka·Ia·C, the ambient term alone.
                         let ambient = to_8bit(surface.ka * light.ambient * surface.color);
                         assert_eq!(expected, ambient);
@@ -724,6 +748,10 @@ fn crane_floor_and_body_face_match_the_formula_with_the_light_on_and_off() {
             image.get_pixel(mx, my).0,
             marker,
             "{name}: marker at ({mx},{my})"
+        );
+        assert!(
+            !headlamp_on || lit_by_headlamp > 200,
+            "{name}: the headlamp lights {lit_by_headlamp} of the pixels checked"
         );
         assert!(
             floor_pixels > 500 && face_pixels > 20,

@@ -1,8 +1,8 @@
-//! In the window, every shading mode's pipelines (and the wireframe ones) are compiled in the
-//! background from the start, so that `F3` and `M` switch at once instead of blanking the
-//! objects while a pipeline compiles. Each camera carries a few invisible entities — a sphere
-//! scaled to nothing, one per mode — that ask for those pipelines. Headless apps compile
-//! pipelines as they are needed and do without.
+//! In the window, every shading mode's pipelines (the side-by-side one and the wireframe ones
+//! too) are compiled in the background from the start, so that `F3`, `F5` and `M` switch at
+//! once instead of blanking the objects while a pipeline compiles. Each camera carries a few
+//! invisible entities — a sphere scaled to nothing, one per mode — that ask for those
+//! pipelines. Headless apps compile pipelines as they are needed and do without.
 
 use bevy::{platform::collections::HashSet, prelude::*};
 
@@ -45,11 +45,14 @@ fn warm_up_for_camera(
     if warmup.mesh.is_none() {
         // The scenes' meshes (Bevy's spheres and cuboids) have the same vertex layout.
         warmup.mesh = Some(meshes.add(Sphere::new(1.0).mesh().uv(4, 2)));
+        // Each mode alone, and the three side by side (`F5`), solid and wireframe.
+        let modes = ShadingMode::ALL.map(|shading| (shading, false));
         for wireframe in [false, true] {
-            for shading in ShadingMode::ALL {
+            for (shading, compare) in modes.into_iter().chain([(ShadingMode::Phong, true)]) {
                 let handle = materials.add(PhongMaterial {
                     wireframe,
                     shading,
+                    compare,
                     ..default()
                 });
                 warmup.ids.insert(handle.id());
