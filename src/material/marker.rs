@@ -221,3 +221,69 @@ fn place_direction_arrows(
                 .compute_transform();
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::{
+        PhongLabPlugin,
+        headless::HeadlessApp,
+        lab::edits::{Edit, LightField, LightTarget},
+        scenes::{kit::LightStart, winter},
+    };
+
+    /// The arrow's world transform and the camera's, and the light's world `D`.
+    fn arrow(app: &mut HeadlessApp) -> Option<(GlobalTransform, GlobalTransform, Vec3)> {
+        let world = app.world_mut();
+        let arrow = *world
+            .query_filtered::<&GlobalTransform, With<DirectionArrow>>()
+            .iter(world)
+            .next()?;
+        let camera = *world
+            .query_filtered::<&GlobalTransform, With<Camera3d>>()
+            .single(world)
+            .unwrap();
+        let (light, transform) = world
+            .query_filtered::<(&PhongLight, &GlobalTransform), With<LightStart>>()
+            .single(world)
+            .unwrap();
+        let direction = light.world_sample(transform).kind.direction()?;
+        Some((arrow, camera, direction))
+    }
+
+    #[test]
+    fn a_directional_light_shows_an_arrow_along_d_at_the_top_right_of_the_view() {
+        let mut app = HeadlessApp::simulation(|app| {
+            app.add_plugins(PhongLabPlugin).insert_state(winter::SCENE);
+        });
+        app.step_frames(3);
+        let (arrow, camera, direction) = arrow(&mut app).expect("the winter light has an arrow");
+        assert!((arrow.rotation() * Vec3::Y).distance(direction) < 1e-5);
+        // Its middle, seen from the camera: right of centre, above it, in front.
+        let middle = arrow.transform_point(Vec3::Y * ARROW_LENGTH / 2.0);
+        let seen = camera.affine().inverse().transform_point3(middle);
+        assert!(seen.x > 0.0 && seen.y > 0.0 && seen.z < 0.0, "{seen}");
+        // Made a point light, it gets a sphere at the light instead.
+        let point = Edit::Light(LightTarget::All, LightField::Kind(LightKind::Point));
+        app.world_mut().write_message(point);
+        app.step_frames(2);
+        assert!(arrow_gone(&mut app), "no arrow for a point light");
+        let world = app.world_mut();
+        let (light, marker) = world
+            .query::<(&GlobalTransform, &MarkerEntity)>()
+            .single(world)
+            .map(|(t, m)| (t.translation(), m.0))
+            .unwrap();
+        let at = world.get::<GlobalTransform>(marker).unwrap().translation();
+        assert!(at.distance(light) < 1e-5, "the sphere sits at the light");
+    }
+
+    fn arrow_gone(app: &mut HeadlessApp) -> bool {
+        let world = app.world_mut();
+        world
+            .query_filtered::<(), With<DirectionArrow>>()
+            .iter(world)
+            .next()
+            .is_none()
+    }
+}
