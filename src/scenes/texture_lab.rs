@@ -578,12 +578,10 @@ fn status(state: Res<TextureLab>, texts: Res<Texts>, mut lines: ResMut<StatusLin
         texts.get(text_id!("status.lighting")),
         on_off(&texts, state.lighting),
     );
-    let filter = match state.filter {
-        TextureFilter::Nearest => text_id!("value.nearest"),
-        TextureFilter::Linear => text_id!("value.linear"),
-        TextureFilter::Mipmap => text_id!("value.mipmap"),
-    };
-    lines.push(texts.get(text_id!("status.filter")), texts.get(filter));
+    lines.push(
+        texts.get(text_id!("status.filter")),
+        texts.get(filter_label(state.filter)),
+    );
     lines.push(
         texts.get(text_id!("status.background")),
         on_off(&texts, state.background),

@@ -585,12 +585,10 @@ fn status(
         text_id!("value.still")
     };
     lines.push(texts.get(text_id!("status.snow")), texts.get(snow));
-    let filter = match state.filter {
-        TextureFilter::Nearest => text_id!("value.nearest"),
-        TextureFilter::Linear => text_id!("value.linear"),
-        TextureFilter::Mipmap => text_id!("value.mipmap"),
-    };
-    lines.push(texts.get(text_id!("status.filter")), texts.get(filter));
+    lines.push(
+        texts.get(text_id!("status.filter")),
+        texts.get(filter_label(state.filter)),
+    );
     lines.push(
         texts.get(text_id!("status.camera")),
         texts.fill(
