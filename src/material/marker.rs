@@ -215,10 +215,12 @@ fn place_direction_arrows(
         let rotation = Quat::from_rotation_arc(Vec3::Y, direction);
         let placed = Transform::from_translation(middle - rotation * Vec3::Y * ARROW_LENGTH / 2.0)
             .with_rotation(rotation);
-        *global = GlobalTransform::from(placed);
-        *local =
+        // Written only when they change: a still view draws no new frame.
+        global.set_if_neq(GlobalTransform::from(placed));
+        local.set_if_neq(
             GlobalTransform::from(light_transform.affine().inverse() * placed.compute_affine())
-                .compute_transform();
+                .compute_transform(),
+        );
     }
 }
 
@@ -276,6 +278,36 @@ mod tests {
             .unwrap();
         let at = world.get::<GlobalTransform>(marker).unwrap().translation();
         assert!(at.distance(light) < 1e-5, "the sphere sits at the light");
+    }
+
+    #[derive(Resource, Default)]
+    struct ArrowMoves(usize);
+
+    fn count_arrow_moves(
+        moved: Query<(), (With<DirectionArrow>, Changed<GlobalTransform>)>,
+        mut moves: ResMut<ArrowMoves>,
+    ) {
+        moves.0 += moved.iter().count();
+    }
+
+    /// While neither the camera nor the light moves, the arrow is not written again: a
+    /// changed transform would make the window draw a frame every frame.
+    #[test]
+    fn a_still_view_leaves_the_arrow_untouched() {
+        let mut app = HeadlessApp::simulation(|app| {
+            app.add_plugins(PhongLabPlugin)
+                .insert_state(winter::SCENE)
+                .init_resource::<ArrowMoves>()
+                .add_systems(Last, count_arrow_moves);
+        });
+        app.step_frames(5);
+        assert!(
+            app.world().resource::<ArrowMoves>().0 > 0,
+            "the arrow was placed"
+        );
+        app.world_mut().resource_mut::<ArrowMoves>().0 = 0;
+        app.step_frames(10);
+        assert_eq!(app.world().resource::<ArrowMoves>().0, 0);
     }
 
     fn arrow_gone(app: &mut HeadlessApp) -> bool {
