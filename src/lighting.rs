@@ -206,19 +206,19 @@ impl LightKind {
 
     /// A spot's `clamp((cos θ − cos outer) / (cos inner − cos outer), 0, 1)`, `cos θ = (−L)·D`
     /// for the unit vector `l` towards the light: 1 inside the inner cone, 0 outside the outer
-    /// one; inner = outer is a hard edge. 1 for the other kinds.
-    pub fn cone_factor(self, l: Vec3) -> f32 {
+    /// one; inner = outer is a hard edge. `None` for the other kinds, which have no cone.
+    pub fn cone_factor(self, l: Vec3) -> Option<f32> {
         let LightKind::Spot {
             inner_deg,
             outer_deg,
             ..
         } = self
         else {
-            return 1.0;
+            return None;
         };
         let axis = self.direction().unwrap_or(Vec3::NEG_Y);
         let (cos_inner, cos_outer) = spot_cosines(inner_deg, outer_deg);
-        cone(-l.dot(axis), cos_inner, cos_outer)
+        Some(cone(-l.dot(axis), cos_inner, cos_outer))
     }
 }
 
@@ -401,7 +401,7 @@ pub fn phong_terms_with(
     let h = direction_or(l + v, n);
     let n_dot_h = n.dot(h);
     let attenuation = distance.map_or(1.0, |d| light.attenuation.factor(d));
-    let cone = matches!(light.kind, LightKind::Spot { .. }).then(|| light.kind.cone_factor(l));
+    let cone = light.kind.cone_factor(l);
     let lit = light.radiance * attenuation * cone.unwrap_or(1.0);
     let highlight = match options.specular_model {
         SpecularModel::Phong => v_dot_r,

@@ -12,7 +12,7 @@ use bevy::{
 
 use crate::{
     AppSet,
-    material::{LightingSettings, ShadingMode, warmup::PipelineWarmup},
+    material::{LightingSettings, ShadingMode},
     scenes::formula_camera,
 };
 
@@ -58,11 +58,7 @@ type SceneCameras<'w, 's> = Query<
         &'static Projection,
         Has<Compared>,
     ),
-    (
-        With<Camera3d>,
-        Without<CompareView>,
-        Without<PipelineWarmup>,
-    ),
+    (With<Camera3d>, Without<CompareView>),
 >;
 
 /// Splits every scene camera into three views while comparing, and puts it back after.
@@ -169,7 +165,7 @@ mod tests {
     fn views(app: &mut HeadlessApp) -> Vec<View> {
         let world = app.world_mut();
         let mut views: Vec<_> = world
-            .query_filtered::<(&Camera, Option<&CompareView>), (With<Camera3d>, Without<PipelineWarmup>)>()
+            .query_filtered::<(&Camera, Option<&CompareView>), With<Camera3d>>()
             .iter(world)
             .map(|(camera, view)| {
                 let viewport = camera
