@@ -186,14 +186,13 @@ pub struct WinterCamera;
 #[derive(Resource, Clone)]
 struct WinterImages([[Handle<Image>; 3]; 3]);
 
-/// The textured materials with their image for each filter, so `f` swaps them (by id: the
-/// scene's entities hold the materials, and leaving the scene frees them), and the backdrop's
-/// images.
+/// The images `f` swaps, by filter: those of the textured materials (by id: the scene's
+/// entities hold the materials, and leaving the scene frees them), and the backdrop's.
 #[derive(Resource, Default)]
-struct TexturedMaterials(
-    Vec<(AssetId<PhongMaterial>, [Handle<Image>; 3])>,
-    [Handle<Image>; 3],
-);
+struct TexturedMaterials {
+    materials: Vec<(AssetId<PhongMaterial>, [Handle<Image>; 3])>,
+    backdrop: [Handle<Image>; 3],
+}
 
 /// The flakes as the seed places them: centre, radius, speed and drift.
 pub fn flake_layout() -> Vec<(Vec3, f32, f32, f32)> {
@@ -329,7 +328,7 @@ fn spawn_winter(
         };
         let handle = materials.add(material);
         if let Some(set) = set {
-            textured.0.push((handle.id(), set.clone()));
+            textured.materials.push((handle.id(), set.clone()));
         }
         handle
     };
@@ -342,14 +341,14 @@ fn spawn_winter(
         flake: add(surface(Vec3::ONE, 0.0, 1.0), None),
     };
     let backdrop = Backdrop::spawn(background[start].clone(), &mut meshes, &mut materials);
-    textured.1 = background;
+    textured.backdrop = background;
     commands.insert_resource(textured);
     let mut spawner = Spawner {
         commands,
         meshes: &mut meshes,
         scope: DespawnOnExit(SCENE),
     };
-    let camera = spawn_parts(&mut spawner, &parts);
+    let camera = spawn_parts(&mut spawner, &parts, &state);
     spawner.commands.spawn((backdrop, ChildOf(camera)));
 }
 
@@ -363,10 +362,9 @@ struct WinterParts {
     flake: Handle<PhongMaterial>,
 }
 
-/// Everything but the backdrop; returns the camera.
-fn spawn_parts(spawner: &mut Spawner, parts: &WinterParts) -> Entity {
+/// Everything but the backdrop, the camera where `state` puts it; returns the camera.
+fn spawn_parts(spawner: &mut Spawner, parts: &WinterParts, state: &WinterState) -> Entity {
     let scope = spawner.scope.clone();
-    let state = WinterState::default();
     let commands = &mut spawner.commands;
     let camera = commands
         .spawn((
@@ -557,8 +555,10 @@ fn show_state(
     let Some(textured) = textured else {
         return;
     };
-    let backdrops = backdrops.iter().map(|m| (m.id(), textured.1.clone()));
-    for (material, images) in textured.0.iter().cloned().chain(backdrops) {
+    let backdrops = backdrops
+        .iter()
+        .map(|m| (m.id(), textured.backdrop.clone()));
+    for (material, images) in textured.materials.iter().cloned().chain(backdrops) {
         if let Some(mut material) = materials.get_mut(material) {
             material.texture = Some(images[state.filter.index()].clone());
         }
