@@ -403,10 +403,7 @@ fn render_cameras_to_target(
     target: Res<HeadlessTarget>,
     mut commands: Commands,
 ) {
-    if matches!(
-        cameras.get(add.entity),
-        Ok(RenderTarget::Window(_)) | Err(_)
-    ) {
+    if crate::material::draws_to_window(cameras.get(add.entity).ok()) {
         commands
             .entity(add.entity)
             .insert(RenderTarget::Image(target.0.clone().into()));

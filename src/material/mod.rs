@@ -107,14 +107,16 @@ fn composite_in_display_space(
     cameras: Query<&RenderTarget>,
     mut commands: Commands,
 ) {
-    if matches!(
-        cameras.get(add.entity),
-        Ok(RenderTarget::Window(_)) | Err(_)
-    ) {
+    if draws_to_window(cameras.get(add.entity).ok()) {
         commands
             .entity(add.entity)
             .insert_if_new(CompositingSpace::Srgb);
     }
+}
+
+/// Whether a camera with this target (none: Bevy's default) draws to the window.
+pub(crate) fn draws_to_window(target: Option<&RenderTarget>) -> bool {
+    matches!(target, Some(RenderTarget::Window(_)) | None)
 }
 
 /// Registers `shaders/NAME` under `embedded://phong_lab/shaders/NAME`. Bevy's embedded watcher
