@@ -77,6 +77,15 @@ fn settings() -> ProbeSettings {
     }
 }
 
+/// The probe scene set up as `probe` says, rendering `width × height`.
+fn probe_app(probe: &ProbeSettings, width: u32, height: u32) -> HeadlessApp {
+    HeadlessApp::new(width, height, |app| {
+        app.add_plugins(PhongLabPlugin)
+            .insert_resource(probe.clone())
+            .insert_state(probe::SCENE);
+    })
+}
+
 /// Runs `body` in a process of its own: the test binary runs again with only this test
 /// (lavapipe takes one render app per process), and the test fails with that run's output.
 fn isolated(name: &str, body: impl FnOnce()) {
@@ -474,11 +483,7 @@ fn mipmap_calms_a_far_floor_at_a_grazing_angle_in() {
         },
         ..default()
     };
-    let mut harness = HeadlessApp::new(WIDTH, HEIGHT, |app| {
-        app.add_plugins(PhongLabPlugin)
-            .insert_resource(probe.clone())
-            .insert_state(probe::SCENE);
-    });
+    let mut harness = probe_app(&probe, WIDTH, HEIGHT);
     harness.step();
     let checker = builtin("checker").unwrap();
     let world = harness.world_mut();
@@ -571,11 +576,7 @@ fn the_inspector_reads_the_texture_where_the_gpu_does_in() {
         },
         ..settings()
     };
-    let mut harness = HeadlessApp::new(SIZE, SIZE, |app| {
-        app.add_plugins(PhongLabPlugin)
-            .insert_resource(probe.clone())
-            .insert_state(probe::SCENE);
-    });
+    let mut harness = probe_app(&probe, SIZE, SIZE);
     harness.run_until_ready().unwrap();
     let material = harness
         .world_mut()
@@ -682,11 +683,7 @@ fn the_inspector_shows_each_light_kinds_factors_beside_the_gpus_pixel_in() {
             },
             ..settings()
         };
-        let mut harness = HeadlessApp::new(SIZE, SIZE, |app| {
-            app.add_plugins(PhongLabPlugin)
-                .insert_resource(probe.clone())
-                .insert_state(probe::SCENE);
-        });
+        let mut harness = probe_app(&probe, SIZE, SIZE);
         harness.run_until_ready().unwrap();
         let shot = harness.capture().unwrap();
         let (mut compared, mut soft) = (0, 0);
@@ -751,11 +748,7 @@ fn the_inspector_computes_what_each_shading_mode_draws_in() {
         sphere: UVec2::new(8, 4),
         ..settings()
     };
-    let mut harness = HeadlessApp::new(SIZE, SIZE, |app| {
-        app.add_plugins(PhongLabPlugin)
-            .insert_resource(probe.clone())
-            .insert_state(probe::SCENE);
-    });
+    let mut harness = probe_app(&probe, SIZE, SIZE);
     for mode in [ShadingMode::Flat, ShadingMode::Gouraud, ShadingMode::Phong] {
         harness.world_mut().write_message(Edit::Shading(mode));
         harness.step();
