@@ -528,17 +528,8 @@ mod tests {
         });
         app.step_frames(2);
         let faces = |app: &mut HeadlessApp| {
-            let world = app.world_mut();
-            let handles: Vec<Handle<PhongMaterial>> = world
-                .query_filtered::<&MeshMaterial3d<PhongMaterial>, With<Face>>()
-                .iter(world)
-                .map(|m| m.0.clone())
-                .collect();
-            let materials = world.resource::<Assets<PhongMaterial>>();
-            handles
-                .iter()
-                .map(|h| materials.get(h).unwrap().texture.clone())
-                .collect::<Vec<_>>()
+            let faces = crate::scenes::test_support::materials_of::<Face>(app);
+            faces.into_iter().map(|m| m.texture).collect::<Vec<_>>()
         };
         let start = faces(&mut app);
         let texture = |app: &HeadlessApp, handle: &Handle<Image>| {

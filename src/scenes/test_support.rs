@@ -58,6 +58,21 @@ pub fn counts(app: &mut HeadlessApp) -> (usize, usize, usize, usize) {
     )
 }
 
+/// The Phong materials of the entities that have a `C`, in the query's order.
+pub fn materials_of<C: Component>(app: &mut HeadlessApp) -> Vec<PhongMaterial> {
+    let world = app.world_mut();
+    let handles: Vec<Handle<PhongMaterial>> = world
+        .query_filtered::<&MeshMaterial3d<PhongMaterial>, With<C>>()
+        .iter(world)
+        .map(|m| m.0.clone())
+        .collect();
+    let materials = world.resource::<Assets<PhongMaterial>>();
+    handles
+        .iter()
+        .map(|handle| materials.get(handle).unwrap().clone())
+        .collect()
+}
+
 /// Which way the scene's camera orbits (`a` / `A`), or `None`.
 pub fn camera_orbit(app: &mut HeadlessApp) -> Option<super::light_controls::Sign> {
     let world = app.world_mut();

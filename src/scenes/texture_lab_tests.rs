@@ -5,7 +5,7 @@ use bevy::{mesh::VertexAttributeValues, prelude::*};
 
 use super::*;
 use crate::headless::{FRAME_TIME, HeadlessApp};
-use crate::scenes::test_support::{keys, scene_app, snapshot};
+use crate::scenes::test_support::{keys, materials_of, scene_app, snapshot};
 
 fn lab() -> HeadlessApp {
     scene_app(SCENE)
@@ -27,18 +27,11 @@ fn shown_faces(app: &mut HeadlessApp, shape: Shape) -> usize {
 
 /// Every face's material: its texture's mip level count (none: no texture) and whether unlit.
 fn face_materials(app: &mut HeadlessApp) -> Vec<(Option<u32>, bool)> {
-    let world = app.world_mut();
-    let handles: Vec<Handle<PhongMaterial>> = world
-        .query_filtered::<&MeshMaterial3d<PhongMaterial>, With<Face>>()
-        .iter(world)
-        .map(|m| m.0.clone())
-        .collect();
-    let materials = world.resource::<Assets<PhongMaterial>>();
-    let images = world.resource::<Assets<Image>>();
-    handles
+    let faces = materials_of::<Face>(app);
+    let images = app.world().resource::<Assets<Image>>();
+    faces
         .iter()
-        .map(|handle| {
-            let material = materials.get(handle).unwrap();
+        .map(|material| {
             let levels = material
                 .texture
                 .as_ref()
