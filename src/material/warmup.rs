@@ -6,7 +6,7 @@
 
 use bevy::{platform::collections::HashSet, prelude::*};
 
-use super::{PhongMaterial, ShadingMode};
+use super::{PhongMaterial, ShadingMode, shader_guard::SharedPipelineReport};
 
 /// One of the invisible entities that keep a pipeline compiled; the lab and the interface
 /// leave them out of what they show and edit.
@@ -32,7 +32,33 @@ impl WarmupMaterials {
 /// Adds the warm-up to an app (the window does).
 pub(crate) fn plugin(app: &mut App) {
     app.init_resource::<WarmupMaterials>()
-        .add_observer(warm_up_for_camera);
+        .add_observer(warm_up_for_camera)
+        .add_systems(PostUpdate, hide_when_compiled);
+}
+
+/// Frames with no pipeline compiling, and no new warm-up entity, after which the warm-up
+/// entities are hidden: their pipelines stay compiled in the cache, and drawing them every
+/// frame is not free (lavapipe loses memory on every vertex shader run that evaluates the
+/// formula, as Gouraud shading's do).
+const SETTLED_FRAMES: u32 = 10;
+
+fn hide_when_compiled(
+    report: Option<Res<SharedPipelineReport>>,
+    added: Query<(), Added<PipelineWarmup>>,
+    mut settled: Local<u32>,
+    mut warmups: Query<&mut Visibility, With<PipelineWarmup>>,
+) {
+    let waiting = report.is_some_and(|report| report.get().waiting > 0);
+    if waiting || !added.is_empty() {
+        *settled = 0;
+        return;
+    }
+    *settled = settled.saturating_add(1);
+    if *settled >= SETTLED_FRAMES {
+        for mut visibility in &mut warmups {
+            visibility.set_if_neq(Visibility::Hidden);
+        }
+    }
 }
 
 fn warm_up_for_camera(
@@ -73,5 +99,55 @@ fn warm_up_for_camera(
             Transform::from_xyz(0.0, 0.0, -1.0).with_scale(Vec3::splat(1e-6)),
             ChildOf(add.entity),
         ));
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::{
+        PhongLabPlugin,
+        headless::{HeadlessApp, KeyStroke},
+        input::keys::KeyName,
+        scenes::solar,
+    };
+
+    /// How many warm-up entities there are, and how many of them are not hidden.
+    fn shown(app: &mut HeadlessApp) -> (usize, usize) {
+        let world = app.world_mut();
+        let all: Vec<Visibility> = world
+            .query_filtered::<&Visibility, With<PipelineWarmup>>()
+            .iter(world)
+            .copied()
+            .collect();
+        let shown = all.iter().filter(|v| **v != Visibility::Hidden).count();
+        (all.len(), shown)
+    }
+
+    /// Once nothing compiles, the warm-up entities stop being drawn; a new camera's are drawn
+    /// until they have settled too.
+    #[test]
+    fn warm_up_entities_are_hidden_once_their_pipelines_settle() {
+        let mut app = HeadlessApp::simulation(|app| {
+            app.add_plugins((PhongLabPlugin, plugin))
+                .insert_state(solar::SCENE);
+        });
+        app.step_frames(2);
+        let (count, shown_at_start) = shown(&mut app);
+        assert!(
+            count > 0 && shown_at_start == count,
+            "{count}, {shown_at_start}"
+        );
+        app.step_frames(SETTLED_FRAMES + 1);
+        assert_eq!(shown(&mut app).1, 0);
+        app.tap(&KeyStroke::key(KeyName::Tab));
+        app.step();
+        let (count, shown_now) = shown(&mut app);
+        assert!(
+            count > 0 && shown_now == count,
+            "the next scene's camera: {shown_now} of {count}"
+        );
+        app.step_frames(SETTLED_FRAMES + 1);
+        assert_eq!(shown(&mut app).1, 0);
     }
 }
