@@ -76,8 +76,11 @@ fn vertex(vertex: Vertex) -> VertexOutput {
     out.uv = vertex.uv;
 #endif
 #ifdef GOURAUD_OUTPUT
-    // Comparing, every view's vertices carry it (per vertex, it costs little).
-    out.vertex_color = vertex_formula(out.world_position, out.world_normal);
+    // Comparing, only the Gouraud view's vertices need it.
+    out.vertex_color = vec3(0.0);
+    if shading_mode() == GOURAUD {
+        out.vertex_color = vertex_formula(out.world_position, out.world_normal);
+    }
 #endif
     return out;
 }
