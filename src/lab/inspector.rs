@@ -50,7 +50,7 @@ pub struct InspectedPoint {
     pub unlit: bool,
     /// The lighting lab's switches the formula was evaluated with.
     pub options: LightingOptions,
-    /// The shading mode the scene was drawn in.
+    /// The shading mode the pixel was drawn in (while comparing, its view's).
     pub shading: ShadingMode,
     /// The formula's terms at the point, per pixel (Phong shading), for each light (one light
     /// in the course's scenes).
