@@ -76,11 +76,10 @@ fn vertex(vertex: Vertex) -> VertexOutput {
     out.uv = vertex.uv;
 #endif
 #ifdef GOURAUD_OUTPUT
-    // Comparing, only the Gouraud view's vertices need it.
-    out.vertex_color = vec3(0.0);
-    if shading_mode() == GOURAUD {
-        out.vertex_color = vertex_formula(out.world_position, out.world_normal);
-    }
+    // Comparing, every view's vertices evaluate it, though only the Gouraud view shows it: a
+    // branch on the view's uniform here is what lavapipe recompiles at every bind (see
+    // `view_direction`), and a vertex has no pixel column to tell its view by.
+    out.vertex_color = vertex_formula(out.world_position, out.world_normal);
 #endif
     return out;
 }
@@ -89,11 +88,13 @@ const FLAT: u32 = 0u;
 const GOURAUD: u32 = 1u;
 const PHONG: u32 = 2u;
 
-// Which mode this draw computes: the pipeline's, or, comparing, the view's (its third of the
-// target, from the view's viewport).
-fn shading_mode() -> u32 {
+// Which mode the pixel in column `x` (of the target) computes: the pipeline's, or, comparing,
+// its view's (views are a third of the target wide, from its left edge). From the pixel's
+// column rather than from the view's uniform alone: lavapipe compiles a stage again at every
+// bind while it branches on a uniform value (see `view_direction`).
+fn shading_mode(x: f32) -> u32 {
 #ifdef COMPARE_VIEWS
-    return u32(clamp(round(view.viewport.x / max(view.viewport.z, 1.0)), 0.0, 2.0));
+    return u32(clamp(floor(x / max(view.viewport.z, 1.0)), 0.0, 2.0));
 #else ifdef SHADING_FLAT
     return FLAT;
 #else ifdef SHADING_GOURAUD
@@ -114,11 +115,12 @@ fn vertex_formula(position: vec3<f32>, normal: vec3<f32>) -> vec3<f32> {
 }
 
 // V points from the surface to the viewer; an orthographic camera looks along one direction.
+// A select, not an `if`: lavapipe (Mesa 22.3) specialises a stage that branches on a uniform
+// value for that value and compiles the stage again each time the view's uniform is bound,
+// every frame, without freeing the code (docs/lavapipe-memory.md).
 fn view_direction(world_position: vec3<f32>) -> vec3<f32> {
-    if view.clip_from_view[3][3] == 1.0 {
-        return view.world_from_view[2].xyz;
-    }
-    return view.world_position - world_position;
+    let orthographic = view.clip_from_view[3][3] == 1.0;
+    return select(view.world_position - world_position, view.world_from_view[2].xyz, orthographic);
 }
 
 fn surface() -> SurfaceCoefficients {
@@ -159,7 +161,7 @@ fn fragment(in: VertexOutput) -> @location(0) vec4<f32> {
     let dx = dpdx(in.world_position);
     let dy = dpdy(in.world_position);
 #endif
-    let mode = shading_mode();
+    let mode = shading_mode(in.clip_position.x);
     var color = vec3(0.0);
     if mode == FLAT {
 #ifdef FLAT_OUTPUT

@@ -56,15 +56,15 @@ struct SurfaceCoefficients {
     shininess: f32,
 }
 
-// max(V·R, 0)^n with 0^0 = 1 and no NaN: pow(0, n) is undefined in WGSL.
+// max(V·R, 0)^n with 0^0 = 1 and no NaN: pow(0, n) is undefined in WGSL. n is a uniform, so
+// it picks by select, not by branch: lavapipe compiles a stage again at every bind while it
+// branches on a uniform value (see `view_direction` in phong.wgsl).
 fn specular_power(v_dot_r: f32, shininess: f32) -> f32 {
-    if shininess <= 0.0 {
-        return 1.0;
-    }
+    let constant = shininess <= 0.0;
     if v_dot_r <= 0.0 {
-        return 0.0;
+        return select(0.0, 1.0, constant);
     }
-    return pow(v_dot_r, shininess);
+    return select(pow(v_dot_r, shininess), 1.0, constant);
 }
 
 // A spot's clamp((cos θ − cos outer) / (cos inner − cos outer), 0, 1); a hard step when the

@@ -1598,28 +1598,50 @@ fn peak_rss_kib(args: &[String]) -> u64 {
     }
 }
 
+/// The peak memory of a `render` of `frames` frames with `keys` before them, and `extra`
+/// arguments.
+fn soak_peak_kib(scene: &str, width: u32, keys: &str, frames: u32, extra: &[&str]) -> u64 {
+    let out = out_path(&format!("soak-{scene}-{}-{frames}", extra.join("")));
+    let mut args = vec![
+        "render".to_string(),
+        format!("--scene={scene}"),
+        format!("--width={width}"),
+        "--height=48".into(),
+        format!("--out={}", out.display()),
+        format!("--keys={keys} wait={frames}"),
+    ];
+    args.extend(extra.iter().map(|a| a.to_string()));
+    peak_rss_kib(&args)
+}
+
 /// A ten times longer run (3,000 frames with the light revolving) peaks within 5% of the
 /// memory of a 300-frame one: nothing grows frame by frame.
 #[test]
 fn a_long_render_uses_no_more_memory_than_a_short_one() {
-    let run = |frames: u32| {
-        let out = out_path(&format!("soak-{frames}"));
-        peak_rss_kib(&[
-            "render".into(),
-            "--scene=solar".into(),
-            "--width=64".into(),
-            "--height=48".into(),
-            format!("--out={}", out.display()),
-            format!("--keys=r Space wait={frames}"),
-        ])
-    };
-    let short = run(300);
-    let long = run(3000);
+    let short = soak_peak_kib("solar", 64, "r Space", 300, &[]);
+    let long = soak_peak_kib("solar", 64, "r Space", 3000, &[]);
     assert!(short > 0, "the peak was read");
     assert!(
         (long as f64) <= short as f64 * 1.05,
         "3000 frames peak at {long} KiB, 300 frames at {short} KiB"
     );
+}
+
+/// Gouraud shading evaluates the formula per vertex, and the side-by-side views draw every
+/// mode at once: in a scene that moves (the snow falling, the light revolving), 1,500 frames
+/// of either peak within 5 % of 300 frames, as Phong shading does. (On lavapipe the vertex
+/// stage's formula once lost ~1.6 MB a frame here: 764 MB against 2.7 GB.)
+#[test]
+fn long_renders_in_gouraud_shading_and_side_by_side_keep_their_memory() {
+    for (width, extra) in [(64, ["--shading=gouraud"]), (66, ["--compare"])] {
+        let short = soak_peak_kib("snow", width, "r", 300, &extra);
+        let long = soak_peak_kib("snow", width, "r", 1500, &extra);
+        assert!(short > 0, "the peak was read");
+        assert!(
+            (long as f64) <= short as f64 * 1.05,
+            "{extra:?}: 1500 frames peak at {long} KiB, 300 frames at {short} KiB"
+        );
+    }
 }
 
 /// 8 × 4 texels, each its own colour (none black), written as a PNG for `--texture FILE`.

@@ -38,8 +38,7 @@ pub(crate) fn plugin(app: &mut App) {
 
 /// Frames with no pipeline compiling, and no new warm-up entity, after which the warm-up
 /// entities are hidden: their pipelines stay compiled in the cache, and drawing them every
-/// frame is not free (lavapipe loses memory on every vertex shader run that evaluates the
-/// formula, as Gouraud shading's do).
+/// frame is work no one sees.
 const SETTLED_FRAMES: u32 = 10;
 
 fn hide_when_compiled(
