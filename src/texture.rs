@@ -425,6 +425,42 @@ mod tests {
         let half = at(1.5);
         assert!(half.texels.iter().all(|t| t.0 == 1 || t.0 == 2));
         assert_eq!(half.texels.len(), 8);
+
+        // Four quadrants of four colours: level 1 is those colours, level 2 their mean, so
+        // the blend's weights show. At the centre of level 1's top-left texel, the bilinear
+        // read of level 1 is that texel alone.
+        let quadrants = [
+            [200, 0, 0, 255],
+            [0, 160, 0, 255],
+            [0, 0, 120, 255],
+            [40, 40, 40, 255],
+        ];
+        let bytes: Vec<u8> = (0..16)
+            .flat_map(|i| quadrants[(i / 8) * 2 + (i % 4) / 2])
+            .collect();
+        let texture = Texture::from_rgba8(4, 4, &bytes);
+        assert_eq!(texture.levels()[1].texels, quadrants.to_vec());
+        assert_eq!(texture.levels()[2].texels, [[60, 50, 40, 255]]);
+        let at = |lod| {
+            texture
+                .sample(Vec2::new(0.25, 0.25), TextureFilter::Mipmap, lod)
+                .value
+        };
+        let (level1, level2) = (unit(quadrants[0]), unit([60, 50, 40, 255]));
+        for (lod, weight) in [
+            (1.0, 0.0),
+            (1.25, 0.25),
+            (1.5, 0.5),
+            (1.75, 0.75),
+            (2.0, 1.0),
+        ] {
+            let expected = level1.lerp(level2, weight);
+            assert!(
+                at(lod).abs_diff_eq(expected, 1e-6),
+                "lod {lod}: {} against {expected}",
+                at(lod)
+            );
+        }
     }
 
     #[test]

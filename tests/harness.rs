@@ -341,7 +341,7 @@ fn translucent_cubes_blend_back_to_front_from_either_side_in() {
             "{camera_position}: {overlapping} pixels see both cubes"
         );
         assert!(
-            result.fraction_within() >= 0.995 && result.max_difference <= 16,
+            result.fraction_within() >= 0.995 && result.max_difference <= TRANSLUCENT_WORST,
             "from {camera_position}: {:.4} within 2/255, worst {} at {:?}",
             result.fraction_within(),
             result.max_difference,
@@ -349,6 +349,10 @@ fn translucent_cubes_blend_back_to_front_from_either_side_in() {
         );
     }
 }
+
+/// The largest difference the blend test allows, in 1/255: measured 2 and 1 (from in front,
+/// from behind), with a margin; compositing the cubes in the wrong order is off by 12.
+const TRANSLUCENT_WORST: u8 = 4;
 
 /// Each pixel: the backdrop, then the cubes the ray passes through from the far one to the near
 /// one, each `α·clamp(I ⊙ C) + (1 − α)·behind` with C = texel ⊙ colour and α = texel alpha ×
@@ -395,11 +399,8 @@ fn blended_cubes_reference(view: &ProbeSettings) -> (common::Reference, usize) {
                 );
                 color = blend_over(value, texel.w * CUBE_ALPHAS[*index], color);
             }
-            let counted = if inside && !order.is_empty() {
-                1.0
-            } else {
-                0.0
-            };
+            // The backdrop alone is checked too: a cube drawn where none is seen shows there.
+            let counted = if inside { 1.0 } else { 0.0 };
             pixels.push(Some((to_8bit(color), counted)));
         }
     }

@@ -1459,7 +1459,20 @@ fn an_outside_scene_gets_render_keys_and_state_through_main_with() {
     for index in 0..3 {
         assert!(lit_in(&third(index)) > 1000, "view {index} shows the cube");
     }
-    assert_ne!(third(0), third(2), "flat and Phong shading differ");
+    // Each of flat and Gouraud shading differs from Phong's over a good part of the cube
+    // (flat: one value per triangle; Gouraud: the highlight interpolated from the corners).
+    let phong = third(2);
+    for (index, mode) in [(0, "flat"), (1, "Gouraud")] {
+        let apart = third(index)
+            .iter()
+            .zip(&phong)
+            .filter(|(a, b)| (0..3).any(|c| a[c].abs_diff(b[c]) > 2))
+            .count();
+        assert!(
+            apart > lit_in(&phong) / 20,
+            "{mode} and Phong shading differ on {apart} pixels only"
+        );
+    }
     // `keys` lists the example's scene in Korean too (its own table of texts).
     let keys = run(&["keys", "--scene", "my_scene", "--lang", "ko"]);
     let tables = String::from_utf8_lossy(&keys.stdout);
@@ -1757,9 +1770,10 @@ fn unlit_nearest_pixels_are_the_texels_bytes() {
         "not texels: {:?}",
         &strangers[..strangers.len().min(5)]
     );
-    // And most of the texture is seen.
+    // And the half of the texture that faces the camera is seen: half of its 8 columns, all
+    // 4 rows.
     let seen = texels.iter().filter(|t| sphere.contains(t)).count();
-    assert!(seen >= 8, "{seen} of 32 texels");
+    assert!(seen >= 16, "{seen} of 32 texels");
 }
 
 /// A bad `--texture` gets one line and exit status 2 before any GPU work.
@@ -1786,11 +1800,16 @@ fn a_texture_that_is_not_a_png_is_refused() {
     }
 }
 
+/// How many pixels of a 160 × 160 third may differ by 1/255 from the single-mode render, for
+/// flat, Gouraud and Phong shading: the same formula code, chosen at run time instead of when
+/// the pipeline is built, may round a few pixels the other way. Measured: flat 0 and 0
+/// (probe, crane), Gouraud 74 of the probe's 4,588 lit pixels and 1 of the crane's 14,998,
+/// Phong 0 and 1; each by 1/255.
+const COMPARE_ROUNDING: [usize; 3] = [0, 100, 2];
+
 /// `render --compare`: one PNG three views wide, each third what a single-mode render of that
-/// size draws, pixel for pixel: the same formula code, chosen at run time instead of when the
-/// pipeline is built, which may round a few pixels (under 2 %) the other way by 1/255 (measured:
-/// the probe's flat and Phong thirds byte for byte, its Gouraud third 126 pixels off by 1).
-/// `--state` is unchanged by `--compare`.
+/// size draws, pixel for pixel but for `COMPARE_ROUNDING`. `--state` is unchanged by
+/// `--compare`.
 #[test]
 fn compare_draws_each_mode_in_its_third_as_a_single_mode_render_does() {
     for scene in ["probe", "crane"] {
@@ -1822,9 +1841,10 @@ fn compare_draws_each_mode_in_its_third_as_a_single_mode_render_does() {
             }
             let lit = single.pixels().filter(|p| p.0 != [0, 0, 0]).count();
             assert!(lit > 1000, "{scene} {mode}: {lit} lit pixels");
+            let allowed = COMPARE_ROUNDING[index];
             assert!(
-                differing <= lit / 50 && worst <= 1,
-                "{scene} {mode}: {differing} pixels differ, by up to {worst}"
+                differing <= allowed && worst <= u8::from(allowed > 0),
+                "{scene} {mode}: {differing} pixels differ (at most {allowed}), by up to {worst}"
             );
             let mut a: serde_json::Value =
                 serde_json::from_str(&std::fs::read_to_string(state(&name)).unwrap()).unwrap();

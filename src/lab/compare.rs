@@ -29,15 +29,33 @@ pub const COMPARED_MODES: [ShadingMode; 3] =
     [ShadingMode::Flat, ShadingMode::Gouraud, ShadingMode::Phong];
 
 pub(super) fn plugin(app: &mut App) {
-    app.add_systems(Update, arrange_views.in_set(AppSet::Presentation));
+    app.init_resource::<CompareArea>()
+        .add_systems(Update, arrange_views.in_set(AppSet::Presentation));
 }
 
-/// The third `index` (0, 1, 2 from the left) of a target `size` pixels.
-pub fn third(size: UVec2, index: u32) -> Viewport {
+/// How much of the target's height, from its top, the compared views share: all of it in a
+/// render; in the window, what the interface leaves them (it moves below the views while the
+/// help overlay or the panel is open, so that it covers none of them).
+#[derive(Resource, Clone, Copy, Debug, PartialEq)]
+pub struct CompareArea {
+    /// The share of the height, 0…1.
+    pub height: f32,
+}
+
+impl Default for CompareArea {
+    fn default() -> Self {
+        Self { height: 1.0 }
+    }
+}
+
+/// The third `index` (0, 1, 2 from the left) of a target `size` pixels, `area.height` of its
+/// height from the top.
+pub fn third(size: UVec2, index: u32, area: CompareArea) -> Viewport {
     let width = size.x / 3;
+    let height = (size.y as f32 * area.height.clamp(0.0, 1.0)).round() as u32;
     Viewport {
         physical_position: UVec2::new(index * width, 0),
-        physical_size: UVec2::new(width.max(1), size.y.max(1)),
+        physical_size: UVec2::new(width.max(1), height.clamp(1, size.y.max(1))),
         ..default()
     }
 }
@@ -64,6 +82,7 @@ type SceneCameras<'w, 's> = Query<
 /// Splits every scene camera into three views while comparing, and puts it back after.
 fn arrange_views(
     settings: Res<LightingSettings>,
+    area: Res<CompareArea>,
     mut cameras: SceneCameras,
     mut views: Query<(Entity, &CompareView, &ChildOf, &mut Camera, &mut Projection)>,
     mut commands: Commands,
@@ -75,7 +94,7 @@ fn arrange_views(
             .filter(|(_, _, parent, ..)| parent.parent() == entity);
         match (settings.compare, size) {
             (true, Some(size)) => {
-                set_viewport(&mut camera, third(size, 2));
+                set_viewport(&mut camera, third(size, 2, *area));
                 if !compared {
                     commands.entity(entity).insert(Compared);
                     for (index, mode) in COMPARED_MODES[..2].iter().enumerate() {
@@ -85,7 +104,7 @@ fn arrange_views(
                             formula_camera(),
                             Camera {
                                 order: camera.order - 2 + index as isize,
-                                viewport: Some(third(size, index as u32)),
+                                viewport: Some(third(size, index as u32, *area)),
                                 ..default()
                             },
                             target.clone(),
@@ -116,7 +135,7 @@ fn arrange_views(
             .position(|m| *m == view.0)
             .unwrap_or(0) as u32;
         if let Some(size) = main.physical_target_size() {
-            set_viewport(&mut camera, third(size, index));
+            set_viewport(&mut camera, third(size, index, *area));
         }
         if !same_projection(&projection, main_projection) {
             *projection = main_projection.clone();
@@ -239,10 +258,16 @@ mod tests {
         assert_eq!(mode_at(99, 300), ShadingMode::Flat);
         assert_eq!(mode_at(100, 300), ShadingMode::Gouraud);
         assert_eq!(mode_at(299, 300), ShadingMode::Phong);
-        let viewport = third(UVec2::new(300, 100), 2);
+        let viewport = third(UVec2::new(300, 100), 2, CompareArea::default());
         assert_eq!(
             (viewport.physical_position, viewport.physical_size),
             (UVec2::new(200, 0), UVec2::new(100, 100))
+        );
+        // With the window's interface below them, the views keep to the top.
+        let viewport = third(UVec2::new(300, 100), 1, CompareArea { height: 0.6 });
+        assert_eq!(
+            (viewport.physical_position, viewport.physical_size),
+            (UVec2::new(100, 0), UVec2::new(100, 60))
         );
     }
 }

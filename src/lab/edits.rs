@@ -12,7 +12,7 @@ use crate::{
         Attenuation, LightKind, LightingOptions, SpecularModel,
         limits::{self, clamp_to},
     },
-    material::{LightingSettings, PhongLight, PhongMaterial, ShadingMode, warmup::PipelineWarmup},
+    material::{LightingSettings, PhongLight, PhongMaterial, SceneObject, ShadingMode},
     scenes::Scene,
     texture::TextureFilter,
 };
@@ -252,7 +252,7 @@ impl Textures<'_> {
 
 /// The objects the formula lights, without the pipeline warm-up's.
 type LitObjects<'w, 's> =
-    Query<'w, 's, (Entity, &'static mut MeshMaterial3d<PhongMaterial>), Without<PipelineWarmup>>;
+    Query<'w, 's, (Entity, &'static mut MeshMaterial3d<PhongMaterial>), SceneObject>;
 
 /// Carries out the frame's edits, in the order they were sent.
 #[allow(clippy::too_many_arguments)]
@@ -463,7 +463,7 @@ mod tests {
         app.step();
         let world = app.world_mut();
         let handle = world
-            .query_filtered::<&MeshMaterial3d<PhongMaterial>, Without<PipelineWarmup>>()
+            .query_filtered::<&MeshMaterial3d<PhongMaterial>, SceneObject>()
             .iter(world)
             .next()
             .unwrap()
@@ -532,6 +532,9 @@ mod tests {
             faces.into_iter().map(|m| m.texture).collect::<Vec<_>>()
         };
         let start = faces(&mut app);
+        // The texture lab's cube and pyramid: 6 + 5 faces, each with an image.
+        assert_eq!(start.len(), 11, "{start:?}");
+        assert!(start.iter().all(Option::is_some), "{start:?}");
         let texture = |app: &HeadlessApp, handle: &Handle<Image>| {
             let images = app.world().resource::<Assets<Image>>();
             let image = images.get(handle).unwrap();
@@ -549,6 +552,7 @@ mod tests {
             Some((TextureSource::Builtin("checker"), TextureFilter::Nearest)),
         );
         let expected = crate::texture::builtin("checker").unwrap();
+        assert_eq!(checker.len(), start.len());
         for handle in &checker {
             let (read, filter) = texture(&app, handle.as_ref().unwrap());
             assert!(
@@ -556,8 +560,13 @@ mod tests {
                 "the checker, nearest"
             );
         }
-        assert!(edit(&mut app, None).iter().all(Option::is_none), "off");
+        let off = edit(&mut app, None);
+        assert!(
+            off.len() == start.len() && off.iter().all(Option::is_none),
+            "off"
+        );
         let own = edit(&mut app, Some((TextureSource::Own, TextureFilter::Mipmap)));
+        assert_eq!(own.len(), start.len());
         for (now, before) in own.iter().zip(&start) {
             let (now, before) = (now.as_ref().unwrap(), before.as_ref().unwrap());
             let (letters, filter) = texture(&app, now);

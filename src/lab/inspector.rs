@@ -16,7 +16,7 @@ use crate::{
         LightSample, LightingOptions, PhongTerms, SurfaceCoefficients, displayed, phong_terms_with,
         to_8bit, total_intensity,
     },
-    material::{LightingSettings, PhongLight, PhongMaterial, ShadingMode, warmup::PipelineWarmup},
+    material::{LightingSettings, PhongLight, PhongMaterial, SceneObject, ShadingMode},
     scenes::Scene,
     scenes::light_controls::LightRig,
     texture::{Texture, TextureFilter, TextureRead},
@@ -346,7 +346,7 @@ fn forget(mut inspection: ResMut<Inspection>) {
 fn inspect(
     mut requests: MessageReader<InspectRay>,
     mut ray_cast: MeshRayCast,
-    objects: Query<(&MeshMaterial3d<PhongMaterial>, &Mesh3d), Without<PipelineWarmup>>,
+    objects: Query<(&MeshMaterial3d<PhongMaterial>, &Mesh3d), SceneObject>,
     materials: Res<Assets<PhongMaterial>>,
     meshes: Res<Assets<Mesh>>,
     images: Res<Assets<Image>>,

@@ -231,26 +231,25 @@ mod tests {
         PhongLabPlugin,
         headless::HeadlessApp,
         lab::edits::{Edit, LightField, LightTarget},
-        scenes::{kit::LightStart, winter},
+        scenes::winter,
     };
 
     /// The arrow's world transform and the camera's, and the light's world `D`.
-    fn arrow(app: &mut HeadlessApp) -> Option<(GlobalTransform, GlobalTransform, Vec3)> {
+    /// The arrow's transform, and where its middle and its tip land in the camera's NDC.
+    fn arrow(app: &mut HeadlessApp) -> Option<(GlobalTransform, Vec3, Vec3)> {
         let world = app.world_mut();
         let arrow = *world
             .query_filtered::<&GlobalTransform, With<DirectionArrow>>()
             .iter(world)
             .next()?;
-        let camera = *world
-            .query_filtered::<&GlobalTransform, With<Camera3d>>()
+        let (camera, transform) = world
+            .query_filtered::<(&Camera, &GlobalTransform), With<Camera3d>>()
             .single(world)
             .unwrap();
-        let (light, transform) = world
-            .query_filtered::<(&PhongLight, &GlobalTransform), With<LightStart>>()
-            .single(world)
-            .unwrap();
-        let direction = light.world_sample(transform).kind.direction()?;
-        Some((arrow, camera, direction))
+        let ndc = |point: Vec3| camera.world_to_ndc(transform, point).unwrap();
+        let middle = ndc(arrow.transform_point(Vec3::Y * ARROW_LENGTH / 2.0));
+        let tip = ndc(arrow.transform_point(Vec3::Y * ARROW_LENGTH));
+        Some((arrow, middle, tip))
     }
 
     #[test]
@@ -259,12 +258,22 @@ mod tests {
             app.add_plugins(PhongLabPlugin).insert_state(winter::SCENE);
         });
         app.step_frames(3);
-        let (arrow, camera, direction) = arrow(&mut app).expect("the winter light has an arrow");
-        assert!((arrow.rotation() * Vec3::Y).distance(direction) < 1e-5);
-        // Its middle, seen from the camera: right of centre, above it, in front.
-        let middle = arrow.transform_point(Vec3::Y * ARROW_LENGTH / 2.0);
-        let seen = camera.affine().inverse().transform_point3(middle);
-        assert!(seen.x > 0.0 && seen.y > 0.0 && seen.z < 0.0, "{seen}");
+        let (arrow, middle, tip) = arrow(&mut app).expect("the winter light has an arrow");
+        // Lab 24's light, as the handout gives it: along (−12, −8, −0.1).
+        let d = Vec3::new(-12.0, -8.0, -0.1).normalize();
+        assert!((arrow.rotation() * Vec3::Y).distance(d) < 1e-5);
+        // On screen, in the view's top right quarter, whole: its middle and its tip inside
+        // the view (NDC x, y within ±1, depth in front of the camera).
+        for (what, at) in [("middle", middle), ("tip", tip)] {
+            assert!(
+                at.x > 0.3 && at.x < 1.0 && at.y > 0.3 && at.y < 1.0,
+                "the arrow's {what} at NDC {at}"
+            );
+            assert!(
+                at.z > 0.0 && at.z < 1.0,
+                "the arrow's {what} in front: {at}"
+            );
+        }
         // Made a point light, it gets a sphere at the light instead.
         let point = Edit::Light(LightTarget::All, LightField::Kind(LightKind::Point));
         app.world_mut().write_message(point);

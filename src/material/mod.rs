@@ -10,7 +10,7 @@ mod phong;
 mod pipelines;
 mod settings;
 pub mod shader_guard;
-pub mod warmup;
+pub(crate) mod warmup;
 
 use bevy::{
     asset::io::embedded::EmbeddedAssetRegistry,
@@ -29,6 +29,12 @@ pub use marker::{LIGHT_OFF_MARKER_COLOR, LightMarker, LightMarkerMaterial};
 pub use phong::{PhongMaterial, PhongMaterialKey};
 pub(crate) use pipelines::pipeline_errors;
 pub use settings::{LightingSettings, ShadingMode};
+
+/// A query filter for the scene's own lit objects: every entity but the invisible ones the
+/// window keeps to have each shading mode's pipeline compiled in advance. A system that reads
+/// or edits the scene's materials (as the panel and the inspector do) queries with it:
+/// `Query<&MeshMaterial3d<PhongMaterial>, SceneObject>`.
+pub type SceneObject = Without<warmup::PipelineWarmup>;
 
 /// The most lights the shader sums over; lights beyond it are ignored with a warning.
 pub const MAX_PHONG_LIGHTS: u32 = 8;

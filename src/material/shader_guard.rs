@@ -33,6 +33,13 @@ impl SharedPipelineReport {
     pub fn get(&self) -> PipelineReport {
         self.0.lock().map(|r| r.clone()).unwrap_or_default()
     }
+
+    /// Replaces the report (the render world does, each frame).
+    pub(crate) fn set(&self, report: PipelineReport) {
+        if let Ok(mut current) = self.0.lock() {
+            *current = report;
+        }
+    }
 }
 
 /// The project's shaders' state for people: empty when all is well.
@@ -146,9 +153,7 @@ fn report_pipelines(cache: Res<PipelineCache>, shared: Res<SharedPipelineReport>
         errors: pipeline_errors(&cache),
         waiting: cache.waiting_pipelines().count(),
     };
-    if let Ok(mut current) = shared.0.lock() {
-        *current = report;
-    }
+    shared.set(report);
 }
 
 fn guard_shaders(

@@ -137,7 +137,20 @@ mod tests {
             count > 0 && shown_at_start == count,
             "{count}, {shown_at_start}"
         );
-        app.step_frames(SETTLED_FRAMES + 1);
+        // While pipelines are still compiling, they stay drawn, however long that takes.
+        let report = super::super::shader_guard::SharedPipelineReport::default();
+        app.world_mut().insert_resource(report.clone());
+        let compiling = |waiting| super::super::shader_guard::PipelineReport {
+            waiting,
+            ..Default::default()
+        };
+        report.set(compiling(3));
+        app.step_frames(3 * SETTLED_FRAMES);
+        assert_eq!(shown(&mut app), (count, count), "still compiling");
+        report.set(compiling(0));
+        app.step_frames(SETTLED_FRAMES - 1);
+        assert_eq!(shown(&mut app).1, count, "not settled yet");
+        app.step_frames(2);
         assert_eq!(shown(&mut app).1, 0);
         app.tap(&KeyStroke::key(KeyName::Tab));
         app.step();

@@ -9,7 +9,7 @@ use std::f32::consts::{FRAC_PI_2, FRAC_PI_4, TAU};
 
 use super::kit::prelude::*;
 use crate::{
-    material::warmup::PipelineWarmup,
+    material::SceneObject,
     texture::{EARTH_PNG, Texture, TextureFilter},
 };
 use bevy::{camera::ScalingMode, prelude::*, transform::TransformSystems};
@@ -412,7 +412,7 @@ fn apply_actions(
     mut root: Query<&mut Transform, (With<SolarRoot>, Without<OrbitGroup>)>,
     mut orbits: Query<&mut Transform, (With<OrbitGroup>, Without<SolarRoot>)>,
     mut camera: Query<&mut Projection, With<SolarCamera>>,
-    bodies: Query<&MeshMaterial3d<PhongMaterial>, Without<PipelineWarmup>>,
+    bodies: Query<&MeshMaterial3d<PhongMaterial>, SceneObject>,
     mut materials: ResMut<Assets<PhongMaterial>>,
 ) {
     let step = ROTATION_STEP_DEG.to_radians();
@@ -472,7 +472,7 @@ fn move_root(
 /// Switches every material of the scene's bodies; the pipeline for each mode is compiled once
 /// and cached.
 fn set_wireframe(
-    bodies: &Query<&MeshMaterial3d<PhongMaterial>, Without<PipelineWarmup>>,
+    bodies: &Query<&MeshMaterial3d<PhongMaterial>, SceneObject>,
     materials: &mut Assets<PhongMaterial>,
     wireframe: bool,
 ) {

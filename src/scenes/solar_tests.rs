@@ -222,7 +222,7 @@ fn m_and_shift_m_switch_solid_and_wireframe_materials_without_new_assets() {
 /// compiled, solid or wireframe (the bug was that `M` flipped them too).
 #[test]
 fn m_leaves_the_pipeline_warm_up_alone() {
-    use crate::material::warmup::{self, WarmupMaterials};
+    use crate::material::warmup::{self, PipelineWarmup, WarmupMaterials};
     let mut app = HeadlessApp::simulation(|app| {
         app.add_plugins((PhongLabPlugin, warmup::plugin))
             .insert_state(SCENE);

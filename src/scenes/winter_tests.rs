@@ -208,11 +208,14 @@ fn two_hundred_flakes_fall_drift_and_re_enter_at_the_top() {
             }
         }
         assert!((after.y - y).abs() < 1e-3, "{after} from {before}");
-        let x = before.x + 60.0 * dt * flake.drift;
+        // Drifting past an edge of the 20 × 20 ground, a flake comes back at the other one.
+        let x = (before.x + 60.0 * dt * flake.drift + 10.0).rem_euclid(20.0) - 10.0;
+        let apart = (after.x - x).abs();
         assert!(
-            (after.x - x).abs() < 1e-3 || (after.x - x).abs() > 19.9,
-            "{after}"
+            apart.min(20.0 - apart) < 1e-3,
+            "{after} from {before}: x {x}"
         );
+        assert!((-10.0..10.0).contains(&after.x), "{after}");
     }
 }
 

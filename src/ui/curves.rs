@@ -146,13 +146,23 @@ mod tests {
             let t = phong_terms(&surface, &light(l), Vec3::ZERO, Vec3::Y, Vec3::Y);
             assert!((t.diffuse.x - value as f32).abs() < 1e-5, "θ {deg}: {t:?}");
         }
-        for attenuation in [Attenuation::InverseDistance, Attenuation::DEFAULT_QUADRATIC] {
-            for [d, value] in distance_curve(attenuation).into_iter().step_by(20) {
-                let light = LightSample::new(Vec3::Y * d as f32, Vec3::ONE, 1.0, true)
-                    .with_attenuation(attenuation);
-                let t = phong_terms(&surface, &light, Vec3::ZERO, Vec3::Y, Vec3::Y);
-                let expected = t.attenuation.min(20.0);
-                assert!((expected - value as f32).abs() < 1e-4, "d {d}: {t:?}");
+        // The distance factor written out, not taken from the code that draws it: 1/d, and
+        // the quadratic 1 / (1 + 0.09·d + 0.032·d²); the plot stops at 20.
+        let inverse = |d: f32| 1.0 / d;
+        let quadratic = |d: f32| 1.0 / (1.0 + 0.09 * d + 0.032 * d * d);
+        let cases: [(Attenuation, &dyn Fn(f32) -> f32); 2] = [
+            (Attenuation::InverseDistance, &inverse),
+            (Attenuation::DEFAULT_QUADRATIC, &quadratic),
+        ];
+        for (attenuation, factor) in cases {
+            let curve = distance_curve(attenuation);
+            assert_eq!(curve.len(), SAMPLES);
+            for [d, value] in curve.into_iter().step_by(20) {
+                let expected = factor(d as f32).min(20.0);
+                assert!(
+                    (expected - value as f32).abs() < 1e-4 * expected.max(1.0),
+                    "{attenuation:?} at d {d}: {value} against {expected}"
+                );
             }
         }
         // Blinn's curve: N·H for V at φ from R, in the plane of N and L.

@@ -26,6 +26,8 @@ use crate::{
         GLOBAL_KEYS, GlobalAction, HelpVisible,
         keymap::{KeyboardTaken, Triggered, help_lines},
     },
+    lab::compare::CompareArea,
+    material::LightingSettings,
     material::shader_guard::ShaderStatus,
     scenes::{Scene, SceneRegistry, status::StatusLines},
     text::Texts,
@@ -45,6 +47,7 @@ pub(crate) fn plugin(app: &mut App) {
             (
                 keyboard_to_text_fields.before(AppSet::Input),
                 (ui_keys, inspector::click_to_inspect).in_set(AppSet::Control),
+                make_room_for_the_interface.in_set(AppSet::Simulation),
             ),
         )
         .add_systems(PostUpdate, inspector::draw_vectors)
@@ -116,10 +119,62 @@ fn ui_keys(
     }
 }
 
+/// The share of the window's height the compared views take while the help overlay or the
+/// panel is open: these sit in the band below the views, so that they cover none of them.
+const COMPARED_VIEWS_HEIGHT: f32 = 0.6;
+
+/// While comparing, the views keep to the top of the window whenever the interface needs the
+/// band below them.
+fn make_room_for_the_interface(
+    help: Res<HelpVisible>,
+    panel: Res<panel::PanelState>,
+    mut area: ResMut<CompareArea>,
+) {
+    let height = if help.0 || panel.open {
+        COMPARED_VIEWS_HEIGHT
+    } else {
+        1.0
+    };
+    area.set_if_neq(CompareArea { height });
+}
+
+/// The height of the band below the compared views, in egui's points (none when the views
+/// take the whole window).
+fn band_below_views(ctx: &egui::Context, area: &CompareArea) -> Option<f32> {
+    let height = ctx.content_rect().height();
+    (area.height < 1.0).then(|| height * (1.0 - area.height))
+}
+
+/// Puts an overlay window in its corner: `top` (the left or right top corner of the window),
+/// or, while comparing, the same side of the band below the views, scrolling in it.
+fn place_overlay<'a>(
+    window: egui::Window<'a>,
+    ctx: &egui::Context,
+    corner: egui::Align2,
+    compare: Option<&CompareArea>,
+) -> egui::Window<'a> {
+    let x = if corner == egui::Align2::RIGHT_TOP {
+        -8.0
+    } else {
+        8.0
+    };
+    match compare.and_then(|area| band_below_views(ctx, area)) {
+        Some(height) => {
+            let bottom = egui::Align2([corner.x(), egui::Align::Max]);
+            window
+                .anchor(bottom, [x, -8.0])
+                .vscroll(true)
+                .max_height(height - 48.0)
+        }
+        None => window.anchor(corner, [x, 8.0]),
+    }
+}
+
 /// While comparing, each third of the window says which mode it shows, at its bottom.
 fn compare_labels(
     mut contexts: EguiContexts,
     settings: Res<crate::material::LightingSettings>,
+    area: Res<CompareArea>,
     texts: Res<Texts>,
 ) -> Result {
     if !settings.compare {
@@ -127,10 +182,14 @@ fn compare_labels(
     }
     let ctx = contexts.ctx_mut()?;
     let width = ctx.content_rect().width();
+    let below = band_below_views(ctx, &area).unwrap_or(0.0);
     for (index, mode) in crate::lab::compare::COMPARED_MODES.iter().enumerate() {
         let centre = width * (2 * index + 1) as f32 / 6.0;
         egui::Area::new(egui::Id::new(("compare label", index)))
-            .anchor(egui::Align2::CENTER_BOTTOM, [centre - width / 2.0, -12.0])
+            .anchor(
+                egui::Align2::CENTER_BOTTOM,
+                [centre - width / 2.0, -12.0 - below],
+            )
             .interactable(false)
             .show(ctx, |ui| {
                 let label = egui::RichText::new(texts.get(compare_label(*mode)))
@@ -193,10 +252,12 @@ fn shader_error_banner(
 #[derive(Resource, Default, Debug, Clone, Copy)]
 struct HelpOverlayEdge(f32);
 
+#[allow(clippy::too_many_arguments)]
 fn help_overlay(
     mut contexts: EguiContexts,
     mut edge: ResMut<HelpOverlayEdge>,
     visible: Res<HelpVisible>,
+    (settings, area): (Res<LightingSettings>, Res<CompareArea>),
     scene: Res<State<Scene>>,
     registry: Res<SceneRegistry>,
     status: Res<StatusLines>,
@@ -210,8 +271,9 @@ fn help_overlay(
     let info = registry.get(*scene.get());
     let title = texts.get(info.map_or(scene.get().name(), |info| info.title));
     // The title inside the window, not on its bar: a bar is cut to the width of the content.
-    let shown = egui::Window::new(texts.get(text_id!("help.title")))
-        .anchor(egui::Align2::LEFT_TOP, [8.0, 8.0])
+    let window = egui::Window::new(texts.get(text_id!("help.title")));
+    let compare = settings.compare.then_some(&*area);
+    let shown = place_overlay(window, ctx, egui::Align2::LEFT_TOP, compare)
         .resizable(false)
         .collapsible(true)
         .show(ctx, |ui| {

@@ -16,7 +16,7 @@ use crate::{
         textures::{TextureLibrary, TextureSource},
     },
     lighting::{Attenuation, DEFAULT_SPOT_DEG, LightKind, LightingOptions, SpecularModel, limits},
-    material::{LightingSettings, PhongLight, PhongMaterial, ShadingMode, warmup::PipelineWarmup},
+    material::{LightingSettings, PhongLight, PhongMaterial, SceneObject, ShadingMode},
     text::Texts,
     text_id,
     texture::TextureFilter,
@@ -39,7 +39,7 @@ type PanelObjects<'w, 's> = Query<
         Option<&'static Name>,
         &'static MeshMaterial3d<PhongMaterial>,
     ),
-    Without<PipelineWarmup>,
+    SceneObject,
 >;
 
 #[allow(clippy::too_many_arguments)]
@@ -50,7 +50,7 @@ pub(super) fn control_panel(
     objects: PanelObjects,
     materials: Res<Assets<PhongMaterial>>,
     lights: Query<(Entity, &PhongLight, Option<&Name>)>,
-    settings: Res<LightingSettings>,
+    (settings, area): (Res<LightingSettings>, Res<crate::lab::compare::CompareArea>),
     screenshot: Res<super::screenshot::LastScreenshot>,
     diagnostics: Res<DiagnosticsStore>,
     (images, library): (Res<Assets<Image>>, Res<TextureLibrary>),
@@ -83,12 +83,16 @@ pub(super) fn control_panel(
     };
     let ctx = contexts.ctx_mut()?;
     let texts = &*texts;
-    egui::Window::new(texts.get(text_id!("panel.title")))
-        .anchor(egui::Align2::RIGHT_TOP, [-8.0, 8.0])
+    let window = egui::Window::new(texts.get(text_id!("panel.title")));
+    let compare = settings.compare.then_some(&*area);
+    let height = super::band_below_views(ctx, &area)
+        .filter(|_| settings.compare)
+        .unwrap_or(ctx.content_rect().height());
+    super::place_overlay(window, ctx, egui::Align2::RIGHT_TOP, compare)
         .resizable(false)
         // Taller than a small window with the curves open: it scrolls, and takes the height.
         .vscroll(true)
-        .min_height(ctx.content_rect().height() - 40.0)
+        .min_height(height - 48.0)
         .show(ctx, |ui| {
             ui.heading(texts.get(text_id!("panel.material")));
             target_choice(ui, &mut panel, selected, &objects, texts);
@@ -619,10 +623,15 @@ mod tests {
         let directional = of(LightKind::Directional {
             direction: Vec3::NEG_Y,
         });
-        assert!(
-            !directional[1].contains("1/d") && !directional[2].contains("1/d"),
-            "{directional:?}"
-        );
+        // The same terms as the point light's, only without the distance factor.
+        for line in 1..=2 {
+            assert!(!directional[line].contains("1/d"), "{directional:?}");
+            assert_eq!(
+                directional[line],
+                point[line].replace("·1/d·", "·"),
+                "{directional:?}"
+            );
+        }
         let spot = of(LightKind::Spot {
             direction: Vec3::NEG_Y,
             inner_deg: 10.0,
