@@ -56,7 +56,7 @@ pub fn window_app(settings: material::LightingSettings) -> App {
             })
             .set(LogPlugin {
                 level: bevy::log::Level::WARN,
-                filter: LOG_FILTER.into(),
+                filter: crate::logging::LOG_FILTER.into(),
                 ..default()
             }),
     )
@@ -106,11 +106,3 @@ pub(crate) fn software_adapter_notice(adapter: &wgpu::AdapterInfo) -> Option<Str
         )
     })
 }
-
-/// What the log keeps: warnings and errors that are about the app, not those about the machine
-/// or what it lacks on purpose: Bevy's warning that the adapter renders in software (the
-/// window says that in one plain line), Bevy's note that there is no `assets/` folder to watch
-/// (every asset is embedded), egui's that lavapipe lacks binding arrays, winit's about a virtual
-/// X server's settings and size, and wgpu's and naga's chatter below an error.
-pub(crate) const LOG_FILTER: &str = "warn,wgpu=error,naga=warn,bevy_render::renderer=error,\
-     bevy_asset::io::source=error,bevy_egui::render=error,winit::platform_impl=error";

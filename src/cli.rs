@@ -792,6 +792,20 @@ fn parse_quadratic(s: &str) -> Result<Vec3, String> {
     }
 }
 
+/// Whether `name` is a scene of the app `extend` makes, asked of an app that renders nothing,
+/// so that a mistyped name costs no GPU set-up.
+pub(crate) fn check_scene(name: &str, extend: &dyn Fn(&mut bevy::app::App)) -> Result<(), String> {
+    let app = crate::headless::HeadlessApp::simulation(|app| {
+        app.add_plugins(crate::PhongLabPlugin);
+        extend(app);
+    });
+    app.world()
+        .resource::<crate::scenes::SceneRegistry>()
+        .find(name)
+        .map(|_| ())
+        .map_err(|error| format!("error: invalid value for '--scene': {error}"))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -10,7 +10,7 @@ use crate::{
     bench_command,
     cli::{self, Cli, Command},
     keys_command, render_command,
-    scenes::{SceneRegistry, open_scene},
+    scenes::open_scene,
     text::Texts,
 };
 
@@ -95,23 +95,9 @@ fn gpu() -> Result<wgpu::AdapterInfo, (String, u8)> {
     check_gpu().map_err(|message| (message, 3))
 }
 
-/// Whether `name` is a scene of the app `extend` makes, asked of an app that renders nothing,
-/// so that a mistyped name costs no GPU set-up.
-pub(crate) fn check_scene(name: &str, extend: &dyn Fn(&mut App)) -> Result<(), String> {
-    let app = crate::headless::HeadlessApp::simulation(|app| {
-        app.add_plugins(crate::PhongLabPlugin);
-        extend(app);
-    });
-    app.world()
-        .resource::<SceneRegistry>()
-        .find(name)
-        .map(|_| ())
-        .map_err(|error| format!("error: invalid value for '--scene': {error}"))
-}
-
 /// The window on `--scene`, in `--lang`, with the lighting switches of the command line.
 fn open_window(cli: Cli, extend: &dyn Fn(&mut App)) -> Result<(), (String, u8)> {
-    check_scene(&cli.scene, extend).map_err(|message| (message, 2))?;
+    cli::check_scene(&cli.scene, extend).map_err(|message| (message, 2))?;
     let adapter = gpu()?;
     check_display().map_err(|message| (message, 1))?;
     if let Some(notice) = crate::app::software_adapter_notice(&adapter) {

@@ -54,7 +54,10 @@ pub mod headless;
 pub mod input;
 mod keys_command;
 pub mod lab;
+#[cfg(test)]
+mod layering_tests;
 pub mod lighting;
+mod logging;
 pub mod material;
 mod render_command;
 pub mod scenes;

@@ -6,8 +6,7 @@ use bevy::prelude::*;
 
 use crate::{
     PhongLabPlugin,
-    cli::RenderArgs,
-    command::check_scene,
+    cli::{RenderArgs, check_scene},
     headless::{HeadlessApp, HeadlessError},
     scenes::{open_scene, probe, probe::ProbeSettings, report::scene_report},
 };

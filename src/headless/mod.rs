@@ -94,7 +94,7 @@ pub fn headless_default_plugins() -> bevy::app::PluginGroupBuilder {
         })
         .set(LogPlugin {
             level: bevy::log::Level::WARN,
-            filter: crate::app::LOG_FILTER.into(),
+            filter: crate::logging::LOG_FILTER.into(),
             ..default()
         })
 }

@@ -142,7 +142,7 @@ fn make_room_for_the_interface(
 /// take the whole window).
 fn band_below_views(ctx: &egui::Context, area: &CompareArea) -> Option<f32> {
     let height = ctx.content_rect().height();
-    (area.height < 1.0).then(|| height * (1.0 - area.height))
+    (area.height < 1.0).then_some(height * (1.0 - area.height))
 }
 
 /// Puts an overlay window in its corner: `top` (the left or right top corner of the window),
