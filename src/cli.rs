@@ -803,7 +803,12 @@ pub(crate) fn check_scene(name: &str, extend: &dyn Fn(&mut bevy::app::App)) -> R
         .resource::<crate::scenes::SceneRegistry>()
         .find(name)
         .map(|_| ())
-        .map_err(|error| format!("error: invalid value for '--scene': {error}"))
+        .map_err(scene_error)
+}
+
+/// The one line for a `--scene` that names no scene (`error` says which there are).
+pub(crate) fn scene_error(error: impl std::fmt::Display) -> String {
+    format!("error: invalid value for '--scene': {error}")
 }
 
 #[cfg(test)]

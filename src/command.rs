@@ -108,8 +108,7 @@ fn open_window(cli: Cli, extend: &dyn Fn(&mut App)) -> Result<(), (String, u8)> 
     app.world_mut()
         .resource_mut::<Texts>()
         .set_lang(cli::lang_or_locale(cli.lang));
-    open_scene(&mut app, &cli.scene)
-        .map_err(|error| (format!("error: invalid value for '--scene': {error}"), 2))?;
+    open_scene(&mut app, &cli.scene).map_err(|error| (cli::scene_error(error), 2))?;
     app.run();
     Ok(())
 }

@@ -20,11 +20,7 @@ pub fn run(args: &KeysArgs, extend: &dyn Fn(&mut App)) -> Result<String, String>
     });
     let registry = app.world().resource::<SceneRegistry>();
     let scene = match &args.scene {
-        Some(name) => Some(
-            registry
-                .find(name)
-                .map_err(|error| format!("error: invalid value for '--scene': {error}"))?,
-        ),
+        Some(name) => Some(registry.find(name).map_err(crate::cli::scene_error)?),
         None => None,
     };
     // The app's own texts, with the tables its plugins added (an outside scene's Korean).
