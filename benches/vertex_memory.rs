@@ -34,6 +34,35 @@ struct Variant {
     in_fragment: bool,
 }
 
+/// The formula's loop over the lights with V as `v` (diffuse and the lecture's specular).
+macro_rules! formula_loop {
+    () => {
+        "color = vec3(0.0);
+        for (var i = 0u; i < min(lights.count, 8u); i += 1u) {
+            let l = normalize(lights.lights[i].position.xyz - p);
+            let r = 2.0 * dot(n, l) * n - l;
+            var s = 0.0;
+            if dot(v, r) > 0.0 { s = pow(dot(v, r), params.shininess); }
+            color += lights.lights[i].color.rgb * (max(dot(n, l), 0.0) + s);
+        }"
+    };
+}
+
+/// A loop over the lights with both specular models and 1/(1 + d²): enough work that a stage
+/// is well over lavapipe's 100 SSA values.
+macro_rules! heavy_loop {
+    () => {
+        "for (var i = 0u; i < min(lights.count, 8u); i += 1u) {
+            let l = normalize(lights.lights[i].position.xyz - p);
+            let r = 2.0 * dot(n, l) * n - l;
+            let h = normalize(l + normalize(view.world_position.xyz - p));
+            let d = length(lights.lights[i].position.xyz - p);
+            color += lights.lights[i].color.rgb * (pow(max(r.z, 0.0), params.shininess)
+                + pow(max(dot(n, h), 0.0), params.shininess) + max(dot(n, l), 0.0)) / (1.0 + d * d);
+        }\n"
+    };
+}
+
 const VARIANTS: &[Variant] = &[
     Variant {
         name: "constant",
@@ -153,63 +182,39 @@ const VARIANTS: &[Variant] = &[
     Variant {
         name: "view_if_loop",
         what: "that if, then the formula's loop over the lights (the app's Gouraud vertex)",
-        body: "let v = normalize(view_direction_if(p));\n\
-               color = vec3(0.0);\n\
-               for (var i = 0u; i < min(lights.count, 8u); i += 1u) {\n\
-                   let l = normalize(lights.lights[i].position.xyz - p);\n\
-                   let r = 2.0 * dot(n, l) * n - l;\n\
-                   var s = 0.0;\n\
-                   if dot(v, r) > 0.0 { s = pow(dot(v, r), params.shininess); }\n\
-                   color += lights.lights[i].color.rgb * (max(dot(n, l), 0.0) + s);\n\
-               }",
+        body: concat!(
+            "let v = normalize(view_direction_if(p));\n",
+            formula_loop!()
+        ),
         in_fragment: false,
     },
     Variant {
         name: "view_select_loop",
         what: "the same with V by select()",
-        body: "let v = normalize(view_direction_select(p));\n\
-               color = vec3(0.0);\n\
-               for (var i = 0u; i < min(lights.count, 8u); i += 1u) {\n\
-                   let l = normalize(lights.lights[i].position.xyz - p);\n\
-                   let r = 2.0 * dot(n, l) * n - l;\n\
-                   var s = 0.0;\n\
-                   if dot(v, r) > 0.0 { s = pow(dot(v, r), params.shininess); }\n\
-                   color += lights.lights[i].color.rgb * (max(dot(n, l), 0.0) + s);\n\
-               }",
+        body: concat!(
+            "let v = normalize(view_direction_select(p));\n",
+            formula_loop!()
+        ),
         in_fragment: false,
     },
     Variant {
         name: "view_if_heavy",
-        what: "an if on the uniform's value around most of the stage's work (a stage of over 100 SSA values)",
-        body: "color = n;\n\
-               if view.clip_from_view[3][3] == 1.0 {\n\
-                   for (var i = 0u; i < min(lights.count, 8u); i += 1u) {\n\
-                       let l = normalize(lights.lights[i].position.xyz - p);\n\
-                       let r = 2.0 * dot(n, l) * n - l;\n\
-                       let h = normalize(l + normalize(view.world_position.xyz - p));\n\
-                       let d = length(lights.lights[i].position.xyz - p);\n\
-                       color += lights.lights[i].color.rgb * (pow(max(r.z, 0.0), params.shininess)\n\
-                           + pow(max(dot(n, h), 0.0), params.shininess) + max(dot(n, l), 0.0)) / (1.0 + d * d);\n\
-                   }\n\
-               }",
+        what: "an if on the uniform's value around most of the stage's work",
+        body: concat!(
+            "color = n;\nif view.clip_from_view[3][3] == 1.0 {\n",
+            heavy_loop!(),
+            "}"
+        ),
         in_fragment: false,
     },
     Variant {
         name: "view_select_heavy",
         what: "the same work, chosen by select() (no branch)",
-        body: "color = n;\n\
-               let before = color;\n\
-               {\n\
-                   for (var i = 0u; i < min(lights.count, 8u); i += 1u) {\n\
-                       let l = normalize(lights.lights[i].position.xyz - p);\n\
-                       let r = 2.0 * dot(n, l) * n - l;\n\
-                       let h = normalize(l + normalize(view.world_position.xyz - p));\n\
-                       let d = length(lights.lights[i].position.xyz - p);\n\
-                       color += lights.lights[i].color.rgb * (pow(max(r.z, 0.0), params.shininess)\n\
-                           + pow(max(dot(n, h), 0.0), params.shininess) + max(dot(n, l), 0.0)) / (1.0 + d * d);\n\
-                   }\n\
-               }\n\
-               color = select(before, color, view.clip_from_view[3][3] == 1.0);",
+        body: concat!(
+            "color = n;\nlet before = color;\n{\n",
+            heavy_loop!(),
+            "}\ncolor = select(before, color, view.clip_from_view[3][3] == 1.0);"
+        ),
         in_fragment: false,
     },
     Variant {
