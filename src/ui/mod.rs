@@ -27,8 +27,7 @@ use crate::{
         keymap::{KeyboardTaken, Triggered, help_lines},
     },
     lab::compare::CompareArea,
-    material::LightingSettings,
-    material::shader_guard::ShaderStatus,
+    material::{LightingSettings, shader_guard::ShaderStatus},
     scenes::{Scene, SceneRegistry, status::StatusLines},
     text::Texts,
     text_id,
@@ -145,8 +144,8 @@ fn band_below_views(ctx: &egui::Context, area: &CompareArea) -> Option<f32> {
     (area.height < 1.0).then_some(height * (1.0 - area.height))
 }
 
-/// Puts an overlay window in its corner: `top` (the left or right top corner of the window),
-/// or, while comparing, the same side of the band below the views, scrolling in it.
+/// Puts an overlay window in its `corner` of the window (left or right, at the top), or, while
+/// comparing, on the same side of the band below the views, scrolling in it.
 fn place_overlay<'a>(
     window: egui::Window<'a>,
     ctx: &egui::Context,
@@ -173,7 +172,7 @@ fn place_overlay<'a>(
 /// While comparing, each third of the window says which mode it shows, at its bottom.
 fn compare_labels(
     mut contexts: EguiContexts,
-    settings: Res<crate::material::LightingSettings>,
+    settings: Res<LightingSettings>,
     area: Res<CompareArea>,
     texts: Res<Texts>,
 ) -> Result {
@@ -252,12 +251,10 @@ fn shader_error_banner(
 #[derive(Resource, Default, Debug, Clone, Copy)]
 struct HelpOverlayEdge(f32);
 
-#[allow(clippy::too_many_arguments)]
 fn help_overlay(
     mut contexts: EguiContexts,
     mut edge: ResMut<HelpOverlayEdge>,
-    visible: Res<HelpVisible>,
-    (settings, area): (Res<LightingSettings>, Res<CompareArea>),
+    (visible, settings, area): (Res<HelpVisible>, Res<LightingSettings>, Res<CompareArea>),
     scene: Res<State<Scene>>,
     registry: Res<SceneRegistry>,
     status: Res<StatusLines>,
