@@ -344,13 +344,34 @@ fn backspace_restores_the_start() {
             .iter()
             .all(|(_, f)| *f == TextureFilter::Linear)
     );
-    // Every flake is back at its start, moved on by the frames since the press.
-    for (flake, now, _) in flakes(&mut app) {
-        assert!(
-            (now.y - flake.start.y).abs() < 3.0 * 2.0 / 60.0 + 1e-4 || now.y > 7.9,
-            "{now}"
-        );
-    }
+    // Every flake is back where the scene placed it, moved on by the same few frames since
+    // the press: the layout's place, fallen (and drifted) `frames` steps of 1/60 s.
+    let layout = super::flake_layout();
+    let dt = FRAME_TIME.as_secs_f32();
+    let moved = |(start, _, speed, drift): (Vec3, f32, f32, f32), frames: u32| {
+        let (mut y, mut x) = (start.y, start.x);
+        for _ in 0..frames {
+            y -= speed * dt;
+            if y <= 0.0 {
+                y = 8.0;
+            }
+            x = (x + drift * dt + 10.0).rem_euclid(20.0) - 10.0;
+        }
+        Vec3::new(x, y, start.z)
+    };
+    let now = flakes(&mut app);
+    let frames = (0..=4).find(|&frames| {
+        now.iter().all(|(flake, at, _)| {
+            layout
+                .iter()
+                .find(|l| (l.2, l.3) == (flake.speed, flake.drift))
+                .is_some_and(|l| moved(*l, frames).distance(*at) < 1e-3)
+        })
+    });
+    assert!(
+        frames.is_some(),
+        "the flakes are not back at the layout's places"
+    );
 }
 
 #[test]
