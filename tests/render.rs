@@ -1627,34 +1627,36 @@ fn soak_peak_kib(scene: &str, width: u32, keys: &str, frames: u32, extra: &[&str
     peak_rss_kib(&args)
 }
 
+/// The render of `long` frames peaks within 5 % of the render of `short`: nothing grows
+/// frame by frame.
+fn assert_no_growth(scene: &str, width: u32, keys: &str, [short, long]: [u32; 2], extra: &[&str]) {
+    let (a, b) = (
+        soak_peak_kib(scene, width, keys, short, extra),
+        soak_peak_kib(scene, width, keys, long, extra),
+    );
+    assert!(a > 0, "the peak was read");
+    assert!(
+        (b as f64) <= a as f64 * 1.05,
+        "{scene} {extra:?}: {long} frames peak at {b} KiB, {short} frames at {a} KiB"
+    );
+}
+
 /// A ten times longer run (3,000 frames with the light revolving) peaks within 5% of the
-/// memory of a 300-frame one: nothing grows frame by frame.
+/// memory of a 300-frame one.
 #[test]
 fn a_long_render_uses_no_more_memory_than_a_short_one() {
-    let short = soak_peak_kib("solar", 64, "r Space", 300, &[]);
-    let long = soak_peak_kib("solar", 64, "r Space", 3000, &[]);
-    assert!(short > 0, "the peak was read");
-    assert!(
-        (long as f64) <= short as f64 * 1.05,
-        "3000 frames peak at {long} KiB, 300 frames at {short} KiB"
-    );
+    assert_no_growth("solar", 64, "r Space", [300, 3000], &[]);
 }
 
 /// Gouraud shading evaluates the formula per vertex, and the side-by-side views draw every
 /// mode at once: in a scene that moves (the snow falling, the light revolving), 1,500 frames
-/// of either peak within 5 % of 300 frames, as Phong shading does. (On lavapipe the vertex
-/// stage's formula once lost ~1.6 MB a frame here: 764 MB against 2.7 GB.)
+/// of either peak within 5 % of 300 frames, as Phong shading does. (lavapipe once compiled
+/// the stages again every frame while they branched on the view's uniform: 764 MB against
+/// 2.7 GB in Gouraud shading; docs/lavapipe-memory.md.)
 #[test]
 fn long_renders_in_gouraud_shading_and_side_by_side_keep_their_memory() {
-    for (width, extra) in [(64, ["--shading=gouraud"]), (66, ["--compare"])] {
-        let short = soak_peak_kib("snow", width, "r", 300, &extra);
-        let long = soak_peak_kib("snow", width, "r", 1500, &extra);
-        assert!(short > 0, "the peak was read");
-        assert!(
-            (long as f64) <= short as f64 * 1.05,
-            "{extra:?}: 1500 frames peak at {long} KiB, 300 frames at {short} KiB"
-        );
-    }
+    assert_no_growth("snow", 64, "r", [300, 1500], &["--shading=gouraud"]);
+    assert_no_growth("snow", 66, "r", [300, 1500], &["--compare"]);
 }
 
 /// 8 × 4 texels, each its own colour (none black), written as a PNG for `--texture FILE`.
