@@ -4,28 +4,12 @@
 
 use std::{collections::BTreeSet, path::Path};
 
-/// The top-level modules from the bottom up: the formula and what it reads, the material,
+/// The top-level modules from the bottom up: the words for people, the formula and what it reads, the material,
 /// input, the scenes, the lighting lab, the interface, the headless harness, the window's app,
 /// and the command line.
 const LAYERS: &[&str] = &[
-    "lighting",
-    "texture",
-    "seeded",
-    "text",
-    "schedule",
-    "logging",
-    "material",
-    "input",
-    "scenes",
-    "lab",
-    "ui",
-    "headless",
-    "app",
-    "cli",
-    "keys_command",
-    "bench_command",
-    "render_command",
-    "command",
+    "text", "lighting", "texture", "seeded", "schedule", "logging", "material", "input", "scenes",
+    "lab", "ui", "headless", "app", "cli",
 ];
 
 /// The first segment of every `crate::` path in `source` (`crate::a::b`, `crate::{a, b::c}`).

@@ -47,19 +47,15 @@
 #![deny(missing_docs)]
 
 pub mod app;
-mod bench_command;
 mod cli;
-mod command;
 pub mod headless;
 pub mod input;
-mod keys_command;
 pub mod lab;
 #[cfg(test)]
 mod layering_tests;
 pub mod lighting;
 mod logging;
 pub mod material;
-mod render_command;
 pub mod scenes;
 pub mod schedule;
 pub mod seeded;
@@ -68,5 +64,5 @@ pub mod texture;
 mod ui;
 
 pub use app::PhongLabPlugin;
-pub use command::main_with;
+pub use cli::main_with;
 pub use schedule::AppSet;

@@ -26,6 +26,42 @@ pub const TOUCHING_DISTANCE: f32 = 1e-6;
 /// light on the surface gives a very bright but finite value, never Inf.
 pub const MIN_ATTENUATION_DENOMINATOR: f32 = 1e-4;
 
+/// The attenuation's kind without its constants: the value of `--attenuation` and the
+/// panel's choice.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, clap::ValueEnum)]
+pub enum AttenuationMode {
+    /// `Ip` as it is.
+    None,
+    /// `Ip / d`.
+    InverseDistance,
+    /// `Ip / (kc + kl·d + kq·d²)`.
+    Quadratic,
+}
+
+impl AttenuationMode {
+    /// The text id of its name in the panel.
+    pub fn label(self) -> &'static str {
+        match self {
+            AttenuationMode::None => crate::text_id!("panel.no_attenuation"),
+            AttenuationMode::InverseDistance => crate::text_id!("panel.inverse_distance"),
+            AttenuationMode::Quadratic => crate::text_id!("panel.quadratic"),
+        }
+    }
+
+    /// The attenuation of this mode; a quadratic one with `(kc, kl, kq)` = `k`.
+    pub fn with(self, k: Vec3) -> Attenuation {
+        match self {
+            AttenuationMode::None => Attenuation::None,
+            AttenuationMode::InverseDistance => Attenuation::InverseDistance,
+            AttenuationMode::Quadratic => Attenuation::Quadratic {
+                constant: k.x,
+                linear: k.y,
+                quadratic: k.z,
+            },
+        }
+    }
+}
+
 /// How the point light's `Ip` falls off with the distance `d`.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Default)]
 #[serde(rename_all = "kebab-case", tag = "mode")]
@@ -54,6 +90,15 @@ impl Attenuation {
         quadratic: 0.032,
     };
 
+    /// Its kind, without the constants.
+    pub fn mode(self) -> AttenuationMode {
+        match self {
+            Attenuation::None => AttenuationMode::None,
+            Attenuation::InverseDistance => AttenuationMode::InverseDistance,
+            Attenuation::Quadratic { .. } => AttenuationMode::Quadratic,
+        }
+    }
+
     /// `(kc, kl, kq)` of `1 / (kc + kl·d + kq·d²)`: every mode is one of these, which is how
     /// the shader evaluates all three with one expression.
     pub fn coefficients(self) -> Vec3 {
@@ -77,7 +122,7 @@ impl Attenuation {
 }
 
 /// Which specular term: the lecture's `(V·R)^n` or Blinn's `(N·H)^n`, `H = normalize(L + V)`.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Default)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Default, clap::ValueEnum)]
 #[serde(rename_all = "kebab-case")]
 pub enum SpecularModel {
     /// The lecture's `Ks·max(V·R, 0)^n`, `R = reflect(-L, N)`.
@@ -85,6 +130,16 @@ pub enum SpecularModel {
     Phong,
     /// Blinn-Phong's `Ks·max(N·H, 0)^n`.
     BlinnPhong,
+}
+
+impl SpecularModel {
+    /// The text id of its name in the panel.
+    pub fn label(self) -> &'static str {
+        match self {
+            SpecularModel::Phong => crate::text_id!("panel.phong_specular"),
+            SpecularModel::BlinnPhong => crate::text_id!("panel.blinn_phong_specular"),
+        }
+    }
 }
 
 /// The lighting lab's switches: each term on or off, and the specular model. The default is
@@ -140,6 +195,44 @@ impl Default for SurfaceCoefficients {
     }
 }
 
+/// A light's kind without its direction and cone: the value of `--light-kind` and the
+/// panel's choice.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, clap::ValueEnum)]
+#[serde(rename_all = "kebab-case")]
+pub enum LightKindName {
+    /// Light from a point, falling off with the distance (the lecture's).
+    Point,
+    /// Light along one direction everywhere, no distance factor.
+    Directional,
+    /// A point light within a cone.
+    Spot,
+}
+
+impl LightKindName {
+    /// The text id of its name in the panel.
+    pub fn label(self) -> &'static str {
+        match self {
+            LightKindName::Point => crate::text_id!("panel.point_light"),
+            LightKindName::Directional => crate::text_id!("panel.directional_light"),
+            LightKindName::Spot => crate::text_id!("panel.spot_light"),
+        }
+    }
+
+    /// The light of this kind shining along `direction` (directional and spot) with the cone
+    /// `(inner, outer)` in degrees (spot).
+    pub fn with(self, direction: Vec3, (inner_deg, outer_deg): (f32, f32)) -> LightKind {
+        match self {
+            LightKindName::Point => LightKind::Point,
+            LightKindName::Directional => LightKind::Directional { direction },
+            LightKindName::Spot => LightKind::Spot {
+                direction,
+                inner_deg,
+                outer_deg,
+            },
+        }
+    }
+}
+
 /// What kind of light: where `L` comes from and what multiplies `Ip` (labs.md §9).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Default)]
 #[serde(rename_all = "kebab-case", tag = "kind")]
@@ -166,12 +259,12 @@ pub enum LightKind {
 }
 
 impl LightKind {
-    /// The kind's name as the command line and `--state` spell it.
-    pub fn name(self) -> &'static str {
+    /// Its kind without the direction and cone.
+    pub fn name(self) -> LightKindName {
         match self {
-            LightKind::Point => "point",
-            LightKind::Directional { .. } => "directional",
-            LightKind::Spot { .. } => "spot",
+            LightKind::Point => LightKindName::Point,
+            LightKind::Directional { .. } => LightKindName::Directional,
+            LightKind::Spot { .. } => LightKindName::Spot,
         }
     }
 

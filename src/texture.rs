@@ -12,7 +12,8 @@ use bevy::{
 };
 
 /// How a texture is read between its texels.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, serde::Serialize, clap::ValueEnum)]
+#[serde(rename_all = "kebab-case")]
 pub enum TextureFilter {
     /// The texel whose square holds the point.
     Nearest,
@@ -48,12 +49,12 @@ impl TextureFilter {
         Self::ALL[(self.index() + step) % n]
     }
 
-    /// Its name on the command line and in `--state`.
-    pub fn name(self) -> &'static str {
+    /// The text id of its name for people.
+    pub fn label(self) -> &'static str {
         match self {
-            TextureFilter::Nearest => "nearest",
-            TextureFilter::Linear => "linear",
-            TextureFilter::Mipmap => "mipmap",
+            TextureFilter::Nearest => crate::text_id!("value.nearest"),
+            TextureFilter::Linear => crate::text_id!("value.linear"),
+            TextureFilter::Mipmap => crate::text_id!("value.mipmap"),
         }
     }
 }

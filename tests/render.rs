@@ -1709,7 +1709,7 @@ fn assert_textured_probe_matches(
     let mut args = probe_args(&settings);
     args.push("--sphere=48,24".into());
     args.push(format!("--texture={texture_arg}"));
-    args.push(format!("--filter={}", filter.name()));
+    args.push(format!("--filter={}", phong_lab::text::value_name(filter)));
     let rendered = render(name, &args, size, size);
     let reference = common::textured_probe_reference(&settings, texture, filter, size, size);
     assert_meets_the_parity_bar(name, &reference, &rendered);
@@ -1722,7 +1722,7 @@ fn textured_parity_nearest_and_linear_magnified() {
     let path = path.display().to_string();
     // 8 texels round the sphere: each covers some 40 pixels across.
     for filter in [TextureFilter::Nearest, TextureFilter::Linear] {
-        let name = format!("texture-magnified-{}", filter.name());
+        let name = format!("texture-magnified-{}", phong_lab::text::value_name(filter));
         assert_textured_probe_matches(&name, &path, &texture, filter, 200);
     }
 }
@@ -1733,7 +1733,7 @@ fn textured_parity_nearest_and_linear_minified() {
     let earth = builtin("earth").unwrap();
     // 720 texels round a sphere some 230 pixels round: about 3 texels a pixel.
     for filter in [TextureFilter::Nearest, TextureFilter::Linear] {
-        let name = format!("texture-minified-{}", filter.name());
+        let name = format!("texture-minified-{}", phong_lab::text::value_name(filter));
         assert_textured_probe_matches(&name, "earth", &earth, filter, 100);
     }
 }

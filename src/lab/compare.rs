@@ -99,7 +99,7 @@ fn arrange_views(
                     commands.entity(entity).insert(Compared);
                     for (index, mode) in COMPARED_MODES[..2].iter().enumerate() {
                         commands.spawn((
-                            Name::new(format!("{} view", mode.name())),
+                            Name::new(format!("{} view", crate::text::value_name(*mode))),
                             CompareView(*mode),
                             formula_camera(),
                             Camera {

@@ -6,7 +6,7 @@ use bevy::prelude::*;
 use crate::lighting::LightingOptions;
 
 /// The lecture's three shading modes.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, serde::Serialize)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, serde::Serialize, clap::ValueEnum)]
 #[serde(rename_all = "lowercase")]
 pub enum ShadingMode {
     /// One colour per triangle: the formula at its first vertex, with the face normal.
@@ -22,12 +22,12 @@ impl ShadingMode {
     /// In the order `F3` cycles through them.
     pub const ALL: [ShadingMode; 3] = [ShadingMode::Flat, ShadingMode::Gouraud, ShadingMode::Phong];
 
-    /// The name on the command line (`--shading NAME`).
-    pub fn name(self) -> &'static str {
+    /// The text id of its name for people.
+    pub fn label(self) -> &'static str {
         match self {
-            ShadingMode::Flat => "flat",
-            ShadingMode::Gouraud => "gouraud",
-            ShadingMode::Phong => "phong",
+            ShadingMode::Flat => crate::text_id!("shading.flat"),
+            ShadingMode::Gouraud => crate::text_id!("shading.gouraud"),
+            ShadingMode::Phong => crate::text_id!("shading.phong"),
         }
     }
 

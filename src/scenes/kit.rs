@@ -23,7 +23,7 @@ use crate::{
 pub mod prelude {
     pub use super::{
         Backdrop, CameraOrbit, Floor, LightStart, ReportedBody, add_lit_scene, bodies_json,
-        camera_orbit_json, filter_label, globe, round_sphere, scene_camera,
+        camera_orbit_json, globe, round_sphere, scene_camera,
     };
     pub use crate::{
         AppSet,
@@ -67,16 +67,6 @@ pub fn add_lit_scene<'a, A: Copy + Send + Sync + 'static>(
 pub(super) fn plugin(app: &mut App) {
     app.add_systems(Update, orbit_cameras.in_set(AppSet::Simulation))
         .add_systems(Update, fit_backdrops.in_set(AppSet::Presentation));
-}
-
-/// A texture filter's name in the help overlay's state lines: a text id.
-pub fn filter_label(filter: crate::texture::TextureFilter) -> &'static str {
-    use crate::texture::TextureFilter;
-    match filter {
-        TextureFilter::Nearest => crate::text_id!("value.nearest"),
-        TextureFilter::Linear => crate::text_id!("value.linear"),
-        TextureFilter::Mipmap => crate::text_id!("value.mipmap"),
-    }
 }
 
 /// A picture behind everything, filling the view (labs 24 and 25's backgrounds): an unlit

@@ -8,7 +8,6 @@
 pub mod crane;
 #[cfg(test)]
 mod fuzz_tests;
-pub mod key_tables;
 pub mod kit;
 pub mod light_controls;
 pub mod probe;

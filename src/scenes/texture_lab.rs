@@ -580,7 +580,7 @@ fn status(state: Res<TextureLab>, texts: Res<Texts>, mut lines: ResMut<StatusLin
     );
     lines.push(
         texts.get(text_id!("status.filter")),
-        texts.get(filter_label(state.filter)),
+        texts.get(state.filter.label()),
     );
     lines.push(
         texts.get(text_id!("status.background")),
@@ -619,7 +619,7 @@ fn report(world: &mut World) -> Map<String, Value> {
             "texture": state.texture,
             "lighting": state.lighting,
             "background": state.background,
-            "filter": state.filter.name(),
+            "filter": state.filter,
             "camera_distance": state.camera_distance,
         }),
     );

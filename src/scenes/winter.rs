@@ -587,7 +587,7 @@ fn status(
     lines.push(texts.get(text_id!("status.snow")), texts.get(snow));
     lines.push(
         texts.get(text_id!("status.filter")),
-        texts.get(filter_label(state.filter)),
+        texts.get(state.filter.label()),
     );
     lines.push(
         texts.get(text_id!("status.camera")),
@@ -643,7 +643,7 @@ fn report(world: &mut World) -> Map<String, Value> {
             },
             "light": light,
             "cubes": cubes,
-            "filter": state.filter.name(),
+            "filter": state.filter,
             "camera_turn_deg": state.camera_turn_deg,
             "camera_height": state.camera_height,
         }),

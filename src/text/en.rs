@@ -236,6 +236,7 @@ pub(super) const TEXTS: &[(&str, &str)] = &[
     ("panel.intensity", "intensity"),
     ("panel.attenuation", "attenuation"),
     ("panel.no_attenuation", "none"),
+    ("panel.inverse_distance", "1/d"),
     ("panel.quadratic", "quadratic"),
     ("panel.light_kind", "kind"),
     ("panel.point_light", "point"),

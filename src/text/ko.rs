@@ -231,6 +231,7 @@ pub(super) const TEXTS: &[(&str, &str)] = &[
     ("panel.intensity", "세기"),
     ("panel.attenuation", "감쇠"),
     ("panel.no_attenuation", "없음"),
+    ("panel.inverse_distance", "1/d"),
     ("panel.quadratic", "2차식"),
     ("panel.light_kind", "종류"),
     ("panel.point_light", "점 조명"),

@@ -14,7 +14,7 @@ use std::fmt::Display;
 use bevy::prelude::*;
 
 /// A language the interface speaks.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Default, clap::ValueEnum)]
 pub enum Lang {
     /// English.
     #[default]
@@ -52,6 +52,13 @@ impl Lang {
             Lang::Ko => ko::TEXTS,
         }
     }
+}
+
+/// The word for `value` on the command line and in `--state`: its clap name (`blinn-phong`).
+pub fn value_name(value: impl clap::ValueEnum) -> String {
+    value
+        .to_possible_value()
+        .map_or_else(String::new, |v| v.get_name().to_string())
 }
 
 /// Whether both built-in tables have `id`: what [`text_id!`](crate::text_id) checks while

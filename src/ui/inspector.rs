@@ -129,7 +129,7 @@ pub(super) fn inspector_window(
                 .striped(true)
                 .show(ui, |ui| formula_rows(ui, point, t, &texts));
             if point.shading != ShadingMode::Phong {
-                let mode = texts.get(super::panel::shading_label(point.shading));
+                let mode = texts.get(point.shading.label());
                 ui.label(texts.fill(text_id!("inspector.not_phong"), &[&mode]));
             }
         });
@@ -144,14 +144,9 @@ fn texture_rows(row: &mut impl FnMut(&str, String), texture: &TexturePoint, text
         "u, v",
         format!("({:.4}, {:.4})", texture.uv.x, texture.uv.y),
     );
-    let filter = match texture.filter {
-        TextureFilter::Nearest => text_id!("value.nearest"),
-        TextureFilter::Linear => text_id!("value.linear"),
-        TextureFilter::Mipmap => text_id!("value.mipmap"),
-    };
     row(
         texts.get(text_id!("status.filter")),
-        texts.get(filter).into(),
+        texts.get(texture.filter.label()).into(),
     );
     if texture.filter == TextureFilter::Mipmap {
         row(
@@ -228,7 +223,7 @@ fn formula_rows(ui: &mut egui::Ui, point: &InspectedPoint, t: &PhongTerms, texts
         texts.get(text_id!("inspector.formula_8bit")),
         format!("{f:?}"),
     );
-    let mode = texts.get(super::panel::shading_label(point.shading));
+    let mode = texts.get(point.shading.label());
     if point.shading != ShadingMode::Phong {
         row(
             &texts.fill(text_id!("inspector.mode_value"), &[&mode]),

@@ -15,7 +15,10 @@ use crate::{
         inspector::Inspection,
         textures::{TextureLibrary, TextureSource},
     },
-    lighting::{Attenuation, DEFAULT_SPOT_DEG, LightKind, LightingOptions, SpecularModel, limits},
+    lighting::{
+        Attenuation, AttenuationMode, DEFAULT_SPOT_DEG, LightKind, LightKindName, LightingOptions,
+        SpecularModel, limits,
+    },
     material::{LightingSettings, PhongLight, PhongMaterial, SceneObject, ShadingMode},
     text::Texts,
     text_id,
@@ -216,12 +219,8 @@ fn texture_section(
     if let Some((_, filter)) = &mut choice {
         ui.horizontal(|ui| {
             ui.label(t(text_id!("status.filter")));
-            for (option, label) in [
-                (TextureFilter::Nearest, text_id!("value.nearest")),
-                (TextureFilter::Linear, text_id!("value.linear")),
-                (TextureFilter::Mipmap, text_id!("value.mipmap")),
-            ] {
-                ui.radio_value(filter, option, t(label));
+            for option in TextureFilter::ALL {
+                ui.radio_value(filter, option, t(option.label()));
             }
         });
     }
@@ -302,30 +301,19 @@ fn kind_choice(ui: &mut egui::Ui, current: LightKind, texts: &Texts) -> LightKin
         } => (inner_deg, outer_deg),
         _ => DEFAULT_SPOT_DEG,
     };
-    let kinds = [
-        (LightKind::Point, text_id!("panel.point_light")),
-        (
-            LightKind::Directional { direction },
-            text_id!("panel.directional_light"),
-        ),
-        (
-            LightKind::Spot {
-                direction,
-                inner_deg: inner,
-                outer_deg: outer,
-            },
-            text_id!("panel.spot_light"),
-        ),
-    ];
     let mut kind = current;
     ui.horizontal(|ui| {
         ui.label(texts.get(text_id!("panel.light_kind")));
-        for (choice, label) in kinds {
+        for name in [
+            LightKindName::Point,
+            LightKindName::Directional,
+            LightKindName::Spot,
+        ] {
             if ui
-                .radio(current.name() == choice.name(), texts.get(label))
+                .radio(current.name() == name, texts.get(name.label()))
                 .clicked()
             {
-                kind = choice;
+                kind = name.with(direction, (inner, outer));
             }
         }
     });
@@ -379,16 +367,16 @@ fn attenuation_choice(ui: &mut egui::Ui, current: Attenuation, texts: &Texts) ->
     let mut attenuation = current;
     ui.horizontal(|ui| {
         ui.label(texts.get(text_id!("panel.attenuation")));
-        let none = texts.get(text_id!("panel.no_attenuation"));
-        ui.radio_value(&mut attenuation, Attenuation::None, none);
-        ui.radio_value(&mut attenuation, Attenuation::InverseDistance, "1/d");
-        let quadratic = matches!(attenuation, Attenuation::Quadratic { .. });
-        if ui
-            .radio(quadratic, texts.get(text_id!("panel.quadratic")))
-            .clicked()
-            && !quadratic
-        {
-            attenuation = Attenuation::DEFAULT_QUADRATIC;
+        for mode in [
+            AttenuationMode::None,
+            AttenuationMode::InverseDistance,
+            AttenuationMode::Quadratic,
+        ] {
+            let chosen = attenuation.mode() == mode;
+            if ui.radio(chosen, texts.get(mode.label())).clicked() && !chosen {
+                let k = Attenuation::DEFAULT_QUADRATIC.coefficients();
+                attenuation = mode.with(k);
+            }
         }
     });
     if let Attenuation::Quadratic {
@@ -429,7 +417,7 @@ fn formula_section(
     ui.horizontal(|ui| {
         ui.label(t(text_id!("panel.shading")));
         for m in ShadingMode::ALL {
-            ui.radio_value(&mut mode, m, t(shading_label(m)));
+            ui.radio_value(&mut mode, m, t(m.label()));
         }
     });
     if mode != settings.shading {
@@ -443,15 +431,8 @@ fn formula_section(
     });
     ui.horizontal(|ui| {
         ui.label(t(text_id!("panel.specular_model")));
-        let models = [
-            (SpecularModel::Phong, text_id!("panel.phong_specular")),
-            (
-                SpecularModel::BlinnPhong,
-                text_id!("panel.blinn_phong_specular"),
-            ),
-        ];
-        for (model, label) in models {
-            ui.radio_value(&mut options.specular_model, model, t(label));
+        for model in [SpecularModel::Phong, SpecularModel::BlinnPhong] {
+            ui.radio_value(&mut options.specular_model, model, t(model.label()));
         }
     });
     if options != settings.options {
@@ -493,15 +474,6 @@ fn frame_time_text(diagnostics: &DiagnosticsStore, texts: &Texts) -> String {
         _ => texts
             .get(text_id!("panel.frame_time_measuring"))
             .to_string(),
-    }
-}
-
-/// The text id of a shading mode's name.
-pub fn shading_label(mode: ShadingMode) -> &'static str {
-    match mode {
-        ShadingMode::Flat => text_id!("shading.flat"),
-        ShadingMode::Gouraud => text_id!("shading.gouraud"),
-        ShadingMode::Phong => text_id!("shading.phong"),
     }
 }
 

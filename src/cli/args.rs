@@ -1,25 +1,23 @@
-//! The command line: `phong-lab [--scene NAME]` opens the window; `phong-lab render ...` renders
-//! one image headless; `phong-lab keys` prints the key tables.
+//! The arguments: `phong-lab [--scene NAME]` opens the window; `phong-lab render ...` renders
+//! one image headless; `phong-lab keys` prints the key tables. Their values are the domain's
+//! own enums (`ShadingMode`, `TextureFilter`, …); `parse` checks the rest.
 
-use std::{ops::RangeInclusive, path::PathBuf, sync::Arc};
+use std::{ops::RangeInclusive, path::PathBuf};
 
 use bevy::math::{UVec2, Vec2, Vec3};
 use clap::{Args, CommandFactory, FromArgMatches, Parser, Subcommand, ValueEnum};
 
+use super::parse::*;
+pub(crate) use crate::input::script::KeyScript;
 use crate::{
     input::keys::script_key_names,
-    input::script::{KeyScript, parse_script},
     lighting::{
-        Attenuation, DEFAULT_SPOT_DEG, LightKind, LightingOptions, SpecularModel,
-        SurfaceCoefficients, limits,
+        Attenuation, AttenuationMode, LightKindName, LightingOptions, SpecularModel, limits,
     },
-    material::{LightingSettings, PhongLight, ShadingMode},
-    scenes::{
-        Scene,
-        probe::{ProbeSettings, ProbeTexture},
-    },
-    text::Lang,
-    texture::{self, Texture, TextureFilter},
+    material::{LightingSettings, ShadingMode},
+    scenes::{Scene, probe::ProbeSettings},
+    text::{Lang, value_name},
+    texture::{self, TextureFilter},
 };
 
 #[derive(Parser, Debug)]
@@ -36,32 +34,14 @@ pub struct Cli {
     pub scene: String,
     /// The window's language (default: the locale's, from LC_ALL, LC_MESSAGES or LANG).
     #[arg(long, value_enum)]
-    pub lang: Option<LangArg>,
+    pub lang: Option<Lang>,
     #[command(flatten)]
     pub lighting: LightingArgs,
 }
 
-/// `--lang`: the language of the text for people.
-#[derive(ValueEnum, Debug, Clone, Copy, PartialEq, Eq)]
-pub enum LangArg {
-    /// 한국어 (Korean).
-    Ko,
-    /// English.
-    En,
-}
-
-impl From<LangArg> for Lang {
-    fn from(arg: LangArg) -> Self {
-        match arg {
-            LangArg::Ko => Lang::Ko,
-            LangArg::En => Lang::En,
-        }
-    }
-}
-
 /// The language `--lang` asks for, or the locale's.
-pub fn lang_or_locale(arg: Option<LangArg>) -> Lang {
-    arg.map_or_else(Lang::from_locale, Lang::from)
+pub fn lang_or_locale(arg: Option<Lang>) -> Lang {
+    arg.unwrap_or_else(Lang::from_locale)
 }
 
 /// Parses the process's arguments; `--help` shows the library's defaults where clap's own
@@ -114,12 +94,7 @@ pub fn command() -> clap::Command {
         ("kd", d.surface.kd.to_string()),
         ("ks", d.surface.ks.to_string()),
         ("shininess", d.surface.shininess.to_string()),
-        (
-            "attenuation",
-            AttenuationMode::from(d.light.attenuation)
-                .to_possible_value()
-                .map_or_else(String::new, |v| v.get_name().to_string()),
-        ),
+        ("attenuation", value_name(d.light.attenuation.mode())),
         ("quadratic", triple(k)),
         ("sphere", format!("{},{}", d.sphere.x, d.sphere.y)),
     ];
@@ -154,70 +129,19 @@ fn append_help(command: clap::Command, id: &str, suffix: &str) -> clap::Command 
 #[derive(Args, Debug, Clone, PartialEq)]
 pub struct LightingArgs {
     /// Where the formula is evaluated: per triangle, per vertex or per pixel.
-    #[arg(long, value_enum, default_value_t = ShadingMode::default().into())]
-    pub shading: ShadingArg,
+    #[arg(long, value_enum, default_value_t = ShadingMode::default())]
+    pub shading: ShadingMode,
     /// The terms of the formula to show, comma-separated (e.g. `specular` alone).
     #[arg(long, value_name = "TERMS", value_parser = parse_terms, default_value_t = LightingOptions::default().into())]
     pub terms: Terms,
     /// The specular term: the lecture's (V·R)^n or Blinn-Phong's (N·H)^n.
-    #[arg(long, value_enum, default_value_t = SpecularModel::default().into())]
-    pub specular: SpecularArg,
+    #[arg(long, value_enum, default_value_t = SpecularModel::default())]
+    pub specular: SpecularModel,
     /// The three shading modes side by side, flat | Gouraud | Phong, one view each from the
     /// same camera (F5 in the window); a render is then three views wide (--width a multiple
     /// of 3).
     #[arg(long)]
     pub compare: bool,
-}
-
-#[derive(ValueEnum, Debug, Clone, Copy, PartialEq, Eq)]
-pub enum ShadingArg {
-    Flat,
-    Gouraud,
-    Phong,
-}
-
-impl From<ShadingArg> for ShadingMode {
-    fn from(arg: ShadingArg) -> Self {
-        match arg {
-            ShadingArg::Flat => ShadingMode::Flat,
-            ShadingArg::Gouraud => ShadingMode::Gouraud,
-            ShadingArg::Phong => ShadingMode::Phong,
-        }
-    }
-}
-
-impl From<ShadingMode> for ShadingArg {
-    fn from(mode: ShadingMode) -> Self {
-        match mode {
-            ShadingMode::Flat => ShadingArg::Flat,
-            ShadingMode::Gouraud => ShadingArg::Gouraud,
-            ShadingMode::Phong => ShadingArg::Phong,
-        }
-    }
-}
-
-#[derive(ValueEnum, Debug, Clone, Copy, PartialEq, Eq)]
-pub enum SpecularArg {
-    Phong,
-    BlinnPhong,
-}
-
-impl From<SpecularArg> for SpecularModel {
-    fn from(arg: SpecularArg) -> Self {
-        match arg {
-            SpecularArg::Phong => SpecularModel::Phong,
-            SpecularArg::BlinnPhong => SpecularModel::BlinnPhong,
-        }
-    }
-}
-
-impl From<SpecularModel> for SpecularArg {
-    fn from(model: SpecularModel) -> Self {
-        match model {
-            SpecularModel::Phong => SpecularArg::Phong,
-            SpecularModel::BlinnPhong => SpecularArg::BlinnPhong,
-        }
-    }
 }
 
 /// Which terms are on.
@@ -257,38 +181,16 @@ impl LightingArgs {
     /// The settings these switches ask for.
     pub fn settings(&self) -> LightingSettings {
         LightingSettings {
-            shading: self.shading.into(),
+            shading: self.shading,
             options: LightingOptions {
                 ambient: self.terms.ambient,
                 diffuse: self.terms.diffuse,
                 specular: self.terms.specular,
-                specular_model: self.specular.into(),
+                specular_model: self.specular,
             },
             compare: self.compare,
         }
     }
-}
-
-fn parse_terms(s: &str) -> Result<Terms, String> {
-    let mut terms = Terms {
-        ambient: false,
-        diffuse: false,
-        specular: false,
-    };
-    for term in s.split(',').map(str::trim) {
-        match term {
-            "ambient" => terms.ambient = true,
-            "diffuse" => terms.diffuse = true,
-            "specular" => terms.specular = true,
-            "" => {}
-            other => {
-                return Err(format!(
-                    "unknown term '{other}'; the terms are ambient, diffuse, specular"
-                ));
-            }
-        }
-    }
-    Ok(terms)
 }
 
 #[derive(Subcommand, Debug)]
@@ -308,7 +210,7 @@ pub struct KeysArgs {
     pub scene: Option<String>,
     /// The language of the tables (default: the locale's, from LC_ALL, LC_MESSAGES or LANG).
     #[arg(long, value_enum)]
-    pub lang: Option<LangArg>,
+    pub lang: Option<Lang>,
 }
 
 #[derive(ValueEnum, Debug, Clone, Copy, PartialEq, Eq)]
@@ -331,8 +233,8 @@ pub struct BenchArgs {
     #[arg(long, value_enum)]
     pub material: BenchMaterial,
     /// Where PhongMaterial evaluates the formula (StandardMaterial ignores it).
-    #[arg(long, value_enum, default_value_t = ShadingMode::default().into())]
-    pub shading: ShadingArg,
+    #[arg(long, value_enum, default_value_t = ShadingMode::default())]
+    pub shading: ShadingMode,
     /// How many point lights, 1..=8.
     #[arg(long, value_name = "K", default_value_t = 1, value_parser = clap::value_parser!(u32).range(1..=8))]
     pub lights: u32,
@@ -346,12 +248,12 @@ pub struct BenchArgs {
     #[arg(long, value_name = "checker|earth", value_parser = clap::builder::PossibleValuesParser::new(texture::BUILTIN))]
     pub texture: Option<String>,
     /// How the texture is read.
-    #[arg(long, value_enum, default_value_t = FilterArg::Linear)]
-    pub filter: FilterArg,
+    #[arg(long, value_enum, default_value_t = TextureFilter::Linear)]
+    pub filter: TextureFilter,
     /// The lights' kind: point lights in front of the grid, directional lights shining at it,
     /// or spots in front aimed at it (a cone of 25° / 35°).
-    #[arg(long, value_enum, default_value_t = LightKindArg::Point)]
-    pub light_kind: LightKindArg,
+    #[arg(long, value_enum, default_value_t = LightKindName::Point)]
+    pub light_kind: LightKindName,
     /// PhongMaterial with its lighting off (the pixel is C): what reading a texture costs
     /// with no formula beside it.
     #[arg(long)]
@@ -443,11 +345,11 @@ pub struct ProbeArgs {
     pub texture: Option<String>,
     /// How the texture is read between texels.
     #[arg(long, value_enum)]
-    pub filter: Option<FilterArg>,
+    pub filter: Option<TextureFilter>,
     /// The light's kind: a point light, a directional light along --light-dir, or a spot at
     /// --light-pos shining along --light-dir with the cone of --spot.
     #[arg(long, value_enum)]
-    pub light_kind: Option<LightKindArg>,
+    pub light_kind: Option<LightKindName>,
     /// The direction D a directional light or a spot shines along (not zero); default: from the
     /// light's position towards the sphere's centre.
     #[arg(long, value_name = "X,Y,Z", value_parser = parse_direction, allow_hyphen_values = true)]
@@ -457,358 +359,6 @@ pub struct ProbeArgs {
     /// 15,25.
     #[arg(long, value_name = "INNER,OUTER", value_parser = parse_spot, allow_hyphen_values = true)]
     pub spot: Option<Vec2>,
-}
-
-/// `--light-kind`: the probe light's kind.
-#[derive(ValueEnum, Debug, Clone, Copy, PartialEq, Eq)]
-pub enum LightKindArg {
-    /// Light from a point, falling off with the distance (the lecture's).
-    Point,
-    /// Light along one direction everywhere, no distance factor.
-    Directional,
-    /// A point light within a cone.
-    Spot,
-}
-
-impl ProbeArgs {
-    /// The light's kind as `--light-kind`, `--light-dir` and `--spot` set it, for a light at
-    /// `light_position`; an option that the kind does not use is an error.
-    pub fn light_kind(&self, light_position: Vec3) -> Result<LightKind, String> {
-        let kind = self.light_kind.unwrap_or(LightKindArg::Point);
-        if self.spot.is_some() && kind != LightKindArg::Spot {
-            return Err("error: --spot shapes a spotlight: give --light-kind spot too".into());
-        }
-        if self.light_dir.is_some() && kind == LightKindArg::Point {
-            return Err(
-                "error: --light-dir aims a directional light or a spot: give --light-kind too"
-                    .into(),
-            );
-        }
-        let direction = self
-            .light_dir
-            .unwrap_or_else(|| (-light_position).try_normalize().unwrap_or(Vec3::NEG_Z));
-        let spot = self.spot.unwrap_or(Vec2::from(DEFAULT_SPOT_DEG));
-        Ok(match kind {
-            LightKindArg::Point => LightKind::Point,
-            LightKindArg::Directional => LightKind::Directional { direction },
-            LightKindArg::Spot => LightKind::Spot {
-                direction,
-                inner_deg: spot.x,
-                outer_deg: spot.y,
-            },
-        })
-    }
-}
-
-/// `--filter`: how a texture is read between its texels.
-#[derive(ValueEnum, Debug, Clone, Copy, PartialEq, Eq)]
-pub enum FilterArg {
-    /// The texel under the point.
-    Nearest,
-    /// Bilinear: the four texels around the point.
-    Linear,
-    /// Trilinear over the mip chain.
-    Mipmap,
-}
-
-impl From<FilterArg> for TextureFilter {
-    fn from(arg: FilterArg) -> Self {
-        match arg {
-            FilterArg::Nearest => TextureFilter::Nearest,
-            FilterArg::Linear => TextureFilter::Linear,
-            FilterArg::Mipmap => TextureFilter::Mipmap,
-        }
-    }
-}
-
-impl ProbeArgs {
-    /// The texture `--texture` names, read with `--filter` (`linear` unless given), or the
-    /// one-line error for a file that cannot be read or is not a PNG image.
-    pub fn texture(&self) -> Result<Option<ProbeTexture>, String> {
-        let filter = self.filter.map_or_else(TextureFilter::default, Into::into);
-        let Some(name) = &self.texture else {
-            return match self.filter {
-                Some(_) => Err("error: --filter reads a texture: give --texture too".into()),
-                None => Ok(None),
-            };
-        };
-        let texture = match texture::builtin(name) {
-            Some(texture) => texture,
-            None => {
-                let bad =
-                    |why: String| format!("error: invalid value for '--texture': {name}: {why}");
-                let bytes = std::fs::read(name).map_err(|e| bad(e.to_string()))?;
-                Texture::from_png(&bytes).map_err(|e| bad(e.to_string()))?
-            }
-        };
-        Ok(Some(ProbeTexture {
-            texture: Arc::new(texture),
-            filter,
-        }))
-    }
-}
-
-impl TryFrom<&ProbeArgs> for ProbeSettings {
-    type Error = String;
-
-    /// The probe as the arguments set it up: every option not given keeps
-    /// [`ProbeSettings::default`]'s value. Fails with the one line to print for options that do
-    /// not go together or a texture file that cannot be read.
-    fn try_from(args: &ProbeArgs) -> Result<Self, String> {
-        let defaults = ProbeSettings::default();
-        let surface = defaults.surface;
-        let light_position = args.light_pos.unwrap_or(defaults.light_position);
-        Ok(ProbeSettings {
-            camera_position: args.camera.unwrap_or(defaults.camera_position),
-            fov_degrees: args.fov.unwrap_or(defaults.fov_degrees),
-            light_position,
-            light: PhongLight {
-                color: args.light_color.unwrap_or(defaults.light.color),
-                intensity: args.light_intensity.unwrap_or(defaults.light.intensity),
-                on: !args.light_off,
-                ambient: defaults.light.ambient,
-                attenuation: args.attenuation(defaults.light.attenuation),
-                kind: args.light_kind(light_position)?,
-            },
-            surface: SurfaceCoefficients {
-                color: args.object_color.unwrap_or(surface.color),
-                ka: args.ka.unwrap_or(surface.ka),
-                kd: args.kd.unwrap_or(surface.kd),
-                ks: args.ks.unwrap_or(surface.ks),
-                shininess: args.shininess.unwrap_or(surface.shininess),
-            },
-            show_marker: false,
-            sphere: args.sphere.unwrap_or(defaults.sphere),
-            texture: args.texture()?,
-        })
-    }
-}
-
-fn parse_direction(s: &str) -> Result<Vec3, String> {
-    let direction = parse_position(s)?;
-    if direction.length() > 0.0 {
-        Ok(direction)
-    } else {
-        Err("a direction must not be zero".into())
-    }
-}
-
-fn parse_spot(s: &str) -> Result<Vec2, String> {
-    let parts: Vec<&str> = s.split(',').collect();
-    let [inner, outer] = parts.as_slice() else {
-        return Err("expected INNER,OUTER in degrees, like 15,25".into());
-    };
-    let parse = |p: &str| {
-        p.trim()
-            .parse::<f32>()
-            .ok()
-            .filter(|v| v.is_finite())
-            .ok_or_else(|| format!("'{p}' is not a number"))
-    };
-    let (inner, outer) = (parse(inner)?, parse(outer)?);
-    let range = limits::SPOT_ANGLE;
-    if !(range.contains(&inner) && range.contains(&outer)) {
-        Err(format!(
-            "each angle must be between {} and {} degrees",
-            range.start(),
-            range.end()
-        ))
-    } else if inner > outer {
-        Err("the inner angle must not be larger than the outer one".into())
-    } else {
-        Ok(Vec2::new(inner, outer))
-    }
-}
-
-fn parse_sphere(s: &str) -> Result<UVec2, String> {
-    let parts: Vec<&str> = s.split(',').collect();
-    let [sectors, stacks] = parts.as_slice() else {
-        return Err("expected SECTORS,STACKS, like 16,8".into());
-    };
-    let parse = |p: &str| {
-        p.trim()
-            .parse::<u32>()
-            .map_err(|_| format!("'{p}' is not a whole number"))
-    };
-    let (sectors, stacks) = (parse(sectors)?, parse(stacks)?);
-    if (3..=1024).contains(&sectors) && (2..=1024).contains(&stacks) {
-        Ok(UVec2::new(sectors, stacks))
-    } else {
-        Err("sectors must be 3..=1024 and stacks 2..=1024".into())
-    }
-}
-
-impl ProbeArgs {
-    /// Whether any of the probe's options was given.
-    pub fn any_given(&self) -> bool {
-        *self != ProbeArgs::default()
-    }
-}
-
-#[derive(ValueEnum, Debug, Clone, Copy, PartialEq, Eq)]
-pub enum AttenuationMode {
-    None,
-    InverseDistance,
-    Quadratic,
-}
-
-impl From<Attenuation> for AttenuationMode {
-    fn from(attenuation: Attenuation) -> Self {
-        match attenuation {
-            Attenuation::None => AttenuationMode::None,
-            Attenuation::InverseDistance => AttenuationMode::InverseDistance,
-            Attenuation::Quadratic { .. } => AttenuationMode::Quadratic,
-        }
-    }
-}
-
-impl ProbeArgs {
-    /// The attenuation asked for, or `default` when `--attenuation` is not given.
-    pub fn attenuation(&self, default: Attenuation) -> Attenuation {
-        let k = self
-            .quadratic
-            .unwrap_or(Attenuation::DEFAULT_QUADRATIC.coefficients());
-        match self.attenuation.unwrap_or(default.into()) {
-            AttenuationMode::None => Attenuation::None,
-            AttenuationMode::InverseDistance => Attenuation::InverseDistance,
-            AttenuationMode::Quadratic => Attenuation::Quadratic {
-                constant: k.x,
-                linear: k.y,
-                quadratic: k.z,
-            },
-        }
-    }
-}
-
-fn parse_keys(s: &str) -> Result<KeyScript, String> {
-    parse_script(s).map(KeyScript)
-}
-
-fn parse_size(s: &str) -> Result<u32, String> {
-    let value: u32 = s
-        .parse()
-        .map_err(|_| "expected a whole number of pixels".to_string())?;
-    if (1..=8192).contains(&value) {
-        Ok(value)
-    } else {
-        Err("must be between 1 and 8192 pixels".into())
-    }
-}
-
-fn parse_number(s: &str) -> Result<f32, String> {
-    let value: f32 = s
-        .trim()
-        .parse()
-        .map_err(|_| format!("'{}' is not a number", s.trim()))?;
-    if value.is_finite() {
-        Ok(value)
-    } else {
-        Err("must be a finite number".into())
-    }
-}
-
-fn parse_between(s: &str, range: &RangeInclusive<f32>) -> Result<f32, String> {
-    let value = parse_number(s)?;
-    if range.contains(&value) {
-        Ok(value)
-    } else {
-        Err(format!(
-            "must be between {} and {}",
-            range.start(),
-            range.end()
-        ))
-    }
-}
-
-fn parse_intensity(s: &str) -> Result<f32, String> {
-    parse_between(s, &limits::INTENSITY)
-}
-
-fn parse_coefficient(s: &str) -> Result<f32, String> {
-    parse_between(s, &limits::COEFFICIENT)
-}
-
-fn parse_shininess(s: &str) -> Result<f32, String> {
-    parse_between(s, &limits::SHININESS)
-}
-
-fn parse_fov(s: &str) -> Result<f32, String> {
-    let value = parse_number(s)?;
-    if value > 0.0 && value < 180.0 {
-        Ok(value)
-    } else {
-        Err("must be between 0 and 180 degrees, exclusive".into())
-    }
-}
-
-fn parse_triple(s: &str) -> Result<Vec3, String> {
-    let parts: Vec<&str> = s.split(',').collect();
-    if parts.len() != 3 {
-        return Err("expected three comma-separated numbers, like 0,0,5".into());
-    }
-    Ok(Vec3::new(
-        parse_number(parts[0])?,
-        parse_number(parts[1])?,
-        parse_number(parts[2])?,
-    ))
-}
-
-fn parse_position(s: &str) -> Result<Vec3, String> {
-    let position = parse_triple(s)?;
-    let range = limits::COORDINATE;
-    if position.to_array().iter().all(|c| range.contains(c)) {
-        Ok(position)
-    } else {
-        Err(format!(
-            "each coordinate must be between {} and {}",
-            range.start(),
-            range.end()
-        ))
-    }
-}
-
-fn parse_color(s: &str) -> Result<Vec3, String> {
-    let color = parse_triple(s)?;
-    if color.cmpge(Vec3::ZERO).all() && color.cmple(Vec3::ONE).all() {
-        Ok(color)
-    } else {
-        Err("each channel must be between 0 and 1".into())
-    }
-}
-
-fn parse_quadratic(s: &str) -> Result<Vec3, String> {
-    let k = parse_triple(s)?;
-    let range = limits::ATTENUATION_CONSTANT;
-    if !k.to_array().iter().all(|c| range.contains(c)) {
-        Err(format!(
-            "each constant must be between {} and {}",
-            range.start(),
-            range.end()
-        ))
-    } else if k == Vec3::ZERO {
-        Err("the constants must not all be zero".into())
-    } else {
-        Ok(k)
-    }
-}
-
-/// Whether `name` is a scene of the app `extend` makes, asked of an app that renders nothing,
-/// so that a mistyped name costs no GPU set-up.
-pub(crate) fn check_scene(name: &str, extend: &dyn Fn(&mut bevy::app::App)) -> Result<(), String> {
-    let app = crate::headless::HeadlessApp::simulation(|app| {
-        app.add_plugins(crate::PhongLabPlugin);
-        extend(app);
-    });
-    app.world()
-        .resource::<crate::scenes::SceneRegistry>()
-        .find(name)
-        .map(|_| ())
-        .map_err(scene_error)
-}
-
-/// The one line for a `--scene` that names no scene (`error` says which there are).
-pub(crate) fn scene_error(error: impl std::fmt::Display) -> String {
-    format!("error: invalid value for '--scene': {error}")
 }
 
 #[cfg(test)]

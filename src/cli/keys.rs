@@ -1,13 +1,40 @@
-//! The scenes' key tables as Markdown, in either language: what `phong-lab keys` prints and
-//! README.md shows, built from the same keymaps the app dispatches on and the help overlay
-//! lists.
+//! `phong-lab keys`: every scene's key table as Markdown, read from the app's own keymaps
+//! (an app that renders nothing is built for it, so no GPU is needed) — the keymaps the app
+//! dispatches on and the help overlay lists, and the tables README.md shows.
 
-use super::{Scene, SceneRegistry};
+use bevy::app::App;
+
+use super::{
+    CliError,
+    args::{KeysArgs, lang_or_locale},
+    scene_error,
+};
 use crate::{
+    PhongLabPlugin,
+    headless::HeadlessApp,
     input::{GLOBAL_KEYS, keymap::HelpLine, keymap::help_lines},
+    scenes::{Scene, SceneRegistry},
     text::Texts,
     text_id,
 };
+
+/// The tables `args` asks for, or the one-line error for an unknown scene; `extend` adds an
+/// outside crate's plugins (its scenes) to the app the tables are read from.
+pub fn run(args: &KeysArgs, extend: &dyn Fn(&mut App)) -> Result<String, CliError> {
+    let app = HeadlessApp::simulation(|app| {
+        app.add_plugins(PhongLabPlugin);
+        extend(app);
+    });
+    let registry = app.world().resource::<SceneRegistry>();
+    let scene = match &args.scene {
+        Some(name) => Some(registry.find(name).map_err(scene_error)?),
+        None => None,
+    };
+    // The app's own texts, with the tables its plugins added (an outside scene's Korean).
+    let mut texts = app.world().resource::<Texts>().clone();
+    texts.set_lang(lang_or_locale(args.lang));
+    Ok(key_tables_markdown(registry, &texts, scene))
+}
 
 /// One Markdown table (key, action) of `lines`.
 fn table(lines: &[HelpLine], texts: &Texts) -> String {
@@ -61,15 +88,14 @@ pub fn key_tables_markdown(
 
 #[cfg(test)]
 mod tests {
+    use super::{KeysArgs, run};
     use crate::{
-        cli::{KeysArgs, LangArg},
         input::keys::KeyName::{self, *},
-        keys_command,
-        text::is_hangul,
+        text::{Lang, is_hangul},
     };
 
-    fn keys(scene: Option<&str>, lang: LangArg) -> String {
-        keys_command::run(
+    fn keys(scene: Option<&str>, lang: Lang) -> String {
+        run(
             &KeysArgs {
                 scene: scene.map(str::to_string),
                 lang: Some(lang),
@@ -97,7 +123,7 @@ mod tests {
     #[test]
     fn keys_in_korean_has_hangul_and_every_key_of_the_labs_tables() {
         for scene in ["solar", "crane", "snow", "texture", "winter", "probe"] {
-            let tables = keys(Some(scene), LangArg::Ko);
+            let tables = keys(Some(scene), Lang::Ko);
             assert!(tables.chars().any(is_hangul), "{scene}:\n{tables}");
             for key in spec_keys(scene)
                 .into_iter()
@@ -112,7 +138,7 @@ mod tests {
 
     #[test]
     fn keys_in_english_has_no_hangul_and_lists_every_scene() {
-        let tables = keys(None, LangArg::En);
+        let tables = keys(None, Lang::En);
         assert!(!tables.chars().any(is_hangul), "{tables}");
         for scene in ["solar", "crane", "snow", "texture", "winter", "probe"] {
             assert!(tables.contains(&format!("`--scene {scene}`")), "{scene}");
@@ -126,16 +152,17 @@ mod tests {
 
     #[test]
     fn an_unknown_scene_is_one_line_naming_the_scenes() {
-        let error = keys_command::run(
+        let error = run(
             &KeysArgs {
                 scene: Some("moon".into()),
-                lang: Some(LangArg::En),
+                lang: Some(Lang::En),
             },
             &|_| {},
         )
         .unwrap_err();
+        assert_eq!(error.code, 2);
         assert_eq!(
-            error,
+            error.line,
             "error: invalid value for '--scene': unknown scene 'moon'; the scenes are solar, crane, snow, texture, winter, probe"
         );
     }
@@ -151,7 +178,7 @@ mod tests {
             + readme[start..]
                 .find(end)
                 .expect("README has the end marker");
-        let expected = keys(None, LangArg::En);
+        let expected = keys(None, Lang::En);
         assert!(
             readme[start..stop] == expected,
             "README.md's key tables differ from the keymaps; paste in the output of \

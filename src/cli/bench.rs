@@ -18,14 +18,16 @@ use bevy::{
     shader::ShaderRef,
 };
 
+use super::CliError;
 use crate::{
     PhongLabPlugin,
-    cli::{BenchArgs, BenchMaterial, LightKindArg},
+    cli::args::{BenchArgs, BenchMaterial},
     headless::HeadlessApp,
-    lighting::LightKind,
+    lighting::LightKindName,
     material::embed_shader,
     material::{LightingSettings, PhongLight, PhongMaterial},
     scenes::{Scene, SceneAppExt, formula_camera},
+    text::value_name,
     texture::{self, TextureFilter},
 };
 
@@ -47,7 +49,7 @@ struct StressScene {
     /// A texture on PhongMaterial's spheres, read with a filter.
     texture: Option<(String, TextureFilter)>,
     /// The lights' kind.
-    light_kind: LightKindArg,
+    light_kind: LightKindName,
     /// PhongMaterial draws its colour unlit.
     no_lighting: bool,
 }
@@ -177,26 +179,13 @@ fn spawn_stress(
         match stress.material {
             // The floor has no lights to read; a Phong light costs it nothing.
             BenchMaterial::Phong | BenchMaterial::Unlit => {
-                let (kind, intensity) = match stress.light_kind {
-                    LightKindArg::Point => (LightKind::Point, distance * share),
-                    // No 1/d: the intensity the point light has at the grid.
-                    LightKindArg::Directional => (
-                        LightKind::Directional {
-                            direction: LIGHT_AIM,
-                        },
-                        share,
-                    ),
-                    LightKindArg::Spot => (
-                        LightKind::Spot {
-                            direction: LIGHT_AIM,
-                            inner_deg: SPOT_CONE_DEG.0,
-                            outer_deg: SPOT_CONE_DEG.1,
-                        },
-                        distance * share,
-                    ),
+                // No 1/d for a directional light: the intensity the point light has at the grid.
+                let intensity = match stress.light_kind {
+                    LightKindName::Directional => share,
+                    LightKindName::Point | LightKindName::Spot => distance * share,
                 };
                 let light = PhongLight {
-                    kind,
+                    kind: stress.light_kind.with(LIGHT_AIM, SPOT_CONE_DEG),
                     ..PhongLight::default().with_intensity(intensity)
                 };
                 commands.spawn((light, transform, scope.clone()));
@@ -204,7 +193,7 @@ fn spawn_stress(
             BenchMaterial::Standard => {
                 let aimed = transform.looking_to(LIGHT_AIM, Vec3::Y);
                 match stress.light_kind {
-                    LightKindArg::Point => commands.spawn((
+                    LightKindName::Point => commands.spawn((
                         PointLight {
                             intensity: 1e5 * distance * distance * share,
                             range: 2.0 * (distance + extent),
@@ -214,7 +203,7 @@ fn spawn_stress(
                         transform,
                         scope.clone(),
                     )),
-                    LightKindArg::Directional => commands.spawn((
+                    LightKindName::Directional => commands.spawn((
                         DirectionalLight {
                             illuminance: 1e4 * share,
                             shadow_maps_enabled: false,
@@ -223,7 +212,7 @@ fn spawn_stress(
                         aimed,
                         scope.clone(),
                     )),
-                    LightKindArg::Spot => commands.spawn((
+                    LightKindName::Spot => commands.spawn((
                         SpotLight {
                             intensity: 1e5 * distance * distance * share,
                             range: 2.0 * (distance + extent),
@@ -261,25 +250,29 @@ fn spawn_grid<M: Material>(
 /// `phong-lab bench`: builds the stress scene, times its frames and returns the JSON line
 /// (`{"material", "shading", "bodies", …}`); `extend` adds an outside crate's plugins, so
 /// the app timed is the one it runs.
-pub fn run(args: &BenchArgs, extend: &dyn Fn(&mut App)) -> Result<serde_json::Value, String> {
+pub fn run(args: &BenchArgs, extend: &dyn Fn(&mut App)) -> Result<serde_json::Value, CliError> {
     let stress = StressScene {
         bodies: args.bodies,
         lights: args.lights,
         material: args.material,
-        texture: args.texture.clone().map(|name| (name, args.filter.into())),
+        texture: args.texture.clone().map(|name| (name, args.filter)),
         light_kind: args.light_kind,
         no_lighting: args.no_lighting,
     };
     let stress_texture = stress.texture.clone();
     let settings = LightingSettings {
-        shading: args.shading.into(),
+        shading: args.shading,
         compare: args.compare,
         ..default()
     };
     let start = Instant::now();
     let mut harness = HeadlessApp::new(args.width, args.height, |app| {
         app.add_plugins((PhongLabPlugin, MaterialPlugin::<UnlitMaterial>::default()));
-        embed_shader(app, "unlit.wgsl", include_bytes!("../shaders/unlit.wgsl"));
+        embed_shader(
+            app,
+            "unlit.wgsl",
+            include_bytes!("../../shaders/unlit.wgsl"),
+        );
         extend(app);
         app.insert_resource(settings)
             .insert_resource(stress)
@@ -287,7 +280,7 @@ pub fn run(args: &BenchArgs, extend: &dyn Fn(&mut App)) -> Result<serde_json::Va
             .add_systems(OnEnter(SCENE), spawn_stress)
             .insert_state(SCENE);
     });
-    let failed = |e: crate::headless::HeadlessError| format!("error: {e}");
+    let failed = |e: crate::headless::HeadlessError| CliError::failed(format!("error: {e}"));
     harness.run_until_ready().map_err(failed)?;
     harness.wait_for_gpu().map_err(failed)?;
     let first_frame = start.elapsed();
@@ -310,21 +303,13 @@ pub fn run(args: &BenchArgs, extend: &dyn Fn(&mut App)) -> Result<serde_json::Va
         ms(times[index])
     };
     Ok(json!({
-        "material": match args.material {
-            BenchMaterial::Phong => "phong",
-            BenchMaterial::Standard => "standard",
-            BenchMaterial::Unlit => "unlit",
-        },
-        "texture": stress_texture.as_ref().map(|(name, filter)| format!("{name} ({})", filter.name())),
-        "shading": settings.shading.name(),
+        "material": value_name(args.material),
+        "texture": stress_texture.as_ref().map(|(name, filter)| format!("{name} ({})", value_name(*filter))),
+        "shading": value_name(settings.shading),
         "compare": args.compare,
         "bodies": args.bodies,
         "lights": args.lights,
-        "light_kind": match args.light_kind {
-            LightKindArg::Point => "point",
-            LightKindArg::Directional => "directional",
-            LightKindArg::Spot => "spot",
-        },
+        "light_kind": value_name(args.light_kind),
         "lighting": !(args.no_lighting && args.material == BenchMaterial::Phong),
         "width": args.width,
         "height": args.height,

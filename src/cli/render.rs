@@ -4,42 +4,17 @@ use std::path::Path;
 
 use bevy::prelude::*;
 
+use super::{CliError, args::RenderArgs, check_scene};
 use crate::{
     PhongLabPlugin,
-    cli::{RenderArgs, check_scene},
     headless::{HeadlessApp, HeadlessError},
     scenes::{open_scene, probe, probe::ProbeSettings, report::scene_report},
 };
 
-/// What went wrong, and the exit status it gets.
-#[derive(Debug, thiserror::Error)]
-pub enum RenderError {
-    /// The person asked for something that cannot be done (exit status 2).
-    #[error("{0}")]
-    BadArgument(String),
-    /// The render itself failed (exit status 1).
-    #[error("{0}")]
-    Failed(String),
-    /// There is no GPU adapter to render with (exit status 3).
-    #[error("{0}")]
-    NoGpu(String),
-}
-
-impl RenderError {
-    /// The process's exit status for this error.
-    pub fn exit_code(&self) -> u8 {
-        match self {
-            RenderError::BadArgument(_) => 2,
-            RenderError::Failed(_) => 1,
-            RenderError::NoGpu(_) => 3,
-        }
-    }
-}
-
 /// Checks what can be checked before any rendering, so a mistake costs nothing.
-fn validate(args: &RenderArgs) -> Result<(), RenderError> {
+fn validate(args: &RenderArgs) -> Result<(), CliError> {
     if args.scene != probe::SCENE.name() && args.probe.any_given() {
-        return Err(RenderError::BadArgument(format!(
+        return Err(CliError::bad_argument(format!(
             "error: the camera, light and material options set up --scene probe; --scene {} sets up its own",
             args.scene
         )));
@@ -49,13 +24,12 @@ fn validate(args: &RenderArgs) -> Result<(), RenderError> {
         .camera
         .is_some_and(|camera| camera.length() < 1e-4)
     {
-        return Err(RenderError::BadArgument(
-            "error: invalid value for '--camera': the camera must not be at the origin it looks at"
-                .into(),
+        return Err(CliError::bad_argument(
+            "error: invalid value for '--camera': the camera must not be at the origin it looks at",
         ));
     }
     if args.lighting.compare && !args.width.is_multiple_of(3) {
-        return Err(RenderError::BadArgument(format!(
+        return Err(CliError::bad_argument(format!(
             "error: invalid value for '--width': --compare draws three views of --width ÷ 3 each; {} is not a multiple of 3",
             args.width
         )));
@@ -69,17 +43,17 @@ fn validate(args: &RenderArgs) -> Result<(), RenderError> {
         .extension()
         .is_some_and(|ext| ext.eq_ignore_ascii_case("png"));
     if !is_png {
-        return Err(RenderError::BadArgument(
-            "error: invalid value for '--out': the file name must end in .png".into(),
+        return Err(CliError::bad_argument(
+            "error: invalid value for '--out': the file name must end in .png",
         ));
     }
     Ok(())
 }
 
 /// The folder a file is to be written in must be there already.
-fn folder_exists(path: &Path, argument: &str) -> Result<(), RenderError> {
+fn folder_exists(path: &Path, argument: &str) -> Result<(), CliError> {
     match path.parent().filter(|p| !p.as_os_str().is_empty()) {
-        Some(directory) if !directory.is_dir() => Err(RenderError::BadArgument(format!(
+        Some(directory) if !directory.is_dir() => Err(CliError::bad_argument(format!(
             "error: invalid value for '{argument}': the folder {} does not exist",
             directory.display()
         ))),
@@ -92,12 +66,12 @@ fn folder_exists(path: &Path, argument: &str) -> Result<(), RenderError> {
 /// The key script plays from the first frame; the image is of the first frame after it that
 /// shows the whole scene (usually the script's last), and the state is of that same frame.
 /// `extend` adds an outside crate's plugins (its scenes) to the app.
-pub fn run(args: &RenderArgs, extend: &dyn Fn(&mut App)) -> Result<u32, RenderError> {
+pub fn run(args: &RenderArgs, extend: &dyn Fn(&mut App)) -> Result<u32, CliError> {
     validate(args)?;
     // A mistyped scene is refused before any GPU work.
-    check_scene(&args.scene, extend).map_err(RenderError::BadArgument)?;
-    let probe = ProbeSettings::try_from(&args.probe).map_err(RenderError::BadArgument)?;
-    crate::app::check_gpu().map_err(RenderError::NoGpu)?;
+    check_scene(&args.scene, extend)?;
+    let probe = ProbeSettings::try_from(&args.probe).map_err(CliError::bad_argument)?;
+    crate::app::check_gpu().map_err(CliError::no_gpu)?;
     let mut unknown_scene = None;
     let mut harness = HeadlessApp::new(args.width, args.height, |app| {
         app.add_plugins(PhongLabPlugin)
@@ -107,9 +81,9 @@ pub fn run(args: &RenderArgs, extend: &dyn Fn(&mut App)) -> Result<u32, RenderEr
         unknown_scene = open_scene(app, &args.scene).err();
     });
     if let Some(error) = unknown_scene {
-        return Err(RenderError::Failed(format!("error: {error}")));
+        return Err(CliError::failed(format!("error: {error}")));
     }
-    let failed = |e: HeadlessError| RenderError::Failed(format!("error: {e}"));
+    let failed = |e: HeadlessError| CliError::failed(format!("error: {e}"));
     harness.run_script(args.keys.as_ref().map_or(&[], |script| &script.0));
     harness.finish_frame().map_err(failed)?;
     let image = harness.capture().map_err(failed)?;
@@ -119,15 +93,15 @@ pub fn run(args: &RenderArgs, extend: &dyn Fn(&mut App)) -> Result<u32, RenderEr
         let report = scene_report(harness.world_mut(), frames);
         let text = serde_json::to_string_pretty(&report).expect("the report is plain JSON");
         std::fs::write(path, text + "\n").map_err(|e| {
-            RenderError::Failed(format!("error: could not write {}: {e}", path.display()))
+            CliError::failed(format!("error: could not write {}: {e}", path.display()))
         })?;
     }
     Ok(harness.frames())
 }
 
-fn save_png(image: &image::RgbaImage, path: &Path) -> Result<(), RenderError> {
+fn save_png(image: &image::RgbaImage, path: &Path) -> Result<(), CliError> {
     // Opaque output: the alpha channel carries nothing the formula computed.
     let rgb = image::DynamicImage::ImageRgba8(image.clone()).into_rgb8();
     rgb.save(path)
-        .map_err(|e| RenderError::Failed(format!("error: could not write {}: {e}", path.display())))
+        .map_err(|e| CliError::failed(format!("error: could not write {}: {e}", path.display())))
 }

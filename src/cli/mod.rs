@@ -1,0 +1,184 @@
+//! The whole command line for any app: [`main_with`] is `phong-lab`'s `main`, with the plugins
+//! of an outside game or exercise added to every app it builds.
+//!
+//! One file a subcommand (`render`, `keys`, `bench`), the arguments in `args`, their value
+//! parsers in `parse`; every failure is one [`CliError`]: the line to print and the exit status.
+
+mod args;
+mod bench;
+mod keys;
+mod parse;
+mod render;
+
+#[cfg(test)]
+pub(crate) use args::parse_from;
+pub(crate) use args::{Cli, Command};
+
+use std::process::ExitCode;
+
+use bevy::{app::Plugins, prelude::*};
+
+use crate::{
+    app::{check_gpu, window_app},
+    scenes::{SceneRegistry, open_scene},
+    text::Texts,
+};
+
+/// What went wrong: the one line to print (it starts with `error:`) and the process's exit
+/// status — 2 for a person's mistake, 1 for a command that failed, 3 for no GPU.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub(crate) struct CliError {
+    /// The line for stderr.
+    pub line: String,
+    /// The exit status.
+    pub code: u8,
+}
+
+impl CliError {
+    /// A bad argument: nothing was done (exit status 2).
+    pub fn bad_argument(line: impl Into<String>) -> Self {
+        Self {
+            line: line.into(),
+            code: 2,
+        }
+    }
+
+    /// The command itself failed (exit status 1).
+    pub fn failed(line: impl Into<String>) -> Self {
+        Self {
+            line: line.into(),
+            code: 1,
+        }
+    }
+
+    /// There is no GPU adapter to render with (exit status 3).
+    pub fn no_gpu(line: impl Into<String>) -> Self {
+        Self {
+            line: line.into(),
+            code: 3,
+        }
+    }
+}
+
+impl std::fmt::Display for CliError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.line)
+    }
+}
+
+/// Runs the `phong-lab` command line with `plugins` added to every app it builds, and returns
+/// the process's exit status. An outside crate's `main` is one line:
+///
+/// ```no_run
+/// fn my_scene(app: &mut bevy::prelude::App) { /* add_scene, add_scene_keys, systems … */ }
+///
+/// fn main() -> std::process::ExitCode {
+///     phong_lab::main_with(my_scene)
+/// }
+/// ```
+///
+/// Its scenes then get what the built-in ones have: the window (`--scene NAME`, `--lang`,
+/// `Tab` through the built-in scenes and its own), `render --scene NAME --keys … --state F`
+/// (with the fields of its `add_scene_report`), `keys` and `bench`. `plugins` is anything
+/// [`App::add_plugins`] takes that can be cloned, such as a plugin function or a tuple of them;
+/// `phong-lab` itself is `main_with(())`. Call it first in `main`, before starting threads: a
+/// headless command sets one environment variable for the Vulkan driver (see
+/// [`HeadlessApp::new`](crate::headless::HeadlessApp::new)).
+pub fn main_with<M>(plugins: impl Plugins<M> + Clone) -> ExitCode {
+    let extend = move |app: &mut App| {
+        app.add_plugins(plugins.clone());
+    };
+    let cli = match args::parse() {
+        Ok(cli) => cli,
+        Err(error) if error.use_stderr() => {
+            // One line naming the argument; clap's usage hint would bury it.
+            let message = error.to_string();
+            eprintln!(
+                "{}",
+                message.lines().next().unwrap_or("error: bad arguments")
+            );
+            return ExitCode::from(2);
+        }
+        Err(help_or_version) => {
+            let _ = help_or_version.print();
+            return ExitCode::SUCCESS;
+        }
+    };
+    if matches!(cli.command, Some(Command::Render(_) | Command::Bench(_))) {
+        crate::headless::no_display_to_select();
+    }
+    let result = match cli.command {
+        Some(Command::Keys(args)) => keys::run(&args, &extend).map(|tables| print!("{tables}")),
+        Some(Command::Render(args)) => render::run(&args, &extend).map(|_| ()),
+        Some(Command::Bench(args)) => {
+            gpu().and_then(|_| bench::run(&args, &extend).map(|line| println!("{line}")))
+        }
+        None => open_window(cli, &extend),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(error) => {
+            eprintln!("{error}");
+            ExitCode::from(error.code)
+        }
+    }
+}
+
+/// Without a GPU adapter, a command that renders says what to install (exit status 3) instead
+/// of letting Bevy's renderer panic.
+fn gpu() -> Result<wgpu::AdapterInfo, CliError> {
+    check_gpu().map_err(CliError::no_gpu)
+}
+
+/// The window on `--scene`, in `--lang`, with the lighting switches of the command line.
+fn open_window(cli: Cli, extend: &dyn Fn(&mut App)) -> Result<(), CliError> {
+    check_scene(&cli.scene, extend)?;
+    let adapter = gpu()?;
+    check_display()?;
+    if let Some(notice) = crate::app::software_adapter_notice(&adapter) {
+        eprintln!("{notice}");
+    }
+    let mut app = window_app(cli.lighting.settings());
+    extend(&mut app);
+    app.world_mut()
+        .resource_mut::<Texts>()
+        .set_lang(args::lang_or_locale(cli.lang));
+    open_scene(&mut app, &cli.scene).map_err(scene_error)?;
+    app.run();
+    Ok(())
+}
+
+/// winit panics without a display; say what to do instead.
+fn check_display() -> Result<(), CliError> {
+    let unix_like = cfg!(all(unix, not(target_os = "macos")));
+    let has_display = ["DISPLAY", "WAYLAND_DISPLAY"]
+        .iter()
+        .any(|name| std::env::var_os(name).is_some_and(|v| !v.is_empty()));
+    if unix_like && !has_display {
+        return Err(CliError::failed(
+            "error: no display to open the window on (DISPLAY and WAYLAND_DISPLAY are unset); \
+                    run it in a desktop session, under `xvfb-run`, or render without a window: \
+                    phong-lab render --help",
+        ));
+    }
+    Ok(())
+}
+
+/// Whether `name` is a scene of the app `extend` makes, asked of an app that renders nothing,
+/// so that a mistyped name costs no GPU set-up.
+fn check_scene(name: &str, extend: &dyn Fn(&mut App)) -> Result<(), CliError> {
+    let app = crate::headless::HeadlessApp::simulation(|app| {
+        app.add_plugins(crate::PhongLabPlugin);
+        extend(app);
+    });
+    app.world()
+        .resource::<SceneRegistry>()
+        .find(name)
+        .map(|_| ())
+        .map_err(scene_error)
+}
+
+/// The one line for a `--scene` that names no scene (`error` says which there are).
+fn scene_error(error: impl std::fmt::Display) -> CliError {
+    CliError::bad_argument(format!("error: invalid value for '--scene': {error}"))
+}

@@ -1,0 +1,307 @@
+//! The values of the command line's options, each checked against the formula's limits with a
+//! one-line reason, and the probe scene set up from them.
+
+use std::{ops::RangeInclusive, sync::Arc};
+
+use bevy::math::{UVec2, Vec2, Vec3};
+
+use super::args::{KeyScript, ProbeArgs, Terms};
+use crate::{
+    input::script::parse_script,
+    lighting::{
+        Attenuation, DEFAULT_SPOT_DEG, LightKind, LightKindName, SurfaceCoefficients, limits,
+    },
+    material::PhongLight,
+    scenes::probe::{ProbeSettings, ProbeTexture},
+    texture::{self, Texture},
+};
+
+pub(super) fn parse_terms(s: &str) -> Result<Terms, String> {
+    let mut terms = Terms {
+        ambient: false,
+        diffuse: false,
+        specular: false,
+    };
+    for term in s.split(',').map(str::trim) {
+        match term {
+            "ambient" => terms.ambient = true,
+            "diffuse" => terms.diffuse = true,
+            "specular" => terms.specular = true,
+            "" => {}
+            other => {
+                return Err(format!(
+                    "unknown term '{other}'; the terms are ambient, diffuse, specular"
+                ));
+            }
+        }
+    }
+    Ok(terms)
+}
+
+impl ProbeArgs {
+    /// The light's kind as `--light-kind`, `--light-dir` and `--spot` set it, for a light at
+    /// `light_position`; an option that the kind does not use is an error.
+    pub fn light_kind(&self, light_position: Vec3) -> Result<LightKind, String> {
+        let kind = self.light_kind.unwrap_or(LightKindName::Point);
+        if self.spot.is_some() && kind != LightKindName::Spot {
+            return Err("error: --spot shapes a spotlight: give --light-kind spot too".into());
+        }
+        if self.light_dir.is_some() && kind == LightKindName::Point {
+            return Err(
+                "error: --light-dir aims a directional light or a spot: give --light-kind too"
+                    .into(),
+            );
+        }
+        let direction = self
+            .light_dir
+            .unwrap_or_else(|| (-light_position).try_normalize().unwrap_or(Vec3::NEG_Z));
+        let spot = self.spot.map_or(DEFAULT_SPOT_DEG, |spot| (spot.x, spot.y));
+        Ok(kind.with(direction, spot))
+    }
+}
+
+impl ProbeArgs {
+    /// The texture `--texture` names, read with `--filter` (`linear` unless given), or the
+    /// one-line error for a file that cannot be read or is not a PNG image.
+    pub fn texture(&self) -> Result<Option<ProbeTexture>, String> {
+        let filter = self.filter.unwrap_or_default();
+        let Some(name) = &self.texture else {
+            return match self.filter {
+                Some(_) => Err("error: --filter reads a texture: give --texture too".into()),
+                None => Ok(None),
+            };
+        };
+        let texture = match texture::builtin(name) {
+            Some(texture) => texture,
+            None => {
+                let bad =
+                    |why: String| format!("error: invalid value for '--texture': {name}: {why}");
+                let bytes = std::fs::read(name).map_err(|e| bad(e.to_string()))?;
+                Texture::from_png(&bytes).map_err(|e| bad(e.to_string()))?
+            }
+        };
+        Ok(Some(ProbeTexture {
+            texture: Arc::new(texture),
+            filter,
+        }))
+    }
+}
+
+impl TryFrom<&ProbeArgs> for ProbeSettings {
+    type Error = String;
+
+    /// The probe as the arguments set it up: every option not given keeps
+    /// [`ProbeSettings::default`]'s value. Fails with the one line to print for options that do
+    /// not go together or a texture file that cannot be read.
+    fn try_from(args: &ProbeArgs) -> Result<Self, String> {
+        let defaults = ProbeSettings::default();
+        let surface = defaults.surface;
+        let light_position = args.light_pos.unwrap_or(defaults.light_position);
+        Ok(ProbeSettings {
+            camera_position: args.camera.unwrap_or(defaults.camera_position),
+            fov_degrees: args.fov.unwrap_or(defaults.fov_degrees),
+            light_position,
+            light: PhongLight {
+                color: args.light_color.unwrap_or(defaults.light.color),
+                intensity: args.light_intensity.unwrap_or(defaults.light.intensity),
+                on: !args.light_off,
+                ambient: defaults.light.ambient,
+                attenuation: args.attenuation(defaults.light.attenuation),
+                kind: args.light_kind(light_position)?,
+            },
+            surface: SurfaceCoefficients {
+                color: args.object_color.unwrap_or(surface.color),
+                ka: args.ka.unwrap_or(surface.ka),
+                kd: args.kd.unwrap_or(surface.kd),
+                ks: args.ks.unwrap_or(surface.ks),
+                shininess: args.shininess.unwrap_or(surface.shininess),
+            },
+            show_marker: false,
+            sphere: args.sphere.unwrap_or(defaults.sphere),
+            texture: args.texture()?,
+        })
+    }
+}
+
+pub(super) fn parse_direction(s: &str) -> Result<Vec3, String> {
+    let direction = parse_position(s)?;
+    if direction.length() > 0.0 {
+        Ok(direction)
+    } else {
+        Err("a direction must not be zero".into())
+    }
+}
+
+pub(super) fn parse_spot(s: &str) -> Result<Vec2, String> {
+    let parts: Vec<&str> = s.split(',').collect();
+    let [inner, outer] = parts.as_slice() else {
+        return Err("expected INNER,OUTER in degrees, like 15,25".into());
+    };
+    let parse = |p: &str| {
+        p.trim()
+            .parse::<f32>()
+            .ok()
+            .filter(|v| v.is_finite())
+            .ok_or_else(|| format!("'{p}' is not a number"))
+    };
+    let (inner, outer) = (parse(inner)?, parse(outer)?);
+    let range = limits::SPOT_ANGLE;
+    if !(range.contains(&inner) && range.contains(&outer)) {
+        Err(format!(
+            "each angle must be between {} and {} degrees",
+            range.start(),
+            range.end()
+        ))
+    } else if inner > outer {
+        Err("the inner angle must not be larger than the outer one".into())
+    } else {
+        Ok(Vec2::new(inner, outer))
+    }
+}
+
+pub(super) fn parse_sphere(s: &str) -> Result<UVec2, String> {
+    let parts: Vec<&str> = s.split(',').collect();
+    let [sectors, stacks] = parts.as_slice() else {
+        return Err("expected SECTORS,STACKS, like 16,8".into());
+    };
+    let parse = |p: &str| {
+        p.trim()
+            .parse::<u32>()
+            .map_err(|_| format!("'{p}' is not a whole number"))
+    };
+    let (sectors, stacks) = (parse(sectors)?, parse(stacks)?);
+    if (3..=1024).contains(&sectors) && (2..=1024).contains(&stacks) {
+        Ok(UVec2::new(sectors, stacks))
+    } else {
+        Err("sectors must be 3..=1024 and stacks 2..=1024".into())
+    }
+}
+
+impl ProbeArgs {
+    /// Whether any of the probe's options was given.
+    pub fn any_given(&self) -> bool {
+        *self != ProbeArgs::default()
+    }
+}
+
+impl ProbeArgs {
+    /// The attenuation asked for, or `default` when `--attenuation` is not given.
+    pub fn attenuation(&self, default: Attenuation) -> Attenuation {
+        let k = self
+            .quadratic
+            .unwrap_or(Attenuation::DEFAULT_QUADRATIC.coefficients());
+        self.attenuation.unwrap_or(default.mode()).with(k)
+    }
+}
+
+pub(super) fn parse_keys(s: &str) -> Result<KeyScript, String> {
+    parse_script(s).map(KeyScript)
+}
+
+pub(super) fn parse_size(s: &str) -> Result<u32, String> {
+    let value: u32 = s
+        .parse()
+        .map_err(|_| "expected a whole number of pixels".to_string())?;
+    if (1..=8192).contains(&value) {
+        Ok(value)
+    } else {
+        Err("must be between 1 and 8192 pixels".into())
+    }
+}
+
+fn parse_number(s: &str) -> Result<f32, String> {
+    let value: f32 = s
+        .trim()
+        .parse()
+        .map_err(|_| format!("'{}' is not a number", s.trim()))?;
+    if value.is_finite() {
+        Ok(value)
+    } else {
+        Err("must be a finite number".into())
+    }
+}
+
+fn parse_between(s: &str, range: &RangeInclusive<f32>) -> Result<f32, String> {
+    let value = parse_number(s)?;
+    if range.contains(&value) {
+        Ok(value)
+    } else {
+        Err(format!(
+            "must be between {} and {}",
+            range.start(),
+            range.end()
+        ))
+    }
+}
+
+pub(super) fn parse_intensity(s: &str) -> Result<f32, String> {
+    parse_between(s, &limits::INTENSITY)
+}
+
+pub(super) fn parse_coefficient(s: &str) -> Result<f32, String> {
+    parse_between(s, &limits::COEFFICIENT)
+}
+
+pub(super) fn parse_shininess(s: &str) -> Result<f32, String> {
+    parse_between(s, &limits::SHININESS)
+}
+
+pub(super) fn parse_fov(s: &str) -> Result<f32, String> {
+    let value = parse_number(s)?;
+    if value > 0.0 && value < 180.0 {
+        Ok(value)
+    } else {
+        Err("must be between 0 and 180 degrees, exclusive".into())
+    }
+}
+
+fn parse_triple(s: &str) -> Result<Vec3, String> {
+    let parts: Vec<&str> = s.split(',').collect();
+    if parts.len() != 3 {
+        return Err("expected three comma-separated numbers, like 0,0,5".into());
+    }
+    Ok(Vec3::new(
+        parse_number(parts[0])?,
+        parse_number(parts[1])?,
+        parse_number(parts[2])?,
+    ))
+}
+
+pub(super) fn parse_position(s: &str) -> Result<Vec3, String> {
+    let position = parse_triple(s)?;
+    let range = limits::COORDINATE;
+    if position.to_array().iter().all(|c| range.contains(c)) {
+        Ok(position)
+    } else {
+        Err(format!(
+            "each coordinate must be between {} and {}",
+            range.start(),
+            range.end()
+        ))
+    }
+}
+
+pub(super) fn parse_color(s: &str) -> Result<Vec3, String> {
+    let color = parse_triple(s)?;
+    if color.cmpge(Vec3::ZERO).all() && color.cmple(Vec3::ONE).all() {
+        Ok(color)
+    } else {
+        Err("each channel must be between 0 and 1".into())
+    }
+}
+
+pub(super) fn parse_quadratic(s: &str) -> Result<Vec3, String> {
+    let k = parse_triple(s)?;
+    let range = limits::ATTENUATION_CONSTANT;
+    if !k.to_array().iter().all(|c| range.contains(c)) {
+        Err(format!(
+            "each constant must be between {} and {}",
+            range.start(),
+            range.end()
+        ))
+    } else if k == Vec3::ZERO {
+        Err("the constants must not all be zero".into())
+    } else {
+        Ok(k)
+    }
+}
