@@ -8,17 +8,7 @@
 //!         --height 240 --out my_scene.png --keys "g wait=30" --state s.json
 
 use bevy::prelude::*;
-use phong_lab::{
-    AppSet,
-    input::{keymap::Binding, keymap::Triggered, keys::KeyName},
-    material::{PhongLight, PhongMaterial},
-    scenes::{
-        Scene, SceneAppExt,
-        kit::{LightStart, scene_camera},
-    },
-    text::{Lang, TextsAppExt},
-};
-use serde_json::{Map, Value, json};
+use phong_lab::prelude::*;
 
 const MY_SCENE: Scene = Scene::new("my_scene");
 
@@ -42,7 +32,7 @@ struct Cube {
 }
 
 fn main() -> std::process::ExitCode {
-    phong_lab::main_with(my_scene)
+    main_with(my_scene)
 }
 
 fn my_scene(app: &mut App) {
@@ -73,8 +63,10 @@ fn spawn(
         scope.clone(),
     ));
     let light = PhongLight::default().with_intensity(4.0);
-    let start = LightStart::new(light, Vec3::new(1.5, 2.0, 3.0));
-    commands.spawn((start.spawn(), scope));
+    commands.spawn((
+        LightStart::new(light, Vec3::new(1.5, 2.0, 3.0)).spawn(),
+        scope,
+    ));
 }
 
 fn spin(
@@ -93,13 +85,8 @@ fn spin(
 
 /// The scene's part of `render --state`: `cube` { `spinning`, `yaw_deg` }.
 fn report(world: &mut World) -> Map<String, Value> {
-    let mut cubes = world.query::<(&Cube, &Transform)>();
-    let (cube, transform) = cubes.single(world).expect("the scene has its cube");
+    let (cube, transform) = world.query::<(&Cube, &Transform)>().single(world).unwrap();
     let yaw = transform.rotation.to_euler(EulerRot::YXZ).0.to_degrees();
-    let mut map = Map::new();
-    map.insert(
-        "cube".into(),
-        json!({ "spinning": cube.spinning, "yaw_deg": yaw }),
-    );
-    map
+    let cube = json!({ "spinning": cube.spinning, "yaw_deg": yaw });
+    Map::from_iter([("cube".to_string(), cube)])
 }

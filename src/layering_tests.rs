@@ -4,12 +4,13 @@
 
 use std::{collections::BTreeSet, path::Path};
 
-/// The top-level modules from the bottom up: the words for people, the formula and what it reads, the material,
-/// input, the scenes, the lighting lab, the interface, the headless harness, the window's app,
-/// and the command line.
+/// The top-level modules from the bottom up: the words for people, the formula and what it
+/// reads, the material, input, the scenes, the lighting lab, the interface, the headless
+/// harness, the window's app, the command line, and the prelude that gathers a scene author's
+/// names.
 const LAYERS: &[&str] = &[
     "text", "lighting", "texture", "seeded", "schedule", "logging", "material", "input", "scenes",
-    "lab", "ui", "headless", "app", "cli",
+    "lab", "ui", "headless", "app", "cli", "prelude",
 ];
 
 /// The first segment of every `crate::` path in `source` (`crate::a::b`, `crate::{a, b::c}`).
@@ -81,7 +82,7 @@ fn modules_depend_only_on_the_layers_below_them() {
     for file in files {
         let relative = file.strip_prefix(&src).unwrap();
         let name = relative.to_string_lossy();
-        if name.ends_with("_tests.rs") || name.ends_with("test_support.rs") {
+        if name.ends_with("_tests.rs") || name.contains("scenes/tests/") {
             continue;
         }
         let module = relative

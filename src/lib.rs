@@ -12,7 +12,7 @@
 //!
 //! ```no_run
 //! use bevy::prelude::*;
-//! use phong_lab::{PhongLabPlugin, material::{PhongLight, PhongMaterial}, scenes::formula_camera};
+//! use phong_lab::{PhongLabPlugin, material::{PhongLight, PhongMaterial}, scenes::kit::formula_camera};
 //!
 //! fn setup(mut commands: Commands, mut meshes: ResMut<Assets<Mesh>>, mut materials: ResMut<Assets<PhongMaterial>>) {
 //!     commands.spawn((Mesh3d(meshes.add(Sphere::new(1.0))), MeshMaterial3d(materials.add(PhongMaterial::with_color(Vec3::new(1.0, 0.5, 0.3))))));
@@ -56,6 +56,7 @@ mod layering_tests;
 pub mod lighting;
 mod logging;
 pub mod material;
+pub mod prelude;
 pub mod scenes;
 pub mod schedule;
 pub mod seeded;

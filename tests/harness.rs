@@ -30,7 +30,7 @@ use phong_lab::{
     material::{
         LightingSettings, PhongLight, PhongMaterial, PhongShaders, shader_guard::ShaderStatus,
     },
-    scenes::{formula_camera, kit::Backdrop, probe, probe::ProbeSettings},
+    scenes::{kit::Backdrop, kit::formula_camera, probe, probe::ProbeSettings},
     texture::{Texture, TextureFilter},
 };
 

@@ -1243,7 +1243,7 @@ fn the_largest_accepted_values_saturate_as_the_formula_does() {
 fn every_key_of_every_scene_and_every_switch_logs_no_warning() {
     use phong_lab::{
         input::keymap::Binding,
-        scenes::{crane, light_controls::light_keys, snow, solar, texture_lab, winter},
+        scenes::{crane, kit::light_keys, snow, solar, texture_lab, winter},
     };
     fn tokens<A>(keys: &[Binding<A>]) -> String {
         keys.iter()

@@ -26,7 +26,7 @@ use crate::{
     lighting::LightKindName,
     material::embed_shader,
     material::{LightingSettings, PhongLight, PhongMaterial},
-    scenes::{Scene, SceneAppExt, formula_camera},
+    scenes::{Scene, SceneAppExt, kit::formula_camera},
     text::value_name,
     texture::{self, TextureFilter},
 };

@@ -8,7 +8,7 @@ use super::{CliError, args::RenderArgs, check_scene};
 use crate::{
     PhongLabPlugin,
     headless::{HeadlessApp, HeadlessError},
-    scenes::{open_scene, probe, probe::ProbeSettings, report::scene_report},
+    scenes::{kit::report::scene_report, open_scene, probe, probe::ProbeSettings},
 };
 
 /// Checks what can be checked before any rendering, so a mistake costs nothing.

@@ -13,7 +13,7 @@ use bevy::{
 use crate::{
     AppSet,
     material::{LightingSettings, ShadingMode},
-    scenes::formula_camera,
+    scenes::kit::formula_camera,
 };
 
 /// One of the two views added beside a scene camera while comparing: flat (0) or Gouraud (1).
@@ -174,7 +174,7 @@ mod tests {
         PhongLabPlugin,
         headless::{HeadlessApp, KeyStroke},
         input::keys::KeyName,
-        scenes::{crane, solar, test_support::counts},
+        scenes::{crane, solar, tests::counts},
     };
 
     /// A camera: the mode its view shows (`None`: the scene camera), its viewport's x and width.

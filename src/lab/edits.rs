@@ -528,7 +528,7 @@ mod tests {
         });
         app.step_frames(2);
         let faces = |app: &mut HeadlessApp| {
-            let faces = crate::scenes::test_support::materials_of::<Face>(app);
+            let faces = crate::scenes::tests::materials_of::<Face>(app);
             faces.into_iter().map(|m| m.texture).collect::<Vec<_>>()
         };
         let start = faces(&mut app);

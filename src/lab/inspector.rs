@@ -18,7 +18,7 @@ use crate::{
     },
     material::{LightingSettings, PhongLight, PhongMaterial, SceneObject, ShadingMode},
     scenes::Scene,
-    scenes::light_controls::LightRig,
+    scenes::kit::light::LightRig,
     texture::{Texture, TextureFilter, TextureRead},
 };
 

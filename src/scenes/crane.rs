@@ -7,7 +7,7 @@
 //! its base.
 
 use super::kit::prelude::*;
-use super::report::vec3_json;
+use super::kit::report::vec3_json;
 use crate::{lighting::LightKind, material::LightMarker};
 use bevy::prelude::*;
 
@@ -594,5 +594,5 @@ fn report(world: &mut World) -> serde_json::Map<String, Value> {
 }
 
 #[cfg(test)]
-#[path = "crane_tests.rs"]
+#[path = "tests/crane.rs"]
 mod tests;

@@ -5,7 +5,7 @@ use std::sync::Arc;
 
 use bevy::prelude::*;
 
-use super::{Scene, SceneAppExt, formula_camera};
+use super::{Scene, SceneAppExt, kit::formula_camera};
 use crate::{
     lighting::SurfaceCoefficients,
     material::{LightMarker, PhongLight, PhongMaterial},

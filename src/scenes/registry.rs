@@ -145,7 +145,7 @@ pub trait SceneAppExt {
 
     /// Adds a keymap to a registered scene: its keys send [`Triggered`]`<A>` messages while
     /// the scene is shown, and the help overlay lists them. A scene may have several keymaps
-    /// (its own and shared ones such as [`light_keys`](super::light_controls::light_keys)).
+    /// (its own and shared ones such as [`light_keys`](super::kit::light_keys)).
     ///
     /// Panics, naming the key, if a key is one every scene shares (`q`, `Tab`, `F1`…) or one
     /// the scene's keymaps already use: a clash is a mistake to fix, not a silent override.
@@ -274,7 +274,7 @@ mod tests {
         PhongLabPlugin,
         headless::{HeadlessApp, KeyStroke},
         material::{PhongLight, PhongMaterial},
-        scenes::{crane, probe, report::scene_report, solar},
+        scenes::{crane, kit::report::scene_report, probe, solar},
     };
 
     /// A scene as an outside crate would write it, with the public API only.
@@ -415,7 +415,7 @@ mod tests {
         let mut app = App::new();
         app.add_plugins(bevy::state::app::StatesPlugin);
         plugin(&mut app);
-        let light = crate::scenes::light_controls::light_keys(crate::scenes::snow::LIGHT_KEYS);
+        let light = crate::scenes::kit::light::light_keys(crate::scenes::snow::LIGHT_KEYS);
         app.add_scene(TEST_SCENE, "test")
             .add_scene_keys(TEST_SCENE, &light)
             .add_scene_keys(

@@ -507,5 +507,5 @@ fn report(world: &mut World) -> serde_json::Map<String, Value> {
 }
 
 #[cfg(test)]
-#[path = "snow_tests.rs"]
+#[path = "tests/snow.rs"]
 mod tests;

@@ -561,5 +561,5 @@ fn report(world: &mut World) -> serde_json::Map<String, Value> {
 }
 
 #[cfg(test)]
-#[path = "solar_tests.rs"]
+#[path = "tests/solar.rs"]
 mod tests;

@@ -627,5 +627,5 @@ fn report(world: &mut World) -> Map<String, Value> {
 }
 
 #[cfg(test)]
-#[path = "texture_lab_tests.rs"]
+#[path = "tests/texture_lab.rs"]
 mod tests;

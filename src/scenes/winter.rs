@@ -679,5 +679,5 @@ fn cube_alphas(world: &mut World) -> Vec<(Vec3, (f32, f32))> {
 }
 
 #[cfg(test)]
-#[path = "winter_tests.rs"]
+#[path = "tests/winter.rs"]
 mod tests;

@@ -28,7 +28,7 @@ use crate::{
     },
     lab::compare::CompareArea,
     material::{LightingSettings, shader_guard::ShaderStatus},
-    scenes::{Scene, SceneRegistry, status::StatusLines},
+    scenes::{Scene, SceneRegistry, kit::status::StatusLines},
     text::Texts,
     text_id,
 };

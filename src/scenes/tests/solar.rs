@@ -13,11 +13,11 @@ use bevy::{
 
 use super::*;
 use crate::PhongLabPlugin;
-use crate::scenes::test_support::{keys, scene_app, the_light as light};
+use crate::scenes::tests::{keys, scene_app, the_light as light};
 use crate::{
     headless::{FRAME_TIME, HeadlessApp, KeyStroke},
     material::{LightMarkerMaterial, MarkerEntity},
-    scenes::light_controls::{LIGHT_PALETTE, LIGHT_REVOLUTION_DEG_PER_S},
+    scenes::kit::light::{LIGHT_PALETTE, LIGHT_REVOLUTION_DEG_PER_S},
 };
 
 fn solar() -> HeadlessApp {
@@ -461,7 +461,7 @@ fn t_puts_the_maps_on_and_shift_t_takes_them_off() {
         Some(UVec2::new(720, 360)),
         "the earth wears earth.png"
     );
-    let report = crate::scenes::report::scene_report(app.world_mut(), 0);
+    let report = crate::scenes::kit::report::scene_report(app.world_mut(), 0);
     assert_eq!(report["textures"], true);
     keys(&mut app, "T");
     assert_eq!(looks(&mut app), start, "the plain colours are back");

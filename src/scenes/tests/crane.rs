@@ -5,7 +5,7 @@ use bevy::prelude::*;
 
 use super::*;
 use crate::headless::{FRAME_TIME, HeadlessApp};
-use crate::scenes::test_support::{camera_orbit, keys, scene_app, snapshot, the_light as light};
+use crate::scenes::tests::{camera_orbit, keys, scene_app, snapshot, the_light as light};
 
 fn crane() -> HeadlessApp {
     scene_app(SCENE)
@@ -92,7 +92,7 @@ fn r_revolves_the_light_about_the_centres_y_axis() {
     assert_eq!(rig.revolving, Some(Sign::Plus));
     let angle = |p: Vec3| p.x.atan2(p.z);
     let expected =
-        super::super::light_controls::LIGHT_REVOLUTION_DEG_PER_S.to_radians() * seconds(60.0);
+        crate::scenes::kit::light::LIGHT_REVOLUTION_DEG_PER_S.to_radians() * seconds(60.0);
     assert!((angle(after) - angle(LIGHT_START) - expected).abs() < 1e-3);
     assert!((axis_distance(after) - axis_distance(LIGHT_START)).abs() < 1e-4);
     assert!((after.y - LIGHT_START.y).abs() < 1e-5);

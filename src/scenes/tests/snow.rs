@@ -4,10 +4,10 @@
 use bevy::prelude::*;
 
 use super::*;
-use crate::scenes::test_support::{camera_orbit, keys, scene_app, snapshot, the_light};
+use crate::scenes::tests::{camera_orbit, keys, scene_app, snapshot, the_light};
 use crate::{
     headless::{FRAME_TIME, HeadlessApp},
-    scenes::light_controls::LIGHT_REVOLUTION_DEG_PER_S,
+    scenes::kit::light::LIGHT_REVOLUTION_DEG_PER_S,
 };
 
 fn snow() -> HeadlessApp {

@@ -1,5 +1,5 @@
 //! What the help overlay shows under the keys: the state the keys change, as label / value.
-//! [`light_status`](super::light_controls::light_status) starts each frame's lines; scenes add
+//! [`light_status`](super::light::light_status) starts each frame's lines; scenes add
 //! theirs after it.
 
 use bevy::prelude::*;

@@ -9,12 +9,11 @@ use bevy::{
     render::sync_world::SyncToRenderWorld,
 };
 
-use super::{
+use super::counts;
+use crate::scenes::{
     Scene, crane,
-    light_controls::{LightRig, RevolutionCentre, light_keys},
-    snow, solar,
-    test_support::counts,
-    texture_lab, winter,
+    kit::light::{LightRig, RevolutionCentre, light_keys},
+    snow, solar, texture_lab, winter,
 };
 use crate::{
     PhongLabPlugin,

@@ -4,8 +4,9 @@
 use bevy::prelude::*;
 use serde_json::{Value, json};
 
-use super::{Scene, SceneRegistry, light_controls::LightRig};
+use super::light::LightRig;
 use crate::material::PhongLight;
+use crate::scenes::{Scene, SceneRegistry};
 
 /// A vector as a JSON array `[x, y, z]`.
 pub(crate) fn vec3_json(v: Vec3) -> Value {
@@ -66,7 +67,23 @@ pub fn scene_report(world: &mut World, frame: u32) -> Value {
     Value::Object(report)
 }
 
-/// A motion as `--state` writes it: `"+"`, `"-"` or `null` when still.
-pub fn motion_json(motion: Option<super::light_controls::Sign>) -> Value {
-    motion.map_or(Value::Null, |sign| json!(sign.symbol()))
+/// A body `--state` lists as `{ name, position }` under `bodies` (see [`bodies_json`]).
+#[derive(Component, Clone, Copy, Debug, Default)]
+pub struct ReportedBody;
+
+/// The [`ReportedBody`]s as a JSON array of `{ name, position }` (world positions), in the
+/// order of `key` applied to their names.
+pub fn bodies_json<K: Ord>(world: &mut World, key: impl Fn(&str) -> K) -> Value {
+    let mut bodies: Vec<(String, Vec3)> = world
+        .query_filtered::<(&Name, &GlobalTransform), With<ReportedBody>>()
+        .iter(world)
+        .map(|(name, transform)| (name.to_string(), transform.translation()))
+        .collect();
+    bodies.sort_by_key(|(name, _)| key(name));
+    Value::Array(
+        bodies
+            .into_iter()
+            .map(|(name, position)| json!({ "name": name, "position": vec3_json(position) }))
+            .collect(),
+    )
 }

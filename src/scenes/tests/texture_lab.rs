@@ -5,7 +5,7 @@ use bevy::{mesh::VertexAttributeValues, prelude::*};
 
 use super::*;
 use crate::headless::{FRAME_TIME, HeadlessApp};
-use crate::scenes::test_support::{keys, materials_of, scene_app, snapshot};
+use crate::scenes::tests::{keys, materials_of, scene_app, snapshot};
 
 fn lab() -> HeadlessApp {
     scene_app(SCENE)
@@ -316,7 +316,7 @@ fn the_help_overlay_shows_the_labs_state() {
     app.step();
     let lines = app
         .world()
-        .resource::<crate::scenes::status::StatusLines>()
+        .resource::<crate::scenes::kit::status::StatusLines>()
         .0
         .clone();
     let value = |label: &str| {

@@ -4,16 +4,18 @@
 //! [`light_keys`] to its keymaps; the rest happens here.
 
 use bevy::prelude::*;
-use serde::Serialize;
 
-use super::status::StatusLines;
+use super::{
+    motion::{Sign, motion_text},
+    status::StatusLines,
+};
 use crate::{
     AppSet,
     input::{
         keymap::{Binding, Triggered},
         keys::KeyName,
     },
-    material::PhongLight,
+    material::{LightMarker, PhongLight},
     text::Texts,
     text_id,
 };
@@ -53,61 +55,6 @@ pub const LIGHT_PALETTE: [PaletteColour; 4] = [
 
 /// How fast a revolving light goes round, degrees per second.
 pub const LIGHT_REVOLUTION_DEG_PER_S: f32 = 45.0;
-
-/// Which way something turns or moves: `+` (lower-case key) or `−` (Shift).
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "lowercase")]
-pub enum Sign {
-    /// The positive direction (a positive angle by the right-hand rule).
-    #[default]
-    Plus,
-    /// The negative direction.
-    Minus,
-}
-
-impl Sign {
-    /// +1 or −1.
-    pub fn value(self) -> f32 {
-        match self {
-            Sign::Plus => 1.0,
-            Sign::Minus => -1.0,
-        }
-    }
-
-    /// The other direction.
-    pub fn opposite(self) -> Sign {
-        match self {
-            Sign::Plus => Sign::Minus,
-            Sign::Minus => Sign::Plus,
-        }
-    }
-
-    /// `"+"` or `"-"`, as `--state` writes a motion.
-    pub fn symbol(self) -> &'static str {
-        match self {
-            Sign::Plus => "+",
-            Sign::Minus => "-",
-        }
-    }
-
-    /// `"+"` or `"−"` (a minus sign), as the help overlay shows a motion.
-    pub fn display_symbol(self) -> &'static str {
-        match self {
-            Sign::Plus => "+",
-            Sign::Minus => "−",
-        }
-    }
-
-    /// `Some(sign)` becomes `None` when the same sign comes again, `Some(sign)` otherwise: a
-    /// key that starts a motion stops it when pressed again.
-    pub fn toggle(motion: &mut Option<Sign>, sign: Sign) {
-        *motion = if *motion == Some(sign) {
-            None
-        } else {
-            Some(sign)
-        };
-    }
-}
 
 /// The point a revolving light's axis goes through: a fixed point, or an entity's current
 /// world position (the sun, which the keys move).
@@ -215,7 +162,7 @@ pub struct LightKeys {
     pub on_off: bool,
 }
 
-/// The shared light keys as a keymap, for [`SceneAppExt::add_scene_keys`](super::SceneAppExt::add_scene_keys).
+/// The shared light keys as a keymap, for [`SceneAppExt::add_scene_keys`](crate::scenes::SceneAppExt::add_scene_keys).
 pub fn light_keys(keys: LightKeys) -> Vec<Binding<LightAction>> {
     use KeyName::Char;
     use LightAction as A;
@@ -330,11 +277,46 @@ pub fn light_status(
     }
 }
 
-/// A motion for the status lines: `+`, `−`, or "still" in the language shown.
-pub fn motion_text(texts: &Texts, motion: Option<Sign>) -> &str {
-    match motion {
-        Some(sign) => sign.display_symbol(),
-        None => texts.get(text_id!("value.still")),
+/// A light's start, which [`LightStart::restore`] returns it to (a scene's `Backspace`).
+#[derive(Component, Clone, Debug, PartialEq)]
+pub struct LightStart {
+    /// The light as it starts.
+    pub light: PhongLight,
+    /// How it starts revolving (still).
+    pub rig: LightRig,
+    /// Where it starts.
+    pub position: Vec3,
+}
+
+impl LightStart {
+    /// `light` at `position`, still, with the default rig (`r` revolves it about the vertical
+    /// axis through the origin).
+    pub fn new(light: PhongLight, position: Vec3) -> Self {
+        Self {
+            light,
+            rig: LightRig::default(),
+            position,
+        }
+    }
+
+    /// The light as an entity, named "light", with its marker, the shared light keys' rig and
+    /// this start.
+    pub fn spawn(self) -> impl Bundle {
+        (
+            Name::new("light"),
+            self.light.clone(),
+            self.rig.clone(),
+            LightMarker::default(),
+            Transform::from_translation(self.position),
+            self,
+        )
+    }
+
+    /// Puts the light, its rig and its place back to this start.
+    pub fn restore(&self, light: &mut PhongLight, rig: &mut LightRig, transform: &mut Transform) {
+        *light = self.light.clone();
+        *rig = self.rig.clone();
+        *transform = Transform::from_translation(self.position);
     }
 }
 

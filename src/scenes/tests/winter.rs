@@ -5,7 +5,7 @@ use bevy::prelude::*;
 
 use super::*;
 use crate::input::keymap::Held;
-use crate::scenes::test_support::{keys, scene_app, snapshot, the_light};
+use crate::scenes::tests::{keys, scene_app, snapshot, the_light};
 use crate::{
     headless::{FRAME_TIME, HeadlessApp},
     texture::filter_of,

@@ -1,9 +1,16 @@
-//! What the scenes' tests share: a scene in a headless app that renders nothing, keys through
-//! the keyboard path, the light, and the scene's `--state`.
+//! The scenes' tests and what they share: a scene in a headless app that renders nothing, keys
+//! through the keyboard path, the light, and the scene's `--state`. Each scene's own tests
+//! (`crane.rs`, …) are that scene's `tests` module, so they see its private items.
+
+mod fuzz;
+mod scenes;
 
 use bevy::{ecs::resource::IsResource, prelude::*};
 
-use super::{Scene, light_controls::LightRig, report::scene_report};
+use crate::scenes::{
+    Scene,
+    kit::{light::LightRig, motion::Sign, report::scene_report},
+};
 use crate::{
     PhongLabPlugin,
     headless::HeadlessApp,
@@ -74,7 +81,7 @@ pub fn materials_of<C: Component>(app: &mut HeadlessApp) -> Vec<PhongMaterial> {
 }
 
 /// Which way the scene's camera orbits (`a` / `A`), or `None`.
-pub fn camera_orbit(app: &mut HeadlessApp) -> Option<super::light_controls::Sign> {
+pub fn camera_orbit(app: &mut HeadlessApp) -> Option<Sign> {
     let world = app.world_mut();
     world
         .query::<&super::kit::CameraOrbit>()
