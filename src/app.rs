@@ -20,6 +20,7 @@ impl Plugin for PhongLabPlugin {
             (
                 AppSet::Input,
                 AppSet::Control,
+                AppSet::Reset,
                 AppSet::Simulation,
                 AppSet::Presentation,
             )

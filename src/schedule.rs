@@ -10,6 +10,9 @@ pub enum AppSet {
     Input,
     /// Actions → state (a key press takes effect in the frame it arrives).
     Control,
+    /// A scene's reset (`kit::reset::ResetScene`) puts what has a start back, before anything
+    /// moves.
+    Reset,
     /// Motion over time.
     Simulation,
     /// What is shown about the state: status lines, overlays.

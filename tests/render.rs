@@ -1055,8 +1055,11 @@ fn snow_floor_and_flakes_match_the_formula_and_the_marker_shows_the_light_colour
     .sample(light_position);
 
     // Every sphere of the scene, as the state and the seed place them; the marker too.
-    let flakes = snow::flake_layout();
-    let mut spheres: Vec<(Vec3, f32)> = flakes.iter().map(|(c, r, _)| (*c, *r)).collect();
+    let flakes = snow::SNOWFALL.layout();
+    let mut spheres: Vec<(Vec3, f32)> = flakes
+        .iter()
+        .map(|(place, _)| (place.translation, place.scale.x))
+        .collect();
     let flake_count = spheres.len();
     spheres.push((body_position(&state, "centre"), snow::CENTRE_RADIUS));
     for spec in snow::ORBITERS {

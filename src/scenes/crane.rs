@@ -302,6 +302,7 @@ fn spawn_crane(
     commands.spawn((
         CraneCamera,
         scene_camera("crane camera", camera_start()),
+        Start(camera_start()),
         CameraOrbit::about(SCREEN_CENTRE, CAMERA_ORBIT_DEG_PER_S),
         scope.clone(),
     ));
@@ -316,7 +317,7 @@ fn spawn_crane(
             },
             Mesh3d(meshes.add(Cuboid::from_size(LOWER_BODY_SIZE))),
             MeshMaterial3d(materials.add(PhongMaterial::from(LOWER_BODY))),
-            Transform::from_xyz(0.0, LOWER_BODY_SIZE.y / 2.0, 0.0),
+            Start::at(Transform::from_xyz(0.0, LOWER_BODY_SIZE.y / 2.0, 0.0)),
             scope.clone(),
         ))
         .id();
@@ -329,7 +330,11 @@ fn spawn_crane(
             },
             Mesh3d(meshes.add(Cuboid::from_size(MIDDLE_BODY_SIZE))),
             MeshMaterial3d(materials.add(PhongMaterial::with_color(Vec3::new(0.95, 0.8, 0.2)))),
-            Transform::from_xyz(0.0, (LOWER_BODY_SIZE.y + MIDDLE_BODY_SIZE.y) / 2.0, 0.0),
+            Start::at(Transform::from_xyz(
+                0.0,
+                (LOWER_BODY_SIZE.y + MIDDLE_BODY_SIZE.y) / 2.0,
+                0.0,
+            )),
             ChildOf(lower),
         ))
         .id();
@@ -365,24 +370,13 @@ fn spawn_crane(
     commands.spawn((light_start().spawn(), scope));
 }
 
-#[allow(clippy::too_many_arguments, clippy::type_complexity)]
 fn apply_actions(
     mut triggered: MessageReader<Triggered<CraneAction>>,
     mut motion: ResMut<CraneMotion>,
     mut arm_angle: ResMut<ArmAngle>,
-    mut lights: Query<(&LightStart, &mut PhongLight, &mut LightRig, &mut Transform)>,
-    mut headlamps: Query<&mut PhongLight, (With<Headlamp>, Without<LightStart>)>,
-    mut camera: Query<(&mut Transform, &mut CameraOrbit), (With<CraneCamera>, Without<PhongLight>)>,
-    mut lower: Query<&mut Transform, (With<LowerBody>, Without<CraneCamera>, Without<PhongLight>)>,
-    mut middle: Query<
-        &mut Transform,
-        (
-            With<MiddleBody>,
-            Without<LowerBody>,
-            Without<CraneCamera>,
-            Without<PhongLight>,
-        ),
-    >,
+    mut resets: MessageWriter<ResetScene>,
+    mut headlamps: Query<&mut PhongLight, With<Headlamp>>,
+    mut camera: Query<(&mut Transform, &mut CameraOrbit), With<CraneCamera>>,
 ) {
     for Triggered(action) in triggered.read() {
         match *action {
@@ -420,23 +414,12 @@ fn apply_actions(
                 }
             }
             A::Reset => {
+                // The camera, the bodies and the light go back with the kit's reset.
+                resets.write(ResetScene);
                 *motion = CraneMotion::default();
-                for (start, mut light, mut rig, mut transform) in &mut lights {
-                    start.restore(&mut light, &mut rig, &mut transform);
-                }
+                *arm_angle = ArmAngle::default();
                 for mut lamp in &mut headlamps {
                     *lamp = headlamp();
-                }
-                *arm_angle = ArmAngle::default();
-                for (mut transform, mut orbit) in &mut camera {
-                    *transform = camera_start();
-                    orbit.turning = None;
-                }
-                for mut transform in &mut lower {
-                    *transform = Transform::from_xyz(0.0, LOWER_BODY_SIZE.y / 2.0, 0.0);
-                }
-                for mut transform in &mut middle {
-                    transform.rotation = Quat::IDENTITY;
                 }
             }
         }

@@ -6,7 +6,6 @@
 //! ([`SceneAppExt`]), with the shared light keys and a keymap of its own.
 
 use super::kit::prelude::*;
-use crate::seeded::SeededRandom;
 use bevy::prelude::*;
 
 /// The snow scene's state (`--scene snow`).
@@ -83,18 +82,19 @@ pub const FLOOR: SurfaceCoefficients = SurfaceCoefficients {
     shininess: 16.0,
 };
 
-/// How many flakes fall.
-pub const FLAKE_COUNT: usize = 100;
-/// The seed the flakes are placed from.
-pub const FLAKE_SEED: u64 = 22;
-/// Flakes are spheres of a radius in this range...
-pub const FLAKE_RADIUS: (f32, f32) = (0.06, 0.1);
-/// ...each falling at its own constant speed in this range (units per second)...
-pub const FLAKE_SPEED: (f32, f32) = (0.5, 3.0);
-/// ...placed with x and z in this range...
-pub const FLAKE_SPREAD: f32 = 5.0;
-/// ...and re-entering at this height when they reach the floor.
-pub const SNOW_TOP: f32 = 5.0;
+/// The snow: 100 flakes from seed 22, 0.06 … 0.1 in radius, falling at 0.5 … 3 units a second
+/// straight down, placed with x and z in ±5, between the floor and y = 5, where they re-enter.
+pub const SNOWFALL: Snowfall = Snowfall {
+    count: 100,
+    seed: 22,
+    half_width: 5.0,
+    bottom: FLOOR_Y,
+    top: 5.0,
+    radius: (0.06, 0.1),
+    speed: (0.5, 3.0),
+    drift: 0.0,
+    falling: true,
+};
 /// The flakes' shared mesh: a unit UV sphere of this many sectors and stacks.
 pub const FLAKE_MESH: (u32, u32) = (16, 8);
 /// Every flake's surface: 0.9 grey.
@@ -179,32 +179,9 @@ pub const SNOW_KEYS: &[Binding<SnowAction>] = &[
     Binding::once(KeyName::Backspace, A::Reset, text_id!("snow.reset")),
 ];
 
-/// The state the keys change that is not in a transform (the camera's orbit is its
-/// [`CameraOrbit`]).
-#[derive(Resource, Debug, Clone, PartialEq)]
-pub struct SnowState {
-    /// The snow falls (from the start).
-    pub falling: bool,
-}
-
-impl Default for SnowState {
-    fn default() -> Self {
-        Self { falling: true }
-    }
-}
-
 /// The pivot at the origin that carries one orbiting sphere round the y axis.
 #[derive(Component, Clone, Copy)]
 pub struct OrbitPivot(pub OrbiterSpec);
-
-/// A snowflake: it falls at `speed` and starts (and restarts on `Backspace`) at `start`.
-#[derive(Component, Clone, Copy, Debug, PartialEq)]
-pub struct Flake {
-    /// Units per second.
-    pub speed: f32,
-    /// Where it was placed.
-    pub start: Vec3,
-}
 
 /// The scene's camera; `a` / `A` turn its [`CameraOrbit`].
 #[derive(Component)]
@@ -216,21 +193,6 @@ pub const SNOW_FLOOR: Floor = Floor {
     thickness: FLOOR_THICKNESS,
     top: FLOOR_Y,
 };
-
-/// The flakes as the seed places them: centre, radius and speed.
-pub fn flake_layout() -> Vec<(Vec3, f32, f32)> {
-    let mut random = SeededRandom::new(FLAKE_SEED);
-    (0..FLAKE_COUNT)
-        .map(|_| {
-            let x = random.range(-FLAKE_SPREAD, FLAKE_SPREAD);
-            let z = random.range(-FLAKE_SPREAD, FLAKE_SPREAD);
-            let y = random.range(FLOOR_Y, SNOW_TOP);
-            let radius = random.range(FLAKE_RADIUS.0, FLAKE_RADIUS.1);
-            let speed = random.range(FLAKE_SPEED.0, FLAKE_SPEED.1);
-            (Vec3::new(x, y, z), radius, speed)
-        })
-        .collect()
-}
 
 /// The light's start: on its circle about z, at `LIGHT_START_DEG`.
 pub fn light_start_position() -> Vec3 {
@@ -271,7 +233,7 @@ pub fn plugin(app: &mut App) {
             Update,
             (
                 apply_actions.in_set(AppSet::Control),
-                (revolve_orbiters, fall).in_set(AppSet::Simulation),
+                revolve_orbiters.in_set(AppSet::Simulation),
                 status.in_set(AppSet::Presentation).after(light_status),
             )
                 .run_if(in_state(SCENE)),
@@ -283,11 +245,11 @@ fn spawn_snow_scene(
     mut materials: ResMut<Assets<PhongMaterial>>,
     mut commands: Commands,
 ) {
-    commands.insert_resource(SnowState::default());
     let scope = DespawnOnExit(SCENE);
     commands.spawn((
         SnowCamera,
         scene_camera("snow camera", camera_start()),
+        Start(camera_start()),
         CameraOrbit::about(Vec3::ZERO, CAMERA_ORBIT_DEG_PER_S),
         scope.clone(),
     ));
@@ -308,7 +270,7 @@ fn spawn_snow_scene(
         let pivot = commands
             .spawn((
                 OrbitPivot(spec),
-                orbiter_start(&spec),
+                Start::at(orbiter_start(&spec)),
                 Visibility::default(),
                 scope.clone(),
             ))
@@ -332,40 +294,22 @@ fn spawn_snow_scene(
     // One unit-sphere mesh and one material for every flake; each flake's scale is its radius.
     let flake_mesh = meshes.add(Sphere::new(1.0).mesh().uv(FLAKE_MESH.0, FLAKE_MESH.1));
     let flake_material = materials.add(PhongMaterial::from(FLAKE));
-    for (index, (start, radius, speed)) in flake_layout().into_iter().enumerate() {
-        commands.spawn((
-            Name::new(format!("flake {index}")),
-            Flake { speed, start },
-            Mesh3d(flake_mesh.clone()),
-            MeshMaterial3d(flake_material.clone()),
-            Transform::from_translation(start).with_scale(Vec3::splat(radius)),
-            scope.clone(),
-        ));
-    }
+    SNOWFALL.spawn(&mut commands, flake_mesh, flake_material, scope.clone());
     commands.spawn((light_start().spawn(), scope));
 }
 
-#[allow(clippy::type_complexity)]
 fn apply_actions(
     mut triggered: MessageReader<Triggered<SnowAction>>,
-    mut state: ResMut<SnowState>,
-    mut lights: Query<(&LightStart, &mut PhongLight, &mut LightRig, &mut Transform)>,
-    mut pivots: Query<(&OrbitPivot, &mut Transform), Without<PhongLight>>,
-    mut flakes: Query<(&Flake, &mut Transform), (Without<PhongLight>, Without<OrbitPivot>)>,
-    mut camera: Query<
-        (&mut Transform, &mut CameraOrbit),
-        (
-            With<SnowCamera>,
-            Without<PhongLight>,
-            Without<OrbitPivot>,
-            Without<Flake>,
-        ),
-    >,
+    mut snowfall: ResMut<Snowfall>,
+    mut resets: MessageWriter<ResetScene>,
+    mut lights: Query<&mut PhongLight, With<LightStart>>,
+    mut light_places: Query<&mut Transform, With<LightStart>>,
+    mut camera: Query<&mut CameraOrbit, With<SnowCamera>>,
 ) {
     for Triggered(action) in triggered.read() {
         match *action {
             A::LightRadius(sign) => {
-                for (_, _, _, mut transform) in &mut lights {
+                for mut transform in &mut light_places {
                     let (radius, _) = light_orbit(transform.translation);
                     let (low, high) = LIGHT_ORBIT_RADIUS_RANGE;
                     let wanted = (radius + sign.value() * LIGHT_RADIUS_STEP).clamp(low, high);
@@ -376,32 +320,19 @@ fn apply_actions(
                 }
             }
             A::LightIntensity(sign) => {
-                for (_, mut light, _, _) in &mut lights {
+                for mut light in &mut lights {
                     let (low, high) = LIGHT_INTENSITY_RANGE;
                     light.intensity = (light.intensity + sign.value()).clamp(low, high);
                 }
             }
-            A::ToggleSnow => state.falling = !state.falling,
+            A::ToggleSnow => snowfall.falling = !snowfall.falling,
             A::CameraOrbit(sign) => {
-                for (_, mut orbit) in &mut camera {
+                for mut orbit in &mut camera {
                     orbit.toggle(sign);
                 }
             }
             A::Reset => {
-                *state = SnowState::default();
-                for (start, mut light, mut rig, mut transform) in &mut lights {
-                    start.restore(&mut light, &mut rig, &mut transform);
-                }
-                for (pivot, mut transform) in &mut pivots {
-                    *transform = orbiter_start(&pivot.0);
-                }
-                for (flake, mut transform) in &mut flakes {
-                    transform.translation = flake.start;
-                }
-                for (mut transform, mut orbit) in &mut camera {
-                    *transform = camera_start();
-                    orbit.turning = None;
-                }
+                resets.write(ResetScene);
             }
         }
     }
@@ -413,21 +344,8 @@ fn revolve_orbiters(time: Res<Time>, mut pivots: Query<(&OrbitPivot, &mut Transf
     }
 }
 
-/// Each flake falls at its own speed; one that reaches the floor re-enters at the top.
-fn fall(time: Res<Time>, state: Res<SnowState>, mut flakes: Query<(&Flake, &mut Transform)>) {
-    if !state.falling {
-        return;
-    }
-    for (flake, mut transform) in &mut flakes {
-        transform.translation.y -= flake.speed * time.delta_secs();
-        if transform.translation.y <= FLOOR_Y {
-            transform.translation.y = SNOW_TOP;
-        }
-    }
-}
-
 fn status(
-    state: Res<SnowState>,
+    snowfall: Res<Snowfall>,
     texts: Res<Texts>,
     lights: Query<(&PhongLight, &Transform)>,
     orbits: Query<&CameraOrbit>,
@@ -447,12 +365,7 @@ fn status(
             format!("{:.0}", light.intensity),
         );
     }
-    let snow = if state.falling {
-        text_id!("value.falling")
-    } else {
-        text_id!("value.still")
-    };
-    lines.push(texts.get(text_id!("status.snow")), texts.get(snow));
+    snowfall.push_status(&texts, &mut lines);
     for orbit in &orbits {
         lines.push(
             texts.get(text_id!("status.camera_orbit")),
@@ -464,18 +377,12 @@ fn status(
 /// The scene's part of `--state`: `bodies`, `snow` { `count`, `falling`, `lowest_y`,
 /// `highest_y` } and `light_orbit` { `radius`, `angle_deg`, `revolving` }.
 fn report(world: &mut World) -> serde_json::Map<String, Value> {
-    let state = world.resource::<SnowState>().clone();
     // The centre first, then the spheres from the inside out.
     let bodies = bodies_json(world, |name| {
         std::iter::once("centre")
             .chain(ORBITERS.iter().map(|spec| spec.name))
             .position(|n| n == name)
     });
-    let heights: Vec<f32> = world
-        .query_filtered::<&Transform, With<Flake>>()
-        .iter(world)
-        .map(|transform| transform.translation.y)
-        .collect();
     let light = world
         .query::<(&LightRig, &Transform)>()
         .iter(world)
@@ -483,15 +390,7 @@ fn report(world: &mut World) -> serde_json::Map<String, Value> {
         .map(|(rig, transform)| (rig.revolving, light_orbit(transform.translation)));
     let mut map = serde_json::Map::new();
     map.insert("bodies".into(), bodies);
-    map.insert(
-        "snow".into(),
-        json!({
-            "count": heights.len(),
-            "falling": state.falling,
-            "lowest_y": heights.iter().copied().reduce(f32::min),
-            "highest_y": heights.iter().copied().reduce(f32::max),
-        }),
-    );
+    map.insert("snow".into(), snowfall_json(world));
     map.insert(
         "light_orbit".into(),
         match light {

@@ -5,7 +5,6 @@
 use super::kit::prelude::*;
 use crate::{
     lighting::LightKind,
-    seeded::SeededRandom,
     texture::{Texture, TextureFilter},
 };
 use bevy::{mesh::VertexAttributeValues, prelude::*};
@@ -37,18 +36,20 @@ pub const CUBE_COUNT: usize = 6;
 /// `Ka` of every material.
 pub const KA: f32 = 0.2;
 
-/// How many flakes.
-pub const FLAKE_COUNT: usize = 200;
-/// Their seed.
-pub const FLAKE_SEED: u64 = 24;
-/// A flake's radius, smallest and largest.
-pub const FLAKE_RADIUS: (f32, f32) = (0.05, 0.08);
-/// A flake's fall, units per second, slowest and fastest.
-pub const FLAKE_SPEED: (f32, f32) = (0.5, 2.0);
-/// The largest drift along x, units per second either way.
-pub const FLAKE_DRIFT: f32 = 0.2;
-/// Where a flake re-enters after reaching the ground.
-pub const SNOW_TOP: f32 = 8.0;
+/// The snow: 200 flakes from seed 24, 0.05 … 0.08 in radius, falling at 0.5 … 2 units a second
+/// and drifting along x at up to 0.2 either way round the ground's edge, from the ground up to
+/// y = 8, where they re-enter.
+pub const SNOWFALL: Snowfall = Snowfall {
+    count: 200,
+    seed: 24,
+    half_width: GROUND_HALF_SIZE,
+    bottom: 0.0,
+    top: 8.0,
+    radius: (0.05, 0.08),
+    speed: (0.5, 2.0),
+    drift: 0.2,
+    falling: true,
+};
 
 /// The light's start: lab 24's direction.
 pub const LIGHT_DIRECTION: Vec3 = Vec3::new(-12.0, -8.0, -0.1);
@@ -139,11 +140,9 @@ pub const WINTER_LIGHT_KEYS: &[Binding<LightAction>] = &[
     Binding::once(Char('M'), LightAction::ToggleOn, text_id!("light.on_off")),
 ];
 
-/// What the keys change besides the light.
+/// What the keys change besides the light and the snow.
 #[derive(Resource, Clone, Debug, PartialEq)]
 pub struct WinterState {
-    /// The snow falls (from the start).
-    pub falling: bool,
     /// Every texture's filter.
     pub filter: TextureFilter,
     /// The camera's height.
@@ -155,23 +154,11 @@ pub struct WinterState {
 impl Default for WinterState {
     fn default() -> Self {
         Self {
-            falling: true,
             filter: TextureFilter::Linear,
             camera_height: CAMERA_START.y,
             camera_turn_deg: 0.0,
         }
     }
-}
-
-/// A flake: it falls at `speed`, drifts along x at `drift`, and starts at `start`.
-#[derive(Component, Clone, Copy, Debug, PartialEq)]
-pub struct WinterFlake {
-    /// Units per second down.
-    pub speed: f32,
-    /// Units per second along x.
-    pub drift: f32,
-    /// Where it was placed.
-    pub start: Vec3,
 }
 
 /// An ice cube.
@@ -192,22 +179,6 @@ struct WinterImages([[Handle<Image>; 3]; 3]);
 struct TexturedMaterials {
     materials: Vec<(AssetId<PhongMaterial>, [Handle<Image>; 3])>,
     backdrop: [Handle<Image>; 3],
-}
-
-/// The flakes as the seed places them: centre, radius, speed and drift.
-pub fn flake_layout() -> Vec<(Vec3, f32, f32, f32)> {
-    let mut random = SeededRandom::new(FLAKE_SEED);
-    (0..FLAKE_COUNT)
-        .map(|_| {
-            let x = random.range(-GROUND_HALF_SIZE, GROUND_HALF_SIZE);
-            let z = random.range(-GROUND_HALF_SIZE, GROUND_HALF_SIZE);
-            let y = random.range(0.0, SNOW_TOP);
-            let radius = random.range(FLAKE_RADIUS.0, FLAKE_RADIUS.1);
-            let speed = random.range(FLAKE_SPEED.0, FLAKE_SPEED.1);
-            let drift = random.range(-FLAKE_DRIFT, FLAKE_DRIFT);
-            (Vec3::new(x, y, z), radius, speed, drift)
-        })
-        .collect()
 }
 
 /// Where cube `index` stands: on its circle, `index × 60°` from +x.
@@ -265,7 +236,6 @@ pub fn plugin(app: &mut App) {
         Update,
         (
             apply_actions.in_set(AppSet::Control),
-            fall.in_set(AppSet::Simulation),
             (show_state, status.after(light_status)).in_set(AppSet::Presentation),
         )
             .run_if(in_state(SCENE)),
@@ -396,20 +366,7 @@ fn spawn_parts(spawner: &mut Spawner, parts: &WinterParts, state: &WinterState) 
         ));
     }
     let flake = spawner.meshes.add(Sphere::new(1.0).mesh().uv(8, 4));
-    for (index, (start, radius, speed, drift)) in flake_layout().into_iter().enumerate() {
-        commands.spawn((
-            Name::new(format!("flake {index}")),
-            WinterFlake {
-                speed,
-                drift,
-                start,
-            },
-            Mesh3d(flake.clone()),
-            MeshMaterial3d(parts.flake.clone()),
-            Transform::from_translation(start).with_scale(Vec3::splat(radius)),
-            scope.clone(),
-        ));
-    }
+    SNOWFALL.spawn(commands, flake, parts.flake.clone(), scope.clone());
     commands.spawn((light_start().spawn(), scope));
     spawn_snowman(spawner, parts);
     camera
@@ -466,12 +423,12 @@ fn spawn_snowman(spawner: &mut Spawner, parts: &WinterParts) {
     ));
 }
 
-#[allow(clippy::type_complexity)]
 fn apply_actions(
     mut triggered: MessageReader<Triggered<WinterAction>>,
     mut state: ResMut<WinterState>,
-    mut lights: Query<(&LightStart, &mut PhongLight, &mut LightRig, &mut Transform)>,
-    mut flakes: Query<(&WinterFlake, &mut Transform), Without<PhongLight>>,
+    mut snowfall: ResMut<Snowfall>,
+    mut resets: MessageWriter<ResetScene>,
+    mut lights: Query<&mut PhongLight, With<LightStart>>,
 ) {
     for Triggered(action) in triggered.read() {
         match *action {
@@ -484,45 +441,18 @@ fn apply_actions(
                 let turn = state.camera_turn_deg + sign.value() * CAMERA_TURN_DEG;
                 state.camera_turn_deg = turn.rem_euclid(360.0);
             }
-            A::ToggleSnow => state.falling = !state.falling,
+            A::ToggleSnow => snowfall.falling = !snowfall.falling,
             A::LightTurn(sign) => {
-                for (_, mut light, _, _) in &mut lights {
+                for mut light in &mut lights {
                     light.kind = turned(light.kind, sign.value() * LIGHT_TURN_DEG);
                 }
             }
             A::Filter(sign) => state.filter = state.filter.cycled(sign == Plus),
             A::Reset => {
                 *state = WinterState::default();
-                for (start, mut light, mut rig, mut transform) in &mut lights {
-                    start.restore(&mut light, &mut rig, &mut transform);
-                }
-                for (flake, mut transform) in &mut flakes {
-                    transform.translation = flake.start;
-                }
+                resets.write(ResetScene);
             }
         }
-    }
-}
-
-/// Each flake falls at its own speed and drifts along x (round the ground's edge); one that
-/// reaches the ground re-enters at the top.
-fn fall(
-    time: Res<Time>,
-    state: Res<WinterState>,
-    mut flakes: Query<(&WinterFlake, &mut Transform)>,
-) {
-    if !state.falling {
-        return;
-    }
-    let dt = time.delta_secs();
-    for (flake, mut transform) in &mut flakes {
-        let p = &mut transform.translation;
-        p.y -= flake.speed * dt;
-        if p.y <= 0.0 {
-            p.y = SNOW_TOP;
-        }
-        p.x = (p.x + flake.drift * dt + GROUND_HALF_SIZE).rem_euclid(2.0 * GROUND_HALF_SIZE)
-            - GROUND_HALF_SIZE;
     }
 }
 
@@ -567,6 +497,7 @@ fn show_state(
 
 fn status(
     state: Res<WinterState>,
+    snowfall: Res<Snowfall>,
     texts: Res<Texts>,
     lights: Query<&PhongLight>,
     mut lines: ResMut<StatusLines>,
@@ -579,12 +510,7 @@ fn status(
             );
         }
     }
-    let snow = if state.falling {
-        text_id!("value.falling")
-    } else {
-        text_id!("value.still")
-    };
-    lines.push(texts.get(text_id!("status.snow")), texts.get(snow));
+    snowfall.push_status(&texts, &mut lines);
     lines.push(
         texts.get(text_id!("status.filter")),
         texts.get(state.filter.label()),
@@ -607,11 +533,7 @@ fn status(
 fn report(world: &mut World) -> Map<String, Value> {
     let state = world.resource::<WinterState>().clone();
     let bodies = bodies_json(world, |name| name.to_string());
-    let heights: Vec<f32> = world
-        .query_filtered::<&Transform, With<WinterFlake>>()
-        .iter(world)
-        .map(|transform| transform.translation.y)
-        .collect();
+    let snow = snowfall_json(world);
     let light = world
         .query_filtered::<&PhongLight, With<LightStart>>()
         .iter(world)
@@ -635,12 +557,7 @@ fn report(world: &mut World) -> Map<String, Value> {
     map.insert(
         "winter".into(),
         json!({
-            "snow": {
-                "count": heights.len(),
-                "falling": state.falling,
-                "lowest_y": heights.iter().copied().reduce(f32::min),
-                "highest_y": heights.iter().copied().reduce(f32::max),
-            },
+            "snow": snow,
             "light": light,
             "cubes": cubes,
             "filter": state.filter,

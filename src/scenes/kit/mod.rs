@@ -9,6 +9,8 @@ pub mod camera;
 pub mod light;
 pub mod motion;
 pub mod report;
+pub mod reset;
+pub mod snowfall;
 pub mod status;
 
 use bevy::prelude::*;
@@ -17,6 +19,8 @@ pub use backdrop::Backdrop;
 pub use camera::{CameraOrbit, camera_orbit_json, formula_camera, scene_camera};
 pub use light::{LightKeys, LightRig, LightStart, light_keys};
 pub use report::{ReportedBody, bodies_json};
+pub use reset::{ResetScene, Start};
+pub use snowfall::{Flake, Snowfall, snowfall_json};
 
 use super::{Scene, SceneAppExt, SceneReport};
 use crate::{
@@ -27,9 +31,9 @@ use crate::{
 /// formula's types, texts and the `--state` JSON.
 pub mod prelude {
     pub use super::{
-        Backdrop, CameraOrbit, Floor, LightKeys, LightRig, LightStart, ReportedBody, add_lit_scene,
-        bodies_json, camera_orbit_json, formula_camera, globe, light_keys, round_sphere,
-        scene_camera,
+        Backdrop, CameraOrbit, Flake, Floor, LightKeys, LightRig, LightStart, ReportedBody,
+        ResetScene, Snowfall, Start, add_lit_scene, bodies_json, camera_orbit_json, formula_camera,
+        globe, light_keys, round_sphere, scene_camera, snowfall_json,
     };
     pub use crate::{
         AppSet,
@@ -72,6 +76,8 @@ pub fn add_lit_scene<'a, A: Copy + Send + Sync + 'static>(
 pub(super) fn plugin(app: &mut App) {
     app.init_resource::<status::StatusLines>();
     light::plugin(app);
+    reset::plugin(app);
+    snowfall::plugin(app);
     app.add_systems(Update, camera::orbit_cameras.in_set(AppSet::Simulation))
         .add_systems(Update, backdrop::fit_backdrops.in_set(AppSet::Presentation));
 }

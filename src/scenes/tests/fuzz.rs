@@ -98,12 +98,12 @@ fn check(app: &mut HeadlessApp, entry_radius: Option<f32>) -> Result<(), String>
             return Err(format!("winter camera height {height}"));
         }
         for transform in world
-            .query_filtered::<&Transform, With<winter::WinterFlake>>()
+            .query_filtered::<&Transform, With<crate::scenes::kit::Flake>>()
             .iter(world)
         {
             let p = transform.translation;
             let half = winter::GROUND_HALF_SIZE + 1e-3;
-            if !(-1e-3..=winter::SNOW_TOP + 1e-3).contains(&p.y) || p.x.abs() > half {
+            if !(-1e-3..=winter::SNOWFALL.top + 1e-3).contains(&p.y) || p.x.abs() > half {
                 return Err(format!("a winter flake left the scene: {p}"));
             }
         }

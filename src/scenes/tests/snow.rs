@@ -19,8 +19,8 @@ fn light(app: &mut HeadlessApp) -> (PhongLight, LightRig, Vec3) {
     the_light(app)
 }
 
-fn state(app: &HeadlessApp) -> SnowState {
-    app.world().resource::<SnowState>().clone()
+fn snowfall(app: &HeadlessApp) -> Snowfall {
+    *app.world().resource::<Snowfall>()
 }
 
 fn body(app: &mut HeadlessApp, name: &str) -> Vec3 {
@@ -34,11 +34,19 @@ fn body(app: &mut HeadlessApp, name: &str) -> Vec3 {
 }
 
 fn flakes(app: &mut HeadlessApp) -> Vec<(Flake, Vec3)> {
+    flakes_and_starts(app)
+        .into_iter()
+        .map(|(flake, _, now)| (flake, now))
+        .collect()
+}
+
+/// Each flake, where it started and where it is.
+fn flakes_and_starts(app: &mut HeadlessApp) -> Vec<(Flake, Vec3, Vec3)> {
     let world = app.world_mut();
     world
-        .query::<(&Flake, &Transform)>()
+        .query::<(&Flake, &Start, &Transform)>()
         .iter(world)
-        .map(|(flake, t)| (*flake, t.translation))
+        .map(|(flake, start, t)| (*flake, start.0.translation, t.translation))
         .collect()
 }
 
@@ -73,7 +81,7 @@ fn the_scene_is_set_up_as_the_lab_describes() {
     );
     assert_eq!(light_now.intensity, LIGHT_INTENSITY);
     assert_eq!(rig.revolving, None);
-    assert!(state(&app).falling, "the snow falls from the start");
+    assert!(snowfall(&app).falling, "the snow falls from the start");
     assert_eq!(body(&mut app, "centre"), Vec3::ZERO);
     let camera = camera(&mut app);
     assert_eq!(camera.translation, CAMERA_START);
@@ -86,7 +94,7 @@ fn the_scene_is_set_up_as_the_lab_describes() {
         .iter(world)
         .map(|(mesh, material, t)| (mesh.id(), material.id(), t.scale.x))
         .collect();
-    assert_eq!(shared.len(), FLAKE_COUNT);
+    assert_eq!(shared.len(), SNOWFALL.count);
     assert!(shared.iter().all(|(m, _, _)| *m == shared[0].0));
     assert!(shared.iter().all(|(_, m, _)| *m == shared[0].1));
     assert!(shared.iter().all(|(_, _, r)| (0.06..=0.1).contains(r)));
@@ -100,7 +108,7 @@ fn the_scene_is_set_up_as_the_lab_describes() {
     for (flake, position) in flakes(&mut app) {
         assert!((0.5..=3.0).contains(&flake.speed));
         assert!(position.x.abs() <= 5.0 && position.z.abs() <= 5.0);
-        assert!((FLOOR_Y..=SNOW_TOP).contains(&position.y));
+        assert!((FLOOR_Y..=SNOWFALL.top).contains(&position.y));
     }
 }
 
@@ -130,17 +138,17 @@ fn flakes_fall_at_their_speed_and_re_enter_at_the_top() {
     app.step();
     for ((flake, was), (_, now)) in before.iter().zip(flakes(&mut app)) {
         let fell = was.y - flake.speed * FRAME_TIME.as_secs_f32();
-        let expected = if fell <= FLOOR_Y { SNOW_TOP } else { fell };
+        let expected = if fell <= FLOOR_Y { SNOWFALL.top } else { fell };
         assert!((now.y - expected).abs() < 1e-5);
         assert_eq!((now.x, now.z), (was.x, was.z), "x and z stay");
     }
     // Long enough for every flake to reach the floor at least once: all still in the air.
-    let mut wrapped = [false; FLAKE_COUNT];
+    let mut wrapped = [false; SNOWFALL.count];
     for _ in 0..(60 * 15) {
         let heights: Vec<f32> = flakes(&mut app).iter().map(|(_, p)| p.y).collect();
         app.step();
         for (index, (_, now)) in flakes(&mut app).iter().enumerate() {
-            assert!((FLOOR_Y..=SNOW_TOP).contains(&now.y));
+            assert!((FLOOR_Y..=SNOWFALL.top).contains(&now.y));
             if now.y > heights[index] {
                 wrapped[index] = true;
             }
@@ -153,12 +161,12 @@ fn flakes_fall_at_their_speed_and_re_enter_at_the_top() {
 fn space_stops_and_restarts_the_snow() {
     let mut app = snow();
     keys(&mut app, "Space");
-    assert!(!state(&app).falling);
+    assert!(!snowfall(&app).falling);
     let still = flakes(&mut app);
     app.step_frames(20);
     assert_eq!(flakes(&mut app), still);
     keys(&mut app, "Space wait=5");
-    assert!(state(&app).falling);
+    assert!(snowfall(&app).falling);
     assert_ne!(flakes(&mut app), still);
 }
 
@@ -267,23 +275,26 @@ fn backspace_restores_the_start_state_exactly() {
     keys(&mut app, "Backspace");
     assert_eq!(light(&mut app), start_light);
     assert_eq!(camera(&mut app), camera_start());
-    assert_eq!(state(&app), SnowState::default());
+    assert_eq!(snowfall(&app), SNOWFALL);
     // The reset comes in the press frame, before its motion; that frame and the release frame
     // move the snow and the spheres on from their start by two frames.
     let moved = 2.0 * FRAME_TIME.as_secs_f32();
     assert_eq!(camera_orbit(&mut app), None, "the orbit stopped");
-    for (flake, now) in flakes(&mut app) {
+    for (flake, start, now) in flakes_and_starts(&mut app) {
         // Two frames of the fall from the flake's start: only a flake that reaches the floor
         // in them is back at the top.
-        let mut expected = flake.start.y;
+        let mut expected = start.y;
         for _ in 0..2 {
             expected -= flake.speed * FRAME_TIME.as_secs_f32();
             if expected <= FLOOR_Y {
-                expected = SNOW_TOP;
+                expected = SNOWFALL.top;
             }
         }
-        assert!((now.y - expected).abs() < 1e-4, "{now} from {flake:?}");
-        assert_eq!((now.x, now.z), (flake.start.x, flake.start.z));
+        assert!(
+            (now.y - expected).abs() < 1e-4,
+            "{now} from {start}, {flake:?}"
+        );
+        assert_eq!((now.x, now.z), (start.x, start.z));
     }
     for spec in ORBITERS {
         let angle = angle_about_y(body(&mut app, spec.name));
@@ -313,7 +324,7 @@ fn the_state_report_has_the_labs_fields() {
     assert_eq!(report["snow"]["falling"], true);
     let lowest = report["snow"]["lowest_y"].as_f64().unwrap();
     let highest = report["snow"]["highest_y"].as_f64().unwrap();
-    assert!(f64::from(FLOOR_Y) <= lowest && lowest < highest && highest <= f64::from(SNOW_TOP));
+    assert!(f64::from(FLOOR_Y) <= lowest && lowest < highest && highest <= f64::from(SNOWFALL.top));
     assert!((report["light_orbit"]["radius"].as_f64().unwrap() - 7.0).abs() < 1e-3);
     assert_eq!(report["light_orbit"]["revolving"], "+");
     let angle = report["light_orbit"]["angle_deg"].as_f64().unwrap();

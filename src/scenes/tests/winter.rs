@@ -46,10 +46,10 @@ fn named(app: &mut HeadlessApp, name: &str) -> Vec<Transform> {
         .collect()
 }
 
-fn flakes(app: &mut HeadlessApp) -> Vec<(WinterFlake, Vec3, f32)> {
+fn flakes(app: &mut HeadlessApp) -> Vec<(Flake, Vec3, f32)> {
     let world = app.world_mut();
     world
-        .query::<(&WinterFlake, &Transform)>()
+        .query::<(&Flake, &Transform)>()
         .iter(world)
         .map(|(flake, t)| (*flake, t.translation, t.scale.x))
         .collect()
@@ -226,9 +226,9 @@ fn s_stops_and_restarts_the_snow() {
     let still = flakes(&mut app);
     app.step_frames(20);
     assert_eq!(flakes(&mut app), still);
-    assert!(!state(&app).falling);
+    assert!(!app.world().resource::<Snowfall>().falling);
     keys(&mut app, "S wait=5");
-    assert!(state(&app).falling);
+    assert!(app.world().resource::<Snowfall>().falling);
     assert_ne!(flakes(&mut app), still);
 }
 
@@ -346,9 +346,10 @@ fn backspace_restores_the_start() {
     );
     // Every flake is back where the scene placed it, moved on by the same few frames since
     // the press: the layout's place, fallen (and drifted) `frames` steps of 1/60 s.
-    let layout = super::flake_layout();
+    let layout = SNOWFALL.layout();
     let dt = FRAME_TIME.as_secs_f32();
-    let moved = |(start, _, speed, drift): (Vec3, f32, f32, f32), frames: u32| {
+    let moved = |(start, Flake { speed, drift }): (Transform, Flake), frames: u32| {
+        let start = start.translation;
         let (mut y, mut x) = (start.y, start.x);
         for _ in 0..frames {
             y -= speed * dt;
@@ -364,7 +365,7 @@ fn backspace_restores_the_start() {
         now.iter().all(|(flake, at, _)| {
             layout
                 .iter()
-                .find(|l| (l.2, l.3) == (flake.speed, flake.drift))
+                .find(|l| l.1 == *flake)
                 .is_some_and(|l| moved(*l, frames).distance(*at) < 1e-3)
         })
     });
