@@ -18,6 +18,7 @@ use crate::{
 };
 
 use super::textures::{TextureLibrary, TextureSource};
+use crate::scenes::kit::ImageStore;
 
 /// Which objects a material edit applies to.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -229,6 +230,7 @@ fn bounded_kind(kind: LightKind, before: LightKind) -> LightKind {
 struct Textures<'a> {
     images: &'a mut Assets<Image>,
     library: &'a mut TextureLibrary,
+    store: &'a mut ImageStore,
 }
 
 impl Textures<'_> {
@@ -245,8 +247,10 @@ impl Textures<'_> {
             return;
         };
         let own = before.and_then(|m| m.texture.as_ref());
-        material.texture = choice
-            .and_then(|(source, filter)| self.library.image(source, filter, own, self.images));
+        material.texture = choice.and_then(|(source, filter)| {
+            self.library
+                .image(source, filter, own, self.images, self.store)
+        });
     }
 }
 
@@ -264,7 +268,11 @@ fn apply_edits(
     mut settings: ResMut<LightingSettings>,
     startup: Option<Res<StartupSettings>>,
     mut originals: ResMut<Originals>,
-    (mut images, mut library): (ResMut<Assets<Image>>, ResMut<TextureLibrary>),
+    (mut images, mut library, mut store): (
+        ResMut<Assets<Image>>,
+        ResMut<TextureLibrary>,
+        ResMut<ImageStore>,
+    ),
 ) {
     for edit in edits.read() {
         match *edit {
@@ -272,6 +280,7 @@ fn apply_edits(
                 let mut textures = Textures {
                     images: &mut images,
                     library: &mut library,
+                    store: &mut store,
                 };
                 let edit = (target, field);
                 edit_materials(

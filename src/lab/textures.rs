@@ -1,11 +1,12 @@
 //! The images the lab's texture edits put on a material: the object's own image (the one it
-//! started with) or a built-in one, each read with a chosen filter. Each (image, filter) is
-//! made once and kept, so switching back and forth makes no new images.
+//! started with) or a built-in one, each read with a chosen filter. A built-in one comes from
+//! the scenes' [`ImageStore`]; an own image read with another filter is made here once per
+//! scene, so switching back and forth makes no new images.
 
 use bevy::{platform::collections::HashMap, prelude::*};
 
 use crate::{
-    scenes::Scene,
+    scenes::{Scene, kit::ImageStore},
     texture::{self, Texture, TextureFilter, filter_of},
 };
 
@@ -27,17 +28,12 @@ impl TextureSource {
     ];
 }
 
-/// What the image cache is keyed by: the image read, and the filter.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-enum Key {
-    Own(AssetId<Image>),
-    Builtin(&'static str),
-}
-
-/// The images made for texture edits, by source and filter.
+/// The images made for texture edits from an object's own image, and what each edit's image
+/// shows.
 #[derive(Resource, Default)]
 pub struct TextureLibrary {
-    made: HashMap<(Key, TextureFilter), Handle<Image>>,
+    /// By own image and filter.
+    made: HashMap<(AssetId<Image>, TextureFilter), Handle<Image>>,
     /// Which source and filter each image made here shows (for the panel).
     shows: HashMap<AssetId<Image>, (TextureSource, TextureFilter)>,
 }
@@ -51,31 +47,32 @@ impl TextureLibrary {
         filter: TextureFilter,
         own: Option<&Handle<Image>>,
         images: &mut Assets<Image>,
+        store: &mut ImageStore,
     ) -> Option<Handle<Image>> {
-        let source = match (source, own) {
-            (TextureSource::Own, None) => TextureSource::Builtin("checker"),
-            _ => source,
+        // Without an own image, `Own` is the checker.
+        let builtin = match (source, own) {
+            (TextureSource::Builtin(name), _) => Some(name),
+            (TextureSource::Own, None) => Some("checker"),
+            (TextureSource::Own, Some(_)) => None,
         };
-        let key = match source {
-            TextureSource::Own => Key::Own(own?.id()),
-            TextureSource::Builtin(name) => Key::Builtin(name),
-        };
-        if let Some(made) = self.made.get(&(key, filter)) {
+        if let Some(name) = builtin {
+            let image = store.image(name, filter, images);
+            let shows = (TextureSource::Builtin(name), filter);
+            self.shows.insert(image.id(), shows);
+            return Some(image);
+        }
+        let own = own?;
+        if let Some(made) = self.made.get(&(own.id(), filter)) {
             return Some(made.clone());
         }
         // The own image as it is, when it is already read with that filter.
-        if let Some(own) = own.filter(|own| {
-            source == TextureSource::Own && images.get(*own).map(filter_of) == Some(filter)
-        }) {
+        if images.get(own).map(filter_of) == Some(filter) {
             return Some(own.clone());
         }
-        let texture = match source {
-            TextureSource::Own => Texture::from_image(images.get(own?)?)?.0,
-            TextureSource::Builtin(name) => texture::builtin(name)?,
-        };
+        let texture = Texture::from_image(images.get(own)?)?.0;
         let made = images.add(texture.to_image(filter));
-        self.made.insert((key, filter), made.clone());
-        self.shows.insert(made.id(), (source, filter));
+        self.made.insert((own.id(), filter), made.clone());
+        self.shows.insert(made.id(), (TextureSource::Own, filter));
         Some(made)
     }
 
@@ -99,11 +96,9 @@ pub(super) fn plugin(app: &mut App) {
     );
 }
 
-/// A scene's own images go with it; the built-in ones are kept.
+/// A scene's own images go with it; the built-in ones stay in the store (and what they show
+/// stays known).
 fn forget_own_images(mut library: ResMut<TextureLibrary>) {
-    library
-        .made
-        .retain(|(key, _), _| matches!(key, Key::Builtin(_)));
-    let kept: Vec<AssetId<Image>> = library.made.values().map(Handle::id).collect();
-    library.shows.retain(|id, _| kept.contains(id));
+    let forgotten: Vec<AssetId<Image>> = library.made.drain().map(|(_, made)| made.id()).collect();
+    library.shows.retain(|id, _| !forgotten.contains(id));
 }

@@ -8,10 +8,7 @@
 use std::f32::consts::{FRAC_PI_2, FRAC_PI_4, TAU};
 
 use super::kit::prelude::*;
-use crate::{
-    material::SceneObject,
-    texture::{EARTH_PNG, Texture, TextureFilter},
-};
+use crate::{material::SceneObject, texture::TextureFilter};
 use bevy::{camera::ScalingMode, prelude::*, transform::TransformSystems};
 
 /// The solar scene's state (`--scene solar`).
@@ -119,16 +116,9 @@ pub const SOLAR_KEYS: &[Binding<SolarAction>] = &[
     Binding::once(Char('T'), A::ToggleTextures, text_id!("solar.textures")),
 ];
 
-/// Each body's map (512 × 256 equirectangular, north at the top, from
-/// `assets/textures/make_textures.py`; the earth's is Natural Earth's, see
-/// [`EARTH_PNG`]).
-pub const SUN_PNG: &[u8] = include_bytes!("../../assets/textures/sun.png");
-/// The second planet's map.
-pub const PLANET_2_PNG: &[u8] = include_bytes!("../../assets/textures/planet-2.png");
-/// The third planet's map.
-pub const PLANET_3_PNG: &[u8] = include_bytes!("../../assets/textures/planet-3.png");
-/// The moons' map.
-pub const MOON_PNG: &[u8] = include_bytes!("../../assets/textures/moon.png");
+/// Each body's map, a picture of the [`ImageStore`] (512 × 256 equirectangular, north at the
+/// top): the sun, the earth (Natural Earth's), the second and third planets, the moons.
+const MAPS: [&str; 5] = ["sun", "earth", "planet-2", "planet-3", "moon"];
 
 /// A body's two looks: its plain colour, and its map (`t`), which then is its whole `C`.
 #[derive(Component, Clone, Debug)]
@@ -205,12 +195,10 @@ fn spawn_solar_system(
     mut meshes: ResMut<Assets<Mesh>>,
     mut materials: ResMut<Assets<PhongMaterial>>,
     mut images: ResMut<Assets<Image>>,
+    mut store: ResMut<ImageStore>,
     mut commands: Commands,
 ) {
-    let maps = [SUN_PNG, EARTH_PNG, PLANET_2_PNG, PLANET_3_PNG, MOON_PNG].map(|png| {
-        let texture = Texture::from_png(png).expect("the built-in maps are PNGs");
-        images.add(texture.to_image(TextureFilter::Mipmap))
-    });
+    let maps = MAPS.map(|name| store.image(name, TextureFilter::Mipmap, &mut images));
     commands.insert_resource(SolarState::default());
     let scope = DespawnOnExit(SCENE);
     let camera = Transform::from_translation(CAMERA_START).looking_at(Vec3::ZERO, Vec3::Y);

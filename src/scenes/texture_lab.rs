@@ -6,7 +6,7 @@
 use bevy::prelude::*;
 
 use super::kit::prelude::*;
-use crate::texture::{Texture, TextureFilter};
+use crate::texture::TextureFilter;
 
 /// The texture lab's state (`--scene texture`).
 pub const SCENE: Scene = Scene::new("texture");
@@ -34,17 +34,8 @@ pub const SURFACE: SurfaceCoefficients = SurfaceCoefficients {
     shininess: 32.0,
 };
 
-/// The face images A…F (`assets/textures/face-a.png` …, made by `make_textures.py`).
-pub const FACE_PNGS: [&[u8]; 6] = [
-    include_bytes!("../../assets/textures/face-a.png"),
-    include_bytes!("../../assets/textures/face-b.png"),
-    include_bytes!("../../assets/textures/face-c.png"),
-    include_bytes!("../../assets/textures/face-d.png"),
-    include_bytes!("../../assets/textures/face-e.png"),
-    include_bytes!("../../assets/textures/face-f.png"),
-];
-/// Lab 25's background image (`assets/textures/background.png`).
-pub const BACKGROUND_PNG: &[u8] = include_bytes!("../../assets/textures/background.png");
+/// The face images A…F, pictures of the [`ImageStore`].
+pub const FACES: [&str; 6] = ["face-a", "face-b", "face-c", "face-d", "face-e", "face-f"];
 
 /// The two shapes `c` switches between.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -176,31 +167,6 @@ impl Default for TextureLab {
     }
 }
 
-/// The face images, each for every filter, made once per app (scene switches reuse them).
-#[derive(Resource)]
-struct FaceImages {
-    /// `faces[face][filter]`, filters in [`TextureFilter::ALL`]'s order.
-    faces: Vec<[Handle<Image>; 3]>,
-    background: Handle<Image>,
-}
-
-impl FaceImages {
-    fn new(images: &mut Assets<Image>) -> Self {
-        let mut all = |png: &[u8]| {
-            let texture = Texture::from_png(png).expect("the built-in images are PNGs");
-            TextureFilter::ALL.map(|filter| images.add(texture.to_image(filter)))
-        };
-        let faces = FACE_PNGS.iter().map(|png| all(png)).collect();
-        let background = Texture::from_png(BACKGROUND_PNG).expect("the background is a PNG");
-        let background = images.add(background.to_image(TextureFilter::Linear));
-        Self { faces, background }
-    }
-
-    fn image(&self, face: usize, filter: TextureFilter) -> Handle<Image> {
-        self.faces[face][filter.index()].clone()
-    }
-}
-
 /// The turning shape's root; its faces are its children.
 #[derive(Component)]
 pub struct ShapeRoot;
@@ -244,19 +210,9 @@ fn spawn_texture_lab(
     mut meshes: ResMut<Assets<Mesh>>,
     mut materials: ResMut<Assets<PhongMaterial>>,
     mut images: ResMut<Assets<Image>>,
-    face_images: Option<Res<FaceImages>>,
+    mut store: ResMut<ImageStore>,
     mut commands: Commands,
 ) {
-    // Made the first time the scene is shown, then kept: a scene switch makes no new images.
-    let face_images = match face_images {
-        Some(existing) => existing.faces.clone(),
-        None => {
-            let made = FaceImages::new(&mut images);
-            let faces = made.faces.clone();
-            commands.insert_resource(made);
-            faces
-        }
-    };
     let state = TextureLab::default();
     commands.insert_resource(state.clone());
     let scope = DespawnOnExit(SCENE);
@@ -267,7 +223,6 @@ fn spawn_texture_lab(
             scope.clone(),
         ))
         .id();
-    // Queued after the images' resource, which it reads.
     commands.queue(move |world: &mut World| spawn_background(world, camera));
     let root = commands
         .spawn((
@@ -283,7 +238,7 @@ fn spawn_texture_lab(
         (Shape::Pyramid, pyramid_faces()),
     ] {
         for (image, mesh) in faces {
-            let texture = face_images[image][state.filter.index()].clone();
+            let texture = store.image(FACES[image], state.filter, &mut images);
             let material = PhongMaterial::from(SURFACE).with_texture(texture);
             let name = match shape {
                 Shape::Cube => "cube face",
@@ -305,12 +260,10 @@ fn spawn_texture_lab(
 
 /// Lab 25's background, a [`Backdrop`] of the camera, hidden at the start.
 fn spawn_background(world: &mut World, camera: Entity) {
-    let Some(image) = world
-        .get_resource::<FaceImages>()
-        .map(|f| f.background.clone())
-    else {
-        return;
-    };
+    let image = world.resource_scope(|world, mut store: Mut<ImageStore>| {
+        let mut images = world.resource_mut::<Assets<Image>>();
+        store.image("background", TextureFilter::Linear, &mut images)
+    });
     let backdrop = world.resource_scope(|world, mut meshes: Mut<Assets<Mesh>>| {
         let mut materials = world.resource_mut::<Assets<PhongMaterial>>();
         Backdrop::spawn(image, &mut meshes, &mut materials)
@@ -505,7 +458,7 @@ fn turn(time: Res<Time>, mut state: ResMut<TextureLab>) {
 #[allow(clippy::type_complexity, clippy::too_many_arguments)]
 fn show_state(
     state: Res<TextureLab>,
-    face_images: Option<Res<FaceImages>>,
+    (mut store, mut images): (ResMut<ImageStore>, ResMut<Assets<Image>>),
     mut shown_looks: Local<Option<(bool, bool, TextureFilter)>>,
     mut root: Query<&mut Transform, With<ShapeRoot>>,
     mut faces: Query<(&Face, &mut Visibility, &MeshMaterial3d<PhongMaterial>)>,
@@ -513,9 +466,6 @@ fn show_state(
     mut background: Query<&mut Visibility, (With<Backdrop>, Without<Face>)>,
     mut materials: ResMut<Assets<PhongMaterial>>,
 ) {
-    let Some(face_images) = face_images else {
-        return;
-    };
     if !state.is_changed() {
         return;
     }
@@ -534,7 +484,7 @@ fn show_state(
         if looks_changed && let Some(mut material) = materials.get_mut(handle) {
             material.texture = state
                 .texture
-                .then(|| face_images.image(face.image, state.filter));
+                .then(|| store.image(FACES[face.image], state.filter, &mut images));
             material.unlit = !state.lighting;
         }
     }

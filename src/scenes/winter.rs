@@ -14,12 +14,10 @@ pub const SCENE: Scene = Scene::new("winter");
 /// Its title in the help overlay.
 pub const TITLE: &str = text_id!("winter.title");
 
-/// `assets/textures/snow.png`: snow that tiles both ways (made by `make_textures.py`).
-pub const SNOW_PNG: &[u8] = include_bytes!("../../assets/textures/snow.png");
-/// `assets/textures/ice.png`: ice whose alpha lies between 0.3 and 0.8.
-pub const ICE_PNG: &[u8] = include_bytes!("../../assets/textures/ice.png");
-/// The winter picture behind everything (the texture lab's background).
-pub const BACKGROUND_PNG: &[u8] = super::texture_lab::BACKGROUND_PNG;
+/// The pictures of the [`ImageStore`] the scene wears: snow that tiles both ways (the ground
+/// and the snowman), ice whose alpha lies between 0.3 and 0.8, and the winter picture behind
+/// everything.
+const PICTURES: [&str; 3] = ["snow", "ice", "background"];
 
 /// The ground: `2 × GROUND_HALF_SIZE` each way at y = 0.
 pub const GROUND_HALF_SIZE: f32 = 10.0;
@@ -169,10 +167,6 @@ pub struct IceCube;
 #[derive(Component)]
 pub struct WinterCamera;
 
-/// The scene's images, each for every filter, made once per app: snow, ice, background.
-#[derive(Resource, Clone)]
-struct WinterImages([[Handle<Image>; 3]; 3]);
-
 /// The images `f` swaps, by filter: those of the textured materials (by id: the scene's
 /// entities hold the materials, and leaving the scene frees them), and the backdrop's.
 #[derive(Resource, Default)]
@@ -242,14 +236,6 @@ pub fn plugin(app: &mut App) {
     );
 }
 
-fn winter_images(images: &mut Assets<Image>) -> WinterImages {
-    let mut all = |png: &[u8]| {
-        let texture = Texture::from_png(png).expect("the built-in images are PNGs");
-        TextureFilter::ALL.map(|filter| images.add(texture.to_image(filter)))
-    };
-    WinterImages([all(SNOW_PNG), all(ICE_PNG), all(BACKGROUND_PNG)])
-}
-
 /// The ground: a 20 × 20 square at y = 0 whose UVs run to [`GROUND_REPEATS`], so the snow
 /// repeats that often each way.
 fn ground_mesh() -> Mesh {
@@ -275,20 +261,11 @@ fn spawn_winter(
     mut meshes: ResMut<Assets<Mesh>>,
     mut materials: ResMut<Assets<PhongMaterial>>,
     mut images: ResMut<Assets<Image>>,
-    made: Option<Res<WinterImages>>,
+    mut store: ResMut<ImageStore>,
 ) {
-    // Made the first time the scene is shown, then kept: a scene switch makes no new images.
-    let images = match made {
-        Some(made) => made.clone(),
-        None => {
-            let made = winter_images(&mut images);
-            commands.insert_resource(made.clone());
-            made
-        }
-    };
     let state = WinterState::default();
     commands.insert_resource(state.clone());
-    let [snow, ice, background] = images.0;
+    let [snow, ice, background] = PICTURES.map(|name| store.every_filter(name, &mut images));
     let start = state.filter.index();
     let mut textured = TexturedMaterials::default();
     let mut add = |material: PhongMaterial, set: Option<&[Handle<Image>; 3]>| {

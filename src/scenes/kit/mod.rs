@@ -6,6 +6,7 @@
 
 mod backdrop;
 pub mod camera;
+pub mod images;
 pub mod light;
 pub mod motion;
 pub mod report;
@@ -17,6 +18,7 @@ use bevy::prelude::*;
 
 pub use backdrop::Backdrop;
 pub use camera::{CameraOrbit, camera_orbit_json, formula_camera, scene_camera};
+pub use images::ImageStore;
 pub use light::{LightKeys, LightRig, LightStart, light_keys};
 pub use report::{ReportedBody, bodies_json};
 pub use reset::{ResetScene, Start};
@@ -31,9 +33,9 @@ use crate::{
 /// formula's types, texts and the `--state` JSON.
 pub mod prelude {
     pub use super::{
-        Backdrop, CameraOrbit, Flake, Floor, LightKeys, LightRig, LightStart, ReportedBody,
-        ResetScene, Snowfall, Start, add_lit_scene, bodies_json, camera_orbit_json, formula_camera,
-        globe, light_keys, round_sphere, scene_camera, snowfall_json,
+        Backdrop, CameraOrbit, Flake, Floor, ImageStore, LightKeys, LightRig, LightStart,
+        ReportedBody, ResetScene, Snowfall, Start, add_lit_scene, bodies_json, camera_orbit_json,
+        formula_camera, globe, light_keys, round_sphere, scene_camera, snowfall_json,
     };
     pub use crate::{
         AppSet,
@@ -74,7 +76,8 @@ pub fn add_lit_scene<'a, A: Copy + Send + Sync + 'static>(
 }
 
 pub(super) fn plugin(app: &mut App) {
-    app.init_resource::<status::StatusLines>();
+    app.init_resource::<status::StatusLines>()
+        .init_resource::<ImageStore>();
     light::plugin(app);
     reset::plugin(app);
     snowfall::plugin(app);
