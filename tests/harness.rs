@@ -811,7 +811,10 @@ fn a_broken_shader_edit_is_reported_and_the_last_good_one_stays_in(harness: &mut
         "return for_target(colour_typo, coverage(base.a));",
     );
     assert_ne!(broken, source);
-    let handle = harness.world().resource::<PhongShaders>().phong.clone();
+    let handle = harness
+        .world()
+        .resource::<PhongShaders>()
+        .get(phong_lab::material::shaders::PHONG);
     let path = "phong_lab/shaders/phong.wgsl";
     let before = harness.capture().unwrap();
     assert!(harness.world().resource::<ShaderStatus>().is_ok());

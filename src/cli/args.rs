@@ -5,7 +5,7 @@
 use std::{ops::RangeInclusive, path::PathBuf};
 
 use bevy::math::{UVec2, Vec2, Vec3};
-use clap::{Args, CommandFactory, FromArgMatches, Parser, Subcommand, ValueEnum};
+use clap::{Args, CommandFactory, FromArgMatches, Parser, Subcommand};
 
 use super::parse::*;
 pub(crate) use crate::input::script::KeyScript;
@@ -15,7 +15,7 @@ use crate::{
         Attenuation, AttenuationMode, LightKindName, LightingOptions, SpecularModel, limits,
     },
     material::{LightingSettings, ShadingMode},
-    scenes::{Scene, probe::ProbeSettings},
+    scenes::{Scene, probe::ProbeSettings, stress::StressMaterial},
     text::{Lang, value_name},
     texture::{self, TextureFilter},
 };
@@ -213,17 +213,6 @@ pub struct KeysArgs {
     pub lang: Option<Lang>,
 }
 
-#[derive(ValueEnum, Debug, Clone, Copy, PartialEq, Eq)]
-pub enum BenchMaterial {
-    /// The course's formula (PhongMaterial, PhongLight).
-    Phong,
-    /// Bevy's PBR (StandardMaterial, PointLight without shadows).
-    Standard,
-    /// The floor: the same mesh path with a material that does no work (the position only,
-    /// one constant colour).
-    Unlit,
-}
-
 #[derive(Args, Debug, Clone, PartialEq)]
 pub struct BenchArgs {
     /// How many spheres (16×8 UV spheres sharing one mesh and one material), 1..=100000.
@@ -231,7 +220,7 @@ pub struct BenchArgs {
     pub bodies: u32,
     /// Which material lights them.
     #[arg(long, value_enum)]
-    pub material: BenchMaterial,
+    pub material: StressMaterial,
     /// Where PhongMaterial evaluates the formula (StandardMaterial ignores it).
     #[arg(long, value_enum, default_value_t = ShadingMode::default())]
     pub shading: ShadingMode,

@@ -12,7 +12,10 @@ use bevy::{
     transform::TransformSystems,
 };
 
-use super::{LightSlot, MARKER_SHADER_PATH, PHONG_LIGHTS_BUFFER, PhongLight, shader_defs};
+use super::{
+    LightSlot, PHONG_LIGHTS_BUFFER, PhongLight,
+    shaders::{MARKER, add_shader_defs, no_prepass_and_no_shadows},
+};
 use crate::lighting::LightKind;
 
 /// What a marker shows while its light is off (mirrors `OFF_COLOR` in `light_marker.wgsl`).
@@ -47,16 +50,10 @@ pub struct LightMarkerMaterial {
 
 impl Material for LightMarkerMaterial {
     fn fragment_shader() -> ShaderRef {
-        MARKER_SHADER_PATH.into()
+        MARKER.path.into()
     }
 
-    fn enable_prepass() -> bool {
-        false
-    }
-
-    fn enable_shadows() -> bool {
-        false
-    }
+    no_prepass_and_no_shadows!();
 
     fn specialize(
         _pipeline: &MaterialPipeline,
@@ -64,11 +61,7 @@ impl Material for LightMarkerMaterial {
         _layout: &MeshVertexBufferLayoutRef,
         key: MaterialPipelineKey<Self>,
     ) -> Result<(), SpecializedMeshPipelineError> {
-        if let Some(fragment) = descriptor.fragment.as_mut() {
-            fragment
-                .shader_defs
-                .extend(shader_defs(key.mesh_key.target_format()));
-        }
+        add_shader_defs(descriptor, key.mesh_key.target_format(), []);
         Ok(())
     }
 }

@@ -10,16 +10,14 @@ mod phong;
 mod pipelines;
 mod settings;
 pub mod shader_guard;
+pub mod shaders;
+mod unlit;
 pub(crate) mod warmup;
 
 use bevy::{
-    asset::io::embedded::EmbeddedAssetRegistry,
     camera::{CompositingSpace, RenderTarget},
     prelude::*,
-    render::render_resource::TextureFormat,
-    shader::ShaderDefVal,
 };
-use std::path::Path;
 
 pub use lights::PhongLight;
 pub(crate) use lights::{LightSlot, PHONG_LIGHTS_BUFFER};
@@ -29,6 +27,8 @@ pub use marker::{LIGHT_OFF_MARKER_COLOR, LightMarker, LightMarkerMaterial};
 pub use phong::{PhongMaterial, PhongMaterialKey};
 pub(crate) use pipelines::pipeline_errors;
 pub use settings::{LightingSettings, ShadingMode};
+pub use shaders::PhongShaders;
+pub(crate) use unlit::UnlitMaterial;
 
 /// A query filter for the scene's own lit objects: every entity but the invisible ones the
 /// window keeps to have each shading mode's pipeline compiled in advance. A system that reads
@@ -39,51 +39,9 @@ pub type SceneObject = Without<warmup::PipelineWarmup>;
 /// The most lights the shader sums over; lights beyond it are ignored with a warning.
 pub const MAX_PHONG_LIGHTS: u32 = 8;
 
-/// The `embedded://` asset path of `shaders/phong.wgsl`, the material's vertex and fragment
-/// shader.
-pub const PHONG_SHADER_PATH: &str = "embedded://phong_lab/shaders/phong.wgsl";
-/// The `embedded://` asset path of `shaders/phong_lighting.wgsl`, the formula in WGSL
-/// (`#import phong_lab::lighting`).
-pub const LIGHTING_SHADER_PATH: &str = "embedded://phong_lab/shaders/phong_lighting.wgsl";
-/// The `embedded://` asset path of `shaders/light_marker.wgsl`, the unlit light marker.
-pub const MARKER_SHADER_PATH: &str = "embedded://phong_lab/shaders/light_marker.wgsl";
-
-/// Keeps the project's shaders loaded for the app's lifetime (the shader library
-/// `#import phong_lab::lighting` among them).
-#[derive(Resource)]
-pub struct PhongShaders {
-    /// `shaders/phong_lighting.wgsl`.
-    pub lighting: Handle<Shader>,
-    /// `shaders/phong.wgsl`.
-    pub phong: Handle<Shader>,
-    /// `shaders/light_marker.wgsl`.
-    pub marker: Handle<Shader>,
-}
-
 /// Adds the materials, the light buffer and the shaders.
 pub(crate) fn plugin(app: &mut App) {
-    embed_shader(
-        app,
-        "phong_lighting.wgsl",
-        include_bytes!("../../shaders/phong_lighting.wgsl"),
-    );
-    embed_shader(
-        app,
-        "phong.wgsl",
-        include_bytes!("../../shaders/phong.wgsl"),
-    );
-    embed_shader(
-        app,
-        "light_marker.wgsl",
-        include_bytes!("../../shaders/light_marker.wgsl"),
-    );
-    let asset_server = app.world().resource::<AssetServer>();
-    let shaders = PhongShaders {
-        lighting: asset_server.load(LIGHTING_SHADER_PATH),
-        phong: asset_server.load(PHONG_SHADER_PATH),
-        marker: asset_server.load(MARKER_SHADER_PATH),
-    };
-    app.insert_resource(shaders);
+    shaders::plugin(app);
     app.add_plugins((
         MaterialPlugin::<PhongMaterial>::default(),
         MaterialPlugin::<LightMarkerMaterial>::default(),
@@ -123,29 +81,6 @@ fn composite_in_display_space(
 /// Whether a camera with this target (none: Bevy's default) draws to the window.
 pub(crate) fn draws_to_window(target: Option<&RenderTarget>) -> bool {
     matches!(target, Some(RenderTarget::Window(_)) | None)
-}
-
-/// Registers `shaders/NAME` under `embedded://phong_lab/shaders/NAME`. Bevy's embedded watcher
-/// watches it at `shaders/NAME` below the project root (`CARGO_MANIFEST_DIR`, which
-/// `cargo run` sets), so saving the file reloads it while the app runs from the source tree.
-pub(crate) fn embed_shader(app: &mut App, name: &str, source: &'static [u8]) {
-    let watched_path = Path::new("shaders").join(name);
-    let asset_path = Path::new("phong_lab/shaders").join(name);
-    app.world_mut()
-        .resource_mut::<EmbeddedAssetRegistry>()
-        .insert_asset(watched_path, &asset_path, source);
-}
-
-/// The shader defs both materials compile with, for a main pass writing to `target_format`.
-fn shader_defs(target_format: TextureFormat) -> Vec<ShaderDefVal> {
-    let mut defs = vec![ShaderDefVal::UInt(
-        "MAX_PHONG_LIGHTS".into(),
-        MAX_PHONG_LIGHTS,
-    )];
-    if target_format.is_srgb() {
-        defs.push("SRGB_TARGET".into());
-    }
-    defs
 }
 
 #[cfg(test)]

@@ -11,7 +11,10 @@ use bevy::{
     shader::ShaderRef,
 };
 
-use super::{LightingSettings, PHONG_LIGHTS_BUFFER, PHONG_SHADER_PATH, ShadingMode, shader_defs};
+use super::{
+    LightingSettings, PHONG_LIGHTS_BUFFER, ShadingMode,
+    shaders::{PHONG, add_shader_defs, no_prepass_and_no_shadows},
+};
 use crate::lighting::SurfaceCoefficients;
 
 /// A surface lit by the course's formula: object colour `C`, `Ka`, `Kd`, `Ks`, shininess `n`.
@@ -177,11 +180,11 @@ impl PhongMaterial {
 
 impl Material for PhongMaterial {
     fn vertex_shader() -> ShaderRef {
-        PHONG_SHADER_PATH.into()
+        PHONG.path.into()
     }
 
     fn fragment_shader() -> ShaderRef {
-        PHONG_SHADER_PATH.into()
+        PHONG.path.into()
     }
 
     fn alpha_mode(&self) -> AlphaMode {
@@ -192,14 +195,7 @@ impl Material for PhongMaterial {
         }
     }
 
-    // No shadows and no prepass: the course's formula has neither.
-    fn enable_prepass() -> bool {
-        false
-    }
-
-    fn enable_shadows() -> bool {
-        false
-    }
+    no_prepass_and_no_shadows!();
 
     fn specialize(
         _pipeline: &MaterialPipeline,
@@ -207,7 +203,7 @@ impl Material for PhongMaterial {
         layout: &MeshVertexBufferLayoutRef,
         key: MaterialPipelineKey<Self>,
     ) -> Result<(), SpecializedMeshPipelineError> {
-        let mut defs = shader_defs(key.mesh_key.target_format());
+        let mut defs: Vec<bevy::shader::ShaderDefVal> = Vec::new();
         let modes: &[&str] = match (key.bind_group_data.compare, key.bind_group_data.shading) {
             (true, _) => &["COMPARE_VIEWS", "FLAT_OUTPUT", "GOURAUD_OUTPUT"],
             (false, ShadingMode::Flat) => &["SHADING_FLAT", "FLAT_OUTPUT"],
@@ -230,10 +226,7 @@ impl Material for PhongMaterial {
             attributes.push(Mesh::ATTRIBUTE_UV_0.at_shader_location(2));
         }
         descriptor.vertex.buffers = vec![layout.0.get_layout(&attributes)?];
-        descriptor.vertex.shader_defs.extend(defs.clone());
-        if let Some(fragment) = descriptor.fragment.as_mut() {
-            fragment.shader_defs.extend(defs);
-        }
+        add_shader_defs(descriptor, key.mesh_key.target_format(), defs);
         if key.bind_group_data.wireframe {
             descriptor.primitive.polygon_mode = PolygonMode::Line;
         }

@@ -164,7 +164,7 @@ fn guard_shaders(
     mut guard: ResMut<Guard>,
     mut status: ResMut<ShaderStatus>,
 ) {
-    let ids = [ours.lighting.id(), ours.phong.id(), ours.marker.id()];
+    let ids = ours.ids();
     for event in events.read() {
         if let AssetEvent::Modified { id } = event
             && ids.contains(id)

@@ -11,6 +11,7 @@ pub mod probe;
 mod registry;
 pub mod snow;
 pub mod solar;
+pub(crate) mod stress;
 #[cfg(test)]
 pub(crate) mod tests;
 pub mod texture_lab;
