@@ -15,7 +15,7 @@ use crate::{
         Attenuation, AttenuationMode, LightKindName, LightingOptions, SpecularModel, limits,
     },
     material::{LightingSettings, ShadingMode},
-    scenes::{Scene, probe::ProbeSettings, stress::StressMaterial},
+    scenes::{OPENING_SCENE, probe::ProbeSettings, stress::StressMaterial},
     text::{Lang, value_name},
     texture::{self, TextureFilter},
 };
@@ -30,7 +30,7 @@ pub struct Cli {
     #[command(subcommand)]
     pub command: Option<Command>,
     /// The scene the window opens on.
-    #[arg(long, value_name = "NAME", default_value_t = Scene::default().name().to_string())]
+    #[arg(long, value_name = "NAME", default_value_t = OPENING_SCENE.name().to_string())]
     pub scene: String,
     /// The window's language (default: the locale's, from LC_ALL, LC_MESSAGES or LANG).
     #[arg(long, value_enum)]

@@ -50,14 +50,14 @@ pub const MIDDLE_BODY_SIZE: Vec3 = Vec3::new(1.2, 0.8, 1.0);
 /// An arm's size (a unit box scaled to this).
 pub const ARM_SIZE: Vec3 = Vec3::new(0.18, 1.6, 0.18);
 /// The arms' pivots sit on the middle body's top, this far left and right of its centre.
-pub const ARM_OFFSET_X: f32 = 0.3;
+const ARM_OFFSET_X: f32 = 0.3;
 
 /// How fast `b` drives the lower body, units per second.
-pub const LOWER_BODY_SPEED: f32 = 2.0;
+const LOWER_BODY_SPEED: f32 = 2.0;
 /// How fast `n` turns the middle body, degrees per second.
-pub const MIDDLE_DEG_PER_S: f32 = 60.0;
+const MIDDLE_DEG_PER_S: f32 = 60.0;
 /// How fast `t` swings the arms, degrees per second.
-pub const ARM_DEG_PER_S: f32 = 60.0;
+const ARM_DEG_PER_S: f32 = 60.0;
 /// The arms swing between −`ARM_LIMIT_DEG` and +`ARM_LIMIT_DEG`.
 pub const ARM_LIMIT_DEG: f32 = 90.0;
 /// How fast `a` orbits the camera, degrees per second.
@@ -65,13 +65,13 @@ pub const CAMERA_ORBIT_DEG_PER_S: f32 = 30.0;
 /// How far `z` / `x` move the camera per press.
 pub const CAMERA_STEP: f32 = 0.5;
 /// How far `y` turns the camera per press, degrees.
-pub const CAMERA_TURN_STEP_DEG: f32 = 5.0;
+const CAMERA_TURN_STEP_DEG: f32 = 5.0;
 
-/// Where the camera starts, looking at [`SCREEN_CENTRE`].
+/// Where the camera starts, looking at the screen centre (0, 1, 0).
 pub const CAMERA_START: Vec3 = Vec3::new(0.0, 5.0, 13.0);
 /// The screen's centre at the start; its vertical line is the axis the camera and the light
 /// orbit.
-pub const SCREEN_CENTRE: Vec3 = Vec3::new(0.0, 1.0, 0.0);
+const SCREEN_CENTRE: Vec3 = Vec3::new(0.0, 1.0, 0.0);
 /// Top right of the screen as the start camera sees it.
 pub const LIGHT_START: Vec3 = Vec3::new(4.0, 4.5, 4.0);
 /// The light's intensity at the start.
@@ -160,7 +160,7 @@ pub const CRANE_KEYS: &[Binding<CraneAction>] = &[
 
 /// The motions the keys start; each is `Some(direction)` while it runs.
 #[derive(Resource, Debug, Clone, Default, PartialEq)]
-pub struct CraneMotion {
+struct CraneMotion {
     /// `b` / `B`: the lower body drives along x.
     pub lower_body: Option<Sign>,
     /// `n` / `N`: the middle body turns.
@@ -182,7 +182,7 @@ pub struct LowerBody;
 
 /// The middle body, which `n` turns.
 #[derive(Component)]
-pub struct MiddleBody;
+struct MiddleBody;
 
 /// The headlamp (`labs.md` §9): a spotlight on the middle body's front (+z) face, a child of
 /// the middle body so it turns with it, off at the start; `h` / `H` switch it.
@@ -190,9 +190,9 @@ pub struct MiddleBody;
 pub struct Headlamp;
 
 /// Where the headlamp sits in the middle body's frame: on its front face.
-pub const HEADLAMP_POSITION: Vec3 = Vec3::new(0.0, 0.0, MIDDLE_BODY_SIZE.z / 2.0 + 0.05);
+const HEADLAMP_POSITION: Vec3 = Vec3::new(0.0, 0.0, MIDDLE_BODY_SIZE.z / 2.0 + 0.05);
 /// How far below the middle body's front it points, degrees.
-pub const HEADLAMP_DOWN_DEG: f32 = 20.0;
+const HEADLAMP_DOWN_DEG: f32 = 20.0;
 /// Its inner and outer cone, degrees.
 pub const HEADLAMP_CONE_DEG: (f32, f32) = (15.0, 25.0);
 /// Its intensity.
@@ -227,17 +227,17 @@ pub struct CranePart {
 
 /// An arm's pivot at its base: `side` is +1 for the left arm, −1 for the right.
 #[derive(Component)]
-pub struct ArmPivot {
+struct ArmPivot {
     /// +1 for the left arm, −1 for the right.
     pub side: f32,
 }
 
 /// The scene's camera; `a` / `A` turn its [`CameraOrbit`].
 #[derive(Component)]
-pub struct CraneCamera;
+struct CraneCamera;
 
 /// The floor the crane drives on.
-pub const CRANE_FLOOR: Floor = Floor {
+const CRANE_FLOOR: Floor = Floor {
     half_size: FLOOR_HALF_SIZE,
     thickness: FLOOR_THICKNESS,
     top: 0.0,

@@ -23,6 +23,10 @@ pub use registry::{
     Scene, SceneAppExt, SceneInfo, SceneRegistry, SceneReport, UnknownScene, open_scene,
 };
 
+/// The scene the app opens on unless told otherwise (`--scene`, `open_scene`): the first of
+/// the `Tab` order.
+pub const OPENING_SCENE: Scene = solar::SCENE;
+
 pub(super) fn plugin(app: &mut App) {
     registry::plugin(app);
     kit::plugin(app);
@@ -34,5 +38,6 @@ pub(super) fn plugin(app: &mut App) {
         texture_lab::plugin,
         winter::plugin,
         probe::plugin,
-    ));
+    ))
+    .insert_state(OPENING_SCENE);
 }

@@ -20,9 +20,9 @@ pub const TITLE: &str = text_id!("probe.title");
 
 /// A UV sphere this fine has interpolated normals within a fraction of a degree of the true
 /// sphere's, which the render-parity tests rely on.
-pub const PROBE_SPHERE_SECTORS: u32 = 128;
+const PROBE_SPHERE_SECTORS: u32 = 128;
 /// The probe sphere's stacks (see [`PROBE_SPHERE_SECTORS`]).
-pub const PROBE_SPHERE_STACKS: u32 = 64;
+const PROBE_SPHERE_STACKS: u32 = 64;
 
 /// Everything the probe scene is made of; `phong-lab render --scene probe` fills it from its
 /// arguments.

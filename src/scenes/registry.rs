@@ -40,13 +40,6 @@ impl Scene {
     }
 }
 
-impl Default for Scene {
-    /// The app opens on the solar scene unless told otherwise.
-    fn default() -> Self {
-        super::solar::SCENE
-    }
-}
-
 /// A scene's own part of `render --state FILE.json`: fields added beside the common ones
 /// (`scene`, `frame`, `light`, `camera`).
 pub type SceneReport = fn(&mut World) -> serde_json::Map<String, Value>;
@@ -242,7 +235,6 @@ pub fn open_scene(app: &mut App, name: &str) -> Result<Scene, UnknownScene> {
 
 pub(super) fn plugin(app: &mut App) {
     app.init_resource::<SceneRegistry>()
-        .init_state::<Scene>()
         .add_systems(Update, next_scene_on_tab.in_set(AppSet::Control));
 }
 

@@ -107,17 +107,17 @@ pub const FLAKE: SurfaceCoefficients = SurfaceCoefficients {
 };
 
 /// The light's circle about the z axis through the origin: its radius at the start...
-pub const LIGHT_ORBIT_RADIUS: f32 = 7.0;
+const LIGHT_ORBIT_RADIUS: f32 = 7.0;
 /// ...kept within this range by `n` / `f`...
 pub const LIGHT_ORBIT_RADIUS_RANGE: (f32, f32) = (2.0, 15.0);
 /// ...which change it by this much.
-pub const LIGHT_RADIUS_STEP: f32 = 0.5;
+const LIGHT_RADIUS_STEP: f32 = 0.5;
 /// Where on its circle the light starts, degrees from +x: the upper left.
-pub const LIGHT_START_DEG: f32 = 150.0;
+const LIGHT_START_DEG: f32 = 150.0;
 /// The light's intensity at the start...
 pub const LIGHT_INTENSITY: f32 = 7.0;
 /// ...kept within this range by `+` / `-`, which change it by 1.
-pub const LIGHT_INTENSITY_RANGE: (f32, f32) = (0.0, 20.0);
+const LIGHT_INTENSITY_RANGE: (f32, f32) = (0.0, 20.0);
 
 /// The camera looks at the origin from here.
 pub const CAMERA_START: Vec3 = Vec3::new(0.0, 3.0, 14.0);
@@ -181,21 +181,21 @@ pub const SNOW_KEYS: &[Binding<SnowAction>] = &[
 
 /// The pivot at the origin that carries one orbiting sphere round the y axis.
 #[derive(Component, Clone, Copy)]
-pub struct OrbitPivot(pub OrbiterSpec);
+struct OrbitPivot(pub OrbiterSpec);
 
 /// The scene's camera; `a` / `A` turn its [`CameraOrbit`].
 #[derive(Component)]
-pub struct SnowCamera;
+struct SnowCamera;
 
 /// The floor under the scene.
-pub const SNOW_FLOOR: Floor = Floor {
+const SNOW_FLOOR: Floor = Floor {
     half_size: FLOOR_HALF_SIZE,
     thickness: FLOOR_THICKNESS,
     top: FLOOR_Y,
 };
 
 /// The light's start: on its circle about z, at `LIGHT_START_DEG`.
-pub fn light_start_position() -> Vec3 {
+fn light_start_position() -> Vec3 {
     let angle = LIGHT_START_DEG.to_radians();
     Vec3::new(angle.cos(), angle.sin(), 0.0) * LIGHT_ORBIT_RADIUS
 }

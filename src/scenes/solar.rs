@@ -23,24 +23,24 @@ pub const LIGHT_KEYS: LightKeys = LightKeys {
 };
 
 /// Lab 15's step for one key press (or auto-repeat): degrees for rotations, units for moves.
-pub const ROTATION_STEP_DEG: f32 = 5.0;
+const ROTATION_STEP_DEG: f32 = 5.0;
 /// How far a move key moves everything per press.
-pub const MOVE_STEP: f32 = 0.5;
+const MOVE_STEP: f32 = 0.5;
 
 /// The sun's radius (at the root's origin).
 pub const SUN_RADIUS: f32 = 1.2;
 /// The planets' orbit radius.
-pub const PLANET_ORBIT_RADIUS: f32 = 5.0;
+const PLANET_ORBIT_RADIUS: f32 = 5.0;
 /// A planet's radius.
-pub const PLANET_RADIUS: f32 = 0.45;
+const PLANET_RADIUS: f32 = 0.45;
 /// A moon's orbit radius about its planet.
-pub const MOON_ORBIT_RADIUS: f32 = 1.1;
+const MOON_ORBIT_RADIUS: f32 = 1.1;
 /// A moon's radius.
-pub const MOON_RADIUS: f32 = 0.2;
+const MOON_RADIUS: f32 = 0.2;
 /// Revolutions while animating, degrees per second.
-pub const PLANET_DEG_PER_S: f32 = 30.0;
+const PLANET_DEG_PER_S: f32 = 30.0;
 /// A moon's revolution, degrees per second.
-pub const MOON_DEG_PER_S: f32 = 120.0;
+const MOON_DEG_PER_S: f32 = 120.0;
 
 /// Where the camera starts, looking at the sun.
 pub const CAMERA_START: Vec3 = Vec3::new(0.0, 4.0, 16.0);
@@ -49,7 +49,7 @@ pub const LIGHT_START: Vec3 = Vec3::new(2.0, 2.5, 8.0);
 /// The light's intensity.
 pub const LIGHT_INTENSITY: f32 = 8.0;
 /// The orthographic view's height, in world units: the whole system fits.
-pub const ORTHOGRAPHIC_HEIGHT: f32 = 14.0;
+const ORTHOGRAPHIC_HEIGHT: f32 = 14.0;
 
 /// What the solar scene's own keys do (the light keys are [`LIGHT_KEYS`]).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -122,7 +122,7 @@ const MAPS: [&str; 5] = ["sun", "earth", "planet-2", "planet-3", "moon"];
 
 /// A body's two looks: its plain colour, and its map (`t`), which then is its whole `C`.
 #[derive(Component, Clone, Debug)]
-pub struct BodyLook {
+struct BodyLook {
     /// The colour without a texture (lab 20's look).
     pub plain: Vec3,
     /// The map, read with `mipmap` (the bodies are small on screen).
@@ -132,7 +132,7 @@ pub struct BodyLook {
 /// The state the keys change that is not in a transform. All off at the start: lab 20's
 /// bodies stand still, solid, in perspective.
 #[derive(Resource, Debug, Clone, PartialEq, Default)]
-pub struct SolarState {
+struct SolarState {
     /// The planets and moons revolve (lab 20 starts with them still).
     pub animating: bool,
     /// `m` / `M`: wireframe models.
@@ -145,29 +145,29 @@ pub struct SolarState {
 
 /// The root of everything the keys move: the sun and the orbits.
 #[derive(Component)]
-pub struct SolarRoot;
+struct SolarRoot;
 
 /// Turned about z by `z` / `Z`: all three orbits with their planets and moons.
 #[derive(Component)]
-pub struct OrbitGroup;
+struct OrbitGroup;
 
 /// An orbit's plane; its pivot child turns about the plane's y axis.
 #[derive(Component)]
-pub struct OrbitPlane {
+struct OrbitPlane {
     /// The orbit's radius.
     pub radius: f32,
 }
 
 /// Turns about its local y axis while animating, carrying the body at `radius` on its x axis.
 #[derive(Component)]
-pub struct Revolution {
+struct Revolution {
     /// Degrees per second.
     pub deg_per_s: f32,
 }
 
 /// The scene's camera.
 #[derive(Component)]
-pub struct SolarCamera;
+struct SolarCamera;
 
 /// Registers the scene: its keys, its systems and its part of `--state`.
 pub fn plugin(app: &mut App) {

@@ -14,19 +14,19 @@ pub const SCENE: Scene = Scene::new("texture");
 pub const TITLE: &str = text_id!("texture.title");
 
 /// How fast `x` / `y` turn the shape, degrees per second.
-pub const TURN_DEG_PER_S: f32 = 30.0;
+const TURN_DEG_PER_S: f32 = 30.0;
 /// The camera's distance from the origin at the start.
-pub const CAMERA_START_DISTANCE: f32 = 6.0;
+const CAMERA_START_DISTANCE: f32 = 6.0;
 /// How far `+` / `-` move the camera per press.
 pub const CAMERA_STEP: f32 = 0.5;
 /// The camera's distance stays within this.
-pub const CAMERA_DISTANCE_RANGE: (f32, f32) = (2.5, 30.0);
+const CAMERA_DISTANCE_RANGE: (f32, f32) = (2.5, 30.0);
 /// Where the light is.
-pub const LIGHT_POSITION: Vec3 = Vec3::new(3.0, 3.0, 5.0);
+const LIGHT_POSITION: Vec3 = Vec3::new(3.0, 3.0, 5.0);
 /// The light's intensity (1/d).
 pub const LIGHT_INTENSITY: f32 = 7.0;
 /// The shapes' surface: white, so that `C` is the texel.
-pub const SURFACE: SurfaceCoefficients = SurfaceCoefficients {
+const SURFACE: SurfaceCoefficients = SurfaceCoefficients {
     color: Vec3::ONE,
     ka: 0.3,
     kd: 1.0,
@@ -35,7 +35,7 @@ pub const SURFACE: SurfaceCoefficients = SurfaceCoefficients {
 };
 
 /// The face images A…F, pictures of the [`ImageStore`].
-pub const FACES: [&str; 6] = ["face-a", "face-b", "face-c", "face-d", "face-e", "face-f"];
+const FACES: [&str; 6] = ["face-a", "face-b", "face-c", "face-d", "face-e", "face-f"];
 
 /// The two shapes `c` switches between.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -132,7 +132,7 @@ pub const TEXTURE_LAB_KEYS: &[Binding<TextureLabAction>] = &[
 
 /// What the keys change.
 #[derive(Resource, Clone, Debug, PartialEq)]
-pub struct TextureLab {
+struct TextureLab {
     /// The shape shown.
     pub shape: Shape,
     /// The axis and direction it turns, while it turns.
@@ -169,7 +169,7 @@ impl Default for TextureLab {
 
 /// The turning shape's root; its faces are its children.
 #[derive(Component)]
-pub struct ShapeRoot;
+struct ShapeRoot;
 
 /// One face of a shape: which shape, and which image (0 = A … 5 = F).
 #[derive(Component, Clone, Copy, Debug, PartialEq)]
@@ -182,7 +182,7 @@ pub struct Face {
 
 /// The scene's camera.
 #[derive(Component)]
-pub struct TextureLabCamera;
+struct TextureLabCamera;
 
 /// Registers the scene: its keys, its systems and its part of `--state`.
 pub fn plugin(app: &mut App) {

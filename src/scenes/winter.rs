@@ -22,17 +22,17 @@ const PICTURES: [&str; 3] = ["snow", "ice", "background"];
 /// The ground: `2 × GROUND_HALF_SIZE` each way at y = 0.
 pub const GROUND_HALF_SIZE: f32 = 10.0;
 /// How many times the snow texture repeats along each side of the ground.
-pub const GROUND_REPEATS: f32 = 10.0;
+const GROUND_REPEATS: f32 = 10.0;
 /// The snowman's three spheres: (radius, centre height).
-pub const SNOWMAN: [(f32, f32); 3] = [(1.0, 1.0), (0.7, 2.5), (0.45, 3.55)];
+const SNOWMAN: [(f32, f32); 3] = [(1.0, 1.0), (0.7, 2.5), (0.45, 3.55)];
 /// The ice cubes' side.
-pub const CUBE_SIDE: f32 = 0.8;
+const CUBE_SIDE: f32 = 0.8;
 /// The circle the cubes stand on (about the y axis, at y = `CUBE_SIDE / 2`).
-pub const CUBE_CIRCLE_RADIUS: f32 = 3.5;
+const CUBE_CIRCLE_RADIUS: f32 = 3.5;
 /// How many ice cubes, 360° / `CUBE_COUNT` apart from +x.
-pub const CUBE_COUNT: usize = 6;
+const CUBE_COUNT: usize = 6;
 /// `Ka` of every material.
-pub const KA: f32 = 0.2;
+const KA: f32 = 0.2;
 
 /// The snow: 200 flakes from seed 24, 0.05 … 0.08 in radius, falling at 0.5 … 2 units a second
 /// and drifting along x at up to 0.2 either way round the ground's edge, from the ground up to
@@ -50,20 +50,20 @@ pub const SNOWFALL: Snowfall = Snowfall {
 };
 
 /// The light's start: lab 24's direction.
-pub const LIGHT_DIRECTION: Vec3 = Vec3::new(-12.0, -8.0, -0.1);
+const LIGHT_DIRECTION: Vec3 = Vec3::new(-12.0, -8.0, -0.1);
 /// `d` / `D` turn the light's direction by this about the y axis.
-pub const LIGHT_TURN_DEG: f32 = 15.0;
+const LIGHT_TURN_DEG: f32 = 15.0;
 
 /// The camera's start and the point it looks at.
 pub const CAMERA_START: Vec3 = Vec3::new(0.0, 3.0, 12.0);
 /// What the camera looks at.
-pub const CAMERA_TARGET: Vec3 = Vec3::new(0.0, 1.5, 0.0);
+const CAMERA_TARGET: Vec3 = Vec3::new(0.0, 1.5, 0.0);
 /// `z` / `x` move the camera down / up by this.
 pub const CAMERA_STEP: f32 = 0.1;
 /// The camera's height stays within this.
 pub const CAMERA_HEIGHT_RANGE: (f32, f32) = (0.5, 10.0);
 /// `y` / `Y` turn the camera about the y axis by this.
-pub const CAMERA_TURN_DEG: f32 = 10.0;
+const CAMERA_TURN_DEG: f32 = 10.0;
 
 /// What the winter scene's keys do.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -161,11 +161,11 @@ impl Default for WinterState {
 
 /// An ice cube.
 #[derive(Component, Clone, Copy, Debug, PartialEq)]
-pub struct IceCube;
+struct IceCube;
 
 /// The scene's camera.
 #[derive(Component)]
-pub struct WinterCamera;
+struct WinterCamera;
 
 /// The images `f` swaps, by filter: those of the textured materials (by id: the scene's
 /// entities hold the materials, and leaving the scene frees them), and the backdrop's.
@@ -176,7 +176,7 @@ struct TexturedMaterials {
 }
 
 /// Where cube `index` stands: on its circle, `index × 60°` from +x.
-pub fn cube_position(index: usize) -> Vec3 {
+fn cube_position(index: usize) -> Vec3 {
     let angle = (index as f32 * 360.0 / CUBE_COUNT as f32).to_radians();
     Vec3::new(
         CUBE_CIRCLE_RADIUS * angle.cos(),
@@ -185,14 +185,14 @@ pub fn cube_position(index: usize) -> Vec3 {
     )
 }
 
-/// The camera for a height and a turn about the y axis, looking at [`CAMERA_TARGET`].
+/// The camera for a height and a turn about the y axis, looking at (0, 1.5, 0).
 pub fn camera_transform(height: f32, turn_deg: f32) -> Transform {
     let turn = Quat::from_rotation_y(turn_deg.to_radians());
     let position = turn * Vec3::new(CAMERA_START.x, height, CAMERA_START.z);
     Transform::from_translation(position).looking_at(CAMERA_TARGET, Vec3::Y)
 }
 
-/// The light at the start: directional along [`LIGHT_DIRECTION`], white, intensity 1 (its
+/// The light at the start: directional along (−12, −8, −0.1), white, intensity 1 (its
 /// entity stands where the light comes from, which the formula does not use).
 pub fn light_start() -> LightStart {
     let light = PhongLight {

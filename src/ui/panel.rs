@@ -20,6 +20,7 @@ use crate::{
         SpecularModel, limits,
     },
     material::{LightingSettings, PhongLight, PhongMaterial, SceneObject, ShadingMode},
+    scenes::kit::light::{LightRig, main_light_first},
     text::Texts,
     text_id,
     texture::TextureFilter,
@@ -52,7 +53,7 @@ pub(super) fn control_panel(
     inspection: Res<Inspection>,
     objects: PanelObjects,
     materials: Res<Assets<PhongMaterial>>,
-    lights: Query<(Entity, &PhongLight, Option<&Name>)>,
+    lights: Query<(Entity, &PhongLight, Option<&Name>, Has<LightRig>)>,
     (settings, area): (Res<LightingSettings>, Res<crate::lab::compare::CompareArea>),
     screenshot: Res<super::screenshot::LastScreenshot>,
     diagnostics: Res<DiagnosticsStore>,
@@ -75,8 +76,14 @@ pub(super) fn control_panel(
     let Some(material) = shown.and_then(|(_, _, handle)| materials.get(handle)) else {
         return Ok(());
     };
+    // The main light first, then the others in the order they were made.
     let mut lights: Vec<_> = lights.iter().collect();
     lights.sort_by_key(|(entity, ..)| *entity);
+    let lights = main_light_first(
+        lights
+            .into_iter()
+            .map(|(entity, light, name, keyed)| ((entity, light, name), keyed)),
+    );
     let Some(&(light_entity, light, _)) = panel
         .light
         .and_then(|chosen| lights.iter().find(|(entity, ..)| *entity == chosen))

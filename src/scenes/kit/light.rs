@@ -320,6 +320,15 @@ impl LightStart {
     }
 }
 
+/// The scene's lights with its main light first: the one the light keys control (the crane's
+/// main light before its headlamp), then the others as they come. Each light comes with whether
+/// it has a [`LightRig`] (`Has<LightRig>` in a query).
+pub fn main_light_first<T>(lights: impl IntoIterator<Item = (T, bool)>) -> Vec<T> {
+    let mut lights: Vec<(T, bool)> = lights.into_iter().collect();
+    lights.sort_by_key(|(_, keyed)| !keyed);
+    lights.into_iter().map(|(light, _)| light).collect()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

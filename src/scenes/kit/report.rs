@@ -4,7 +4,7 @@
 use bevy::prelude::*;
 use serde_json::{Value, json};
 
-use super::light::LightRig;
+use super::light::{LightRig, main_light_first};
 use crate::material::PhongLight;
 use crate::scenes::{Scene, SceneRegistry};
 
@@ -23,12 +23,13 @@ pub fn scene_report(world: &mut World, frame: u32) -> Value {
 
     // The scene's main light: the one the light keys control, when there is one (the crane
     // has its headlamp too).
-    let mut lights: Vec<_> = world
-        .query::<(&PhongLight, &GlobalTransform, Has<LightRig>)>()
-        .iter(world)
-        .collect();
-    lights.sort_by_key(|(_, _, keyed)| !keyed);
-    let light = lights.first().map(|(light, transform, _)| {
+    let lights = main_light_first(
+        world
+            .query::<(&PhongLight, &GlobalTransform, Has<LightRig>)>()
+            .iter(world)
+            .map(|(light, transform, keyed)| ((light, transform), keyed)),
+    );
+    let light = lights.first().map(|(light, transform)| {
         let sample = light.world_sample(transform);
         json!({
             "position": vec3_json(transform.translation()),

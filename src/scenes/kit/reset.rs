@@ -1,6 +1,6 @@
 //! A scene's `Backspace`, written once: the scene sends [`ResetScene`], and every entity that
 //! knows its start goes back to it in the same frame — a [`Start`]'s transform, the light to
-//! its [`LightStart`](super::LightStart), the snowflakes to their places, and every camera
+//! its [`LightStart`], the snowflakes to their places, and every camera
 //! orbit stopped. The scene resets its own resources (its motions, its state) beside it.
 //!
 //! The lighting lab's edits are not a scene's start: a reset leaves the material edits and the
