@@ -5,18 +5,12 @@ use bevy::prelude::*;
 
 use super::*;
 use crate::headless::{FRAME_TIME, HeadlessApp};
-use crate::scenes::tests::{camera_orbit, keys, scene_app, snapshot, the_light as light};
+use crate::scenes::tests::{
+    camera_orbit, keys, scene_app, snapshot, the_light as light, transform_of,
+};
 
 fn crane() -> HeadlessApp {
     scene_app(SCENE)
-}
-
-fn transform_of<C: Component>(app: &mut HeadlessApp) -> Transform {
-    let world = app.world_mut();
-    *world
-        .query_filtered::<&Transform, With<C>>()
-        .single(world)
-        .unwrap()
 }
 
 fn motion(app: &HeadlessApp) -> CraneMotion {

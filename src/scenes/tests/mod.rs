@@ -9,7 +9,7 @@ use bevy::{ecs::resource::IsResource, prelude::*};
 
 use crate::scenes::{
     Scene,
-    kit::{light::LightRig, motion::Sign, report::scene_report},
+    kit::{ReportedBody, light::LightRig, motion::Sign, report::scene_report},
 };
 use crate::{
     PhongLabPlugin,
@@ -25,6 +25,26 @@ pub fn scene_app(scene: Scene) -> HeadlessApp {
     });
     app.step_frames(2);
     app
+}
+
+/// The transform of the one entity with `C` (the scene's camera, its root, …).
+pub fn transform_of<C: Component>(app: &mut HeadlessApp) -> Transform {
+    let world = app.world_mut();
+    *world
+        .query_filtered::<&Transform, With<C>>()
+        .single(world)
+        .unwrap()
+}
+
+/// The world position of the body `--state` lists as `name`.
+pub fn world_position_of(app: &mut HeadlessApp, name: &str) -> Vec3 {
+    let world = app.world_mut();
+    world
+        .query_filtered::<(&Name, &GlobalTransform), With<ReportedBody>>()
+        .iter(world)
+        .find(|(n, _)| n.as_str() == name)
+        .map(|(_, t)| t.translation())
+        .unwrap_or_else(|| panic!("no body {name}"))
 }
 
 /// Plays a key script.

@@ -4,7 +4,9 @@
 use bevy::prelude::*;
 
 use super::*;
-use crate::scenes::tests::{camera_orbit, keys, scene_app, snapshot, the_light};
+use crate::scenes::tests::{
+    camera_orbit, keys, scene_app, snapshot, the_light, transform_of, world_position_of as body,
+};
 use crate::{
     headless::{FRAME_TIME, HeadlessApp},
     scenes::kit::light::LIGHT_REVOLUTION_DEG_PER_S,
@@ -21,16 +23,6 @@ fn light(app: &mut HeadlessApp) -> (PhongLight, LightRig, Vec3) {
 
 fn snowfall(app: &HeadlessApp) -> Snowfall {
     *app.world().resource::<Snowfall>()
-}
-
-fn body(app: &mut HeadlessApp, name: &str) -> Vec3 {
-    let world = app.world_mut();
-    world
-        .query_filtered::<(&Name, &GlobalTransform), With<ReportedBody>>()
-        .iter(world)
-        .find(|(n, _)| n.as_str() == name)
-        .map(|(_, t)| t.translation())
-        .unwrap_or_else(|| panic!("no body {name}"))
 }
 
 fn flakes(app: &mut HeadlessApp) -> Vec<(Flake, Vec3)> {
@@ -51,11 +43,7 @@ fn flakes_and_starts(app: &mut HeadlessApp) -> Vec<(Flake, Vec3, Vec3)> {
 }
 
 fn camera(app: &mut HeadlessApp) -> Transform {
-    let world = app.world_mut();
-    *world
-        .query_filtered::<&Transform, With<SnowCamera>>()
-        .single(world)
-        .unwrap()
+    transform_of::<SnowCamera>(app)
 }
 
 fn seconds(frames: f32) -> f32 {

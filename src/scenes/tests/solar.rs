@@ -13,7 +13,9 @@ use bevy::{
 
 use super::*;
 use crate::PhongLabPlugin;
-use crate::scenes::tests::{keys, scene_app, the_light as light};
+use crate::scenes::tests::{
+    keys, scene_app, the_light as light, transform_of, world_position_of as body,
+};
 use crate::{
     headless::{FRAME_TIME, HeadlessApp, KeyStroke},
     material::{LightMarkerMaterial, MarkerEntity},
@@ -24,30 +26,12 @@ fn solar() -> HeadlessApp {
     scene_app(SCENE)
 }
 
-fn body(app: &mut HeadlessApp, name: &str) -> Vec3 {
-    let world = app.world_mut();
-    world
-        .query_filtered::<(&Name, &GlobalTransform), With<ReportedBody>>()
-        .iter(world)
-        .find(|(n, _)| n.as_str() == name)
-        .map(|(_, t)| t.translation())
-        .unwrap_or_else(|| panic!("no body {name}"))
-}
-
 fn root(app: &mut HeadlessApp) -> Transform {
-    let world = app.world_mut();
-    *world
-        .query_filtered::<&Transform, With<SolarRoot>>()
-        .single(world)
-        .unwrap()
+    transform_of::<SolarRoot>(app)
 }
 
 fn orbit_group(app: &mut HeadlessApp) -> Transform {
-    let world = app.world_mut();
-    *world
-        .query_filtered::<&Transform, With<OrbitGroup>>()
-        .single(world)
-        .unwrap()
+    transform_of::<OrbitGroup>(app)
 }
 
 fn projection(app: &mut HeadlessApp) -> Projection {

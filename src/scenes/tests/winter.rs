@@ -5,7 +5,7 @@ use bevy::prelude::*;
 
 use super::*;
 use crate::input::keymap::Held;
-use crate::scenes::tests::{keys, scene_app, snapshot, the_light};
+use crate::scenes::tests::{keys, scene_app, snapshot, the_light, transform_of};
 use crate::{
     headless::{FRAME_TIME, HeadlessApp},
     texture::filter_of,
@@ -21,11 +21,7 @@ fn state(app: &HeadlessApp) -> WinterState {
 }
 
 fn camera(app: &mut HeadlessApp) -> Transform {
-    let world = app.world_mut();
-    *world
-        .query_filtered::<&Transform, With<WinterCamera>>()
-        .single(world)
-        .unwrap()
+    transform_of::<WinterCamera>(app)
 }
 
 fn direction(app: &mut HeadlessApp) -> Vec3 {
