@@ -10,7 +10,7 @@ use std::{collections::BTreeSet, path::Path};
 /// names.
 const LAYERS: &[&str] = &[
     "text", "lighting", "texture", "seeded", "schedule", "logging", "material", "input", "scenes",
-    "lab", "ui", "headless", "app", "cli", "prelude",
+    "lab", "exercise", "ui", "headless", "app", "cli", "prelude",
 ];
 
 /// The first segment of every `crate::` path in `source` (`crate::a::b`, `crate::{a, b::c}`).

@@ -48,6 +48,7 @@
 
 pub mod app;
 mod cli;
+pub mod exercise;
 pub mod headless;
 pub mod input;
 pub mod lab;

@@ -11,6 +11,7 @@ mod pipelines;
 mod settings;
 pub mod shader_guard;
 pub mod shaders;
+pub mod student;
 mod unlit;
 pub(crate) mod warmup;
 

@@ -11,6 +11,7 @@ use bevy::{
     shader::ShaderRef,
 };
 
+use super::student::StudentFormula;
 use super::{
     LightingSettings, PHONG_LIGHTS_BUFFER, ShadingMode,
     shaders::{PHONG, add_shader_defs, no_prepass_and_no_shadows},
@@ -63,6 +64,10 @@ pub struct PhongMaterial {
     pub(crate) shading: ShadingMode,
     /// The three modes side by side, one per view; the app keeps it at [`LightingSettings`]'s.
     pub(crate) compare: bool,
+    /// A student's formula in place of the course's (exercise mode; see
+    /// [`install_student_formula`](super::student::install_student_formula)); `None`: the
+    /// course's.
+    pub student: Option<StudentFormula>,
 }
 
 /// What selects one of the material's pipelines.
@@ -81,6 +86,8 @@ pub struct PhongMaterialKey {
     pub shading: ShadingMode,
     /// Whether each view picks its own mode ([`LightingSettings::compare`]).
     pub compare: bool,
+    /// The material's [`PhongMaterial::student`] formula.
+    pub student: Option<StudentFormula>,
 }
 
 impl From<&PhongMaterial> for PhongMaterialKey {
@@ -92,6 +99,7 @@ impl From<&PhongMaterial> for PhongMaterialKey {
             translucent: material.translucent,
             shading: material.shading,
             compare: material.compare,
+            student: material.student,
         }
     }
 }
@@ -140,6 +148,7 @@ impl From<SurfaceCoefficients> for PhongMaterial {
             translucent: false,
             shading: ShadingMode::Phong,
             compare: false,
+            student: None,
         }
     }
 }
@@ -226,6 +235,13 @@ impl Material for PhongMaterial {
             attributes.push(Mesh::ATTRIBUTE_UV_0.at_shader_location(2));
         }
         descriptor.vertex.buffers = vec![layout.0.get_layout(&attributes)?];
+        if let Some(student) = key.bind_group_data.student {
+            let shader = super::student::pipeline_shader(student);
+            descriptor.vertex.shader = shader.clone();
+            if let Some(fragment) = descriptor.fragment.as_mut() {
+                fragment.shader = shader;
+            }
+        }
         add_shader_defs(descriptor, key.mesh_key.target_format(), defs);
         if key.bind_group_data.wireframe {
             descriptor.primitive.polygon_mode = PolygonMode::Line;

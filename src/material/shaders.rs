@@ -23,6 +23,13 @@ pub struct ShaderFile {
     source: &'static [u8],
 }
 
+impl ShaderFile {
+    /// Its text, as embedded.
+    pub fn source(&self) -> &'static [u8] {
+        self.source
+    }
+}
+
 macro_rules! shader_file {
     ($name:literal) => {
         ShaderFile {
@@ -39,11 +46,13 @@ pub const LIGHTING: ShaderFile = shader_file!("phong_lighting.wgsl");
 pub const PHONG: ShaderFile = shader_file!("phong.wgsl");
 /// The light marker's fragment stage.
 pub const MARKER: ShaderFile = shader_file!("light_marker.wgsl");
+/// Exercise mode's contract, `#import phong_lab::exercise::{Fragment, Light, Material, texel}`.
+pub const EXERCISE: ShaderFile = shader_file!("exercise.wgsl");
 /// The bench's floor: a material that does no work.
 pub const UNLIT: ShaderFile = shader_file!("unlit.wgsl");
 
 /// Every shader of the project.
-pub const ALL: [ShaderFile; 4] = [LIGHTING, PHONG, MARKER, UNLIT];
+pub const ALL: [ShaderFile; 5] = [LIGHTING, PHONG, MARKER, EXERCISE, UNLIT];
 
 /// The project's shaders, loaded for the app's lifetime, in [`ALL`]'s order.
 #[derive(Resource)]

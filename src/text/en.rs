@@ -305,4 +305,182 @@ pub(super) const TEXTS: &[(&str, &str)] = &[
         "shader.failing",
         "A shader failed to compile; the objects that use it are not drawn:",
     ),
+    ("exercise.1.title", "Ambient light"),
+    ("exercise.2.title", "Diffuse light"),
+    ("exercise.3.title", "Specular light"),
+    ("exercise.4.title", "The distance factor 1/d"),
+    (
+        "exercise.5.title",
+        "Gouraud shading: the formula per vertex",
+    ),
+    (
+        "exercise.6.title",
+        "Texture: C is the texel times the colour",
+    ),
+    ("exercise.7.title", "A spotlight"),
+    (
+        "exercise.1.lesson",
+        "Compute the ambient term and the object's colour: pixel = Ka·Ia ⊙ C.\nThe handout's lines:\n    vec3 ambient = ambientLight * lightColor;\n    vec3 result = ambient * objectColor;\nIn the contract: Ka is material.ka, Ia is light.ambient, C is material.color. \
+Return the colour; the app clamps it to 0…1. No light direction is needed yet.",
+    ),
+    (
+        "exercise.2.lesson",
+        "Add the diffuse term: (Ka·Ia + Kd·max(N·L, 0)·Ip) ⊙ C, with no 1/d (as the handout's listing).\nThe handout's lines:\n    vec3 normalVector = normalize(Normal);\n    vec3 lightDir = normalize(lightPos - FragPos);\n    float diffuseLight = max(dot(norm, lightDir), 0.0);\n    vec3 diffuse = diffuseLight * lightColor;\n    vec3 result = (ambient + diffuse) * objectColor;\n\
+N is fragment.normal, interpolated and not unit length: normalize it. L points from the surface to the light: normalize(light.position − fragment.position). Ip is light.color, Kd is material.kd. Everything is in world space.",
+    ),
+    (
+        "exercise.3.lesson",
+        "Add the specular term: (Ka·Ia + Kd·max(N·L, 0)·Ip + Ks·max(V·R, 0)^n·Ip) ⊙ C, still with no 1/d.\nThe handout's lines:\n    vec3 viewDir = normalize(viewPos - FragPos);\n    vec3 reflectDir = reflect(-lightDir, normVector);\n    float specularLight = max(dot(viewDir, reflectDir), 0.0);\n    specularLight = pow(specularLight, shininess);\n    vec3 specular = specularLight * lightColor;\n\
+V points from the surface to the camera: normalize(fragment.view_position − fragment.position). R = reflect(−L, N): WGSL's reflect(e, n) reflects the incoming e, so pass −L. n is material.shininess, Ks is material.ks. The lecture's V·R, not Blinn's N·H.",
+    ),
+    (
+        "exercise.4.lesson",
+        "The whole formula of the lecture: I = Ka·Ia + (Ip / d)·(Kd·max(N·L, 0) + Ks·max(V·R, 0)^n), pixel = I ⊙ C.\nd is the distance from the surface to the light, length(light.position − fragment.position); it divides the diffuse and the specular terms, not the ambient one. 1/d, not 1/d².",
+    ),
+    (
+        "exercise.5.lesson",
+        "Gouraud shading: write exercise 4's formula as fn vertex_color(vertex: Fragment, light: Light, material: Material) -> vec3<f32>. The app calls it at each vertex (vertex.position, vertex.normal of that vertex) in the vertex stage and interpolates the colours across the triangle, \
+as the handout's Gouraud shader computes the light in the vertex shader. Compare the coarse sphere's highlight with Phong shading: it follows the triangles.",
+    ),
+    (
+        "exercise.6.lesson",
+        "Exercise 4 with a texture: C = texel(fragment.uv) ⊙ material.color, then I ⊙ C as before. texel(uv) reads the bound image with the case's filter (nearest or linear); its bytes are the formula's C as they are, no gamma.",
+    ),
+    (
+        "exercise.7.lesson",
+        "Exercise 4 for a spotlight: the diffuse and specular terms are multiplied by the cone factor, the ambient term is not.\ncos θ = dot(−L, light.direction) (D, the spot's axis, unit length; L from the surface to the light),\nfactor = clamp((cos θ − light.cos_outer) / (light.cos_inner − light.cos_outer), 0, 1):\n\
+1 inside the inner angle, 0 beyond the outer one, a linear step between.",
+    ),
+    ("exercise.list.heading", "The exercises"),
+    ("exercise.list.no_file", "no file yet"),
+    ("exercise.list.passed", "passed"),
+    ("exercise.list.failed", "not yet passed"),
+    ("exercise.list.unchecked", "not checked yet"),
+    (
+        "exercise.start.written",
+        "Wrote {0}. Edit it, then: phong-lab check {0}",
+    ),
+    (
+        "exercise.start.kept",
+        "{0} is there already; it is kept as it is.",
+    ),
+    ("check.case", "case"),
+    ("check.within", "within 2/255"),
+    ("check.worst", "worst"),
+    ("check.pass", "pass"),
+    ("check.yes", "yes"),
+    ("check.no", "no"),
+    (
+        "check.passed",
+        "{0}: exercise {1} passes ({2} of {2} cases).",
+    ),
+    (
+        "check.failed",
+        "{0}: exercise {1} does not pass yet ({2} of {3} cases).",
+    ),
+    (
+        "check.timed_out",
+        "{0}: timed out after {1} s: the shader did not finish (a loop that never ends?).",
+    ),
+    (
+        "check.unknown_difference",
+        "The image differs in a way no known mistake and no single term explains; look at the difference images (--out DIR).",
+    ),
+    ("check.term_missing", "The {0} term is missing."),
+    (
+        "check.term_scaled",
+        "The {0} term is about {1}× what it should be.",
+    ),
+    ("term.name.ambient", "ambient"),
+    ("term.name.diffuse", "diffuse"),
+    ("term.name.specular", "specular"),
+    (
+        "mistake.light_reversed",
+        "L points from the light to the surface: use normalize(light.position − fragment.position).",
+    ),
+    (
+        "mistake.no_max_diffuse",
+        "N·L is not clamped: use max(dot(N, L), 0.0), so the unlit side gets no negative light.",
+    ),
+    (
+        "mistake.no_max_specular",
+        "V·R is not clamped: use pow(max(dot(V, R), 0.0), n).",
+    ),
+    (
+        "mistake.reflect_wrong",
+        "R = reflect(L, N) reflects the wrong vector: use reflect(−L, N) (reflect takes the incoming direction).",
+    ),
+    (
+        "mistake.not_normalized",
+        "The normal is not normalized: the interpolated fragment.normal is not unit length, use normalize(fragment.normal).",
+    ),
+    (
+        "mistake.view_reversed",
+        "V points the wrong way: use normalize(fragment.view_position − fragment.position), from the surface to the camera.",
+    ),
+    (
+        "mistake.inverse_square",
+        "The light falls off as 1/d²: the lecture's formula divides by d once.",
+    ),
+    (
+        "mistake.no_distance",
+        "There is no 1/d: divide the diffuse and specular terms by d = length(light.position − fragment.position).",
+    ),
+    (
+        "mistake.unwanted_distance",
+        "This exercise has no 1/d yet (the handout's listing): leave the distance out.",
+    ),
+    (
+        "mistake.blinn",
+        "This is Blinn's N·H: the lecture's specular term is max(V·R, 0)^n with R = reflect(−L, N).",
+    ),
+    (
+        "mistake.no_ka",
+        "Ka is missing: the ambient term is material.ka × light.ambient.",
+    ),
+    (
+        "mistake.no_kd",
+        "Kd is missing: the diffuse term is material.kd × max(N·L, 0) × Ip.",
+    ),
+    (
+        "mistake.no_ks",
+        "Ks is missing: the specular term is material.ks × max(V·R, 0)^n × Ip.",
+    ),
+    (
+        "mistake.no_ia",
+        "Ia is missing: the ambient term is Ka × light.ambient, the ambient light's colour.",
+    ),
+    (
+        "mistake.no_ip",
+        "Ip is missing: the diffuse and specular terms are times light.color.",
+    ),
+    (
+        "mistake.no_color",
+        "The object's colour is not multiplied in: the pixel is I ⊙ material.color.",
+    ),
+    ("mistake.no_ambient", "The ambient term Ka·Ia is missing."),
+    (
+        "mistake.no_diffuse",
+        "The diffuse term Kd·max(N·L, 0)·Ip is missing.",
+    ),
+    (
+        "mistake.no_specular",
+        "The specular term Ks·max(V·R, 0)^n·Ip is missing.",
+    ),
+    (
+        "mistake.per_pixel",
+        "The formula is evaluated per pixel (fn shade): exercise 5 computes it per vertex, in fn vertex_color.",
+    ),
+    (
+        "mistake.no_texel",
+        "The texel is not multiplied in: C = texel(fragment.uv) × material.color.",
+    ),
+    (
+        "mistake.no_cone",
+        "The spot's cone factor is missing: the diffuse and specular terms are times clamp((cos θ − cos_outer) / (cos_inner − cos_outer), 0, 1).",
+    ),
+    (
+        "mistake.cone_on_ambient",
+        "The cone factor multiplies the ambient term too: only the diffuse and specular terms are in the cone.",
+    ),
 ];

@@ -297,4 +297,173 @@ pub(super) const TEXTS: &[(&str, &str)] = &[
         "shader.failing",
         "셰이더를 컴파일하지 못했습니다. 이 셰이더를 쓰는 객체는 그려지지 않습니다:",
     ),
+    ("exercise.1.title", "주변 조명"),
+    ("exercise.2.title", "산란반사 조명"),
+    ("exercise.3.title", "거울반사 조명"),
+    ("exercise.4.title", "거리 인자 1/d"),
+    (
+        "exercise.5.title",
+        "구로 셰이딩: 정점마다 계산하는 조명 공식",
+    ),
+    ("exercise.6.title", "텍스처: C는 텍셀 곱하기 객체 색상"),
+    ("exercise.7.title", "스포트라이트"),
+    (
+        "exercise.1.lesson",
+        "주변 조명 항과 객체 색상을 계산하세요: 픽셀 = Ka·Ia ⊙ C.\n실습 자료의 코드:\n    vec3 ambient = ambientLight * lightColor;\n    vec3 result = ambient * objectColor;\n계약에서 Ka는 material.ka, Ia는 light.ambient, C는 material.color 입니다. \
+색을 반환하면 앱이 0…1로 자릅니다. 아직 조명 방향은 필요 없습니다.",
+    ),
+    (
+        "exercise.2.lesson",
+        "산란반사 항을 더하세요: (Ka·Ia + Kd·max(N·L, 0)·Ip) ⊙ C, 실습 자료처럼 1/d는 없습니다.\n실습 자료의 코드:\n    vec3 normalVector = normalize(Normal);\n    vec3 lightDir = normalize(lightPos - FragPos);\n    float diffuseLight = max(dot(norm, lightDir), 0.0);\n    vec3 diffuse = diffuseLight * lightColor;\n    vec3 result = (ambient + diffuse) * objectColor;\n\
+N은 fragment.normal로, 보간된 값이라 단위 길이가 아닙니다: 정규화하세요. L은 표면에서 조명을 향합니다: normalize(light.position − fragment.position). Ip는 light.color, Kd는 material.kd. 모두 월드 좌표계입니다.",
+    ),
+    (
+        "exercise.3.lesson",
+        "거울반사 항을 더하세요: (Ka·Ia + Kd·max(N·L, 0)·Ip + Ks·max(V·R, 0)^n·Ip) ⊙ C, 아직 1/d는 없습니다.\n실습 자료의 코드:\n    vec3 viewDir = normalize(viewPos - FragPos);\n    vec3 reflectDir = reflect(-lightDir, normVector);\n    float specularLight = max(dot(viewDir, reflectDir), 0.0);\n    specularLight = pow(specularLight, shininess);\n    vec3 specular = specularLight * lightColor;\n\
+V는 표면에서 카메라를 향합니다: normalize(fragment.view_position − fragment.position). R = reflect(−L, N): WGSL의 reflect(e, n)은 들어오는 벡터 e를 반사하므로 −L을 넘기세요. n은 material.shininess, Ks는 material.ks. 블린의 N·H가 아니라 강의의 V·R입니다.",
+    ),
+    (
+        "exercise.4.lesson",
+        "강의의 전체 공식: I = Ka·Ia + (Ip / d)·(Kd·max(N·L, 0) + Ks·max(V·R, 0)^n), 픽셀 = I ⊙ C.\nd는 표면에서 조명까지의 거리 length(light.position − fragment.position)이며, 주변 조명 항이 아니라 산란반사 항과 거울반사 항을 나눕니다. 1/d²가 아니라 1/d입니다.",
+    ),
+    (
+        "exercise.5.lesson",
+        "구로 셰이딩: 실습 4의 공식을 fn vertex_color(vertex: Fragment, light: Light, material: Material) -> vec3<f32> 로 작성하세요. 앱은 버텍스 단계에서 각 정점마다(그 정점의 vertex.position, vertex.normal) 이 함수를 부르고 삼각형 위에서 색을 보간합니다. \
+실습 자료의 구로 셰이더가 버텍스 셰이더에서 조명을 계산하는 것과 같습니다. 거친 구의 하이라이트를 퐁 셰이딩과 비교해 보세요: 삼각형을 따라갑니다.",
+    ),
+    (
+        "exercise.6.lesson",
+        "텍스처를 입힌 실습 4: C = texel(fragment.uv) ⊙ material.color, 그 다음은 이전처럼 I ⊙ C 입니다. texel(uv)는 경우마다 정해진 필터(nearest 또는 linear)로 묶인 이미지를 읽습니다. 텍셀의 바이트가 감마 없이 그대로 공식의 C입니다.",
+    ),
+    (
+        "exercise.7.lesson",
+        "스포트라이트의 실습 4: 산란반사 항과 거울반사 항에 원뿔 인자를 곱하고, 주변 조명 항에는 곱하지 않습니다.\ncos θ = dot(−L, light.direction) (D는 스포트라이트의 축, 단위 길이; L은 표면에서 조명으로),\n인자 = clamp((cos θ − light.cos_outer) / (light.cos_inner − light.cos_outer), 0, 1):\n\
+안쪽 각 안에서는 1, 바깥 각 밖에서는 0, 그 사이는 선형으로 변합니다.",
+    ),
+    ("exercise.list.heading", "실습 목록"),
+    ("exercise.list.no_file", "아직 파일 없음"),
+    ("exercise.list.passed", "통과"),
+    ("exercise.list.failed", "아직 통과 못 함"),
+    ("exercise.list.unchecked", "아직 검사 안 함"),
+    (
+        "exercise.start.written",
+        "{0} 파일을 만들었습니다. 고친 다음: phong-lab check {0}",
+    ),
+    ("exercise.start.kept", "{0} 파일이 이미 있어 그대로 둡니다."),
+    ("check.case", "경우"),
+    ("check.within", "2/255 이내"),
+    ("check.worst", "최대 오차"),
+    ("check.pass", "통과"),
+    ("check.yes", "예"),
+    ("check.no", "아니요"),
+    ("check.passed", "{0}: 실습 {1} 통과 ({2}개 경우 중 {2}개)."),
+    (
+        "check.failed",
+        "{0}: 실습 {1} 아직 통과 못 함 ({3}개 경우 중 {2}개).",
+    ),
+    (
+        "check.timed_out",
+        "{0}: {1}초가 지나 멈췄습니다: 셰이더가 끝나지 않습니다 (끝나지 않는 반복문?).",
+    ),
+    (
+        "check.unknown_difference",
+        "알려진 실수나 한 항만으로는 설명되지 않게 다릅니다. 차이 이미지(--out DIR)를 보세요.",
+    ),
+    ("check.term_missing", "{0} 항이 빠졌습니다."),
+    (
+        "check.term_scaled",
+        "{0} 항이 있어야 할 값의 약 {1}배입니다.",
+    ),
+    ("term.name.ambient", "주변 조명"),
+    ("term.name.diffuse", "산란반사 조명"),
+    ("term.name.specular", "거울반사 조명"),
+    (
+        "mistake.light_reversed",
+        "L이 조명에서 표면을 향합니다: normalize(light.position − fragment.position)을 쓰세요.",
+    ),
+    (
+        "mistake.no_max_diffuse",
+        "N·L이 잘리지 않았습니다: max(dot(N, L), 0.0)을 써서 어두운 쪽에 음의 빛이 없게 하세요.",
+    ),
+    (
+        "mistake.no_max_specular",
+        "V·R이 잘리지 않았습니다: pow(max(dot(V, R), 0.0), n)을 쓰세요.",
+    ),
+    (
+        "mistake.reflect_wrong",
+        "R = reflect(L, N)은 잘못된 벡터를 반사합니다: reflect(−L, N)을 쓰세요 (reflect는 들어오는 방향을 받습니다).",
+    ),
+    (
+        "mistake.not_normalized",
+        "노말이 정규화되지 않았습니다: 보간된 fragment.normal은 단위 길이가 아니니 normalize(fragment.normal)을 쓰세요.",
+    ),
+    (
+        "mistake.view_reversed",
+        "V의 방향이 반대입니다: 표면에서 카메라로, normalize(fragment.view_position − fragment.position)을 쓰세요.",
+    ),
+    (
+        "mistake.inverse_square",
+        "빛이 1/d²로 줄어듭니다: 강의의 공식은 d로 한 번 나눕니다.",
+    ),
+    (
+        "mistake.no_distance",
+        "1/d가 없습니다: 산란반사 항과 거울반사 항을 d = length(light.position − fragment.position)로 나누세요.",
+    ),
+    (
+        "mistake.unwanted_distance",
+        "이 실습에는 아직 1/d가 없습니다 (실습 자료의 코드): 거리는 빼세요.",
+    ),
+    (
+        "mistake.blinn",
+        "블린의 N·H입니다: 강의의 거울반사 항은 R = reflect(−L, N)인 max(V·R, 0)^n 입니다.",
+    ),
+    (
+        "mistake.no_ka",
+        "Ka가 빠졌습니다: 주변 조명 항은 material.ka × light.ambient 입니다.",
+    ),
+    (
+        "mistake.no_kd",
+        "Kd가 빠졌습니다: 산란반사 항은 material.kd × max(N·L, 0) × Ip 입니다.",
+    ),
+    (
+        "mistake.no_ks",
+        "Ks가 빠졌습니다: 거울반사 항은 material.ks × max(V·R, 0)^n × Ip 입니다.",
+    ),
+    (
+        "mistake.no_ia",
+        "Ia가 빠졌습니다: 주변 조명 항은 Ka × light.ambient, 주변 조명의 색입니다.",
+    ),
+    (
+        "mistake.no_ip",
+        "Ip가 빠졌습니다: 산란반사 항과 거울반사 항에 light.color를 곱하세요.",
+    ),
+    (
+        "mistake.no_color",
+        "객체 색상을 곱하지 않았습니다: 픽셀은 I ⊙ material.color 입니다.",
+    ),
+    ("mistake.no_ambient", "주변 조명 항 Ka·Ia가 빠졌습니다."),
+    (
+        "mistake.no_diffuse",
+        "산란반사 항 Kd·max(N·L, 0)·Ip가 빠졌습니다.",
+    ),
+    (
+        "mistake.no_specular",
+        "거울반사 항 Ks·max(V·R, 0)^n·Ip가 빠졌습니다.",
+    ),
+    (
+        "mistake.per_pixel",
+        "공식을 픽셀마다 계산합니다 (fn shade): 실습 5는 정점마다, fn vertex_color에서 계산합니다.",
+    ),
+    (
+        "mistake.no_texel",
+        "텍셀을 곱하지 않았습니다: C = texel(fragment.uv) × material.color 입니다.",
+    ),
+    (
+        "mistake.no_cone",
+        "스포트라이트의 원뿔 인자가 빠졌습니다: 산란반사 항과 거울반사 항에 clamp((cos θ − cos_outer) / (cos_inner − cos_outer), 0, 1)을 곱하세요.",
+    ),
+    (
+        "mistake.cone_on_ambient",
+        "원뿔 인자가 주변 조명 항에도 곱해졌습니다: 원뿔은 산란반사 항과 거울반사 항에만 적용됩니다.",
+    ),
 ];

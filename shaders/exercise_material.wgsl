@@ -1,0 +1,87 @@
+// PhongMaterial with a student's formula in place of the course's (exercise mode): the same
+// bindings, vertex attributes and meshes as `phong.wgsl`, the student's `shade` per pixel or,
+// for exercise 5, `vertex_color` per vertex with the colours interpolated. The app writes the
+X
+#import bevy_pbr::{
+    mesh_functions,
+    mesh_view_bindings::view,
+    view_transformations::position_world_to_clip,
+}
+#import phong_lab::lighting::{phong_lights, for_target}
+#import phong_lab::exercise::{Fragment, Light, Material}
+STUDENT_IMPORT
+
+// Mirrors the `#[uniform(0)]` fields of `PhongMaterial`.
+struct PhongMaterial {
+    color: vec4<f32>,
+    ka: f32,
+    kd: f32,
+    ks: f32,
+    shininess: f32,
+}
+
+@group(#{MATERIAL_BIND_GROUP}) @binding(0) var<uniform> material: PhongMaterial;
+
+struct Vertex {
+    @builtin(instance_index) instance_index: u32,
+    @location(0) position: vec3<f32>,
+    @location(1) normal: vec3<f32>,
+#ifdef TEXTURED
+    @location(2) uv: vec2<f32>,
+#endif
+}
+
+struct VertexOutput {
+    @builtin(position) clip_position: vec4<f32>,
+    @location(0) world_position: vec3<f32>,
+    @location(1) world_normal: vec3<f32>,
+    @location(3) uv: vec2<f32>,
+    @location(4) vertex_color: vec3<f32>,
+}
+
+// The scene's first light as the contract names it.
+fn exercise_light() -> Light {
+    let light = phong_lights.lights[0];
+    let ip = light.color.rgb * light.color.w * light.position.w;
+    return Light(
+        light.position.xyz, ip, light.ambient.rgb, light.direction.xyz, light.cone.x, light.cone.y
+    );
+}
+
+fn exercise_material() -> Material {
+    return Material(material.color.rgb, material.ka, material.kd, material.ks, material.shininess);
+}
+
+@vertex
+fn vertex(vertex: Vertex) -> VertexOutput {
+    var out: VertexOutput;
+    let world_from_local = mesh_functions::get_world_from_local(vertex.instance_index);
+    let world_position =
+        mesh_functions::mesh_position_local_to_world(world_from_local, vec4(vertex.position, 1.0));
+    out.world_position = world_position.xyz;
+    out.clip_position = position_world_to_clip(world_position.xyz);
+    out.world_normal =
+        mesh_functions::mesh_normal_local_to_world(vertex.normal, vertex.instance_index);
+#ifdef TEXTURED
+    out.uv = vertex.uv;
+#else
+    out.uv = vec2(0.0);
+#endif
+    out.vertex_color = vec3(0.0);
+#ifdef STUDENT_VERTEX
+    let at = Fragment(out.world_position, out.world_normal, view.world_position, out.uv);
+    out.vertex_color = vertex_color(at, exercise_light(), exercise_material());
+#endif
+    return out;
+}
+
+@fragment
+fn fragment(in: VertexOutput) -> @location(0) vec4<f32> {
+#ifdef STUDENT_VERTEX
+    let color = in.vertex_color;
+#else
+    let at = Fragment(in.world_position, in.world_normal, view.world_position, in.uv);
+    let color = shade(at, exercise_light(), exercise_material());
+#endif
+    return for_target(color, 1.0);
+}

@@ -1,0 +1,9 @@
+// Exercise 6, texture: exercise 4 with C = texel(uv) ⊙ objectColor.
+// `phong-lab exercise start 6` printed the lesson; `phong-lab check 06-texture.wgsl` grades this file.
+// The inputs are in world space; Fragment.normal is interpolated and NOT normalized.
+#import phong_lab::exercise::{Fragment, Light, Material, texel}
+
+fn shade(fragment: Fragment, light: Light, material: Material) -> vec3<f32> {
+    // Return the colour (the app clamps it to 0…1).
+    return vec3(0.0);
+}

@@ -1,0 +1,238 @@
+//! A student's exercise file, read and checked before any GPU work: it must be there, be UTF-8
+//! text of at most 1 MiB, parse and validate as WGSL against the contract
+//! (`shaders/exercise.wgsl`), and define the exercise's function with the contract's
+//! signature. Every failure is one line, `FILE:LINE:COLUMN: message` where the student's own
+//! line and column are known.
+
+use std::path::{Path, PathBuf};
+
+use crate::material::{shaders::EXERCISE, student::StudentStage};
+
+/// The largest exercise file read (a formula is a few dozen lines).
+pub const MAX_FILE_BYTES: u64 = 1024 * 1024;
+
+/// A student's file that compiles against the contract.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct StudentFile {
+    /// Where it was read from.
+    pub path: PathBuf,
+    /// Its text, as written.
+    pub source: String,
+}
+
+/// Reads and checks `path` for an exercise whose function is `stage`'s; the error is the one
+/// line to print.
+pub fn read_student_file(path: &Path, stage: StudentStage) -> Result<StudentFile, String> {
+    let name = path.display();
+    let metadata =
+        std::fs::metadata(path).map_err(|e| format!("error: {name}: {}", io_reason(&e)))?;
+    if metadata.is_dir() {
+        return Err(format!("error: {name}: a folder, not an exercise file"));
+    }
+    if metadata.len() > MAX_FILE_BYTES {
+        return Err(format!(
+            "error: {name}: {} bytes; an exercise file is at most {MAX_FILE_BYTES} bytes",
+            metadata.len()
+        ));
+    }
+    let bytes = std::fs::read(path).map_err(|e| format!("error: {name}: {}", io_reason(&e)))?;
+    let source = String::from_utf8(bytes).map_err(|e| {
+        format!(
+            "error: {name}: not UTF-8 text (byte {} is not)",
+            e.utf8_error().valid_up_to()
+        )
+    })?;
+    check_source(&source, stage).map_err(|error| error.line(&name.to_string()))?;
+    Ok(StudentFile {
+        path: path.to_path_buf(),
+        source,
+    })
+}
+
+fn io_reason(error: &std::io::Error) -> String {
+    match error.kind() {
+        std::io::ErrorKind::NotFound => "no such file".into(),
+        _ => error.to_string(),
+    }
+}
+
+/// What is wrong with a source, and where in it (1-based line and column), when known.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct SourceError {
+    /// The student's line and column.
+    pub at: Option<(u32, u32)>,
+    /// What is wrong.
+    pub message: String,
+}
+
+impl SourceError {
+    /// The one line to print for the file called `name`.
+    pub fn line(&self, name: &str) -> String {
+        match self.at {
+            Some((line, column)) => format!("{name}:{line}:{column}: {}", self.message),
+            None => format!("{name}: {}", self.message),
+        }
+    }
+}
+
+/// The contract as one plain WGSL prelude: no import path, the material's bind group written
+/// out, the textured variant (so `texel` is checked as the GPU sees it).
+fn contract_prelude() -> String {
+    let source = std::str::from_utf8(EXERCISE.source()).expect("the contract is UTF-8");
+    let mut out = String::new();
+    let mut keep = true;
+    for line in source.lines() {
+        match line.trim() {
+            l if l.starts_with("#define_import_path") => {}
+            "#ifdef TEXTURED" => keep = true,
+            "#else" => keep = false,
+            "#endif" => keep = true,
+            _ if keep => {
+                out += &line.replace("#{MATERIAL_BIND_GROUP}", "3");
+                out.push('\n');
+            }
+            _ => {}
+        }
+    }
+    out
+}
+
+/// The student's source with its `#import` directives blanked (their lines kept, so the line
+/// numbers stay the student's): the contract is put in front instead.
+fn without_imports(source: &str) -> String {
+    let mut out = String::with_capacity(source.len());
+    let mut in_import = false;
+    for line in source.split_inclusive('\n') {
+        let blank = if line.ends_with('\n') { "\n" } else { "" };
+        if line.trim_start().starts_with("#import") {
+            in_import = line.contains('{') && !line.contains('}');
+            out += blank;
+        } else if in_import {
+            in_import = !line.contains('}');
+            out += blank;
+        } else {
+            out += line;
+        }
+    }
+    out
+}
+
+/// Parses and validates `source` against the contract and checks that it defines `stage`'s
+/// function as `fn NAME(Fragment, Light, Material) -> vec3<f32>`.
+pub fn check_source(source: &str, stage: StudentStage) -> Result<(), SourceError> {
+    let prelude = contract_prelude();
+    let offset = prelude.lines().count() as u32;
+    let composed = prelude + &without_imports(source);
+    let at = |location: Option<naga::SourceLocation>| {
+        location
+            .filter(|l| l.line_number > offset)
+            .map(|l| (l.line_number - offset, l.line_position))
+    };
+    let module = naga::front::wgsl::parse_str(&composed).map_err(|error| SourceError {
+        at: at(error.location(&composed)),
+        message: error.message().to_string(),
+    })?;
+    let mut validator = naga::valid::Validator::new(
+        naga::valid::ValidationFlags::all(),
+        naga::valid::Capabilities::all(),
+    );
+    validator.validate(&module).map_err(|error| SourceError {
+        at: at(error.location(&composed)),
+        message: error.as_inner().to_string(),
+    })?;
+    check_signature(&module, stage)
+}
+
+fn check_signature(module: &naga::Module, stage: StudentStage) -> Result<(), SourceError> {
+    let name = stage.function();
+    let wanted =
+        format!("`fn {name}(fragment: Fragment, light: Light, material: Material) -> vec3<f32>`");
+    let other = match stage {
+        StudentStage::Fragment => StudentStage::Vertex,
+        StudentStage::Vertex => StudentStage::Fragment,
+    };
+    let find = |n: &str| {
+        module
+            .functions
+            .iter()
+            .find(|(_, f)| f.name.as_deref() == Some(n))
+    };
+    let Some((_, function)) = find(name) else {
+        let message = match find(other.function()) {
+            Some(_) => format!(
+                "defines `{}` where this exercise asks for {wanted}",
+                other.function()
+            ),
+            None => format!("defines no {wanted}"),
+        };
+        return Err(SourceError { at: None, message });
+    };
+    let type_name = |ty: naga::Handle<naga::Type>| module.types[ty].name.clone();
+    let arguments: Vec<Option<String>> =
+        function.arguments.iter().map(|a| type_name(a.ty)).collect();
+    let expected = ["Fragment", "Light", "Material"].map(|n| Some(n.to_string()));
+    let returns_vec3 = function.result.as_ref().is_some_and(|r| {
+        matches!(
+            module.types[r.ty].inner,
+            naga::TypeInner::Vector {
+                size: naga::VectorSize::Tri,
+                scalar: naga::Scalar::F32
+            }
+        )
+    });
+    if arguments != expected || !returns_vec3 {
+        return Err(SourceError {
+            at: None,
+            message: format!("`{name}` must be {wanted}"),
+        });
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const RIGHT: &str = "#import phong_lab::exercise::{Fragment, Light, Material, texel}\n\
+        \n\
+        fn shade(fragment: Fragment, light: Light, material: Material) -> vec3<f32> {\n\
+        \x20   return material.ka * light.ambient * material.color;\n\
+        }\n";
+
+    #[test]
+    fn a_right_file_passes_and_errors_are_in_the_students_lines() {
+        assert_eq!(check_source(RIGHT, StudentStage::Fragment), Ok(()));
+        let typo = RIGHT.replace("material.ka *", "material.kaa *");
+        let error = check_source(&typo, StudentStage::Fragment).unwrap_err();
+        assert_eq!(error.at.map(|(line, _)| line), Some(4), "{error:?}");
+        let syntax = RIGHT.replace("return", "retrun");
+        let error = check_source(&syntax, StudentStage::Fragment).unwrap_err();
+        assert_eq!(error.at.map(|(line, _)| line), Some(4), "{error:?}");
+        assert!(
+            error.line("04-x.wgsl").starts_with("04-x.wgsl:4:"),
+            "{error:?}"
+        );
+    }
+
+    #[test]
+    fn the_wrong_function_or_none_is_named() {
+        let error = check_source(RIGHT, StudentStage::Vertex).unwrap_err();
+        assert!(error.message.contains("defines `shade` where"), "{error:?}");
+        let none = "fn other() -> f32 { return 1.0; }\n";
+        let error = check_source(none, StudentStage::Fragment).unwrap_err();
+        assert!(
+            error.message.starts_with("defines no `fn shade("),
+            "{error:?}"
+        );
+        let wrong = "#import phong_lab::exercise::Fragment\nfn shade(f: Fragment) -> vec3<f32> { return vec3(1.0); }\n";
+        let error = check_source(wrong, StudentStage::Fragment).unwrap_err();
+        assert!(error.message.contains("must be"), "{error:?}");
+    }
+
+    #[test]
+    fn a_multi_line_import_keeps_the_line_numbers() {
+        let source = "#import phong_lab::exercise::{\n    Fragment,\n    Light,\n    Material,\n}\nfn shade(f: Fragment, l: Light, m: Material) -> vec3<f32> {\n    return nope;\n}\n";
+        let error = check_source(source, StudentStage::Fragment).unwrap_err();
+        assert_eq!(error.at.map(|(line, _)| line), Some(7), "{error:?}");
+    }
+}
