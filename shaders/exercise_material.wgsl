@@ -1,7 +1,7 @@
 // PhongMaterial with a student's formula in place of the course's (exercise mode): the same
 // bindings, vertex attributes and meshes as `phong.wgsl`, the student's `shade` per pixel or,
-// for exercise 5, `vertex_color` per vertex with the colours interpolated. The app writes the
-X
+// for exercise 5, `vertex_color` per vertex with the colours interpolated (STUDENT_VERTEX). The
+// app writes the import of the student's module in place of STUDENT_IMPORT.
 #import bevy_pbr::{
     mesh_functions,
     mesh_view_bindings::view,

@@ -5,7 +5,7 @@
 use std::{ops::RangeInclusive, path::PathBuf};
 
 use bevy::math::{UVec2, Vec2, Vec3};
-use clap::{Args, CommandFactory, FromArgMatches, Parser, Subcommand};
+use clap::{Args, CommandFactory, FromArgMatches, Parser, Subcommand, ValueEnum};
 
 use super::parse::*;
 pub(crate) use crate::input::script::KeyScript;
@@ -201,6 +201,65 @@ pub enum Command {
     Bench(BenchArgs),
     /// Print each scene's keys as Markdown tables (key, action), from the keymaps the app runs on.
     Keys(KeysArgs),
+    /// Grade exercise files (NN-name.wgsl, or folders of them) against the course's formula.
+    Check(CheckArgs),
+    /// The exercises: `list` them, or `start N` (writes the starter file, prints the lesson).
+    Exercise(ExerciseArgs),
+}
+
+/// `phong-lab check`.
+#[derive(Args, Debug, Clone, PartialEq)]
+pub struct CheckArgs {
+    /// Exercise files (NN-name.wgsl: the number says which exercise) or folders of them.
+    #[arg(value_name = "FILE", required_unless_present = "exercise_of")]
+    pub files: Vec<PathBuf>,
+    /// The exercise every file is for (1…7), whatever its name.
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..=7))]
+    pub exercise: Option<u32>,
+    /// Write each case's yours / expected / difference PNGs under DIR/<file name>/.
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+    /// One JSON object a file (exercise, pass, cases, diagnosis), for an autograder.
+    #[arg(long)]
+    pub json: bool,
+    /// The language of the verdicts (default: the locale's).
+    #[arg(long, value_enum)]
+    pub lang: Option<Lang>,
+    /// Seconds each file may take; a shader that does not finish in time fails its file.
+    #[arg(long, value_name = "SECONDS", default_value_t = 60, value_parser = clap::value_parser!(u64).range(1..=3600))]
+    pub timeout: u64,
+    /// The grader's own worker process.
+    #[arg(long, hide = true)]
+    pub worker: bool,
+    /// The worker's files, each with its exercise: N=FILE.
+    #[arg(long, hide = true, value_name = "N=FILE")]
+    pub exercise_of: Vec<String>,
+}
+
+/// `phong-lab exercise`.
+#[derive(Args, Debug, Clone, PartialEq)]
+pub struct ExerciseArgs {
+    /// `list`, or `start`.
+    #[arg(value_enum)]
+    pub action: ExerciseAction,
+    /// The exercise to start, 1…7.
+    #[arg(value_name = "N", value_parser = clap::value_parser!(u32).range(1..=7), required_if_eq("action", "start"))]
+    pub number: Option<u32>,
+    /// The folder of the exercise files.
+    #[arg(long, value_name = "DIR", default_value = "exercises")]
+    pub dir: PathBuf,
+    /// The language of the lesson (default: the locale's).
+    #[arg(long, value_enum)]
+    pub lang: Option<Lang>,
+}
+
+/// What `phong-lab exercise` does.
+#[derive(ValueEnum, Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ExerciseAction {
+    /// The seven exercises, and where each of yours stands.
+    List,
+    /// Writes exercise N's starter file (never over an existing one) and prints its lesson.
+    Start,
 }
 
 #[derive(Args, Debug, Clone, PartialEq)]

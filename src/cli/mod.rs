@@ -6,6 +6,9 @@
 
 mod args;
 mod bench;
+mod check;
+mod check_worker;
+mod exercise;
 mod keys;
 mod parse;
 mod render;
@@ -104,7 +107,10 @@ pub fn main_with<M>(plugins: impl Plugins<M> + Clone) -> ExitCode {
             return ExitCode::SUCCESS;
         }
     };
-    if matches!(cli.command, Some(Command::Render(_) | Command::Bench(_))) {
+    if matches!(
+        cli.command,
+        Some(Command::Render(_) | Command::Bench(_) | Command::Check(_))
+    ) {
         crate::headless::no_display_to_select();
     }
     let result = match cli.command {
@@ -113,12 +119,17 @@ pub fn main_with<M>(plugins: impl Plugins<M> + Clone) -> ExitCode {
         Some(Command::Bench(args)) => {
             gpu().and_then(|_| bench::run(&args, &extend).map(|line| println!("{line}")))
         }
+        Some(Command::Check(args)) => check::run(&args, &extend),
+        Some(Command::Exercise(args)) => exercise::run(&args),
         None => open_window(cli, &extend),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(error) => {
-            eprintln!("{error}");
+            // A command that printed its own lines (check) fails with no line of its own.
+            if !error.line.is_empty() {
+                eprintln!("{error}");
+            }
             ExitCode::from(error.code)
         }
     }

@@ -54,7 +54,10 @@ pub fn install_student_formula(
     stage: StudentStage,
 ) {
     let module_path = format!("phong_lab::student_{}", formula.0);
-    let mut module = Shader::from_wgsl(source.to_string(), path.to_string());
+    // The composer wants the import path in the text: one line in front (the student's lines
+    // are checked, in their own numbers, before this; see `exercise::student_file`).
+    let text = format!("#define_import_path {module_path}\n{source}");
+    let mut module = Shader::from_wgsl(text, path.to_string());
     module.import_path = ShaderImport::Custom(module_path.clone());
     let import = format!("#import {module_path}::{}", stage.function());
     let defs = match stage {

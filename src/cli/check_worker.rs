@@ -1,0 +1,390 @@
+//! The grader's GPU side, in a process of its own (`check --worker`, started by `check`): one
+//! headless app for every file it is given, each case drawn once for all the views at once —
+//! the course's formula, the student's file, the object's coverage, each term alone and each
+//! known mistake — side by side in one image, then cut into the views. It prints one JSON line
+//! a file as it finishes, so that the parent can stop it at the time limit.
+
+use std::path::{Path, PathBuf};
+
+use bevy::{camera::visibility::RenderLayers, prelude::*};
+use serde_json::{Value, json};
+
+use super::CliError;
+use crate::{
+    PhongLabPlugin,
+    exercise::{
+        Exercise,
+        cases::{Case, SPOT_CONE_DEG, cases},
+        grade::{CaseImages, closeness, diagnose, difference_image},
+        mistakes::{Basis, MISTAKES, Mistake, formula_source},
+        student_file::StudentFile,
+    },
+    headless::HeadlessApp,
+    lighting::LightKind,
+    material::{
+        LightingSettings, PhongLight, PhongMaterial, ShadingMode,
+        student::{StudentFormula, StudentStage, install_student_formula},
+    },
+    scenes::{Scene, SceneAppExt, kit::ImageStore, kit::formula_camera},
+    text::Texts,
+};
+
+/// Each view's size in pixels.
+pub const VIEW: u32 = 128;
+/// The most views one case draws: expected, yours, coverage, three terms and every mistake.
+pub const MOST_VIEWS: usize = 6 + MISTAKES.len();
+
+const SCENE: Scene = Scene::new("exercise-check");
+
+/// What a view of the check shows.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Shows {
+    Expected,
+    Yours,
+    Basis(Basis),
+    Mistake(Mistake),
+}
+
+/// The views of `exercise`, left to right.
+fn views(exercise: &Exercise) -> Vec<Shows> {
+    let mut all = vec![
+        Shows::Expected,
+        Shows::Yours,
+        Shows::Basis(Basis::Coverage),
+        Shows::Basis(Basis::Ambient),
+        Shows::Basis(Basis::Diffuse),
+        Shows::Basis(Basis::Specular),
+    ];
+    all.extend(
+        MISTAKES
+            .iter()
+            .filter(|m| m.applies_to(exercise))
+            .map(|m| Shows::Mistake(*m)),
+    );
+    all
+}
+
+/// View `index` of the check: its camera and its sphere share its render layer.
+#[derive(Component, Clone, Copy)]
+struct CheckView(usize);
+
+/// The slot of view `index` of exercise `number` (the student's own is `number × 100 + 1`).
+fn slot(number: u32, index: usize) -> StudentFormula {
+    StudentFormula(number * 100 + index as u32)
+}
+
+fn spawn_views(
+    mut commands: Commands,
+    mut materials: ResMut<Assets<PhongMaterial>>,
+    mut meshes: ResMut<Assets<Mesh>>,
+) {
+    let sphere = meshes.add(Sphere::new(1.0).mesh().uv(16, 8));
+    for index in 0..MOST_VIEWS {
+        let layer = RenderLayers::layer(index + 1);
+        commands.spawn((
+            CheckView(index),
+            formula_camera(),
+            Camera {
+                order: index as isize,
+                viewport: Some(bevy::camera::Viewport {
+                    physical_position: UVec2::new(index as u32 * VIEW, 0),
+                    physical_size: UVec2::splat(VIEW),
+                    ..default()
+                }),
+                ..default()
+            },
+            Projection::Perspective(PerspectiveProjection::default()),
+            Transform::from_xyz(0.0, 0.0, 3.0).looking_at(Vec3::ZERO, Vec3::Y),
+            layer.clone(),
+            DespawnOnExit(SCENE),
+        ));
+        commands.spawn((
+            CheckView(index),
+            Mesh3d(sphere.clone()),
+            MeshMaterial3d(materials.add(PhongMaterial::default())),
+            Transform::IDENTITY,
+            layer,
+            DespawnOnExit(SCENE),
+        ));
+    }
+    commands.spawn((
+        PhongLight::default(),
+        Transform::default(),
+        DespawnOnExit(SCENE),
+    ));
+}
+
+/// One headless app for a run of files.
+pub struct CheckBench {
+    app: HeadlessApp,
+    installed: Vec<u32>,
+    fine_and_coarse: Vec<(UVec2, Handle<Mesh>)>,
+}
+
+impl CheckBench {
+    /// The app, with `extend`'s plugins (an outside crate's).
+    pub fn new(extend: &dyn Fn(&mut App)) -> Self {
+        let app = HeadlessApp::new(VIEW * MOST_VIEWS as u32, VIEW, |app| {
+            app.add_plugins(PhongLabPlugin);
+            extend(app);
+            app.add_scene(SCENE, "Exercise check")
+                .add_systems(OnEnter(SCENE), spawn_views)
+                .insert_state(SCENE);
+        });
+        let mut app = app;
+        // The views are spawned as the check scene is entered, in the first frame.
+        app.step_frames(2);
+        Self {
+            app,
+            installed: Vec::new(),
+            fine_and_coarse: Vec::new(),
+        }
+    }
+
+    /// Checks `file` for `exercise`: the result as the JSON line, the PNGs in `out`.
+    pub fn check(
+        &mut self,
+        exercise: &Exercise,
+        file: &StudentFile,
+        stage: StudentStage,
+        out: Option<&Path>,
+        texts: &Texts,
+    ) -> Result<Value, CliError> {
+        let views = views(exercise);
+        self.install(exercise, &views, file, stage);
+        let mut results = Vec::new();
+        let mut all = Vec::new();
+        for (number, case) in cases(exercise).iter().enumerate() {
+            let images = self.draw(exercise, case, &views)?;
+            let close = closeness(&images.yours, &images.expected, &images.coverage);
+            if let Some(out) = out {
+                save_case(out, &file.path, number + 1, &images)?;
+            }
+            results.push(json!({
+                "case": case.name,
+                "within": close.within,
+                "worst": close.worst,
+                "pass": close.passes(),
+            }));
+            all.push(images);
+        }
+        let passed = results.iter().filter(|r| r["pass"] == true).count();
+        let pass = passed == results.len();
+        let diagnosis = match (pass, stage != exercise.stage) {
+            (true, _) => None,
+            (false, true) => Some(crate::exercise::grade::Diagnosis::Mistake(
+                Mistake::PerPixel,
+            )),
+            (false, false) => Some(diagnose(&all)),
+        };
+        Ok(json!({
+            "file": file.path.display().to_string(),
+            "exercise": exercise.number,
+            "pass": pass,
+            "passed_cases": passed,
+            "cases": results,
+            "diagnosis": diagnosis.map(|d| json!({"id": d.id(), "message": d.message(texts)})),
+        }))
+    }
+
+    /// Puts every view's formula in place: the exercise's variants once per process, the
+    /// student's file each time.
+    fn install(
+        &mut self,
+        exercise: &Exercise,
+        views: &[Shows],
+        file: &StudentFile,
+        stage: StudentStage,
+    ) {
+        let world = self.app.world_mut();
+        let mut shaders = world.resource_mut::<Assets<Shader>>();
+        let first_time = !self.installed.contains(&exercise.number);
+        for (index, shows) in views.iter().enumerate() {
+            let path = format!("phong_lab/check/{}-{index}.wgsl", exercise.number);
+            match *shows {
+                Shows::Expected => {}
+                Shows::Yours => {
+                    let name = file.path.display().to_string();
+                    install_student_formula(
+                        &mut shaders,
+                        slot(exercise.number, index),
+                        &file.source,
+                        &name,
+                        stage,
+                    );
+                }
+                Shows::Basis(basis) if first_time => {
+                    let source = formula_source(exercise, None, Some(basis));
+                    install_student_formula(
+                        &mut shaders,
+                        slot(exercise.number, index),
+                        &source,
+                        &path,
+                        exercise.stage,
+                    );
+                }
+                Shows::Mistake(mistake) if first_time => {
+                    let source = formula_source(exercise, Some(mistake), None);
+                    let stage = if mistake == Mistake::PerPixel {
+                        StudentStage::Fragment
+                    } else {
+                        exercise.stage
+                    };
+                    install_student_formula(
+                        &mut shaders,
+                        slot(exercise.number, index),
+                        &source,
+                        &path,
+                        stage,
+                    );
+                }
+                _ => {}
+            }
+        }
+        self.installed.push(exercise.number);
+        let shading = match exercise.stage {
+            StudentStage::Vertex => ShadingMode::Gouraud,
+            StudentStage::Fragment => ShadingMode::Phong,
+        };
+        let mut settings = world.resource_mut::<LightingSettings>();
+        settings.shading = shading;
+        settings.options = exercise.terms;
+    }
+
+    fn mesh(&mut self, sphere: UVec2) -> Handle<Mesh> {
+        if let Some((_, mesh)) = self.fine_and_coarse.iter().find(|(s, _)| *s == sphere) {
+            return mesh.clone();
+        }
+        let mesh = Sphere::new(1.0).mesh().uv(sphere.x, sphere.y);
+        let handle = self
+            .app
+            .world_mut()
+            .resource_mut::<Assets<Mesh>>()
+            .add(mesh);
+        self.fine_and_coarse.push((sphere, handle.clone()));
+        handle
+    }
+
+    /// Sets every view to `case` and draws it; the views cut out of the one image.
+    fn draw(
+        &mut self,
+        exercise: &Exercise,
+        case: &Case,
+        views: &[Shows],
+    ) -> Result<CaseImages, CliError> {
+        let mesh = self.mesh(case.sphere);
+        let world = self.app.world_mut();
+        let texture = exercise.textured.then(|| {
+            world.resource_scope(|world, mut store: Mut<ImageStore>| {
+                let mut images = world.resource_mut::<Assets<Image>>();
+                store.image("checker", case.filter, &mut images)
+            })
+        });
+        let camera = Transform::from_translation(case.camera).looking_at(Vec3::ZERO, Vec3::Y);
+        let mut entities = world.query::<(
+            &CheckView,
+            &mut Transform,
+            Option<&mut Mesh3d>,
+            Option<&mut MeshMaterial3d<PhongMaterial>>,
+            Has<Camera>,
+        )>();
+        let mut new_materials = Vec::new();
+        for (view, mut transform, mesh3d, material, is_camera) in entities.iter_mut(world) {
+            if is_camera {
+                *transform = camera;
+                continue;
+            }
+            if let Some(mut mesh3d) = mesh3d {
+                mesh3d.0 = mesh.clone();
+            }
+            let shows = views.get(view.0).copied();
+            transform.scale = Vec3::splat(if shows.is_some() { 1.0 } else { 0.0 });
+            if let (Some(material), Some(shows)) = (material, shows) {
+                new_materials.push((material.0.clone(), view.0, shows));
+            }
+        }
+        let mut materials = world.resource_mut::<Assets<PhongMaterial>>();
+        for (handle, index, shows) in new_materials {
+            let mut material = PhongMaterial::from(case.surface);
+            material.texture = texture.clone();
+            material.student = (shows != Shows::Expected).then(|| slot(exercise.number, index));
+            let _ = materials.insert(&handle, material);
+        }
+        self.set_light(exercise, case);
+        let failed = |e: crate::headless::HeadlessError| CliError::failed(format!("error: {e}"));
+        self.app.step();
+        self.app.run_until_ready().map_err(failed)?;
+        let image = self.app.capture().map_err(failed)?;
+        let rgb = image::DynamicImage::ImageRgba8(image).into_rgb8();
+        let cut = |index: usize| {
+            image::imageops::crop_imm(&rgb, index as u32 * VIEW, 0, VIEW, VIEW).to_image()
+        };
+        let at = |shows: Shows| {
+            views
+                .iter()
+                .position(|v| *v == shows)
+                .map(cut)
+                .unwrap_or_default()
+        };
+        Ok(CaseImages {
+            expected: at(Shows::Expected),
+            yours: at(Shows::Yours),
+            coverage: at(Shows::Basis(Basis::Coverage)),
+            mistakes: views
+                .iter()
+                .enumerate()
+                .filter_map(|(i, v)| match v {
+                    Shows::Mistake(m) => Some((*m, cut(i))),
+                    _ => None,
+                })
+                .collect(),
+            terms: [Basis::Ambient, Basis::Diffuse, Basis::Specular].map(|b| at(Shows::Basis(b))),
+        })
+    }
+
+    fn set_light(&mut self, exercise: &Exercise, case: &Case) {
+        let world = self.app.world_mut();
+        let mut lights = world.query::<(&mut PhongLight, &mut Transform)>();
+        for (mut light, mut transform) in lights.iter_mut(world) {
+            *transform = Transform::from_translation(case.light_position);
+            light.color = case.light_color;
+            light.intensity = case.intensity;
+            light.attenuation = exercise.attenuation;
+            light.kind = if exercise.spot {
+                LightKind::Spot {
+                    direction: -case.light_position,
+                    inner_deg: SPOT_CONE_DEG.0,
+                    outer_deg: SPOT_CONE_DEG.1,
+                }
+            } else {
+                LightKind::Point
+            };
+        }
+    }
+}
+
+/// Case `number`'s yours / expected / difference PNGs under `out/<file's stem>/`.
+fn save_case(out: &Path, file: &Path, number: usize, images: &CaseImages) -> Result<(), CliError> {
+    let stem = file
+        .file_stem()
+        .map_or_else(|| "file".into(), |s| s.to_string_lossy().to_string());
+    let folder: PathBuf = out.join(stem);
+    let write_error = |e: &dyn std::fmt::Display| {
+        CliError::failed(format!(
+            "error: could not write in {}: {e}",
+            folder.display()
+        ))
+    };
+    std::fs::create_dir_all(&folder).map_err(|e| write_error(&e))?;
+    let difference = difference_image(&images.yours, &images.expected);
+    for (name, image) in [
+        ("yours", &images.yours),
+        ("expected", &images.expected),
+        ("difference", &difference),
+    ] {
+        image
+            .save(folder.join(format!("case-{number}-{name}.png")))
+            .map_err(|e| write_error(&e))?;
+    }
+    Ok(())
+}
