@@ -36,7 +36,7 @@ struct VertexOutput {
     @location(0) world_position: vec3<f32>,
     @location(1) world_normal: vec3<f32>,
     @location(3) uv: vec2<f32>,
-    @location(4) vertex_color: vec3<f32>,
+    @location(4) student_color: vec3<f32>,
 }
 
 // The scene's first light as the contract names it.
@@ -67,10 +67,11 @@ fn vertex(vertex: Vertex) -> VertexOutput {
 #else
     out.uv = vec2(0.0);
 #endif
-    out.vertex_color = vec3(0.0);
+    out.student_color = vec3(0.0);
 #ifdef STUDENT_VERTEX
     let at = Fragment(out.world_position, out.world_normal, view.world_position, out.uv);
-    out.vertex_color = vertex_color(at, exercise_light(), exercise_material());
+    // Clamped per vertex, as the course's Gouraud shading clamps each vertex's colour.
+    out.student_color = clamp(vertex_color(at, exercise_light(), exercise_material()), vec3(0.0), vec3(1.0));
 #endif
     return out;
 }
@@ -78,7 +79,7 @@ fn vertex(vertex: Vertex) -> VertexOutput {
 @fragment
 fn fragment(in: VertexOutput) -> @location(0) vec4<f32> {
 #ifdef STUDENT_VERTEX
-    let color = in.vertex_color;
+    let color = in.student_color;
 #else
     let at = Fragment(in.world_position, in.world_normal, view.world_position, in.uv);
     let color = shade(at, exercise_light(), exercise_material());

@@ -146,16 +146,21 @@ fn work(
     for job in jobs {
         let stage = stage_of(job).map_err(CliError::bad_argument)?;
         let file = read_student_file(&job.path, stage).map_err(CliError::bad_argument)?;
-        let result = match bench.check(job.exercise, &file, stage, args.out.as_deref(), texts) {
-            Ok(result) => result,
-            Err(error) => json!({
-                "file": job.path.display().to_string(),
-                "exercise": job.exercise.number,
-                "pass": false,
-                "error": error.line,
-            }),
-        };
-        println!("{result}");
+        match bench.check(job.exercise, &file, stage, args.out.as_deref(), texts) {
+            Ok(result) => println!("{result}"),
+            Err(error) => {
+                // A pipeline that failed stays failed in this GPU app: the parent goes on with
+                // the next file in a new worker.
+                let result = json!({
+                    "file": job.path.display().to_string(),
+                    "exercise": job.exercise.number,
+                    "pass": false,
+                    "error": error.line,
+                });
+                println!("{result}");
+                return Ok(());
+            }
+        }
     }
     Ok(())
 }
@@ -189,6 +194,7 @@ fn supervise(jobs: &[Job], args: &CheckArgs) -> Result<Vec<Value>, CliError> {
             .spawn()
             .map_err(|e| CliError::failed(format!("error: cannot start the grader: {e}")))?;
         let stdout = child.stdout.take().expect("piped");
+        let started = next;
         let (send, receive) = mpsc::channel();
         std::thread::spawn(move || {
             for line in BufReader::new(stdout).lines() {
@@ -221,16 +227,18 @@ fn supervise(jobs: &[Job], args: &CheckArgs) -> Result<Vec<Value>, CliError> {
                     break;
                 }
                 Err(mpsc::RecvTimeoutError::Disconnected) => {
-                    let _ = child.wait();
-                    for job in &jobs[next..] {
+                    // The worker stopped (after a file whose pipeline failed, or crashing): a
+                    // new one goes on, unless this one gave nothing at all.
+                    if next == started {
                         results.push(json!({
-                            "file": job.path.display().to_string(),
-                            "exercise": job.exercise.number,
+                            "file": jobs[next].path.display().to_string(),
+                            "exercise": jobs[next].exercise.number,
                             "pass": false,
-                            "error": "error: the grader stopped before this file",
+                            "error": "error: the grader stopped on this file",
                         }));
+                        next += 1;
                     }
-                    next = jobs.len();
+                    break;
                 }
             }
         }

@@ -7,6 +7,7 @@
 use std::path::{Path, PathBuf};
 
 use bevy::{camera::visibility::RenderLayers, prelude::*};
+use image::RgbImage;
 use serde_json::{Value, json};
 
 use super::CliError;
@@ -272,6 +273,57 @@ impl CheckBench {
         case: &Case,
         views: &[Shows],
     ) -> Result<CaseImages, CliError> {
+        let number = exercise.number;
+        let formula = |index: usize| match views.get(index) {
+            Some(Shows::Expected) | None => None,
+            Some(_) => Some(slot(number, index)),
+        };
+        self.set_case(exercise, case, views.len(), &formula);
+        let rgb = self.capture()?;
+        let cut = |image: &RgbImage, index: usize| {
+            image::imageops::crop_imm(image, index as u32 * VIEW, 0, VIEW, VIEW).to_image()
+        };
+        let at = |shows: Shows| {
+            let index = views.iter().position(|v| *v == shows).unwrap_or(0);
+            cut(&rgb, index)
+        };
+        let mut yours = at(Shows::Yours);
+        if exercise.textured {
+            // Drawn again in the expected image's place: a nearest texel at a boundary can
+            // flip with the view's place on the target, so the two are compared in one place.
+            let swapped = |index: usize| match index {
+                0 => Some(slot(number, 1)),
+                1 => None,
+                _ => formula(index),
+            };
+            self.set_case(exercise, case, views.len(), &swapped);
+            yours = cut(&self.capture()?, 0);
+        }
+        Ok(CaseImages {
+            expected: at(Shows::Expected),
+            yours,
+            coverage: at(Shows::Basis(Basis::Coverage)),
+            mistakes: views
+                .iter()
+                .enumerate()
+                .filter_map(|(i, v)| match v {
+                    Shows::Mistake(m) => Some((*m, cut(&rgb, i))),
+                    _ => None,
+                })
+                .collect(),
+            terms: [Basis::Ambient, Basis::Diffuse, Basis::Specular].map(|b| at(Shows::Basis(b))),
+        })
+    }
+
+    /// Puts `case` in every view: the camera, the sphere, the material (view `i` drawn with
+    /// `formula(i)`; views past `count` hidden) and the light.
+    fn set_case(
+        &mut self,
+        exercise: &Exercise,
+        case: &Case,
+        count: usize,
+        formula: &dyn Fn(usize) -> Option<StudentFormula>,
+    ) {
         let mesh = self.mesh(case.sphere);
         let world = self.app.world_mut();
         let texture = exercise.textured.then(|| {
@@ -281,65 +333,40 @@ impl CheckBench {
             })
         });
         let camera = Transform::from_translation(case.camera).looking_at(Vec3::ZERO, Vec3::Y);
+        let mut spheres = Vec::new();
         let mut entities = world.query::<(
             &CheckView,
             &mut Transform,
             Option<&mut Mesh3d>,
-            Option<&mut MeshMaterial3d<PhongMaterial>>,
-            Has<Camera>,
+            Option<&MeshMaterial3d<PhongMaterial>>,
         )>();
-        let mut new_materials = Vec::new();
-        for (view, mut transform, mesh3d, material, is_camera) in entities.iter_mut(world) {
-            if is_camera {
-                *transform = camera;
-                continue;
-            }
-            if let Some(mut mesh3d) = mesh3d {
-                mesh3d.0 = mesh.clone();
-            }
-            let shows = views.get(view.0).copied();
-            transform.scale = Vec3::splat(if shows.is_some() { 1.0 } else { 0.0 });
-            if let (Some(material), Some(shows)) = (material, shows) {
-                new_materials.push((material.0.clone(), view.0, shows));
+        for (view, mut transform, mesh3d, material) in entities.iter_mut(world) {
+            match (mesh3d, material) {
+                (Some(mut mesh3d), Some(material)) => {
+                    mesh3d.0 = mesh.clone();
+                    transform.scale = Vec3::splat(if view.0 < count { 1.0 } else { 0.0 });
+                    spheres.push((material.0.clone(), view.0));
+                }
+                _ => *transform = camera,
             }
         }
         let mut materials = world.resource_mut::<Assets<PhongMaterial>>();
-        for (handle, index, shows) in new_materials {
+        for (handle, index) in spheres {
             let mut material = PhongMaterial::from(case.surface);
             material.texture = texture.clone();
-            material.student = (shows != Shows::Expected).then(|| slot(exercise.number, index));
+            material.student = formula(index);
             let _ = materials.insert(&handle, material);
         }
         self.set_light(exercise, case);
+    }
+
+    /// Draws until every view's pipeline is ready, and reads the image back.
+    fn capture(&mut self) -> Result<RgbImage, CliError> {
         let failed = |e: crate::headless::HeadlessError| CliError::failed(format!("error: {e}"));
         self.app.step();
         self.app.run_until_ready().map_err(failed)?;
         let image = self.app.capture().map_err(failed)?;
-        let rgb = image::DynamicImage::ImageRgba8(image).into_rgb8();
-        let cut = |index: usize| {
-            image::imageops::crop_imm(&rgb, index as u32 * VIEW, 0, VIEW, VIEW).to_image()
-        };
-        let at = |shows: Shows| {
-            views
-                .iter()
-                .position(|v| *v == shows)
-                .map(cut)
-                .unwrap_or_default()
-        };
-        Ok(CaseImages {
-            expected: at(Shows::Expected),
-            yours: at(Shows::Yours),
-            coverage: at(Shows::Basis(Basis::Coverage)),
-            mistakes: views
-                .iter()
-                .enumerate()
-                .filter_map(|(i, v)| match v {
-                    Shows::Mistake(m) => Some((*m, cut(i))),
-                    _ => None,
-                })
-                .collect(),
-            terms: [Basis::Ambient, Basis::Diffuse, Basis::Specular].map(|b| at(Shows::Basis(b))),
-        })
+        Ok(image::DynamicImage::ImageRgba8(image).into_rgb8())
     }
 
     fn set_light(&mut self, exercise: &Exercise, case: &Case) {

@@ -128,9 +128,11 @@ impl Mistake {
         let distance = exercise.attenuation != crate::lighting::Attenuation::None;
         match self {
             NoKa | NoIa | NoColor => true,
-            LightReversed | NoMaxDiffuse | NotNormalized | NoKd | NoIp | NoAmbient | NoDiffuse => {
-                n >= 2
+            // At a vertex the normal is the mesh's own, unit length.
+            NotNormalized => {
+                n >= 2 && exercise.stage == crate::material::student::StudentStage::Fragment
             }
+            LightReversed | NoMaxDiffuse | NoKd | NoIp | NoAmbient | NoDiffuse => n >= 2,
             NoMaxSpecular | ReflectWrong | ViewReversed | Blinn | NoKs | NoSpecular => n >= 3,
             InverseSquare | NoDistance => distance,
             UnwantedDistance => (2..=3).contains(&n),

@@ -1,0 +1,7 @@
+// The reference solution of exercise 1.
+#import phong_lab::exercise::{Fragment, Light, Material, texel}
+
+fn shade(fragment: Fragment, light: Light, material: Material) -> vec3<f32> {
+    let ambient = material.ka * light.ambient;
+    return ambient * material.color;
+}
