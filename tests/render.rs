@@ -1524,6 +1524,7 @@ fn without_a_gpu_every_command_says_what_to_install() {
             "1",
         ],
         vec!["--scene", "snow"],
+        vec!["check", "tests/exercises/04-distance.wgsl"],
     ] {
         let output = Command::new(env!("CARGO_BIN_EXE_phong-lab"))
             .args(&args)
@@ -1878,4 +1879,210 @@ fn compare_draws_each_mode_in_its_third_as_a_single_mode_render_does() {
         stderr.contains("--width") && stderr.trim_end().lines().count() == 1,
         "{stderr}"
     );
+}
+
+/// `phong-lab check` with `args`, its exit status, stdout and stderr.
+fn check(args: &[&str]) -> (i32, String, String) {
+    let output = Command::new(env!("CARGO_BIN_EXE_phong-lab"))
+        .arg("check")
+        .args(args)
+        .output()
+        .expect("the phong-lab binary runs");
+    (
+        output.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&output.stdout).into_owned(),
+        String::from_utf8_lossy(&output.stderr).into_owned(),
+    )
+}
+
+/// Each `--json` line of a check, by file name.
+fn check_results(stdout: &str) -> Vec<(String, serde_json::Value)> {
+    stdout
+        .lines()
+        .map(|line| {
+            let value: serde_json::Value =
+                serde_json::from_str(line).expect("one JSON object a line");
+            let file = value["file"].as_str().unwrap_or_default();
+            let name = std::path::Path::new(file)
+                .file_name()
+                .unwrap()
+                .to_string_lossy()
+                .to_string();
+            (name, value)
+        })
+        .collect()
+}
+
+/// The product's own solutions pass all seven exercises in one process; the starters that
+/// `exercise start` writes (and never overwrites) fail every one.
+#[test]
+fn reference_solutions_pass_and_the_untouched_starters_fail() {
+    let (code, stdout, stderr) = check(&["tests/exercises", "--json"]);
+    assert_eq!(code, 0, "{stdout}{stderr}");
+    assert!(stderr.is_empty(), "{stderr}");
+    let results = check_results(&stdout);
+    assert_eq!(results.len(), 7, "{stdout}");
+    for (name, result) in &results {
+        assert_eq!(result["pass"], true, "{name}: {result}");
+        assert!(result["cases"].as_array().unwrap().len() >= 6);
+    }
+    let dir = out_path("exercise-starters");
+    let _ = std::fs::remove_dir_all(&dir);
+    for number in 1..=7 {
+        let output = Command::new(env!("CARGO_BIN_EXE_phong-lab"))
+            .args(["exercise", "start", &number.to_string(), "--dir"])
+            .arg(&dir)
+            .args(["--lang", "en"])
+            .output()
+            .unwrap();
+        assert!(output.status.success());
+        let text = String::from_utf8_lossy(&output.stdout);
+        assert!(
+            text.contains("Wrote") && text.contains(&format!("{number}. ")),
+            "{text}"
+        );
+    }
+    let mine = dir.join("04-distance.wgsl");
+    std::fs::write(&mine, "// mine\n").unwrap();
+    let again = Command::new(env!("CARGO_BIN_EXE_phong-lab"))
+        .args(["exercise", "start", "4", "--lang", "en", "--dir"])
+        .arg(&dir)
+        .output()
+        .unwrap();
+    assert!(String::from_utf8_lossy(&again.stdout).contains("is there already"));
+    assert_eq!(
+        std::fs::read_to_string(&mine).unwrap(),
+        "// mine\n",
+        "never overwritten"
+    );
+    std::fs::copy("shaders/exercises/04-distance.wgsl", &mine).unwrap();
+    let (code, stdout, _) = check(&[dir.to_str().unwrap(), "--json"]);
+    assert_eq!(code, 1, "{stdout}");
+    let results = check_results(&stdout);
+    assert_eq!(results.len(), 7);
+    assert!(results.iter().all(|(_, r)| r["pass"] == false), "{stdout}");
+    let list = Command::new(env!("CARGO_BIN_EXE_phong-lab"))
+        .args(["exercise", "list", "--lang", "en", "--dir"])
+        .arg(&dir)
+        .output()
+        .unwrap();
+    let list = String::from_utf8_lossy(&list.stdout);
+    assert_eq!(list.matches("not yet passed").count(), 7, "{list}");
+}
+
+/// Every mistake of the catalogue, written as a student would, fails its exercise and is named
+/// (`tests/exercises/mistakes/NN-*.wgsl`, each saying which diagnosis it must get).
+#[test]
+fn every_mistake_of_the_catalogue_is_named() {
+    let (code, stdout, stderr) = check(&["tests/exercises/mistakes", "--json", "--lang", "en"]);
+    assert_eq!(code, 1, "{stderr}");
+    let results = check_results(&stdout);
+    assert!(results.len() >= 25, "{stdout}");
+    for (name, result) in &results {
+        let source = std::fs::read_to_string(format!("tests/exercises/mistakes/{name}")).unwrap();
+        let wanted = source
+            .split("must say: ")
+            .nth(1)
+            .and_then(|rest| rest.split_whitespace().next())
+            .unwrap();
+        assert_eq!(result["pass"], false, "{name}");
+        assert_eq!(result["diagnosis"]["id"], wanted, "{name}: {result}");
+    }
+    let (_, stdout, _) = check(&[
+        "tests/exercises/mistakes/04-light-reversed.wgsl",
+        "--lang",
+        "ko",
+    ]);
+    assert!(stdout.contains("L이 조명에서 표면을 향합니다"), "{stdout}");
+    assert!(stdout.contains("| 경우 |"), "{stdout}");
+}
+
+/// A person's mistakes with the files get one line each and exit status 2, before any GPU
+/// work and with nothing written.
+#[test]
+fn bad_exercise_files_get_one_line_and_exit_2() {
+    let dir = out_path("bad-exercise-files");
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(dir.join("empty")).unwrap();
+    let file = |name: &str, bytes: &[u8]| {
+        let path = dir.join(name);
+        std::fs::write(&path, bytes).unwrap();
+        path.display().to_string()
+    };
+    let reference = std::fs::read_to_string("tests/exercises/04-distance.wgsl").unwrap();
+    let syntax = file(
+        "04-syntax.wgsl",
+        reference
+            .replace("let d = length", "let d = lenght(")
+            .as_bytes(),
+    );
+    let wrong = file(
+        "04-wrong.wgsl",
+        reference.replace("fn shade(", "fn shading(").as_bytes(),
+    );
+    let huge = file("04-huge.wgsl", &vec![b' '; 10 * 1024 * 1024]);
+    let binary = file("04-binary.wgsl", &[0x23, 0xff, 0xfe, 0x00]);
+    let out = dir.join("out");
+    let out = out.to_str().unwrap();
+    let line_of = |needle: &str| reference.lines().position(|l| l.contains(needle)).unwrap() + 1;
+    let cases: Vec<(Vec<String>, String)> = vec![
+        (
+            vec![syntax.clone()],
+            format!("{syntax}:{}:", line_of("let d = length")),
+        ),
+        (vec![wrong], "defines no `fn shade(".into()),
+        (vec![huge], "at most 1048576 bytes".into()),
+        (vec![binary], "not UTF-8".into()),
+        (
+            vec![dir.join("04-missing.wgsl").display().to_string()],
+            "no such file".into(),
+        ),
+        (
+            vec![dir.join("empty").display().to_string()],
+            "no exercise files in it".into(),
+        ),
+        (
+            vec![
+                "tests/exercises/04-distance.wgsl".into(),
+                "--exercise".into(),
+                "9".into(),
+            ],
+            "--exercise".into(),
+        ),
+    ];
+    for (args, expected) in cases {
+        let mut all: Vec<&str> = args.iter().map(String::as_str).collect();
+        all.extend(["--out", out]);
+        let (code, stdout, stderr) = check(&all);
+        assert_eq!(code, 2, "{args:?}: {stdout}{stderr}");
+        assert_eq!(stderr.lines().count(), 1, "{args:?}: {stderr}");
+        assert!(stderr.contains(&expected), "{args:?}: {stderr}");
+        assert!(stdout.is_empty(), "{args:?}: {stdout}");
+        assert!(!std::path::Path::new(out).exists(), "{args:?} wrote {out}");
+    }
+}
+
+/// A shader that never finishes is stopped at the time limit and is that file's failure;
+/// the next file is still checked.
+#[test]
+fn a_shader_that_never_finishes_is_stopped_and_the_next_file_checked() {
+    let dir = out_path("endless-shader");
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let reference = std::fs::read_to_string("tests/exercises/04-distance.wgsl").unwrap();
+    let endless = reference.replace(
+        "    return (ambient",
+        "    var x = 0.0;\n    for (var i = 0u; i < 1000000000u; i++) { x += sin(f32(i)); }\n    return vec3(x * 1e-30) + (ambient",
+    );
+    std::fs::write(dir.join("04-endless.wgsl"), endless).unwrap();
+    std::fs::write(dir.join("04-right.wgsl"), &reference).unwrap();
+    let start = std::time::Instant::now();
+    let (code, stdout, stderr) = check(&[dir.to_str().unwrap(), "--timeout", "8", "--json"]);
+    assert_eq!(code, 1, "{stdout}{stderr}");
+    let results = check_results(&stdout);
+    assert_eq!(results.len(), 2, "{stdout}");
+    assert_eq!(results[0].0, "04-endless.wgsl");
+    assert_eq!(results[0].1["timed_out"], true, "{stdout}");
+    assert_eq!(results[1].1["pass"], true, "{stdout}");
+    assert!(start.elapsed().as_secs() < 60, "{:?}", start.elapsed());
 }

@@ -16,12 +16,11 @@ pub enum Mistake {
     NoMaxDiffuse,
     /// `dot(V, R)` without `max(·, 0)`.
     NoMaxSpecular,
-    /// `reflect(L, N)`.
-    ReflectWrong,
+    /// `V·R` negated: `reflect(L, N)`, or `V = FragPos − viewPos` — one image, as
+    /// `V·reflect(L, N) = −V·R = (−V)·R`.
+    ReflectionReversed,
     /// The interpolated normal used as it is.
     NotNormalized,
-    /// `V = FragPos − viewPos`.
-    ViewReversed,
     /// `1/d²`.
     InverseSquare,
     /// No `1/d` where it is due.
@@ -61,13 +60,12 @@ pub enum Mistake {
 use Mistake::*;
 
 /// Every mistake, in the order the grader tries them.
-pub const MISTAKES: [Mistake; 23] = [
+pub const MISTAKES: [Mistake; 22] = [
     LightReversed,
     NoMaxDiffuse,
     NoMaxSpecular,
-    ReflectWrong,
+    ReflectionReversed,
     NotNormalized,
-    ViewReversed,
     InverseSquare,
     NoDistance,
     UnwantedDistance,
@@ -99,9 +97,8 @@ impl Mistake {
             LightReversed => text_id!("mistake.light_reversed"),
             NoMaxDiffuse => text_id!("mistake.no_max_diffuse"),
             NoMaxSpecular => text_id!("mistake.no_max_specular"),
-            ReflectWrong => text_id!("mistake.reflect_wrong"),
+            ReflectionReversed => text_id!("mistake.reflection_reversed"),
             NotNormalized => text_id!("mistake.not_normalized"),
-            ViewReversed => text_id!("mistake.view_reversed"),
             InverseSquare => text_id!("mistake.inverse_square"),
             NoDistance => text_id!("mistake.no_distance"),
             UnwantedDistance => text_id!("mistake.unwanted_distance"),
@@ -133,7 +130,7 @@ impl Mistake {
                 n >= 2 && exercise.stage == crate::material::student::StudentStage::Fragment
             }
             LightReversed | NoMaxDiffuse | NoKd | NoIp | NoAmbient | NoDiffuse => n >= 2,
-            NoMaxSpecular | ReflectWrong | ViewReversed | Blinn | NoKs | NoSpecular => n >= 3,
+            NoMaxSpecular | ReflectionReversed | Blinn | NoKs | NoSpecular => n >= 3,
             InverseSquare | NoDistance => distance,
             UnwantedDistance => (2..=3).contains(&n),
             PerPixel => n == 5,
@@ -231,9 +228,8 @@ pub fn formula_source(
         Some(LightReversed) => p.l = "-to_light / d",
         Some(NoMaxDiffuse) => p.n_dot_l = "dot(n, l)",
         Some(NoMaxSpecular) => p.v_dot_r = "dot(v, r)",
-        Some(ReflectWrong) => p.r = "reflect(l, n)",
+        Some(ReflectionReversed) => p.r = "reflect(l, n)",
         Some(NotNormalized) => p.n = "fragment.normal",
-        Some(ViewReversed) => p.v = "normalize(fragment.position - fragment.view_position)",
         Some(InverseSquare) => p.falloff = "1.0 / (d * d)",
         Some(NoDistance) => p.falloff = "1.0",
         Some(UnwantedDistance) => p.falloff = "1.0 / d",

@@ -407,16 +407,12 @@ as the handout's Gouraud shader computes the light in the vertex shader. Compare
         "V·R is not clamped: use pow(max(dot(V, R), 0.0), n).",
     ),
     (
-        "mistake.reflect_wrong",
-        "R = reflect(L, N) reflects the wrong vector: use reflect(−L, N) (reflect takes the incoming direction).",
+        "mistake.reflection_reversed",
+        "V·R has the wrong sign: R = reflect(L, N) reflects the wrong vector (use reflect(−L, N): reflect takes the incoming direction), or V points from the camera to the surface (use normalize(fragment.view_position − fragment.position)); both give this image.",
     ),
     (
         "mistake.not_normalized",
         "The normal is not normalized: the interpolated fragment.normal is not unit length, use normalize(fragment.normal).",
-    ),
-    (
-        "mistake.view_reversed",
-        "V points the wrong way: use normalize(fragment.view_position − fragment.position), from the surface to the camera.",
     ),
     (
         "mistake.inverse_square",

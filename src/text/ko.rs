@@ -390,16 +390,12 @@ V는 표면에서 카메라를 향합니다: normalize(fragment.view_position �
         "V·R이 잘리지 않았습니다: pow(max(dot(V, R), 0.0), n)을 쓰세요.",
     ),
     (
-        "mistake.reflect_wrong",
-        "R = reflect(L, N)은 잘못된 벡터를 반사합니다: reflect(−L, N)을 쓰세요 (reflect는 들어오는 방향을 받습니다).",
+        "mistake.reflection_reversed",
+        "V·R의 부호가 반대입니다: R = reflect(L, N)이 잘못된 벡터를 반사하거나 (reflect(−L, N)을 쓰세요: reflect는 들어오는 방향을 받습니다), V가 카메라에서 표면을 향합니다 (normalize(fragment.view_position − fragment.position)을 쓰세요). 둘 다 이 이미지가 됩니다.",
     ),
     (
         "mistake.not_normalized",
         "노말이 정규화되지 않았습니다: 보간된 fragment.normal은 단위 길이가 아니니 normalize(fragment.normal)을 쓰세요.",
-    ),
-    (
-        "mistake.view_reversed",
-        "V의 방향이 반대입니다: 표면에서 카메라로, normalize(fragment.view_position − fragment.position)을 쓰세요.",
     ),
     (
         "mistake.inverse_square",
