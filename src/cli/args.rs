@@ -5,7 +5,7 @@
 use std::{ops::RangeInclusive, path::PathBuf};
 
 use bevy::math::{UVec2, Vec2, Vec3};
-use clap::{Args, CommandFactory, FromArgMatches, Parser, Subcommand, ValueEnum};
+use clap::{Args, CommandFactory, FromArgMatches, Parser, Subcommand};
 
 use super::parse::*;
 pub(crate) use crate::input::script::KeyScript;
@@ -203,7 +203,8 @@ pub enum Command {
     Keys(KeysArgs),
     /// Grade exercise files (NN-name.wgsl, or folders of them) against the course's formula.
     Check(CheckArgs),
-    /// The exercises: `list` them, or `start N` (writes the starter file, prints the lesson).
+    /// The exercises: `list` them, `start N` (writes the starter file, prints the lesson), or
+    /// `N [FILE]` (the window: yours | expected | difference, graded on every save).
     Exercise(ExerciseArgs),
 }
 
@@ -239,27 +240,20 @@ pub struct CheckArgs {
 /// `phong-lab exercise`.
 #[derive(Args, Debug, Clone, PartialEq)]
 pub struct ExerciseArgs {
-    /// `list`, or `start`.
-    #[arg(value_enum)]
-    pub action: ExerciseAction,
-    /// The exercise to start, 1…7.
-    #[arg(value_name = "N", value_parser = clap::value_parser!(u32).range(1..=7), required_if_eq("action", "start"))]
-    pub number: Option<u32>,
+    /// `list` (the seven and where yours stand), `start` (writes exercise N's starter file,
+    /// never over an existing one, and prints its lesson), or an exercise's number N (opens
+    /// the window on it: yours | expected | difference).
+    #[arg(value_name = "list|start|N")]
+    pub what: String,
+    /// After `start`: the exercise, 1…7; after N: the file (default DIR/NN-name.wgsl).
+    #[arg(value_name = "N|FILE")]
+    pub then: Option<String>,
     /// The folder of the exercise files.
     #[arg(long, value_name = "DIR", default_value = "exercises")]
     pub dir: PathBuf,
-    /// The language of the lesson (default: the locale's).
+    /// The language of the lesson and the window (default: the locale's).
     #[arg(long, value_enum)]
     pub lang: Option<Lang>,
-}
-
-/// What `phong-lab exercise` does.
-#[derive(ValueEnum, Debug, Clone, Copy, PartialEq, Eq)]
-pub enum ExerciseAction {
-    /// The seven exercises, and where each of yours stands.
-    List,
-    /// Writes exercise N's starter file (never over an existing one) and prints its lesson.
-    Start,
 }
 
 #[derive(Args, Debug, Clone, PartialEq)]

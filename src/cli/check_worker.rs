@@ -24,7 +24,7 @@ use crate::{
     lighting::LightKind,
     material::{
         LightingSettings, PhongLight, PhongMaterial, ShadingMode,
-        student::{StudentFormula, StudentStage, install_student_formula},
+        student::{StudentFormula, StudentStage, StudentView, install_student_formula},
     },
     scenes::{Scene, SceneAppExt, kit::ImageStore, kit::formula_camera},
     text::Texts,
@@ -212,6 +212,7 @@ impl CheckBench {
                         &file.source,
                         &name,
                         stage,
+                        StudentView::Yours,
                     );
                 }
                 Shows::Basis(basis) if first_time => {
@@ -222,6 +223,7 @@ impl CheckBench {
                         &source,
                         &path,
                         exercise.stage,
+                        StudentView::Yours,
                     );
                 }
                 Shows::Mistake(mistake) if first_time => {
@@ -237,6 +239,7 @@ impl CheckBench {
                         &source,
                         &path,
                         stage,
+                        StudentView::Yours,
                     );
                 }
                 _ => {}

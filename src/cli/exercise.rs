@@ -4,9 +4,11 @@
 
 use serde_json::Value;
 
+use bevy::app::App;
+
 use super::{
     CliError,
-    args::{ExerciseAction, ExerciseArgs, lang_or_locale},
+    args::{ExerciseArgs, lang_or_locale},
     check::results_file,
 };
 use crate::{
@@ -15,20 +17,63 @@ use crate::{
     text_id,
 };
 
-/// `phong-lab exercise`.
-pub fn run(args: &ExerciseArgs) -> Result<(), CliError> {
+/// What `phong-lab exercise` was asked to do.
+enum Action {
+    List,
+    Start(&'static Exercise),
+    Window(&'static Exercise, std::path::PathBuf),
+}
+
+/// The arguments as an action, or the one line for a mistake in them.
+fn action(args: &ExerciseArgs) -> Result<Action, CliError> {
+    let number = |text: &str| {
+        text.parse::<u32>().ok().and_then(Exercise::get).ok_or_else(|| {
+            CliError::bad_argument(format!(
+                "error: invalid value '{text}' for the exercise: the exercises are 1 to 7"
+            ))
+        })
+    };
+    match (args.what.as_str(), &args.then) {
+        ("list", None) => Ok(Action::List),
+        ("start", Some(n)) => Ok(Action::Start(number(n)?)),
+        ("start", None) => Err(CliError::bad_argument(
+            "error: `exercise start` needs the exercise's number: phong-lab exercise start 1",
+        )),
+        ("list", Some(extra)) => Err(CliError::bad_argument(format!(
+            "error: unexpected argument '{extra}' after `exercise list`"
+        ))),
+        (n, file) => {
+            let exercise = number(n)?;
+            let file = file
+                .as_ref()
+                .map_or_else(|| args.dir.join(exercise.file_name()), Into::into);
+            Ok(Action::Window(exercise, file))
+        }
+    }
+}
+
+/// `phong-lab exercise`; the window gets `extend`'s plugins too.
+pub fn run(args: &ExerciseArgs, extend: &dyn Fn(&mut App)) -> Result<(), CliError> {
     let mut texts = Texts::default();
     texts.set_lang(lang_or_locale(args.lang));
-    match args.action {
-        ExerciseAction::List => {
+    match action(args)? {
+        Action::List => {
             print!("{}", list(args, &texts));
             Ok(())
         }
-        ExerciseAction::Start => {
-            let number = args.number.unwrap_or(1);
-            let exercise = Exercise::get(number).expect("clap keeps N in 1…7");
+        Action::Start(exercise) => {
             print!("{}", start(exercise, args, &texts)?);
             Ok(())
+        }
+        Action::Window(exercise, file) => {
+            if !file.is_file() {
+                return Err(CliError::bad_argument(format!(
+                    "error: {}: no such file; `phong-lab exercise start {}` writes it",
+                    file.display(),
+                    exercise.number
+                )));
+            }
+            super::open_exercise_window(exercise, file, lang_or_locale(args.lang), extend)
         }
     }
 }

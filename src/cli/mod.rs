@@ -120,7 +120,7 @@ pub fn main_with<M>(plugins: impl Plugins<M> + Clone) -> ExitCode {
             gpu().and_then(|_| bench::run(&args, &extend).map(|line| println!("{line}")))
         }
         Some(Command::Check(args)) => check::run(&args, &extend),
-        Some(Command::Exercise(args)) => exercise::run(&args),
+        Some(Command::Exercise(args)) => exercise::run(&args, &extend),
         None => open_window(cli, &extend),
     };
     match result {
@@ -155,6 +155,34 @@ fn open_window(cli: Cli, extend: &dyn Fn(&mut App)) -> Result<(), CliError> {
         .resource_mut::<Texts>()
         .set_lang(args::lang_or_locale(cli.lang));
     open_scene(&mut app, &cli.scene).map_err(scene_error)?;
+    app.run();
+    Ok(())
+}
+
+/// The window in exercise mode on `file`, for `exercise`.
+fn open_exercise_window(
+    exercise: &'static crate::exercise::Exercise,
+    file: std::path::PathBuf,
+    lang: crate::text::Lang,
+    extend: &dyn Fn(&mut App),
+) -> Result<(), CliError> {
+    crate::exercise::student_file::read_student_file(&file, exercise.stage)
+        .map_err(CliError::bad_argument)?;
+    let adapter = gpu()?;
+    check_display()?;
+    if let Some(notice) = crate::app::software_adapter_notice(&adapter) {
+        eprintln!("{notice}");
+    }
+    let mut app = window_app(crate::material::LightingSettings::default());
+    extend(&mut app);
+    app.world_mut().resource_mut::<Texts>().set_lang(lang);
+    let window = crate::exercise::window::ExerciseWindow {
+        exercise,
+        file,
+        lang,
+    };
+    app.add_plugins(crate::exercise::window::plugin(window))
+        .insert_state(crate::exercise::window::SCENE);
     app.run();
     Ok(())
 }

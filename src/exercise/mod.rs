@@ -8,6 +8,7 @@ pub mod cases;
 pub mod grade;
 pub mod mistakes;
 pub mod student_file;
+pub mod window;
 
 use std::path::Path;
 

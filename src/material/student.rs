@@ -43,15 +43,26 @@ pub(crate) fn pipeline_shader(formula: StudentFormula) -> Handle<Shader> {
     handle(WRAPPER_IDS, formula)
 }
 
+/// What a student formula's material draws: the student's colour, or its difference from the
+/// course's formula, amplified 32× (exercise mode's third view).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum StudentView {
+    /// The student's colour.
+    Yours,
+    /// `|yours − expected| × 32`.
+    Difference,
+}
+
 /// Puts `source` (a student's file, already checked to compile) in place as `formula`'s
-/// module, calling its `stage` function; `path` names it in messages. Installing again
-/// replaces it, and the pipelines that use it are compiled anew.
+/// module, calling its `stage` function and drawing `view`; `path` names it in messages.
+/// Installing again replaces it, and the pipelines that use it are compiled anew.
 pub fn install_student_formula(
     shaders: &mut Assets<Shader>,
     formula: StudentFormula,
     source: &str,
     path: &str,
     stage: StudentStage,
+    view: StudentView,
 ) {
     let module_path = format!("phong_lab::student_{}", formula.0);
     // The composer wants the import path in the text: one line in front (the student's lines
@@ -60,10 +71,13 @@ pub fn install_student_formula(
     let mut module = Shader::from_wgsl(text, path.to_string());
     module.import_path = ShaderImport::Custom(module_path.clone());
     let import = format!("#import {module_path}::{}", stage.function());
-    let defs = match stage {
+    let mut defs = match stage {
         StudentStage::Fragment => Vec::new(),
         StudentStage::Vertex => vec!["STUDENT_VERTEX".into()],
     };
+    if view == StudentView::Difference {
+        defs.push("DIFFERENCE".into());
+    }
     let wrapper = Shader::from_wgsl_with_defs(
         WRAPPER.replace("STUDENT_IMPORT", &import),
         format!("phong_lab/exercise_material_{}.wgsl", formula.0),

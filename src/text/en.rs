@@ -320,22 +320,22 @@ pub(super) const TEXTS: &[(&str, &str)] = &[
     ("exercise.7.title", "A spotlight"),
     (
         "exercise.1.lesson",
-        "Compute the ambient term and the object's colour: pixel = Ka·Ia ⊙ C.\nThe handout's lines:\n    vec3 ambient = ambientLight * lightColor;\n    vec3 result = ambient * objectColor;\nIn the contract: Ka is material.ka, Ia is light.ambient, C is material.color. \
+        "Compute the ambient term and the object's colour: pixel = Ka·Ia × C.\nThe handout's lines:\n    vec3 ambient = ambientLight * lightColor;\n    vec3 result = ambient * objectColor;\nIn the contract: Ka is material.ka, Ia is light.ambient, C is material.color. \
 Return the colour; the app clamps it to 0…1. No light direction is needed yet.",
     ),
     (
         "exercise.2.lesson",
-        "Add the diffuse term: (Ka·Ia + Kd·max(N·L, 0)·Ip) ⊙ C, with no 1/d (as the handout's listing).\nThe handout's lines:\n    vec3 normalVector = normalize(Normal);\n    vec3 lightDir = normalize(lightPos - FragPos);\n    float diffuseLight = max(dot(norm, lightDir), 0.0);\n    vec3 diffuse = diffuseLight * lightColor;\n    vec3 result = (ambient + diffuse) * objectColor;\n\
+        "Add the diffuse term: (Ka·Ia + Kd·max(N·L, 0)·Ip) × C, with no 1/d (as the handout's listing).\nThe handout's lines:\n    vec3 normalVector = normalize(Normal);\n    vec3 lightDir = normalize(lightPos - FragPos);\n    float diffuseLight = max(dot(norm, lightDir), 0.0);\n    vec3 diffuse = diffuseLight * lightColor;\n    vec3 result = (ambient + diffuse) * objectColor;\n\
 N is fragment.normal, interpolated and not unit length: normalize it. L points from the surface to the light: normalize(light.position − fragment.position). Ip is light.color, Kd is material.kd. Everything is in world space.",
     ),
     (
         "exercise.3.lesson",
-        "Add the specular term: (Ka·Ia + Kd·max(N·L, 0)·Ip + Ks·max(V·R, 0)^n·Ip) ⊙ C, still with no 1/d.\nThe handout's lines:\n    vec3 viewDir = normalize(viewPos - FragPos);\n    vec3 reflectDir = reflect(-lightDir, normVector);\n    float specularLight = max(dot(viewDir, reflectDir), 0.0);\n    specularLight = pow(specularLight, shininess);\n    vec3 specular = specularLight * lightColor;\n\
+        "Add the specular term: (Ka·Ia + Kd·max(N·L, 0)·Ip + Ks·max(V·R, 0)^n·Ip) × C, still with no 1/d.\nThe handout's lines:\n    vec3 viewDir = normalize(viewPos - FragPos);\n    vec3 reflectDir = reflect(-lightDir, normVector);\n    float specularLight = max(dot(viewDir, reflectDir), 0.0);\n    specularLight = pow(specularLight, shininess);\n    vec3 specular = specularLight * lightColor;\n\
 V points from the surface to the camera: normalize(fragment.view_position − fragment.position). R = reflect(−L, N): WGSL's reflect(e, n) reflects the incoming e, so pass −L. n is material.shininess, Ks is material.ks. The lecture's V·R, not Blinn's N·H.",
     ),
     (
         "exercise.4.lesson",
-        "The whole formula of the lecture: I = Ka·Ia + (Ip / d)·(Kd·max(N·L, 0) + Ks·max(V·R, 0)^n), pixel = I ⊙ C.\nd is the distance from the surface to the light, length(light.position − fragment.position); it divides the diffuse and the specular terms, not the ambient one. 1/d, not 1/d².",
+        "The whole formula of the lecture: I = Ka·Ia + (Ip / d)·(Kd·max(N·L, 0) + Ks·max(V·R, 0)^n), pixel = I × C.\nd is the distance from the surface to the light, length(light.position − fragment.position); it divides the diffuse and the specular terms, not the ambient one. 1/d, not 1/d².",
     ),
     (
         "exercise.5.lesson",
@@ -344,7 +344,7 @@ as the handout's Gouraud shader computes the light in the vertex shader. Compare
     ),
     (
         "exercise.6.lesson",
-        "Exercise 4 with a texture: C = texel(fragment.uv) ⊙ material.color, then I ⊙ C as before. texel(uv) reads the bound image with the case's filter (nearest or linear); its bytes are the formula's C as they are, no gamma.",
+        "Exercise 4 with a texture: C = texel(fragment.uv) × material.color, then I × C as before. texel(uv) reads the bound image with the case's filter (nearest or linear); its bytes are the formula's C as they are, no gamma.",
     ),
     (
         "exercise.7.lesson",
@@ -452,7 +452,7 @@ as the handout's Gouraud shader computes the light in the vertex shader. Compare
     ),
     (
         "mistake.no_color",
-        "The object's colour is not multiplied in: the pixel is I ⊙ material.color.",
+        "The object's colour is not multiplied in: the pixel is I × material.color.",
     ),
     ("mistake.no_ambient", "The ambient term Ka·Ia is missing."),
     (
@@ -479,4 +479,13 @@ as the handout's Gouraud shader computes the light in the vertex shader. Compare
         "mistake.cone_on_ambient",
         "The cone factor multiplies the ambient term too: only the diffuse and specular terms are in the cone.",
     ),
+    ("exercise.key.sphere", "fine / coarse sphere (64 × 32 / 16 × 8)"),
+    ("exercise.light_revolve", "light revolves about the sphere's y axis + / − (again: stop)"),
+    ("exercise.view.yours", "yours"),
+    ("exercise.view.expected", "expected"),
+    ("exercise.view.difference", "difference × 32"),
+    ("exercise.panel.checking", "checking the cases…"),
+    ("exercise.panel.lesson", "The lesson"),
+    ("exercise.panel.verdict", "The grader"),
+    ("exercise.panel.compile_error", "Your file does not compile; the last good version is drawn:"),
 ];

@@ -309,22 +309,22 @@ pub(super) const TEXTS: &[(&str, &str)] = &[
     ("exercise.7.title", "스포트라이트"),
     (
         "exercise.1.lesson",
-        "주변 조명 항과 객체 색상을 계산하세요: 픽셀 = Ka·Ia ⊙ C.\n실습 자료의 코드:\n    vec3 ambient = ambientLight * lightColor;\n    vec3 result = ambient * objectColor;\n계약에서 Ka는 material.ka, Ia는 light.ambient, C는 material.color 입니다. \
+        "주변 조명 항과 객체 색상을 계산하세요: 픽셀 = Ka·Ia × C.\n실습 자료의 코드:\n    vec3 ambient = ambientLight * lightColor;\n    vec3 result = ambient * objectColor;\n계약에서 Ka는 material.ka, Ia는 light.ambient, C는 material.color 입니다. \
 색을 반환하면 앱이 0…1로 자릅니다. 아직 조명 방향은 필요 없습니다.",
     ),
     (
         "exercise.2.lesson",
-        "산란반사 항을 더하세요: (Ka·Ia + Kd·max(N·L, 0)·Ip) ⊙ C, 실습 자료처럼 1/d는 없습니다.\n실습 자료의 코드:\n    vec3 normalVector = normalize(Normal);\n    vec3 lightDir = normalize(lightPos - FragPos);\n    float diffuseLight = max(dot(norm, lightDir), 0.0);\n    vec3 diffuse = diffuseLight * lightColor;\n    vec3 result = (ambient + diffuse) * objectColor;\n\
+        "산란반사 항을 더하세요: (Ka·Ia + Kd·max(N·L, 0)·Ip) × C, 실습 자료처럼 1/d는 없습니다.\n실습 자료의 코드:\n    vec3 normalVector = normalize(Normal);\n    vec3 lightDir = normalize(lightPos - FragPos);\n    float diffuseLight = max(dot(norm, lightDir), 0.0);\n    vec3 diffuse = diffuseLight * lightColor;\n    vec3 result = (ambient + diffuse) * objectColor;\n\
 N은 fragment.normal로, 보간된 값이라 단위 길이가 아닙니다: 정규화하세요. L은 표면에서 조명을 향합니다: normalize(light.position − fragment.position). Ip는 light.color, Kd는 material.kd. 모두 월드 좌표계입니다.",
     ),
     (
         "exercise.3.lesson",
-        "거울반사 항을 더하세요: (Ka·Ia + Kd·max(N·L, 0)·Ip + Ks·max(V·R, 0)^n·Ip) ⊙ C, 아직 1/d는 없습니다.\n실습 자료의 코드:\n    vec3 viewDir = normalize(viewPos - FragPos);\n    vec3 reflectDir = reflect(-lightDir, normVector);\n    float specularLight = max(dot(viewDir, reflectDir), 0.0);\n    specularLight = pow(specularLight, shininess);\n    vec3 specular = specularLight * lightColor;\n\
+        "거울반사 항을 더하세요: (Ka·Ia + Kd·max(N·L, 0)·Ip + Ks·max(V·R, 0)^n·Ip) × C, 아직 1/d는 없습니다.\n실습 자료의 코드:\n    vec3 viewDir = normalize(viewPos - FragPos);\n    vec3 reflectDir = reflect(-lightDir, normVector);\n    float specularLight = max(dot(viewDir, reflectDir), 0.0);\n    specularLight = pow(specularLight, shininess);\n    vec3 specular = specularLight * lightColor;\n\
 V는 표면에서 카메라를 향합니다: normalize(fragment.view_position − fragment.position). R = reflect(−L, N): WGSL의 reflect(e, n)은 들어오는 벡터 e를 반사하므로 −L을 넘기세요. n은 material.shininess, Ks는 material.ks. 블린의 N·H가 아니라 강의의 V·R입니다.",
     ),
     (
         "exercise.4.lesson",
-        "강의의 전체 공식: I = Ka·Ia + (Ip / d)·(Kd·max(N·L, 0) + Ks·max(V·R, 0)^n), 픽셀 = I ⊙ C.\nd는 표면에서 조명까지의 거리 length(light.position − fragment.position)이며, 주변 조명 항이 아니라 산란반사 항과 거울반사 항을 나눕니다. 1/d²가 아니라 1/d입니다.",
+        "강의의 전체 공식: I = Ka·Ia + (Ip / d)·(Kd·max(N·L, 0) + Ks·max(V·R, 0)^n), 픽셀 = I × C.\nd는 표면에서 조명까지의 거리 length(light.position − fragment.position)이며, 주변 조명 항이 아니라 산란반사 항과 거울반사 항을 나눕니다. 1/d²가 아니라 1/d입니다.",
     ),
     (
         "exercise.5.lesson",
@@ -333,7 +333,7 @@ V는 표면에서 카메라를 향합니다: normalize(fragment.view_position �
     ),
     (
         "exercise.6.lesson",
-        "텍스처를 입힌 실습 4: C = texel(fragment.uv) ⊙ material.color, 그 다음은 이전처럼 I ⊙ C 입니다. texel(uv)는 경우마다 정해진 필터(nearest 또는 linear)로 묶인 이미지를 읽습니다. 텍셀의 바이트가 감마 없이 그대로 공식의 C입니다.",
+        "텍스처를 입힌 실습 4: C = texel(fragment.uv) × material.color, 그 다음은 이전처럼 I × C 입니다. texel(uv)는 경우마다 정해진 필터(nearest 또는 linear)로 묶인 이미지를 읽습니다. 텍셀의 바이트가 감마 없이 그대로 공식의 C입니다.",
     ),
     (
         "exercise.7.lesson",
@@ -435,7 +435,7 @@ V는 표면에서 카메라를 향합니다: normalize(fragment.view_position �
     ),
     (
         "mistake.no_color",
-        "객체 색상을 곱하지 않았습니다: 픽셀은 I ⊙ material.color 입니다.",
+        "객체 색상을 곱하지 않았습니다: 픽셀은 I × material.color 입니다.",
     ),
     ("mistake.no_ambient", "주변 조명 항 Ka·Ia가 빠졌습니다."),
     (
@@ -462,4 +462,13 @@ V는 표면에서 카메라를 향합니다: normalize(fragment.view_position �
         "mistake.cone_on_ambient",
         "원뿔 인자가 주변 조명 항에도 곱해졌습니다: 원뿔은 산란반사 항과 거울반사 항에만 적용됩니다.",
     ),
+    ("exercise.key.sphere", "고운 구 / 거친 구 (64 × 32 / 16 × 8)"),
+    ("exercise.light_revolve", "조명이 구의 y축을 중심으로 공전 + / − (다시: 멈춤)"),
+    ("exercise.view.yours", "내 셰이더"),
+    ("exercise.view.expected", "정답"),
+    ("exercise.view.difference", "차이 × 32"),
+    ("exercise.panel.checking", "경우들을 검사하는 중…"),
+    ("exercise.panel.lesson", "학습 내용"),
+    ("exercise.panel.verdict", "채점 결과"),
+    ("exercise.panel.compile_error", "파일이 컴파일되지 않습니다. 마지막으로 성공한 버전을 그립니다:"),
 ];

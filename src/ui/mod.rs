@@ -3,6 +3,7 @@
 //! screenshots, and any shader error.
 
 mod curves;
+mod exercise;
 mod fonts;
 mod inspector;
 mod panel;
@@ -56,6 +57,7 @@ pub(crate) fn plugin(app: &mut App) {
                 fonts::install_fonts,
                 help_overlay,
                 compare_labels,
+                exercise::exercise_panel,
                 shader_error_banner,
                 panel::control_panel,
                 inspector::inspector_window,
@@ -269,7 +271,9 @@ fn help_overlay(
     let title = texts.get(info.map_or(scene.get().name(), |info| info.title));
     // The title inside the window, not on its bar: a bar is cut to the width of the content.
     let window = egui::Window::new(texts.get(text_id!("help.title")));
-    let compare = settings.compare.then_some(&*area);
+    // The exercise window's three views are laid out as the compared ones.
+    let split = settings.compare || *scene.get() == crate::exercise::window::SCENE;
+    let compare = split.then_some(&*area);
     let shown = place_overlay(window, ctx, egui::Align2::LEFT_TOP, compare)
         .resizable(false)
         .collapsible(true)

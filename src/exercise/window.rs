@@ -1,0 +1,310 @@
+//! Exercise mode in the window (`phong-lab exercise N FILE`): the probe split in three —
+//! **yours | expected | difference** (|yours − the course's formula| × 32, so one step of
+//! 1/255 shows) — the file watched (a save reloads it; a file that does not compile is shown
+//! with its line and column, and the last good version keeps drawing), and the grader run in
+//! the background on every good save, its verdict in the panel and on stdout. The light keys,
+//! the camera orbit and `g` (fine / coarse sphere) work as in the other scenes.
+
+use std::{
+    path::PathBuf,
+    process::{Command, Stdio},
+    sync::{Mutex, mpsc},
+    time::{Duration, SystemTime},
+};
+
+use bevy::{camera::visibility::RenderLayers, prelude::*};
+
+use super::{Exercise, cases::SPOT_CONE_DEG, student_file::read_student_file};
+use crate::{
+    AppSet,
+    input::{keymap::Binding, keymap::Triggered, keys::KeyName},
+    lab::compare::{CompareArea, third},
+    lighting::{LightKind, SurfaceCoefficients},
+    material::{
+        LightingSettings, PhongLight, PhongMaterial, ShadingMode,
+        student::{StudentFormula, StudentStage, StudentView, install_student_formula},
+    },
+    scenes::{
+        Scene,
+        kit::{CameraOrbit, ImageStore, LightKeys, LightStart, add_lit_scene, scene_camera},
+    },
+    text_id,
+};
+
+/// The exercise window's scene (`--scene` does not list it: `exercise N` opens it).
+pub const SCENE: Scene = Scene::new("exercise");
+
+const YOURS: StudentFormula = StudentFormula(1);
+const DIFFERENCE: StudentFormula = StudentFormula(2);
+
+/// The exercise and the file the window shows.
+#[derive(Resource, Clone, Debug)]
+pub struct ExerciseWindow {
+    /// Which exercise.
+    pub exercise: &'static Exercise,
+    /// The student's file.
+    pub file: PathBuf,
+    /// The language of the grader's verdicts.
+    pub lang: crate::text::Lang,
+}
+
+/// Where the student's file stands, for the panel.
+#[derive(Resource, Default, Debug)]
+pub struct ExerciseStatus {
+    /// The file's last compile error (the last good version is drawn meanwhile).
+    pub error: Option<String>,
+    /// The grader's last verdict, the diagnosis, and whether it passed; `None` while it runs.
+    pub verdict: Option<(String, bool)>,
+    /// The grader is checking the last good save.
+    pub checking: bool,
+    /// The fine sphere is shown (`g`: the coarse 16 × 8 one).
+    pub fine: bool,
+    modified: Option<SystemTime>,
+    since_poll: Duration,
+    grader: Option<Mutex<mpsc::Receiver<String>>>,
+}
+
+/// The window's own key.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ExerciseAction {
+    /// Fine / coarse sphere.
+    Sphere,
+}
+
+const KEYS: &[Binding<ExerciseAction>] = &[Binding::once(
+    KeyName::Char('g'),
+    ExerciseAction::Sphere,
+    text_id!("exercise.key.sphere"),
+)];
+
+const LIGHT_KEYS: LightKeys = LightKeys {
+    revolve: text_id!("exercise.light_revolve"),
+    stop: text_id!("light.stop"),
+    on_off: true,
+};
+
+/// Which of the three views an entity belongs to.
+#[derive(Component, Clone, Copy, Debug, PartialEq, Eq)]
+pub struct ExerciseView(pub usize);
+
+/// The exercise window for `window`.
+pub fn plugin(window: ExerciseWindow) -> impl Fn(&mut App) {
+    move |app: &mut App| {
+        let title = window.exercise.title;
+        add_lit_scene(app, SCENE, title, LIGHT_KEYS, KEYS, |_| default());
+        app.insert_resource(window.clone())
+            .insert_resource(ExerciseStatus {
+                fine: true,
+                ..default()
+            })
+            .add_systems(OnEnter(SCENE), spawn)
+            .add_systems(
+                Update,
+                (
+                    (watch_file, toggle_sphere).in_set(AppSet::Control),
+                    (arrange_views, read_verdict).in_set(AppSet::Presentation),
+                )
+                    .run_if(in_state(SCENE)),
+            );
+        let exercise = window.exercise;
+        let mut settings = app.world_mut().resource_mut::<LightingSettings>();
+        settings.options = exercise.terms;
+        settings.shading = match exercise.stage {
+            StudentStage::Vertex => ShadingMode::Gouraud,
+            StudentStage::Fragment => ShadingMode::Phong,
+        };
+    }
+}
+
+fn sphere_mesh(fine: bool) -> Mesh {
+    let (sectors, stacks) = if fine { (64, 32) } else { (16, 8) };
+    Sphere::new(1.0).mesh().uv(sectors, stacks)
+}
+
+fn spawn(
+    window: Res<ExerciseWindow>,
+    mut commands: Commands,
+    mut meshes: ResMut<Assets<Mesh>>,
+    mut materials: ResMut<Assets<PhongMaterial>>,
+    (mut images, mut store): (ResMut<Assets<Image>>, ResMut<ImageStore>),
+) {
+    let exercise = window.exercise;
+    let scope = DespawnOnExit(SCENE);
+    let camera = Transform::from_xyz(0.0, 0.0, 3.2).looking_at(Vec3::ZERO, Vec3::Y);
+    let main = commands
+        .spawn((
+            ExerciseView(0),
+            scene_camera("yours camera", camera),
+            CameraOrbit::about(Vec3::ZERO, 30.0),
+            RenderLayers::layer(1),
+            scope.clone(),
+        ))
+        .id();
+    for index in 1..3 {
+        commands.spawn((
+            ExerciseView(index),
+            crate::scenes::kit::formula_camera(),
+            Camera {
+                order: index as isize,
+                ..default()
+            },
+            Projection::Perspective(PerspectiveProjection::default()),
+            Transform::IDENTITY,
+            RenderLayers::layer(index + 1),
+            ChildOf(main),
+        ));
+    }
+    let mesh = meshes.add(sphere_mesh(true));
+    let texture = exercise
+        .textured
+        .then(|| store.image("checker", crate::texture::TextureFilter::Linear, &mut images));
+    let surface = SurfaceCoefficients {
+        color: Vec3::new(1.0, 0.5, 0.3),
+        ka: 0.3,
+        kd: 0.8,
+        ks: 0.6,
+        shininess: 32.0,
+    };
+    for (index, student) in [(0, Some(YOURS)), (1, None), (2, Some(DIFFERENCE))] {
+        let mut material = PhongMaterial::from(surface);
+        material.texture = texture.clone();
+        material.student = student;
+        commands.spawn((
+            Name::new(["your sphere", "expected sphere", "difference sphere"][index]),
+            ExerciseView(index),
+            Mesh3d(mesh.clone()),
+            MeshMaterial3d(materials.add(material)),
+            RenderLayers::layer(index + 1),
+            scope.clone(),
+        ));
+    }
+    let position = Vec3::new(2.0, 2.0, 2.5);
+    let mut light = PhongLight {
+        attenuation: exercise.attenuation,
+        ..default()
+    };
+    if exercise.attenuation != crate::lighting::Attenuation::None {
+        light.intensity = 3.5;
+    }
+    if exercise.spot {
+        light.kind = LightKind::Spot {
+            direction: -position,
+            inner_deg: SPOT_CONE_DEG.0,
+            outer_deg: SPOT_CONE_DEG.1,
+        };
+    }
+    commands.spawn((LightStart::new(light, position).spawn(), scope));
+}
+
+/// Polls the file twice a second; a new good version is drawn and graded, a bad one reported.
+fn watch_file(
+    time: Res<Time<Real>>,
+    window: Res<ExerciseWindow>,
+    mut status: ResMut<ExerciseStatus>,
+    mut shaders: ResMut<Assets<Shader>>,
+) {
+    status.since_poll += time.delta();
+    if status.since_poll < Duration::from_millis(500) && status.modified.is_some() {
+        return;
+    }
+    status.since_poll = Duration::ZERO;
+    let modified = std::fs::metadata(&window.file)
+        .and_then(|m| m.modified())
+        .ok();
+    if modified.is_none() || modified == status.modified {
+        return;
+    }
+    status.modified = modified;
+    let exercise = window.exercise;
+    match read_student_file(&window.file, exercise.stage) {
+        Ok(file) => {
+            let name = window.file.display().to_string();
+            for (formula, view) in [(YOURS, StudentView::Yours), (DIFFERENCE, StudentView::Difference)] {
+                install_student_formula(&mut shaders, formula, &file.source, &name, exercise.stage, view);
+            }
+            status.error = None;
+            status.verdict = None;
+            status.checking = true;
+            status.grader = start_grader(&window).map(Mutex::new);
+        }
+        Err(line) => {
+            println!("{line}");
+            status.error = Some(line);
+        }
+    }
+}
+
+/// `phong-lab check FILE --exercise N --json` in a process of its own; its line comes back on
+/// the channel.
+fn start_grader(window: &ExerciseWindow) -> Option<mpsc::Receiver<String>> {
+    let exe = std::env::current_exe().ok()?;
+    let lang = crate::text::value_name(window.lang);
+    let mut child = Command::new(exe)
+        .arg("check")
+        .arg(&window.file)
+        .args(["--exercise", &window.exercise.number.to_string(), "--lang", &lang])
+        .stdin(Stdio::null())
+        .stdout(Stdio::piped())
+        .stderr(Stdio::null())
+        .spawn()
+        .ok()?;
+    let stdout = child.stdout.take()?;
+    let (send, receive) = mpsc::channel();
+    std::thread::spawn(move || {
+        let text = std::io::read_to_string(stdout).unwrap_or_default();
+        let _ = child.wait();
+        let _ = send.send(text);
+    });
+    Some(receive)
+}
+
+/// The grader's answer: the verdict line and the diagnosis, also printed for the terminal.
+fn read_verdict(mut status: ResMut<ExerciseStatus>) {
+    let Some(text) = status
+        .grader
+        .as_ref()
+        .and_then(|grader| grader.lock().ok()?.try_recv().ok())
+    else {
+        return;
+    };
+    status.grader = None;
+    status.checking = false;
+    let lines: Vec<&str> = text
+        .lines()
+        .filter(|line| !line.starts_with('|') && !line.trim().is_empty())
+        .collect();
+    let verdict = lines.join("\n");
+    println!("check: {}", verdict.replace('\n', " "));
+    let passed = lines.first().is_some_and(|l| !l.contains("→")) && lines.len() == 1;
+    status.verdict = Some((verdict, passed));
+}
+
+fn toggle_sphere(
+    mut triggered: MessageReader<Triggered<ExerciseAction>>,
+    mut status: ResMut<ExerciseStatus>,
+    mut meshes: ResMut<Assets<Mesh>>,
+    spheres: Query<&Mesh3d, With<ExerciseView>>,
+) {
+    for Triggered(ExerciseAction::Sphere) in triggered.read() {
+        status.fine = !status.fine;
+        for mesh in &spheres {
+            let _ = meshes.insert(&mesh.0, sphere_mesh(status.fine));
+        }
+    }
+}
+
+/// The three views side by side, in the window's top part while an overlay is open.
+fn arrange_views(area: Res<CompareArea>, mut cameras: Query<(&ExerciseView, &mut Camera)>) {
+    for (view, mut camera) in &mut cameras {
+        let Some(size) = camera.physical_target_size() else {
+            continue;
+        };
+        let wanted = third(size, view.0 as u32, *area);
+        let same = camera.viewport.as_ref().is_some_and(|v| {
+            (v.physical_position, v.physical_size) == (wanted.physical_position, wanted.physical_size)
+        });
+        if !same {
+            camera.viewport = Some(wanted);
+        }
+    }
+}
