@@ -82,7 +82,16 @@ struct WindowedApp {
 
 impl WindowedApp {
     fn start(display: &VirtualDisplay, scene: &str) -> Self {
-        let folder = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("window-faults");
+        Self::start_with(
+            display,
+            &["--scene", scene, "--lang", "ko"],
+            "window-faults",
+        )
+    }
+
+    /// The app with `args`, in a project folder `name` of its own.
+    fn start_with(display: &VirtualDisplay, args: &[&str], name: &str) -> Self {
+        let folder = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(name);
         let _ = std::fs::remove_dir_all(&folder);
         let project = Path::new(env!("CARGO_MANIFEST_DIR"));
         for dir in ["shaders", "assets"] {
@@ -97,7 +106,7 @@ impl WindowedApp {
         let runtime = folder.join("xdg");
         std::fs::create_dir_all(&runtime).unwrap();
         let mut app = Command::new(env!("CARGO_BIN_EXE_phong-lab"))
-            .args(["--scene", scene, "--lang", "ko"])
+            .args(args)
             .current_dir(&folder)
             .env("DISPLAY", &display.name)
             .env("XDG_RUNTIME_DIR", &runtime)
@@ -124,6 +133,20 @@ impl WindowedApp {
             folder,
             window,
         }
+    }
+
+    /// Waits for the line the app prints that starts with `start`, and returns it.
+    fn wait_for_line(&mut self, start: &str) -> String {
+        let mut line = String::new();
+        while !line.starts_with(start) {
+            line.clear();
+            assert!(
+                self.stdout.read_line(&mut line).unwrap() > 0,
+                "the app stopped:\n{}",
+                self.stderr()
+            );
+        }
+        line
     }
 
     fn stderr(&self) -> String {
@@ -276,4 +299,66 @@ fn the_window_carries_on_through_resizes_minimising_focus_loss_and_a_deleted_sha
     assert!(status.success(), "exit status {status}:\n{log}");
     assert!(!log.contains("panicked"), "a panic:\n{log}");
     assert!(!log.contains("ERROR"), "an error:\n{log}");
+}
+
+/// The brightest channel in the middle of the window's right third (the difference view's
+/// sphere; the labels are at the top and the panel at the bottom).
+fn brightest_in_the_difference_view(image: &image::RgbImage) -> u8 {
+    let (w, h) = image.dimensions();
+    let mut brightest = 0;
+    for y in h / 8..h * 5 / 10 {
+        for x in w * 2 / 3 + w / 20..w - w / 20 {
+            brightest = brightest.max(*image.get_pixel(x, y).0.iter().max().unwrap());
+        }
+    }
+    brightest
+}
+
+/// Exercise 4 opened on a wrong file: the grader names the mistake and the difference view
+/// shows it; saving the right file over it reloads it, the verdict turns to a pass and the
+/// difference view goes black.
+#[test]
+fn the_exercise_window_regrades_on_save_and_the_difference_goes_black() {
+    let display = VirtualDisplay::start();
+    let folder = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("exercise-window");
+    let _ = std::fs::remove_dir_all(&folder);
+    std::fs::create_dir_all(&folder).unwrap();
+    let project = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let file = folder.join("04-distance.wgsl");
+    let wrong = project.join("tests/exercises/mistakes/04-light-reversed.wgsl");
+    std::fs::copy(&wrong, &file).unwrap();
+    let file_arg = file.display().to_string();
+    let mut app = WindowedApp::start_with(
+        &display,
+        &["exercise", "4", &file_arg, "--lang", "en"],
+        "exercise-window-app",
+    );
+    let verdict = app.wait_for_line("check: ");
+    assert!(
+        verdict.contains("does not pass") && verdict.contains("L points from the light"),
+        "{verdict}"
+    );
+    let before = app.screenshot(&display, STEP_TIMEOUT);
+    assert!(
+        brightest_in_the_difference_view(&before) > 200,
+        "the mistake shows"
+    );
+    // Saved a moment later, so that the change of time is seen.
+    sleep(Duration::from_millis(1100));
+    std::fs::copy(project.join("tests/exercises/04-distance.wgsl"), &file).unwrap();
+    let verdict = app.wait_for_line("check: ");
+    assert!(verdict.contains("passes (8 of 8 cases)"), "{verdict}");
+    let started = Instant::now();
+    loop {
+        let after = app.screenshot(&display, STEP_TIMEOUT);
+        if brightest_in_the_difference_view(&after) <= 64 {
+            break;
+        }
+        assert!(
+            started.elapsed() < STEP_TIMEOUT,
+            "the difference view stayed lit"
+        );
+    }
+    app.assert_running("the save");
+    assert!(!app.stderr().contains("ERROR"), "{}", app.stderr());
 }

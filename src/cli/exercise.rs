@@ -27,11 +27,14 @@ enum Action {
 /// The arguments as an action, or the one line for a mistake in them.
 fn action(args: &ExerciseArgs) -> Result<Action, CliError> {
     let number = |text: &str| {
-        text.parse::<u32>().ok().and_then(Exercise::get).ok_or_else(|| {
-            CliError::bad_argument(format!(
-                "error: invalid value '{text}' for the exercise: the exercises are 1 to 7"
-            ))
-        })
+        text.parse::<u32>()
+            .ok()
+            .and_then(Exercise::get)
+            .ok_or_else(|| {
+                CliError::bad_argument(format!(
+                    "error: invalid value '{text}' for the exercise: the exercises are 1 to 7"
+                ))
+            })
     };
     match (args.what.as_str(), &args.then) {
         ("list", None) => Ok(Action::List),

@@ -81,6 +81,11 @@ pub fn key_tables_markdown(
             out += "\n";
         }
     }
+    if scene.is_none() {
+        out += &format!("### {}\n\n", texts.get(text_id!("exercise.scene_title")));
+        out += &table(&crate::exercise::window::help_lines(), texts);
+        out += "\n";
+    }
     out += &format!("### {}\n\n", texts.get(text_id!("help.every_scene")));
     out += &table(&help_lines(GLOBAL_KEYS), texts);
     out

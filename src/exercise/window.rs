@@ -26,7 +26,10 @@ use crate::{
     },
     scenes::{
         Scene,
-        kit::{CameraOrbit, ImageStore, LightKeys, LightStart, add_lit_scene, scene_camera},
+        kit::{
+            CameraOrbit, ImageStore, LightKeys, LightStart, add_lit_scene, motion::Sign,
+            scene_camera,
+        },
     },
     text_id,
 };
@@ -64,24 +67,46 @@ pub struct ExerciseStatus {
     grader: Option<Mutex<mpsc::Receiver<String>>>,
 }
 
-/// The window's own key.
+/// The window's own keys.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum ExerciseAction {
     /// Fine / coarse sphere.
     Sphere,
+    /// The camera orbits the sphere's vertical axis (again: stop).
+    Orbit(Sign),
 }
 
-const KEYS: &[Binding<ExerciseAction>] = &[Binding::once(
-    KeyName::Char('g'),
-    ExerciseAction::Sphere,
-    text_id!("exercise.key.sphere"),
-)];
+const KEYS: &[Binding<ExerciseAction>] = &[
+    Binding::once(
+        KeyName::Char('a'),
+        ExerciseAction::Orbit(Sign::Plus),
+        text_id!("exercise.key.orbit"),
+    ),
+    Binding::once(
+        KeyName::Char('A'),
+        ExerciseAction::Orbit(Sign::Minus),
+        text_id!("exercise.key.orbit"),
+    ),
+    Binding::once(
+        KeyName::Char('g'),
+        ExerciseAction::Sphere,
+        text_id!("exercise.key.sphere"),
+    ),
+];
 
 const LIGHT_KEYS: LightKeys = LightKeys {
     revolve: text_id!("exercise.light_revolve"),
     stop: text_id!("light.stop"),
     on_off: true,
 };
+
+/// The window's keys as the help overlay and `phong-lab keys` list them: the shared light
+/// keys, then its own.
+pub fn help_lines() -> Vec<crate::input::keymap::HelpLine> {
+    let mut lines = crate::input::keymap::help_lines(&crate::scenes::kit::light_keys(LIGHT_KEYS));
+    lines.extend(crate::input::keymap::help_lines(KEYS));
+    lines
+}
 
 /// Which of the three views an entity belongs to.
 #[derive(Component, Clone, Copy, Debug, PartialEq, Eq)]
@@ -90,7 +115,7 @@ pub struct ExerciseView(pub usize);
 /// The exercise window for `window`.
 pub fn plugin(window: ExerciseWindow) -> impl Fn(&mut App) {
     move |app: &mut App| {
-        let title = window.exercise.title;
+        let title = text_id!("exercise.scene_title");
         add_lit_scene(app, SCENE, title, LIGHT_KEYS, KEYS, |_| default());
         app.insert_resource(window.clone())
             .insert_resource(ExerciseStatus {
@@ -101,7 +126,7 @@ pub fn plugin(window: ExerciseWindow) -> impl Fn(&mut App) {
             .add_systems(
                 Update,
                 (
-                    (watch_file, toggle_sphere).in_set(AppSet::Control),
+                    (watch_file, apply_keys).in_set(AppSet::Control),
                     (arrange_views, read_verdict).in_set(AppSet::Presentation),
                 )
                     .run_if(in_state(SCENE)),
@@ -130,7 +155,8 @@ fn spawn(
 ) {
     let exercise = window.exercise;
     let scope = DespawnOnExit(SCENE);
-    let camera = Transform::from_xyz(0.0, 0.0, 3.2).looking_at(Vec3::ZERO, Vec3::Y);
+    // Far enough for the sphere to fit a third of a 16:9 window.
+    let camera = Transform::from_xyz(0.0, 0.0, 4.6).looking_at(Vec3::ZERO, Vec3::Y);
     let main = commands
         .spawn((
             ExerciseView(0),
@@ -155,9 +181,13 @@ fn spawn(
         ));
     }
     let mesh = meshes.add(sphere_mesh(true));
-    let texture = exercise
-        .textured
-        .then(|| store.image("checker", crate::texture::TextureFilter::Linear, &mut images));
+    let texture = exercise.textured.then(|| {
+        store.image(
+            "checker",
+            crate::texture::TextureFilter::Linear,
+            &mut images,
+        )
+    });
     let surface = SurfaceCoefficients {
         color: Vec3::new(1.0, 0.5, 0.3),
         ka: 0.3,
@@ -219,8 +249,18 @@ fn watch_file(
     match read_student_file(&window.file, exercise.stage) {
         Ok(file) => {
             let name = window.file.display().to_string();
-            for (formula, view) in [(YOURS, StudentView::Yours), (DIFFERENCE, StudentView::Difference)] {
-                install_student_formula(&mut shaders, formula, &file.source, &name, exercise.stage, view);
+            for (formula, view) in [
+                (YOURS, StudentView::Yours),
+                (DIFFERENCE, StudentView::Difference),
+            ] {
+                install_student_formula(
+                    &mut shaders,
+                    formula,
+                    &file.source,
+                    &name,
+                    exercise.stage,
+                    view,
+                );
             }
             status.error = None;
             status.verdict = None;
@@ -242,7 +282,12 @@ fn start_grader(window: &ExerciseWindow) -> Option<mpsc::Receiver<String>> {
     let mut child = Command::new(exe)
         .arg("check")
         .arg(&window.file)
-        .args(["--exercise", &window.exercise.number.to_string(), "--lang", &lang])
+        .args([
+            "--exercise",
+            &window.exercise.number.to_string(),
+            "--lang",
+            &lang,
+        ])
         .stdin(Stdio::null())
         .stdout(Stdio::piped())
         .stderr(Stdio::null())
@@ -279,16 +324,26 @@ fn read_verdict(mut status: ResMut<ExerciseStatus>) {
     status.verdict = Some((verdict, passed));
 }
 
-fn toggle_sphere(
+fn apply_keys(
     mut triggered: MessageReader<Triggered<ExerciseAction>>,
     mut status: ResMut<ExerciseStatus>,
     mut meshes: ResMut<Assets<Mesh>>,
     spheres: Query<&Mesh3d, With<ExerciseView>>,
+    mut orbits: Query<&mut CameraOrbit>,
 ) {
-    for Triggered(ExerciseAction::Sphere) in triggered.read() {
-        status.fine = !status.fine;
-        for mesh in &spheres {
-            let _ = meshes.insert(&mesh.0, sphere_mesh(status.fine));
+    for Triggered(action) in triggered.read() {
+        match *action {
+            ExerciseAction::Sphere => {
+                status.fine = !status.fine;
+                for mesh in &spheres {
+                    let _ = meshes.insert(&mesh.0, sphere_mesh(status.fine));
+                }
+            }
+            ExerciseAction::Orbit(sign) => {
+                for mut orbit in &mut orbits {
+                    orbit.toggle(sign);
+                }
+            }
         }
     }
 }
@@ -301,7 +356,8 @@ fn arrange_views(area: Res<CompareArea>, mut cameras: Query<(&ExerciseView, &mut
         };
         let wanted = third(size, view.0 as u32, *area);
         let same = camera.viewport.as_ref().is_some_and(|v| {
-            (v.physical_position, v.physical_size) == (wanted.physical_position, wanted.physical_size)
+            (v.physical_position, v.physical_size)
+                == (wanted.physical_position, wanted.physical_size)
         });
         if !same {
             camera.viewport = Some(wanted);

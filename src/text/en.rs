@@ -479,13 +479,30 @@ as the handout's Gouraud shader computes the light in the vertex shader. Compare
         "mistake.cone_on_ambient",
         "The cone factor multiplies the ambient term too: only the diffuse and specular terms are in the cone.",
     ),
-    ("exercise.key.sphere", "fine / coarse sphere (64 × 32 / 16 × 8)"),
-    ("exercise.light_revolve", "light revolves about the sphere's y axis + / − (again: stop)"),
+    (
+        "exercise.key.sphere",
+        "fine / coarse sphere (64 × 32 / 16 × 8)",
+    ),
+    (
+        "exercise.light_revolve",
+        "light revolves about the sphere's y axis + / − (again: stop)",
+    ),
     ("exercise.view.yours", "yours"),
     ("exercise.view.expected", "expected"),
     ("exercise.view.difference", "difference × 32"),
     ("exercise.panel.checking", "checking the cases…"),
     ("exercise.panel.lesson", "The lesson"),
     ("exercise.panel.verdict", "The grader"),
-    ("exercise.panel.compile_error", "Your file does not compile; the last good version is drawn:"),
+    (
+        "exercise.panel.compile_error",
+        "Your file does not compile; the last good version is drawn:",
+    ),
+    (
+        "exercise.scene_title",
+        "Exercise mode — `phong-lab exercise N [FILE]`",
+    ),
+    (
+        "exercise.key.orbit",
+        "camera orbits the sphere's y axis + / − (again: stop)",
+    ),
 ];

@@ -462,13 +462,30 @@ V는 표면에서 카메라를 향합니다: normalize(fragment.view_position �
         "mistake.cone_on_ambient",
         "원뿔 인자가 주변 조명 항에도 곱해졌습니다: 원뿔은 산란반사 항과 거울반사 항에만 적용됩니다.",
     ),
-    ("exercise.key.sphere", "고운 구 / 거친 구 (64 × 32 / 16 × 8)"),
-    ("exercise.light_revolve", "조명이 구의 y축을 중심으로 공전 + / − (다시: 멈춤)"),
+    (
+        "exercise.key.sphere",
+        "고운 구 / 거친 구 (64 × 32 / 16 × 8)",
+    ),
+    (
+        "exercise.light_revolve",
+        "조명이 구의 y축을 중심으로 공전 + / − (다시: 멈춤)",
+    ),
     ("exercise.view.yours", "내 셰이더"),
     ("exercise.view.expected", "정답"),
     ("exercise.view.difference", "차이 × 32"),
     ("exercise.panel.checking", "경우들을 검사하는 중…"),
     ("exercise.panel.lesson", "학습 내용"),
     ("exercise.panel.verdict", "채점 결과"),
-    ("exercise.panel.compile_error", "파일이 컴파일되지 않습니다. 마지막으로 성공한 버전을 그립니다:"),
+    (
+        "exercise.panel.compile_error",
+        "파일이 컴파일되지 않습니다. 마지막으로 성공한 버전을 그립니다:",
+    ),
+    (
+        "exercise.scene_title",
+        "실습 모드 — `phong-lab exercise N [FILE]`",
+    ),
+    (
+        "exercise.key.orbit",
+        "카메라가 구의 y축을 중심으로 공전 + / − (다시: 멈춤)",
+    ),
 ];

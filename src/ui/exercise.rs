@@ -42,42 +42,48 @@ pub(super) fn exercise_panel(
             });
     }
     let exercise = window.exercise;
-    egui::Window::new(format!("{}. {}", exercise.number, texts.get(exercise.title)))
-        .anchor(egui::Align2::RIGHT_BOTTOM, [-8.0, -8.0])
-        .max_height(ctx.content_rect().height() * 0.38)
-        .default_width(420.0)
-        .show(ctx, |ui| {
-            ui.label(egui::RichText::new(window.file.display().to_string()).monospace());
-            ui.separator();
-            ui.strong(texts.get(text_id!("exercise.panel.verdict")));
-            let red = egui::Color32::from_rgb(255, 110, 110);
-            if let Some(error) = &status.error {
-                ui.colored_label(red, texts.get(text_id!("exercise.panel.compile_error")));
-                ui.label(egui::RichText::new(error).monospace().color(red));
+    egui::Window::new(format!(
+        "{}. {}",
+        exercise.number,
+        texts.get(exercise.title)
+    ))
+    .anchor(egui::Align2::RIGHT_BOTTOM, [-8.0, -8.0])
+    .max_height(ctx.content_rect().height() * 0.38)
+    .default_width(420.0)
+    .show(ctx, |ui| {
+        ui.label(egui::RichText::new(window.file.display().to_string()).monospace());
+        ui.separator();
+        ui.strong(texts.get(text_id!("exercise.panel.verdict")));
+        let red = egui::Color32::from_rgb(255, 110, 110);
+        if let Some(error) = &status.error {
+            ui.colored_label(red, texts.get(text_id!("exercise.panel.compile_error")));
+            ui.label(egui::RichText::new(error).monospace().color(red));
+        }
+        match &status.verdict {
+            _ if status.checking => {
+                ui.label(texts.get(text_id!("exercise.panel.checking")));
             }
-            match &status.verdict {
-                _ if status.checking => {
-                    ui.label(texts.get(text_id!("exercise.panel.checking")));
-                }
-                Some((verdict, passed)) => {
-                    let color = if *passed {
-                        egui::Color32::from_rgb(120, 230, 120)
-                    } else {
-                        red
-                    };
-                    // egui's fonts have no arrow.
-                    ui.colored_label(color, verdict.replace("→ ", ""));
-                }
-                None => {}
+            Some((verdict, passed)) => {
+                let color = if *passed {
+                    egui::Color32::from_rgb(120, 230, 120)
+                } else {
+                    red
+                };
+                // egui's fonts have no arrow.
+                ui.colored_label(color, verdict.replace("→ ", ""));
             }
-            ui.separator();
-            egui::CollapsingHeader::new(texts.get(text_id!("exercise.panel.lesson")))
-                .default_open(true)
-                .show(ui, |ui| {
-                    egui::ScrollArea::vertical().max_height(220.0).show(ui, |ui| {
+            None => {}
+        }
+        ui.separator();
+        egui::CollapsingHeader::new(texts.get(text_id!("exercise.panel.lesson")))
+            .default_open(true)
+            .show(ui, |ui| {
+                egui::ScrollArea::vertical()
+                    .max_height(220.0)
+                    .show(ui, |ui| {
                         ui.label(texts.get(exercise.lesson));
                     });
-                });
-        });
+            });
+    });
     Ok(())
 }
