@@ -114,6 +114,15 @@ pub fn run(args: &CheckArgs, extend: &dyn Fn(&mut App)) -> Result<(), CliError> 
             Ok(_) => ready.push(job),
             Err(line) => {
                 eprintln!("{line}");
+                if args.json {
+                    let result = json!({
+                        "file": job.path.display().to_string(),
+                        "exercise": job.exercise.number,
+                        "pass": false,
+                        "error": line,
+                    });
+                    println!("{result}");
+                }
                 compile_errors += 1;
             }
         }

@@ -287,6 +287,7 @@ fn start_grader(window: &ExerciseWindow) -> Option<mpsc::Receiver<String>> {
             &window.exercise.number.to_string(),
             "--lang",
             &lang,
+            "--json",
         ])
         .stdin(Stdio::null())
         .stdout(Stdio::piped())
@@ -303,8 +304,9 @@ fn start_grader(window: &ExerciseWindow) -> Option<mpsc::Receiver<String>> {
     Some(receive)
 }
 
-/// The grader's answer: the verdict line and the diagnosis, also printed for the terminal.
-fn read_verdict(mut status: ResMut<ExerciseStatus>) {
+/// The grader's answer (its `--json` line): the verdict and the diagnosis, also printed for
+/// the terminal.
+fn read_verdict(mut status: ResMut<ExerciseStatus>, texts: Res<crate::text::Texts>) {
     let Some(text) = status
         .grader
         .as_ref()
@@ -314,13 +316,26 @@ fn read_verdict(mut status: ResMut<ExerciseStatus>) {
     };
     status.grader = None;
     status.checking = false;
-    let lines: Vec<&str> = text
-        .lines()
-        .filter(|line| !line.starts_with('|') && !line.trim().is_empty())
-        .collect();
-    let verdict = lines.join("\n");
+    let result: serde_json::Value = serde_json::from_str(text.trim()).unwrap_or_default();
+    let passed = result["pass"] == true;
+    let file = result["file"].as_str().unwrap_or_default();
+    let cases = result["cases"].as_array().map_or(0, Vec::len);
+    let done = result["passed_cases"].as_u64().unwrap_or(0);
+    let exercise = &result["exercise"];
+    let verdict = if result["timed_out"] == true {
+        texts.fill(text_id!("check.timed_out"), &[&file, &result["timeout_s"]])
+    } else if let Some(error) = result["error"].as_str() {
+        error.to_string()
+    } else if passed {
+        texts.fill(text_id!("check.passed"), &[&file, exercise, &done])
+    } else {
+        let line = texts.fill(text_id!("check.failed"), &[&file, exercise, &done, &cases]);
+        match result["diagnosis"]["message"].as_str() {
+            Some(diagnosis) => format!("{line}\n{diagnosis}"),
+            None => line,
+        }
+    };
     println!("check: {}", verdict.replace('\n', " "));
-    let passed = lines.first().is_some_and(|l| !l.contains("→")) && lines.len() == 1;
     status.verdict = Some((verdict, passed));
 }
 
