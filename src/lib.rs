@@ -27,7 +27,8 @@
 //!
 //! A scene of one's own is a plugin built from [`scenes::kit`] and registered with
 //! [`scenes::SceneAppExt`]; [`main_with`] then gives it phong-lab's whole command line (the
-//! window, `render --keys --state`, `keys`, `bench`): see `examples/my_scene.rs`.
+//! window, `render --keys --state`, `keys`, `bench`, `exercise`, `check`): see
+//! `examples/my_scene.rs` and [`prelude`].
 //!
 //! The modules, each depending only on those listed before it:
 //!
@@ -41,6 +42,8 @@
 //! - [`scenes`]: the open list of scenes ([`scenes::SceneAppExt`]), the kit they are built
 //!   from ([`scenes::kit`]), the built-in ones, the shared light keys.
 //! - [`lab`]: the lighting lab's edits and the formula inspector's numbers.
+//! - [`exercise`]: exercise mode — the seven exercises, the student's file, the cases, the
+//!   mistake catalogue, the grader and the exercise window.
 //! - the window's interface (bevy_egui), which [`app::window_app`] adds.
 //! - [`headless`]: build the app without a window, step it frame by frame, read its pixels.
 //! - [`app`]: the plugins composed, and the windowed app; [`main_with`]: the command line.

@@ -1977,7 +1977,7 @@ fn every_mistake_of_the_catalogue_is_named() {
     let (code, stdout, stderr) = check(&["tests/exercises/mistakes", "--json", "--lang", "en"]);
     assert_eq!(code, 1, "{stderr}");
     let results = check_results(&stdout);
-    assert!(results.len() >= 25, "{stdout}");
+    assert!(results.len() >= 27, "{stdout}");
     for (name, result) in &results {
         let source = std::fs::read_to_string(format!("tests/exercises/mistakes/{name}")).unwrap();
         let wanted = source
@@ -1987,6 +1987,18 @@ fn every_mistake_of_the_catalogue_is_named() {
             .unwrap();
         assert_eq!(result["pass"], false, "{name}");
         assert_eq!(result["diagnosis"]["id"], wanted, "{name}: {result}");
+        // Where no mistake matches: which term, and about how far off.
+        if wanted == "term" {
+            let (term, factor) = source
+                .split("term (")
+                .nth(1)
+                .and_then(|rest| rest.split(')').next())
+                .and_then(|inside| inside.split_once(' '))
+                .unwrap();
+            let message = result["diagnosis"]["message"].as_str().unwrap();
+            let expected = format!("The {term} term is about {factor}×");
+            assert!(message.contains(&expected), "{name}: {message}");
+        }
     }
     let (_, stdout, _) = check(&[
         "tests/exercises/mistakes/04-light-reversed.wgsl",

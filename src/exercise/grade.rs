@@ -176,6 +176,10 @@ fn fit_terms(cases: &[CaseImages]) -> Diagnosis {
             );
             for c in 0..3 {
                 let value = |image: &RgbImage| f64::from(image.get_pixel(x, y).0[c]);
+                // A clamped channel says nothing of how far off the term is.
+                if value(&case.yours) >= 254.0 || value(&case.expected) >= 254.0 {
+                    continue;
+                }
                 let residual = value(&case.yours) - value(&case.expected);
                 let row = [0, 1, 2].map(|t| value(&case.terms[t]));
                 for a in 0..3 {

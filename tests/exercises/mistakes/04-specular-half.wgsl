@@ -1,0 +1,17 @@
+// Not a catalogued mistake: the specular term half what it is. The grader must say: term (specular 0.5)
+#import phong_lab::exercise::{Fragment, Light, Material, texel}
+
+fn shade(fragment: Fragment, light: Light, material: Material) -> vec3<f32> {
+    let normalVector = normalize(fragment.normal);
+    let toLight = light.position - fragment.position;
+    let d = length(toLight);
+    let lightDir = toLight / d;
+    let ambient = material.ka * light.ambient;
+    let diffuseLight = max(dot(normalVector, lightDir), 0.0);
+    let diffuse = material.kd * diffuseLight * light.color / d;
+    let viewDir = normalize(fragment.view_position - fragment.position);
+    let reflectDir = reflect(-lightDir, normalVector);
+    let specularLight = pow(max(dot(viewDir, reflectDir), 0.0), material.shininess);
+    let specular = 0.5 * material.ks * specularLight * light.color / d;
+    return (ambient + diffuse + specular) * material.color;
+}
