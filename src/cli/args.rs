@@ -235,6 +235,9 @@ pub struct CheckArgs {
     /// The worker's files, each with its exercise: N=FILE.
     #[arg(long, hide = true, value_name = "N=FILE")]
     pub exercise_of: Vec<String>,
+    /// The exercise window's view, graded beside the cases (its JSON; see `exercise::cases`).
+    #[arg(long, hide = true, value_name = "JSON")]
+    pub view: Option<String>,
 }
 
 /// `phong-lab exercise`.

@@ -152,10 +152,24 @@ fn work(
     texts: &Texts,
 ) -> Result<(), CliError> {
     let mut bench = CheckBench::new(extend);
+    let view: Option<serde_json::Value> = args
+        .view
+        .as_deref()
+        .and_then(|text| serde_json::from_str(text).ok());
     for job in jobs {
+        let window_view = view
+            .as_ref()
+            .and_then(|v| crate::exercise::cases::Case::from_view(job.exercise, v));
         let stage = stage_of(job).map_err(CliError::bad_argument)?;
         let file = read_student_file(&job.path, stage).map_err(CliError::bad_argument)?;
-        match bench.check(job.exercise, &file, stage, args.out.as_deref(), texts) {
+        match bench.check(
+            job.exercise,
+            &file,
+            stage,
+            args.out.as_deref(),
+            texts,
+            window_view.as_ref(),
+        ) {
             Ok(result) => println!("{result}"),
             Err(error) => {
                 // A pipeline that failed stays failed in this GPU app: the parent goes on with
@@ -189,6 +203,9 @@ fn supervise(jobs: &[Job], args: &CheckArgs) -> Result<Vec<Value>, CliError> {
         }
         if let Some(lang) = args.lang {
             command.arg("--lang").arg(crate::text::value_name(lang));
+        }
+        if let Some(view) = &args.view {
+            command.arg("--view").arg(view);
         }
         for job in &jobs[next..] {
             command.arg("--exercise-of").arg(format!(

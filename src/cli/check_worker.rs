@@ -150,9 +150,19 @@ impl CheckBench {
         stage: StudentStage,
         out: Option<&Path>,
         texts: &Texts,
+        window_view: Option<&Case>,
     ) -> Result<Value, CliError> {
         let views = views(exercise);
         self.install(exercise, &views, file, stage);
+        // The window's view first, graded apart from the cases.
+        let view = match window_view {
+            Some(case) => {
+                let images = self.draw(exercise, case, &views)?;
+                let close = closeness(&images.yours, &images.expected, &images.coverage);
+                json!({"within": close.within, "worst": close.worst, "pass": close.passes()})
+            }
+            None => Value::Null,
+        };
         let mut results = Vec::new();
         let mut all = Vec::new();
         for (number, case) in cases(exercise).iter().enumerate() {
@@ -184,6 +194,7 @@ impl CheckBench {
             "pass": pass,
             "passed_cases": passed,
             "cases": results,
+            "view": view,
             "diagnosis": diagnosis.map(|d| json!({"id": d.id(), "message": d.message(texts)})),
         }))
     }

@@ -132,6 +132,30 @@ pub fn cases(exercise: &Exercise) -> Vec<Case> {
     all
 }
 
+impl Case {
+    /// The exercise window's view as a case (its camera, light and sphere), from its JSON:
+    /// `{"camera": [x, y, z], "light": [x, y, z], "color": [r, g, b], "intensity": f,
+    /// "sphere": [sectors, stacks]}`; the material is the window's.
+    pub fn from_view(exercise: &Exercise, json: &serde_json::Value) -> Option<Case> {
+        let vec3 = |key: &str| {
+            let v = json[key].as_array()?;
+            let f = |i: usize| v.get(i)?.as_f64().map(|x| x as f32);
+            Some(Vec3::new(f(0)?, f(1)?, f(2)?))
+        };
+        let sphere = json["sphere"].as_array()?;
+        let count = |i: usize| sphere.get(i)?.as_u64().map(|n| n as u32);
+        Some(Case {
+            name: "this view",
+            camera: vec3("camera")?,
+            light_position: vec3("light")?,
+            light_color: vec3("color")?,
+            intensity: json["intensity"].as_f64()? as f32,
+            sphere: UVec2::new(count(0)?, count(1)?),
+            ..cases(exercise)[0]
+        })
+    }
+}
+
 /// The spot's cone in the spot exercise, degrees: inner, outer.
 pub const SPOT_CONE_DEG: (f32, f32) = (9.0, 16.0);
 

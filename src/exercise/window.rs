@@ -232,6 +232,8 @@ fn watch_file(
     window: Res<ExerciseWindow>,
     mut status: ResMut<ExerciseStatus>,
     mut shaders: ResMut<Assets<Shader>>,
+    cameras: Query<&GlobalTransform, With<CameraOrbit>>,
+    lights: Query<(&PhongLight, &GlobalTransform), With<LightStart>>,
 ) {
     status.since_poll += time.delta();
     if status.since_poll < Duration::from_millis(500) && status.modified.is_some() {
@@ -265,7 +267,8 @@ fn watch_file(
             status.error = None;
             status.verdict = None;
             status.checking = true;
-            status.grader = start_grader(&window).map(Mutex::new);
+            let view = current_view(&cameras, &lights, status.fine);
+            status.grader = start_grader(&window, &view).map(Mutex::new);
         }
         Err(line) => {
             println!("{line}");
@@ -274,9 +277,35 @@ fn watch_file(
     }
 }
 
-/// `phong-lab check FILE --exercise N --json` in a process of its own; its line comes back on
-/// the channel.
-fn start_grader(window: &ExerciseWindow) -> Option<mpsc::Receiver<String>> {
+/// What the window shows, for the grader to grade beside its cases (see `Case::from_view`).
+fn current_view(
+    cameras: &Query<&GlobalTransform, With<CameraOrbit>>,
+    lights: &Query<(&PhongLight, &GlobalTransform), With<LightStart>>,
+    fine: bool,
+) -> serde_json::Value {
+    let camera = cameras.iter().next().map_or(Vec3::Z, |t| t.translation());
+    let (light, at) = lights
+        .iter()
+        .next()
+        .map_or((PhongLight::default(), Vec3::Z), |(l, t)| {
+            (l.clone(), t.translation())
+        });
+    let sphere = if fine { [64, 32] } else { [16, 8] };
+    serde_json::json!({
+        "camera": camera.to_array(),
+        "light": at.to_array(),
+        "color": light.color.to_array(),
+        "intensity": if light.on { light.intensity } else { 0.0 },
+        "sphere": sphere,
+    })
+}
+
+/// `phong-lab check FILE --exercise N --json` in a process of its own, with the window's
+/// `view` graded beside the cases; its line comes back on the channel.
+fn start_grader(
+    window: &ExerciseWindow,
+    view: &serde_json::Value,
+) -> Option<mpsc::Receiver<String>> {
     let exe = std::env::current_exe().ok()?;
     let lang = crate::text::value_name(window.lang);
     let mut child = Command::new(exe)
@@ -288,6 +317,8 @@ fn start_grader(window: &ExerciseWindow) -> Option<mpsc::Receiver<String>> {
             "--lang",
             &lang,
             "--json",
+            "--view",
+            &view.to_string(),
         ])
         .stdin(Stdio::null())
         .stdout(Stdio::piped())
@@ -334,6 +365,18 @@ fn read_verdict(mut status: ResMut<ExerciseStatus>, texts: Res<crate::text::Text
             Some(diagnosis) => format!("{line}\n{diagnosis}"),
             None => line,
         }
+    };
+    let verdict = match result["view"]["within"].as_f64() {
+        Some(within) => {
+            let id = if result["view"]["pass"] == true {
+                text_id!("exercise.panel.view_passes")
+            } else {
+                text_id!("exercise.panel.view_fails")
+            };
+            let share = format!("{:.1}", within * 100.0);
+            format!("{}\n{verdict}", texts.fill(id, &[&share]))
+        }
+        None => verdict,
     };
     println!("check: {}", verdict.replace('\n', " "));
     status.verdict = Some((verdict, passed));

@@ -505,4 +505,12 @@ as the handout's Gouraud shader computes the light in the vertex shader. Compare
         "exercise.key.orbit",
         "camera orbits the sphere's y axis + / − (again: stop)",
     ),
+    (
+        "exercise.panel.view_passes",
+        "This view (as it was at the save): right ({0} % within 2/255).",
+    ),
+    (
+        "exercise.panel.view_fails",
+        "This view (as it was at the save): not right ({0} % within 2/255).",
+    ),
 ];

@@ -488,4 +488,12 @@ V는 표면에서 카메라를 향합니다: normalize(fragment.view_position �
         "exercise.key.orbit",
         "카메라가 구의 y축을 중심으로 공전 + / − (다시: 멈춤)",
     ),
+    (
+        "exercise.panel.view_passes",
+        "지금 보이는 화면 (저장할 때): 맞음 (2/255 이내 {0} %).",
+    ),
+    (
+        "exercise.panel.view_fails",
+        "지금 보이는 화면 (저장할 때): 틀림 (2/255 이내 {0} %).",
+    ),
 ];
