@@ -64,6 +64,9 @@ pub struct ExerciseStatus {
     pub fine: bool,
     modified: Option<SystemTime>,
     since_poll: Duration,
+    /// When the last good save was made (the file's time), and the frames drawn since it was
+    /// installed.
+    installed: Option<(SystemTime, u32)>,
     grader: Option<Mutex<mpsc::Receiver<String>>>,
 }
 
@@ -127,7 +130,7 @@ pub fn plugin(window: ExerciseWindow) -> impl Fn(&mut App) {
                 Update,
                 (
                     (watch_file, apply_keys).in_set(AppSet::Control),
-                    (arrange_views, read_verdict).in_set(AppSet::Presentation),
+                    (arrange_views, read_verdict, report_redraw).in_set(AppSet::Presentation),
                 )
                     .run_if(in_state(SCENE)),
             );
@@ -265,6 +268,7 @@ fn watch_file(
                 );
             }
             status.error = None;
+            status.installed = modified.map(|saved| (saved, 0));
             status.verdict = None;
             status.checking = true;
             let view = current_view(&cameras, &lights, status.fine);
@@ -274,6 +278,25 @@ fn watch_file(
             println!("{line}");
             status.error = Some(line);
         }
+    }
+}
+
+/// Says, on stdout, how long after a save the new version was on screen: the first frame after
+/// which no pipeline is left compiling (the render world reports a frame or two late).
+fn report_redraw(
+    mut status: ResMut<ExerciseStatus>,
+    report: Res<crate::material::shader_guard::SharedPipelineReport>,
+) {
+    let Some((saved, frames)) = status.installed else {
+        return;
+    };
+    let report = report.get();
+    if frames >= 3 && report.waiting == 0 && report.errors.is_empty() {
+        let after = SystemTime::now().duration_since(saved).unwrap_or_default();
+        println!("drawn: {} ms after the save", after.as_millis());
+        status.installed = None;
+    } else {
+        status.installed = Some((saved, frames + 1));
     }
 }
 
