@@ -119,7 +119,7 @@ fn spawn_views(
 pub struct CheckBench {
     app: HeadlessApp,
     installed: Vec<u32>,
-    fine_and_coarse: Vec<(UVec2, Handle<Mesh>)>,
+    meshes: Vec<((UVec2, bool), Handle<Mesh>)>,
 }
 
 impl CheckBench {
@@ -138,7 +138,7 @@ impl CheckBench {
         Self {
             app,
             installed: Vec::new(),
-            fine_and_coarse: Vec::new(),
+            meshes: Vec::new(),
         }
     }
 
@@ -266,17 +266,20 @@ impl CheckBench {
         settings.options = exercise.terms;
     }
 
-    fn mesh(&mut self, sphere: UVec2) -> Handle<Mesh> {
-        if let Some((_, mesh)) = self.fine_and_coarse.iter().find(|(s, _)| *s == sphere) {
+    /// The case's mesh: its sphere, or the floor (a 3 × 3 square in y = 0, 16 × 16 quads, so
+    /// that Gouraud shading has vertices to light), each made once.
+    fn mesh(&mut self, case: &Case) -> Handle<Mesh> {
+        let key = (case.sphere, case.floor);
+        if let Some((_, mesh)) = self.meshes.iter().find(|(k, _)| *k == key) {
             return mesh.clone();
         }
-        let mesh = Sphere::new(1.0).mesh().uv(sphere.x, sphere.y);
-        let handle = self
-            .app
-            .world_mut()
-            .resource_mut::<Assets<Mesh>>()
-            .add(mesh);
-        self.fine_and_coarse.push((sphere, handle.clone()));
+        let mesh = if case.floor {
+            Plane3d::new(Vec3::Y, Vec2::splat(1.5)).mesh().subdivisions(15).build()
+        } else {
+            Sphere::new(1.0).mesh().uv(case.sphere.x, case.sphere.y)
+        };
+        let handle = self.app.world_mut().resource_mut::<Assets<Mesh>>().add(mesh);
+        self.meshes.push((key, handle.clone()));
         handle
     }
 
@@ -338,7 +341,7 @@ impl CheckBench {
         count: usize,
         formula: &dyn Fn(usize) -> Option<StudentFormula>,
     ) {
-        let mesh = self.mesh(case.sphere);
+        let mesh = self.mesh(case);
         let world = self.app.world_mut();
         let texture = exercise.textured.then(|| {
             world.resource_scope(|world, mut store: Mut<ImageStore>| {

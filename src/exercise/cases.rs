@@ -26,6 +26,8 @@ pub struct Case {
     pub surface: SurfaceCoefficients,
     /// The UV sphere's sectors and stacks.
     pub sphere: UVec2,
+    /// A flat floor (a subdivided square in the plane y = 0) instead of the sphere.
+    pub floor: bool,
     /// How the texture is read (the texture exercise).
     pub filter: TextureFilter,
 }
@@ -55,6 +57,7 @@ pub fn cases(exercise: &Exercise) -> Vec<Case> {
         intensity: bright(1.0),
         surface: SURFACE,
         sphere: FINE,
+        floor: false,
         filter: TextureFilter::Linear,
     };
     let mut all = vec![
@@ -121,6 +124,14 @@ pub fn cases(exercise: &Exercise) -> Vec<Case> {
             filter: TextureFilter::Nearest,
             ..base
         },
+        Case {
+            name: "a floor seen at a slant",
+            floor: true,
+            camera: Vec3::new(0.0, 1.1, 2.6),
+            light_position: Vec3::new(0.4, 1.0, -0.6),
+            intensity: bright(1.2),
+            ..base
+        },
     ];
     if exercise.spot {
         // The spot stands in front, aimed at the centre; its cone's edge crosses the sphere.
@@ -151,6 +162,7 @@ impl Case {
             light_color: vec3("color")?,
             intensity: json["intensity"].as_f64()? as f32,
             sphere: UVec2::new(count(0)?, count(1)?),
+            floor: false,
             ..cases(exercise)[0]
         })
     }
@@ -173,6 +185,7 @@ mod tests {
                 assert!(all[i + 1..].iter().all(|b| a != b), "{}", a.name);
             }
             assert!(all.iter().any(|c| c.sphere == COARSE));
+            assert!(all.iter().any(|c| c.floor));
             assert!(
                 all.iter()
                     .any(|c| c.light_position.z < 0.0 || exercise.spot)
