@@ -1497,8 +1497,17 @@ fn an_outside_scene_gets_render_keys_and_state_through_main_with() {
     assert!(String::from_utf8_lossy(&wrong.stderr).contains("probe, my_scene"));
     // The grader, through the outside crate's own binary (its worker process is that binary).
     let graded = run(&["check", "tests/exercises/01-ambient.wgsl", "--json"]);
-    assert_eq!(graded.status.code(), Some(0), "{}", String::from_utf8_lossy(&graded.stderr));
-    assert!(graded.stderr.is_empty(), "{}", String::from_utf8_lossy(&graded.stderr));
+    assert_eq!(
+        graded.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&graded.stderr)
+    );
+    assert!(
+        graded.stderr.is_empty(),
+        "{}",
+        String::from_utf8_lossy(&graded.stderr)
+    );
     let result: serde_json::Value = serde_json::from_slice(&graded.stdout).unwrap();
     assert_eq!(result["pass"], true, "{result}");
 }

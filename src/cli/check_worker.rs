@@ -274,11 +274,18 @@ impl CheckBench {
             return mesh.clone();
         }
         let mesh = if case.floor {
-            Plane3d::new(Vec3::Y, Vec2::splat(1.5)).mesh().subdivisions(15).build()
+            Plane3d::new(Vec3::Y, Vec2::splat(1.5))
+                .mesh()
+                .subdivisions(15)
+                .build()
         } else {
             Sphere::new(1.0).mesh().uv(case.sphere.x, case.sphere.y)
         };
-        let handle = self.app.world_mut().resource_mut::<Assets<Mesh>>().add(mesh);
+        let handle = self
+            .app
+            .world_mut()
+            .resource_mut::<Assets<Mesh>>()
+            .add(mesh);
         self.meshes.push((key, handle.clone()));
         handle
     }
