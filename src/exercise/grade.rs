@@ -143,10 +143,8 @@ pub fn diagnose(cases: &[CaseImages]) -> Diagnosis {
     for index in 0..count {
         let mut total = 0;
         let all = cases.iter().all(|case| {
-            let (mistake, image) = &case.mistakes[index];
-            let close = closeness(&case.yours, image, &case.coverage);
+            let close = closeness(&case.yours, &case.mistakes[index].1, &case.coverage);
             total += close.total;
-            let _ = mistake;
             close.passes()
         });
         if all && matched.is_none_or(|(_, best)| total < best) {
