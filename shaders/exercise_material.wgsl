@@ -12,27 +12,8 @@
 #import phong_lab::lighting::{phong_lights, for_target, SurfaceCoefficients}
 #import phong_lab::lighting
 #import phong_lab::exercise::{Fragment, Light, Material, texel}
+#import phong_lab::material::{Vertex, material}
 STUDENT_IMPORT
-
-// Mirrors the `#[uniform(0)]` fields of `PhongMaterial`.
-struct PhongMaterial {
-    color: vec4<f32>,
-    ka: f32,
-    kd: f32,
-    ks: f32,
-    shininess: f32,
-}
-
-@group(#{MATERIAL_BIND_GROUP}) @binding(0) var<uniform> material: PhongMaterial;
-
-struct Vertex {
-    @builtin(instance_index) instance_index: u32,
-    @location(0) position: vec3<f32>,
-    @location(1) normal: vec3<f32>,
-#ifdef TEXTURED
-    @location(2) uv: vec2<f32>,
-#endif
-}
 
 struct VertexOutput {
     @builtin(position) clip_position: vec4<f32>,

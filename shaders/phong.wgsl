@@ -14,31 +14,12 @@
     view_transformations::position_world_to_clip,
 }
 #import phong_lab::lighting::{SurfaceCoefficients, shade, total_intensity, for_target}
+#import phong_lab::material::{Vertex, material}
 
-// Mirrors the `#[uniform(0)]` fields of `PhongMaterial`.
-struct PhongMaterial {
-    color: vec4<f32>,
-    ka: f32,
-    kd: f32,
-    ks: f32,
-    shininess: f32,
-}
-
-@group(#{MATERIAL_BIND_GROUP}) @binding(0) var<uniform> material: PhongMaterial;
-// Binding 1, the light buffer, is declared by phong_lab::lighting.
 #ifdef TEXTURED
 @group(#{MATERIAL_BIND_GROUP}) @binding(2) var base_texture: texture_2d<f32>;
 @group(#{MATERIAL_BIND_GROUP}) @binding(3) var base_sampler: sampler;
 #endif
-
-struct Vertex {
-    @builtin(instance_index) instance_index: u32,
-    @location(0) position: vec3<f32>,
-    @location(1) normal: vec3<f32>,
-#ifdef TEXTURED
-    @location(2) uv: vec2<f32>,
-#endif
-}
 
 struct VertexOutput {
     @builtin(position) clip_position: vec4<f32>,

@@ -42,6 +42,9 @@ macro_rules! shader_file {
 
 /// The formula in WGSL, `#import phong_lab::lighting`.
 pub const LIGHTING: ShaderFile = shader_file!("phong_lighting.wgsl");
+/// What every pipeline of [`PhongMaterial`](super::PhongMaterial) shares: its uniform and the
+/// vertex input, `#import phong_lab::material`.
+pub const MATERIAL: ShaderFile = shader_file!("phong_material.wgsl");
 /// [`PhongMaterial`](super::PhongMaterial)'s vertex and fragment stages.
 pub const PHONG: ShaderFile = shader_file!("phong.wgsl");
 /// The light marker's fragment stage.
@@ -52,7 +55,7 @@ pub const EXERCISE: ShaderFile = shader_file!("exercise.wgsl");
 pub const UNLIT: ShaderFile = shader_file!("unlit.wgsl");
 
 /// Every shader of the project.
-pub const ALL: [ShaderFile; 5] = [LIGHTING, PHONG, MARKER, EXERCISE, UNLIT];
+pub const ALL: [ShaderFile; 6] = [LIGHTING, MATERIAL, PHONG, MARKER, EXERCISE, UNLIT];
 
 /// The project's shaders, loaded for the app's lifetime, in [`ALL`]'s order.
 #[derive(Resource)]
