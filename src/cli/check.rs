@@ -130,10 +130,10 @@ pub fn run(args: &CheckArgs, extend: &dyn Fn(&mut App)) -> Result<(), CliError> 
     let mut results = Vec::new();
     if !ready.is_empty() {
         crate::app::check_gpu().map_err(CliError::no_gpu)?;
-        results = supervise(&ready, args)?;
-    }
-    for result in &results {
-        print_result(result, args.json, &texts);
+        // Each file's result as soon as it is known: a class's grading shows as it goes.
+        results = supervise(&ready, args, &mut |result| {
+            print_result(result, args.json, &texts);
+        })?;
     }
     remember_results(&results);
     let failed = results.iter().any(|r| r["pass"] != true);
@@ -189,8 +189,12 @@ fn work(
 }
 
 /// Runs the worker over `jobs`, a file at a time within the time limit, starting a new worker
-/// after one that had to be stopped.
-fn supervise(jobs: &[Job], args: &CheckArgs) -> Result<Vec<Value>, CliError> {
+/// after one that had to be stopped; `each` sees every result as it comes.
+fn supervise(
+    jobs: &[Job],
+    args: &CheckArgs,
+    each: &mut dyn FnMut(&Value),
+) -> Result<Vec<Value>, CliError> {
     let exe = std::env::current_exe()
         .map_err(|e| CliError::failed(format!("error: cannot start the grader: {e}")))?;
     let mut results = Vec::new();
@@ -231,41 +235,47 @@ fn supervise(jobs: &[Job], args: &CheckArgs) -> Result<Vec<Value>, CliError> {
             }
         });
         while next < jobs.len() {
-            match receive.recv_timeout(Duration::from_secs(args.timeout)) {
+            let job = &jobs[next];
+            let (result, go_on) = match receive.recv_timeout(Duration::from_secs(args.timeout)) {
                 Ok(line) => {
-                    let value: Value = serde_json::from_str(&line).unwrap_or_else(|_| {
-                        json!({"file": jobs[next].path.display().to_string(), "pass": false, "error": line})
+                    let value = serde_json::from_str(&line).unwrap_or_else(|_| {
+                        json!({"file": job.path.display().to_string(), "pass": false, "error": line})
                     });
-                    results.push(value);
-                    next += 1;
+                    (Some(value), true)
                 }
                 Err(mpsc::RecvTimeoutError::Timeout) => {
                     let _ = child.kill();
                     let _ = child.wait();
-                    results.push(json!({
-                        "file": jobs[next].path.display().to_string(),
-                        "exercise": jobs[next].exercise.number,
+                    let value = json!({
+                        "file": job.path.display().to_string(),
+                        "exercise": job.exercise.number,
                         "pass": false,
                         "timed_out": true,
                         "timeout_s": args.timeout,
-                    }));
-                    next += 1;
-                    break;
+                    });
+                    (Some(value), false)
                 }
+                // The worker stopped (after a file whose pipeline failed, or crashing): a new
+                // one goes on, unless this one gave nothing at all.
                 Err(mpsc::RecvTimeoutError::Disconnected) => {
-                    // The worker stopped (after a file whose pipeline failed, or crashing): a
-                    // new one goes on, unless this one gave nothing at all.
-                    if next == started {
-                        results.push(json!({
-                            "file": jobs[next].path.display().to_string(),
-                            "exercise": jobs[next].exercise.number,
+                    let value = (next == started).then(|| {
+                        json!({
+                            "file": job.path.display().to_string(),
+                            "exercise": job.exercise.number,
                             "pass": false,
                             "error": "error: the grader stopped on this file",
-                        }));
-                        next += 1;
-                    }
-                    break;
+                        })
+                    });
+                    (value, false)
                 }
+            };
+            if let Some(result) = result {
+                each(&result);
+                results.push(result);
+                next += 1;
+            }
+            if !go_on {
+                break;
             }
         }
         let _ = child.wait();
