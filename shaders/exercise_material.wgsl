@@ -4,15 +4,11 @@
 // app writes the import of the student's module in place of STUDENT_IMPORT. DIFFERENCE: the
 // exercise window's third view, |yours − the course's formula| amplified 32× (one step of
 // 1/255 shows), both evaluated where the exercise evaluates them.
-#import bevy_pbr::{
-    mesh_functions,
-    mesh_view_bindings::view,
-    view_transformations::position_world_to_clip,
-}
-#import phong_lab::lighting::{phong_lights, for_target, SurfaceCoefficients}
+#import bevy_pbr::mesh_view_bindings::view
+#import phong_lab::lighting::{phong_lights, for_target}
 #import phong_lab::lighting
 #import phong_lab::exercise::{Fragment, Light, Material, texel}
-#import phong_lab::material::{Vertex, material}
+#import phong_lab::material::{Vertex, material, material_surface, world_vertex}
 STUDENT_IMPORT
 
 struct VertexOutput {
@@ -25,9 +21,6 @@ struct VertexOutput {
     @location(5) course_color: vec3<f32>,
 }
 
-fn course_surface(color: vec3<f32>) -> SurfaceCoefficients {
-    return SurfaceCoefficients(color, material.ka, material.kd, material.ks, material.shininess);
-}
 
 // The scene's first light as the contract names it.
 fn exercise_light() -> Light {
@@ -45,13 +38,10 @@ fn exercise_material() -> Material {
 @vertex
 fn vertex(vertex: Vertex) -> VertexOutput {
     var out: VertexOutput;
-    let world_from_local = mesh_functions::get_world_from_local(vertex.instance_index);
-    let world_position =
-        mesh_functions::mesh_position_local_to_world(world_from_local, vec4(vertex.position, 1.0));
-    out.world_position = world_position.xyz;
-    out.clip_position = position_world_to_clip(world_position.xyz);
-    out.world_normal =
-        mesh_functions::mesh_normal_local_to_world(vertex.normal, vertex.instance_index);
+    let world = world_vertex(vertex);
+    out.world_position = world.position;
+    out.clip_position = world.clip_position;
+    out.world_normal = world.normal;
 #ifdef TEXTURED
     out.uv = vertex.uv;
 #else
@@ -65,7 +55,7 @@ fn vertex(vertex: Vertex) -> VertexOutput {
     out.student_color = clamp(vertex_color(at, exercise_light(), exercise_material()), vec3(0.0), vec3(1.0));
 #ifdef DIFFERENCE
     let v = view.world_position - out.world_position;
-    out.course_color = lighting::shade(course_surface(material.color.rgb), out.world_position, out.world_normal, v);
+    out.course_color = lighting::shade(material_surface(material.color.rgb), out.world_position, out.world_normal, v);
 #endif
 #endif
     return out;
@@ -89,7 +79,7 @@ fn fragment(in: VertexOutput) -> @location(0) vec4<f32> {
     let c = material.color.rgb;
 #endif
     let v = view.world_position - in.world_position;
-    let course = lighting::shade(course_surface(c), in.world_position, in.world_normal, v);
+    let course = lighting::shade(material_surface(c), in.world_position, in.world_normal, v);
 #endif
     return for_target(abs(clamp(color, vec3(0.0), vec3(1.0)) - course) * 32.0, 1.0);
 #else

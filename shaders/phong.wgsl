@@ -8,13 +8,9 @@
 // right): each view's third of the target picks its mode, with the same code as the single
 // modes. FLAT_OUTPUT and GOURAUD_OUTPUT say which modes' interpolants the vertex writes.
 // TRANSLUCENT: the pixel's alpha (texel alpha × colour alpha) blends it over what is behind.
-#import bevy_pbr::{
-    mesh_functions,
-    mesh_view_bindings::view,
-    view_transformations::position_world_to_clip,
-}
+#import bevy_pbr::mesh_view_bindings::view
 #import phong_lab::lighting::{SurfaceCoefficients, shade, total_intensity, for_target}
-#import phong_lab::material::{Vertex, material}
+#import phong_lab::material::{Vertex, material, material_surface, world_vertex}
 
 #ifdef TEXTURED
 @group(#{MATERIAL_BIND_GROUP}) @binding(2) var base_texture: texture_2d<f32>;
@@ -41,17 +37,12 @@ struct VertexOutput {
 @vertex
 fn vertex(vertex: Vertex) -> VertexOutput {
     var out: VertexOutput;
-    let world_from_local = mesh_functions::get_world_from_local(vertex.instance_index);
-    let world_position =
-        mesh_functions::mesh_position_local_to_world(world_from_local, vec4(vertex.position, 1.0));
-    out.world_position = world_position.xyz;
-    out.clip_position = position_world_to_clip(world_position.xyz);
-    // Bevy's helper multiplies by the inverse transpose of the model matrix, which keeps
-    // normals perpendicular under non-uniform scale.
-    out.world_normal =
-        mesh_functions::mesh_normal_local_to_world(vertex.normal, vertex.instance_index);
+    let world = world_vertex(vertex);
+    out.world_position = world.position;
+    out.clip_position = world.clip_position;
+    out.world_normal = world.normal;
 #ifdef FLAT_OUTPUT
-    out.flat_position = world_position.xyz;
+    out.flat_position = world.position;
 #endif
 #ifdef TEXTURED
     out.uv = vertex.uv;
@@ -105,9 +96,7 @@ fn view_direction(world_position: vec3<f32>) -> vec3<f32> {
 }
 
 fn surface() -> SurfaceCoefficients {
-    return SurfaceCoefficients(
-        material.color.rgb, material.ka, material.kd, material.ks, material.shininess
-    );
+    return material_surface(material.color.rgb);
 }
 
 // The pixel's C and alpha: the material's colour, times the texel there when textured.

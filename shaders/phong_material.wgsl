@@ -3,6 +3,9 @@
 // vertex input.
 #define_import_path phong_lab::material
 
+#import bevy_pbr::{mesh_functions, view_transformations::position_world_to_clip}
+#import phong_lab::lighting::SurfaceCoefficients
+
 // Mirrors the `#[uniform(0)]` fields of `PhongMaterial`.
 struct PhongMaterial {
     color: vec4<f32>,
@@ -23,4 +26,26 @@ struct Vertex {
 #ifdef TEXTURED
     @location(2) uv: vec2<f32>,
 #endif
+}
+
+// A vertex in world space, and where it lands on screen.
+struct WorldVertex {
+    clip_position: vec4<f32>,
+    position: vec3<f32>,
+    normal: vec3<f32>,
+}
+
+fn world_vertex(vertex: Vertex) -> WorldVertex {
+    let world_from_local = mesh_functions::get_world_from_local(vertex.instance_index);
+    let position =
+        mesh_functions::mesh_position_local_to_world(world_from_local, vec4(vertex.position, 1.0));
+    // Bevy's helper multiplies by the inverse transpose of the model matrix, which keeps
+    // normals perpendicular under non-uniform scale.
+    let normal = mesh_functions::mesh_normal_local_to_world(vertex.normal, vertex.instance_index);
+    return WorldVertex(position_world_to_clip(position.xyz), position.xyz, normal);
+}
+
+// The material's coefficients with the colour `color` (its own, or times a texel).
+fn material_surface(color: vec3<f32>) -> SurfaceCoefficients {
+    return SurfaceCoefficients(color, material.ka, material.kd, material.ks, material.shininess);
 }
