@@ -8,7 +8,9 @@
 #import phong_lab::lighting::{phong_lights, for_target}
 #import phong_lab::lighting
 #import phong_lab::exercise::{Fragment, Light, Material, texel}
-#import phong_lab::material::{Vertex, material, material_surface, world_vertex}
+#import phong_lab::material::{
+    Vertex, material, material_surface, world_normal_as_transformed, world_vertex
+}
 STUDENT_IMPORT
 
 struct VertexOutput {
@@ -50,7 +52,8 @@ fn vertex(vertex: Vertex) -> VertexOutput {
     out.student_color = vec3(0.0);
     out.course_color = vec3(0.0);
 #ifdef STUDENT_VERTEX
-    let at = Fragment(out.world_position, out.world_normal, view.world_position, out.uv);
+    let normal = world_normal_as_transformed(vertex);
+    let at = Fragment(out.world_position, normal, view.world_position, out.uv);
     // Clamped per vertex, as the course's Gouraud shading clamps each vertex's colour.
     out.student_color = clamp(vertex_color(at, exercise_light(), exercise_material()), vec3(0.0), vec3(1.0));
 #ifdef DIFFERENCE

@@ -3,7 +3,8 @@
 // vertex input.
 #define_import_path phong_lab::material
 
-#import bevy_pbr::{mesh_functions, view_transformations::position_world_to_clip}
+#import bevy_pbr::{mesh_bindings::mesh, mesh_functions, view_transformations::position_world_to_clip}
+#import bevy_render::maths::mat2x4_f32_to_mat3x3_unpack
 #import phong_lab::lighting::SurfaceCoefficients
 
 // Mirrors the `#[uniform(0)]` fields of `PhongMaterial`.
@@ -43,6 +44,17 @@ fn world_vertex(vertex: Vertex) -> WorldVertex {
     // normals perpendicular under non-uniform scale.
     let normal = mesh_functions::mesh_normal_local_to_world(vertex.normal, vertex.instance_index);
     return WorldVertex(position_world_to_clip(position.xyz), position.xyz, normal);
+}
+
+// The vertex's normal in world space by the inverse transpose, as `world_vertex`'s but not
+// renormalized: the exercise contract's normal is not unit length, at a vertex of a scaled mesh
+// as between vertices.
+fn world_normal_as_transformed(vertex: Vertex) -> vec3<f32> {
+    let transpose = mat2x4_f32_to_mat3x3_unpack(
+        mesh[vertex.instance_index].local_from_world_transpose_a,
+        mesh[vertex.instance_index].local_from_world_transpose_b,
+    );
+    return transpose * vertex.normal;
 }
 
 // The material's coefficients with the colour `color` (its own, or times a texel).

@@ -1985,36 +1985,77 @@ fn reference_solutions_pass_and_the_untouched_starters_fail() {
     assert_eq!(list.matches("not yet passed").count(), 7, "{list}");
 }
 
-/// Every mistake of the catalogue, written as a student would, fails its exercise and is named
-/// (`tests/exercises/mistakes/NN-*.wgsl`, each saying which diagnosis it must get).
-#[test]
-fn every_mistake_of_the_catalogue_is_named() {
-    let (code, stdout, stderr) = check(&["tests/exercises/mistakes", "--json", "--lang", "en"]);
-    assert_eq!(code, 1, "{stderr}");
+/// What a student file in the tests says it must get, on its first line: `// expect: pass`,
+/// or `// expect: fail CATEGORY` with the mistake's part of the formula.
+fn expectation(path: &std::path::Path) -> Option<String> {
+    let source = std::fs::read_to_string(path).unwrap();
+    let first = source.lines().next().unwrap_or_default();
+    let wanted = first
+        .strip_prefix("// expect: ")
+        .unwrap_or_else(|| panic!("{}", path.display()));
+    match wanted.trim() {
+        "pass" => None,
+        fail => Some(fail.strip_prefix("fail ").unwrap().to_string()),
+    }
+}
+
+/// Checks every file of `folder` and holds each to its expectation: a right file passes, a
+/// wrong one fails and its diagnosis's first finding is about its mistake's part of the
+/// formula (its tags, from the probes). Returns (right, wrong) counts.
+fn graded_as_expected(folder: &str) -> (usize, usize) {
+    let (code, stdout, stderr) = check(&[folder, "--json", "--lang", "en"]);
+    assert!(code == 0 || code == 1, "{code}: {stderr}");
+    assert!(stderr.is_empty(), "{stderr}");
     let results = check_results(&stdout);
-    assert!(results.len() >= 27, "{stdout}");
+    let files = std::fs::read_dir(folder).unwrap().filter(|e| {
+        e.as_ref()
+            .unwrap()
+            .path()
+            .extension()
+            .is_some_and(|x| x == "wgsl")
+    });
+    assert_eq!(results.len(), files.count(), "{stdout}");
+    let (mut right, mut wrong) = (0, 0);
+    let mut misnamed = Vec::new();
     for (name, result) in &results {
-        let source = std::fs::read_to_string(format!("tests/exercises/mistakes/{name}")).unwrap();
-        let wanted = source
-            .split("must say: ")
-            .nth(1)
-            .and_then(|rest| rest.split_whitespace().next())
-            .unwrap();
-        assert_eq!(result["pass"], false, "{name}");
-        assert_eq!(result["diagnosis"]["id"], wanted, "{name}: {result}");
-        // Where no mistake matches: which term, and about how far off.
-        if wanted == "term" {
-            let (term, factor) = source
-                .split("term (")
-                .nth(1)
-                .and_then(|rest| rest.split(')').next())
-                .and_then(|inside| inside.split_once(' '))
-                .unwrap();
-            let message = result["diagnosis"]["message"].as_str().unwrap();
-            let expected = format!("The {term} term is about {factor}×");
-            assert!(message.contains(&expected), "{name}: {message}");
+        match expectation(&std::path::Path::new(folder).join(name)) {
+            None => {
+                right += 1;
+                assert_eq!(result["pass"], true, "{name} is right: {result}");
+            }
+            Some(category) => {
+                wrong += 1;
+                assert_eq!(
+                    result["pass"], false,
+                    "{name} is wrong ({category}): {result}"
+                );
+                let tags = result["diagnosis"]["tags"].as_array().unwrap();
+                if !tags.iter().any(|t| t == category.as_str()) {
+                    misnamed.push(format!(
+                        "{name} ({category}): {}",
+                        result["diagnosis"]["message"]
+                    ));
+                }
+            }
         }
     }
+    assert!(misnamed.is_empty(), "{}", misnamed.join("\n"));
+    (right, wrong)
+}
+
+/// Students' files the grader was not written for (`tests/exercises/students/`, written by
+/// people who never read it, every exercise, one mistake each in many styles): every right
+/// file passes, every wrong one fails and is told its mistake.
+#[test]
+fn student_files_are_told_what_the_probes_find() {
+    assert_eq!(graded_as_expected("tests/exercises/students"), (17, 55));
+}
+
+/// The usual mistakes, each the reference with one change, are told theirs too; in Korean as
+/// in English.
+#[test]
+fn the_usual_mistakes_are_named() {
+    assert_eq!(graded_as_expected("tests/exercises/mistakes"), (0, 28));
     let (_, stdout, _) = check(&[
         "tests/exercises/mistakes/04-light-reversed.wgsl",
         "--lang",
@@ -2112,4 +2153,228 @@ fn a_shader_that_never_finishes_is_stopped_and_the_next_file_checked() {
     assert_eq!(results[0].1["timed_out"], true, "{stdout}");
     assert_eq!(results[1].1["pass"], true, "{stdout}");
     assert!(start.elapsed().as_secs() < 60, "{:?}", start.elapsed());
+}
+
+/// The tokens of a WGSL source: identifiers and numbers, operators, and the text between.
+fn wgsl_tokens(source: &str) -> Vec<String> {
+    let mut tokens: Vec<String> = Vec::new();
+    let mut chars = source.chars().peekable();
+    while let Some(c) = chars.next() {
+        let mut token = c.to_string();
+        let word = |c: char| c.is_alphanumeric() || c == '_' || c == '.';
+        if word(c) {
+            while let Some(&n) = chars.peek().filter(|n| word(**n)) {
+                token.push(n);
+                chars.next();
+            }
+        } else if c.is_whitespace() {
+            while let Some(&n) = chars.peek().filter(|n| n.is_whitespace()) {
+                token.push(n);
+                chars.next();
+            }
+        }
+        tokens.push(token);
+    }
+    tokens
+}
+
+/// A one-token mutation of `source`, chosen by `random`: a token deleted or doubled, an
+/// operator or an identifier swapped for another of the file's, a number changed, or two lines
+/// swapped.
+fn mutant(source: &str, random: &mut phong_lab::seeded::SeededRandom) -> String {
+    let mut tokens = wgsl_tokens(source);
+    let pick = |random: &mut phong_lab::seeded::SeededRandom, n: usize| {
+        (random.next_u64() % n as u64) as usize
+    };
+    let solid: Vec<usize> = (0..tokens.len())
+        .filter(|i| !tokens[*i].trim().is_empty())
+        .collect();
+    let at = solid[pick(random, solid.len())];
+    match pick(random, 6) {
+        0 => tokens[at].clear(),
+        1 => tokens[at] = tokens[at].repeat(2),
+        2 => {
+            const OPERATORS: [&str; 6] = ["+", "-", "*", "/", "<", ">"];
+            tokens[at] = OPERATORS[pick(random, OPERATORS.len())].to_string();
+        }
+        3 => {
+            let words: Vec<String> = tokens
+                .iter()
+                .filter(|t| t.chars().next().is_some_and(char::is_alphabetic))
+                .cloned()
+                .collect();
+            tokens[at] = words[pick(random, words.len())].clone();
+        }
+        4 => {
+            let numbers = ["0.0", "1.0", "2.0", "-1.0", "0.5", "1e30", "0"];
+            tokens[at] = numbers[pick(random, numbers.len())].to_string();
+        }
+        _ => {
+            let mut lines: Vec<&str> = source.lines().collect();
+            let (a, b) = (pick(random, lines.len()), pick(random, lines.len()));
+            lines.swap(a, b);
+            return lines.join("\n") + "\n";
+        }
+    }
+    tokens.concat()
+}
+
+/// Seeded one-token mutations of the reference solutions each end cleanly: a pass, a fail, or
+/// one line and exit 2 — never a crash, an ERROR line or a run past the time limit.
+/// `PHONG_LAB_MUTANTS=200` makes it the bench (`benches/mutants.sh`), which prints the counts.
+#[test]
+fn mutants_of_the_solutions_each_end_cleanly() {
+    let count: usize = std::env::var("PHONG_LAB_MUTANTS")
+        .ok()
+        .and_then(|n| n.parse().ok())
+        .unwrap_or(14);
+    let dir = out_path("mutants");
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let solutions: Vec<PathBuf> = (1..=7)
+        .map(|n| {
+            std::fs::read_dir("tests/exercises")
+                .unwrap()
+                .map(|e| e.unwrap().path())
+                .find(|p| {
+                    p.file_name()
+                        .unwrap()
+                        .to_string_lossy()
+                        .starts_with(&format!("0{n}-"))
+                })
+                .unwrap()
+        })
+        .collect();
+    let mut random = phong_lab::seeded::SeededRandom::new(2026);
+    for i in 0..count {
+        let solution = &solutions[i % solutions.len()];
+        let source = std::fs::read_to_string(solution).unwrap();
+        let name = solution.file_name().unwrap().to_string_lossy().to_string();
+        let (number, rest) = name.split_once('-').unwrap();
+        std::fs::write(
+            dir.join(format!("{number}-m{i:03}-{rest}")),
+            mutant(&source, &mut random),
+        )
+        .unwrap();
+    }
+    let started = std::time::Instant::now();
+    let (code, stdout, stderr) = check(&[dir.to_str().unwrap(), "--json", "--timeout", "20"]);
+    let seconds = started.elapsed().as_secs_f64();
+    assert!((0..=2).contains(&code), "{code}: {stderr}");
+    assert!(
+        !stderr.contains("ERROR") && !stderr.contains("panicked"),
+        "{stderr}"
+    );
+    let results = check_results(&stdout);
+    assert_eq!(results.len(), count, "{stdout}");
+    let (mut pass, mut fail, mut refused) = (0, 0, 0);
+    for (name, result) in &results {
+        assert_ne!(result["timed_out"], true, "{name}");
+        if let Some(error) = result["error"].as_str() {
+            refused += 1;
+            assert_eq!(error.lines().count(), 1, "{name}: {error}");
+            assert!(stderr.contains(error), "{name}: {error} is not on stderr");
+        } else if result["pass"] == true {
+            pass += 1;
+        } else {
+            fail += 1;
+            assert!(
+                result["diagnosis"]["message"].is_string(),
+                "{name}: {result}"
+            );
+        }
+    }
+    assert_eq!(stderr.lines().count(), refused, "{stderr}");
+    println!(
+        "mutants: {count}, pass {pass}, fail {fail}, one line and exit 2: {refused}, {seconds:.1} s"
+    );
+}
+
+/// Files that are valid WGSL alone and would break only in the GPU pipeline — the inputs
+/// declared as bindings or globals as in GLSL, an entry point of their own, a pipeline
+/// constant, a derivative in the vertex stage — get one line at the student's line and exit
+/// 2, before any pipeline; a formula that gives NaN is told so. No ERROR line, and quickly.
+#[test]
+fn hostile_files_get_one_line_and_no_gpu_errors() {
+    let dir = out_path("hostile-files");
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let reference = std::fs::read_to_string("tests/exercises/04-distance.wgsl").unwrap();
+    let gouraud = std::fs::read_to_string("tests/exercises/05-gouraud.wgsl").unwrap();
+    let import = "#import phong_lab::exercise::{Fragment, Light, Material, texel}\n";
+    let after_import = |extra: &str| reference.replacen(import, &format!("{import}{extra}\n"), 1);
+    let import_line = reference
+        .lines()
+        .position(|l| l.starts_with("#import"))
+        .unwrap()
+        + 2;
+    let files: Vec<(&str, String, &str)> = vec![
+        (
+            "04-uniform.wgsl",
+            after_import("@group(2) @binding(9) var<uniform> lightPos: vec3<f32>;"),
+            "light.position",
+        ),
+        (
+            "04-binding-zero.wgsl",
+            after_import("@group(0) @binding(0) var<uniform> viewPos: vec3<f32>;"),
+            "fragment.view_position",
+        ),
+        (
+            "04-storage.wgsl",
+            after_import("@group(1) @binding(0) var<storage, read> lights: array<vec4<f32>>;"),
+            "a global or a binding",
+        ),
+        (
+            "04-private.wgsl",
+            after_import("var<private> counter: f32;"),
+            "a global or a binding",
+        ),
+        (
+            "04-entry-point.wgsl",
+            after_import("@fragment fn fragment() -> @location(0) vec4<f32> { return vec4(1.0); }"),
+            "entry point",
+        ),
+        (
+            "04-override.wgsl",
+            after_import("override strength: f32 = 1.0;"),
+            "pipeline constant",
+        ),
+        (
+            "05-derivative.wgsl",
+            gouraud.replace(
+                "return ",
+                "let slope = dpdx(vertex.position.x);\n    return slope * 0.0 + ",
+            ),
+            "05-derivative.wgsl:",
+        ),
+    ];
+    for (name, source, _) in &files {
+        std::fs::write(dir.join(name), source).unwrap();
+    }
+    let started = std::time::Instant::now();
+    for (name, _, expected) in &files {
+        let path = dir.join(name);
+        let (code, stdout, stderr) = check(&[path.to_str().unwrap()]);
+        assert_eq!(code, 2, "{name}: {stdout}{stderr}");
+        assert_eq!(stderr.lines().count(), 1, "{name}: {stderr}");
+        assert!(stderr.contains(expected), "{name}: {stderr}");
+        assert!(!stderr.contains("ERROR"), "{name}: {stderr}");
+        if name.starts_with("04-") {
+            let at = format!("{}:{import_line}:", path.display());
+            assert!(stderr.starts_with(&at), "{name}: {stderr}");
+        }
+    }
+    let nan = reference.replace(
+        "let normalVector = normalize(fragment.normal);",
+        "let normalVector = normalize(fragment.normal * 0.0);",
+    );
+    std::fs::write(dir.join("04-nan.wgsl"), nan).unwrap();
+    let (code, stdout, stderr) = check(&[dir.join("04-nan.wgsl").to_str().unwrap(), "--json"]);
+    assert_eq!(code, 1, "{stdout}{stderr}");
+    assert!(stderr.is_empty(), "{stderr}");
+    let result = &check_results(&stdout)[0].1;
+    let message = result["diagnosis"]["message"].as_str().unwrap();
+    assert!(message.contains("not a number"), "{message}");
+    let seconds = started.elapsed().as_secs_f64();
+    assert!(seconds < 10.0 * files.len() as f64, "{seconds} s");
 }

@@ -7,9 +7,9 @@
 use std::{
     io::{BufRead, BufReader},
     path::{Path, PathBuf},
-    process::{Command, Stdio},
-    sync::mpsc,
-    time::Duration,
+    process::{Child, Command, Stdio},
+    sync::{Arc, Mutex, mpsc},
+    time::{Duration, Instant},
 };
 
 use bevy::app::App;
@@ -17,7 +17,11 @@ use serde_json::{Value, json};
 
 use super::{CliError, args::CheckArgs, args::lang_or_locale, check_worker::CheckBench};
 use crate::{
-    exercise::{Exercise, student_file::read_student_file},
+    exercise::{
+        Exercise,
+        report::{FileResult, Started},
+        student_file::read_student_file,
+    },
     material::student::StudentStage,
     text::{Texts, fill},
     text_id,
@@ -99,31 +103,25 @@ fn stage_of(job: &Job) -> Result<StudentStage, String> {
 }
 
 /// `phong-lab check`: 0 when every file passes, 1 when one fails (or times out), 2 for a bad
-/// argument or a file that does not compile, 3 without a GPU.
+/// argument or a file that does not compile (or that the GPU refuses), 3 without a GPU.
 pub fn run(args: &CheckArgs, extend: &dyn Fn(&mut App)) -> Result<(), CliError> {
     let jobs = jobs(args)?;
     let mut texts = Texts::default();
     texts.set_lang(lang_or_locale(args.lang));
     if args.worker {
-        return work(&jobs, args, extend, &texts);
+        work(&jobs, args, extend, &texts);
+        return Ok(());
     }
-    let mut compile_errors = 0;
+    let mut refused = 0;
     let mut ready = Vec::new();
     for job in jobs {
         match stage_of(&job) {
             Ok(_) => ready.push(job),
             Err(line) => {
-                eprintln!("{line}");
-                if args.json {
-                    let result = json!({
-                        "file": job.path.display().to_string(),
-                        "exercise": job.exercise.number,
-                        "pass": false,
-                        "error": line,
-                    });
-                    println!("{result}");
-                }
-                compile_errors += 1;
+                let result =
+                    FileResult::error(&job.path.display().to_string(), job.exercise.number, line);
+                print_result(&result, args.json, &texts);
+                refused += 1;
             }
         }
     }
@@ -136,21 +134,19 @@ pub fn run(args: &CheckArgs, extend: &dyn Fn(&mut App)) -> Result<(), CliError> 
         })?;
     }
     remember_results(&results);
-    let failed = results.iter().any(|r| r["pass"] != true);
-    match (compile_errors, failed) {
+    refused += results.iter().filter(|r| r.error.is_some()).count();
+    let failed = results.iter().any(|r| !r.pass);
+    match (refused, failed) {
         (0, false) => Ok(()),
         (0, true) => Err(CliError::failed("")),
         _ => Err(CliError::bad_argument("")),
     }
 }
 
-/// The worker: every job in this process, one JSON line each on stdout.
-fn work(
-    jobs: &[Job],
-    args: &CheckArgs,
-    extend: &dyn Fn(&mut App),
-    texts: &Texts,
-) -> Result<(), CliError> {
+/// The worker: every job in this process, a [`Started`] line and a result line each on
+/// stdout. After a file the GPU refused it stops: a failed pipeline stays failed in this GPU
+/// app, and the parent goes on with the next file in a new worker.
+fn work(jobs: &[Job], args: &CheckArgs, extend: &dyn Fn(&mut App), texts: &Texts) {
     let mut bench = CheckBench::new(extend);
     let view: Option<serde_json::Value> = args
         .view
@@ -160,145 +156,191 @@ fn work(
         let window_view = view
             .as_ref()
             .and_then(|v| crate::exercise::cases::Case::from_view(job.exercise, v));
-        let stage = stage_of(job).map_err(CliError::bad_argument)?;
-        let file = read_student_file(&job.path, stage).map_err(CliError::bad_argument)?;
-        match bench.check(
-            job.exercise,
-            &file,
-            stage,
-            args.out.as_deref(),
-            texts,
-            window_view.as_ref(),
-        ) {
-            Ok(result) => println!("{result}"),
-            Err(error) => {
-                // A pipeline that failed stays failed in this GPU app: the parent goes on with
-                // the next file in a new worker.
-                let result = json!({
-                    "file": job.path.display().to_string(),
-                    "exercise": job.exercise.number,
-                    "pass": false,
-                    "error": error.line,
-                });
-                println!("{result}");
-                return Ok(());
-            }
+        let name = job.path.display().to_string();
+        let file = stage_of(job)
+            .and_then(|stage| read_student_file(&job.path, stage).map(|file| (file, stage)));
+        let result = match file {
+            Ok((file, stage)) => bench.check(
+                job.exercise,
+                &file,
+                stage,
+                args.out.as_deref(),
+                texts,
+                window_view.as_ref(),
+            ),
+            Err(line) => FileResult::error(&name, job.exercise.number, line),
+        };
+        println!("{}", result.to_line());
+        if result.error.is_some() {
+            return;
         }
     }
-    Ok(())
 }
 
-/// Runs the worker over `jobs`, a file at a time within the time limit, starting a new worker
-/// after one that had to be stopped; `each` sees every result as it comes.
+/// How long a worker may take to start (a cold GPU app) before its first file's clock starts.
+const START_UP: Duration = Duration::from_secs(120);
+
+/// What a worker sends: a line of its stdout, or its end.
+enum WorkerLine {
+    Started,
+    Result(Box<FileResult>),
+    Other(String),
+}
+
+/// Starts a worker for `jobs` and a thread that hands on its stdout, line by line; its stderr
+/// (Bevy's log, on a driver's failure) is kept, the last lines of it, for the parent's message.
+fn start_worker(
+    jobs: &[Job],
+    args: &CheckArgs,
+) -> Result<(Child, mpsc::Receiver<WorkerLine>, Arc<Mutex<Vec<String>>>), CliError> {
+    let exe = std::env::current_exe()
+        .map_err(|e| CliError::failed(format!("error: cannot start the grader: {e}")))?;
+    let mut command = Command::new(&exe);
+    command.arg("check").arg("--worker");
+    if let Some(out) = &args.out {
+        command.arg("--out").arg(out);
+    }
+    if let Some(lang) = args.lang {
+        command.arg("--lang").arg(crate::text::value_name(lang));
+    }
+    if let Some(view) = &args.view {
+        command.arg("--view").arg(view);
+    }
+    for job in jobs {
+        command
+            .arg("--exercise-of")
+            .arg(format!("{}={}", job.exercise.number, job.path.display()));
+    }
+    let mut child = command
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .stdin(Stdio::null())
+        .spawn()
+        .map_err(|e| CliError::failed(format!("error: cannot start the grader: {e}")))?;
+    let stdout = child.stdout.take().expect("piped");
+    let stderr = child.stderr.take().expect("piped");
+    let (send, receive) = mpsc::channel();
+    std::thread::spawn(move || {
+        for line in BufReader::new(stdout).lines() {
+            let Ok(line) = line else { break };
+            let parsed = if serde_json::from_str::<Started>(&line).is_ok() {
+                WorkerLine::Started
+            } else {
+                match serde_json::from_str::<FileResult>(&line) {
+                    Ok(result) => WorkerLine::Result(Box::new(result)),
+                    Err(_) => WorkerLine::Other(line),
+                }
+            };
+            if send.send(parsed).is_err() {
+                break;
+            }
+        }
+    });
+    let log = Arc::new(Mutex::new(Vec::new()));
+    let kept = log.clone();
+    std::thread::spawn(move || {
+        for line in BufReader::new(stderr).lines() {
+            let Ok(line) = line else { break };
+            if let Ok(mut kept) = kept.lock() {
+                kept.push(line);
+                let excess = kept.len().saturating_sub(5);
+                kept.drain(..excess);
+            }
+        }
+    });
+    Ok((child, receive, log))
+}
+
+/// Runs the worker over `jobs`, a file at a time within the time limit (counted from the
+/// file's own start), starting a new worker after one that stopped or had to be stopped;
+/// `each` sees every result as it comes.
 fn supervise(
     jobs: &[Job],
     args: &CheckArgs,
-    each: &mut dyn FnMut(&Value),
-) -> Result<Vec<Value>, CliError> {
-    let exe = std::env::current_exe()
-        .map_err(|e| CliError::failed(format!("error: cannot start the grader: {e}")))?;
+    each: &mut dyn FnMut(&FileResult),
+) -> Result<Vec<FileResult>, CliError> {
+    let limit = Duration::from_secs(args.timeout);
     let mut results = Vec::new();
     let mut next = 0;
     while next < jobs.len() {
-        let mut command = Command::new(&exe);
-        command.arg("check").arg("--worker");
-        if let Some(out) = &args.out {
-            command.arg("--out").arg(out);
-        }
-        if let Some(lang) = args.lang {
-            command.arg("--lang").arg(crate::text::value_name(lang));
-        }
-        if let Some(view) = &args.view {
-            command.arg("--view").arg(view);
-        }
-        for job in &jobs[next..] {
-            command.arg("--exercise-of").arg(format!(
-                "{}={}",
-                job.exercise.number,
-                job.path.display()
-            ));
-        }
-        let mut child = command
-            .stdout(Stdio::piped())
-            .stdin(Stdio::null())
-            .spawn()
-            .map_err(|e| CliError::failed(format!("error: cannot start the grader: {e}")))?;
-        let stdout = child.stdout.take().expect("piped");
-        let started = next;
-        let (send, receive) = mpsc::channel();
-        std::thread::spawn(move || {
-            for line in BufReader::new(stdout).lines() {
-                let Ok(line) = line else { break };
-                if send.send(line).is_err() {
-                    break;
-                }
-            }
-        });
+        let (mut child, receive, log) = start_worker(&jobs[next..], args)?;
+        let first = next;
+        let mut deadline = Instant::now() + START_UP + limit;
+        let mut started = false;
         while next < jobs.len() {
             let job = &jobs[next];
-            let (result, go_on) = match receive.recv_timeout(Duration::from_secs(args.timeout)) {
-                Ok(line) => {
-                    let value = serde_json::from_str(&line).unwrap_or_else(|_| {
-                        json!({"file": job.path.display().to_string(), "pass": false, "error": line})
-                    });
-                    (Some(value), true)
+            let name = job.path.display().to_string();
+            let number = job.exercise.number;
+            let wait = deadline.saturating_duration_since(Instant::now());
+            let (result, go_on) = match receive.recv_timeout(wait) {
+                Ok(WorkerLine::Started) => {
+                    started = true;
+                    deadline = Instant::now() + limit;
+                    continue;
                 }
+                Ok(WorkerLine::Result(result)) => (Some(*result), true),
+                Ok(WorkerLine::Other(line)) => (Some(FileResult::error(&name, number, line)), true),
                 Err(mpsc::RecvTimeoutError::Timeout) => {
                     let _ = child.kill();
                     let _ = child.wait();
-                    let value = json!({
-                        "file": job.path.display().to_string(),
-                        "exercise": job.exercise.number,
-                        "pass": false,
-                        "timed_out": true,
-                        "timeout_s": args.timeout,
-                    });
-                    (Some(value), false)
+                    let result = if started {
+                        FileResult::timed_out(&name, number, args.timeout)
+                    } else {
+                        FileResult::error(&name, number, "error: the grader did not start".into())
+                    };
+                    (Some(result), false)
                 }
-                // The worker stopped (after a file whose pipeline failed, or crashing): a new
-                // one goes on, unless this one gave nothing at all.
+                // The worker stopped (after a file the GPU refused, or crashing): a new one
+                // goes on, unless this one gave nothing at all.
                 Err(mpsc::RecvTimeoutError::Disconnected) => {
-                    let value = (next == started).then(|| {
-                        json!({
-                            "file": job.path.display().to_string(),
-                            "exercise": job.exercise.number,
-                            "pass": false,
-                            "error": "error: the grader stopped on this file",
-                        })
-                    });
-                    (value, false)
+                    let last = log.lock().ok().and_then(|l| l.last().cloned());
+                    let line = match last {
+                        Some(last) => {
+                            format!("error: {name}: the grader stopped on this file: {last}")
+                        }
+                        None => format!("error: {name}: the grader stopped on this file"),
+                    };
+                    let result = (next == first).then(|| FileResult::error(&name, number, line));
+                    (result, false)
                 }
             };
             if let Some(result) = result {
                 each(&result);
                 results.push(result);
                 next += 1;
+                started = false;
+                deadline = Instant::now() + START_UP + limit;
             }
             if !go_on {
                 break;
             }
         }
+        let _ = child.kill();
         let _ = child.wait();
     }
     Ok(results)
 }
 
-/// The table, the verdict and the diagnosis of one file (or its JSON line).
-fn print_result(result: &Value, as_json: bool, texts: &Texts) {
+/// The table, the verdict and the diagnosis of one file (or its JSON line); a file that could
+/// not be checked is its one line on stderr.
+fn print_result(result: &FileResult, as_json: bool, texts: &Texts) {
+    if let Some(error) = &result.error {
+        eprintln!("{error}");
+    }
     if as_json {
-        println!("{result}");
+        println!("{}", result.to_line());
         return;
     }
-    let file = result["file"].as_str().unwrap_or_default();
-    if result["timed_out"] == true {
+    let file = result.file.as_str();
+    if result.timed_out {
+        let limit = result.timeout_s.unwrap_or_default();
         println!(
             "{}",
-            texts.fill(text_id!("check.timed_out"), &[&file, &result["timeout_s"]])
+            texts.fill(text_id!("check.timed_out"), &[&file, &limit])
         );
         return;
     }
-    if let Some(error) = result["error"].as_str() {
-        println!("{error}");
+    if result.error.is_some() {
         return;
     }
     let t = |id| texts.get(id);
@@ -309,38 +351,36 @@ fn print_result(result: &Value, as_json: bool, texts: &Texts) {
         t(text_id!("check.worst")),
         t(text_id!("check.pass"))
     );
-    let cases = result["cases"].as_array().cloned().unwrap_or_default();
-    for case in &cases {
-        let pass = if case["pass"] == true {
+    for case in &result.cases {
+        let pass = if case.pass {
             text_id!("check.yes")
         } else {
             text_id!("check.no")
         };
         println!(
             "| {} | {:.1} % | {}/255 | {} |",
-            case["case"].as_str().unwrap_or_default(),
-            case["within"].as_f64().unwrap_or(0.0) * 100.0,
-            case["worst"],
+            case.case,
+            case.within * 100.0,
+            case.worst,
             t(pass)
         );
     }
-    let passed = result["passed_cases"].as_u64().unwrap_or(0);
-    let exercise = &result["exercise"];
-    if result["pass"] == true {
+    let (passed, exercise) = (result.passed_cases, result.exercise);
+    if result.pass {
         println!(
             "{}",
-            fill(t(text_id!("check.passed")), &[&file, exercise, &passed])
+            fill(t(text_id!("check.passed")), &[&file, &exercise, &passed])
         );
     } else {
         println!(
             "{}",
             fill(
                 t(text_id!("check.failed")),
-                &[&file, exercise, &passed, &cases.len()]
+                &[&file, &exercise, &passed, &result.cases.len()]
             )
         );
-        if let Some(message) = result["diagnosis"]["message"].as_str() {
-            println!("→ {message}");
+        if let Some(diagnosis) = &result.diagnosis {
+            println!("→ {}", diagnosis.message);
         }
     }
     println!();
@@ -352,11 +392,9 @@ pub(crate) fn results_file(folder: &Path) -> PathBuf {
 }
 
 /// Records each result beside its file (for `exercise list`), by file name: passed or not.
-fn remember_results(results: &[Value]) {
+fn remember_results(results: &[FileResult]) {
     for result in results {
-        let Some(path) = result["file"].as_str().map(Path::new) else {
-            continue;
-        };
+        let path = Path::new(&result.file);
         let folder = path
             .parent()
             .filter(|p| !p.as_os_str().is_empty())
@@ -370,7 +408,7 @@ fn remember_results(results: &[Value]) {
             .file_name()
             .map(|n| n.to_string_lossy().to_string())
             .unwrap_or_default();
-        all.insert(name, json!({"pass": result["pass"] == true}));
+        all.insert(name, json!({"pass": result.pass}));
         let _ = std::fs::write(&record, Value::Object(all).to_string() + "\n");
     }
 }

@@ -1,13 +1,17 @@
 //! The grader's cases: the probe sphere fine and coarse, a light near the surface and one far
 //! away, a light behind the object, shininess 1 and 128, a non-white light on a coloured
 //! object, several camera positions; for the texture exercise each case alternately nearest
-//! and linear, for the spot a cone whose edge crosses the sphere. The same for every student,
-//! so a class is graded alike.
+//! and linear, for the spot a cone whose edge crosses the sphere at three distances; one case
+//! whose ambient light is not the light's colour. The same for every student, so a class is
+//! graded alike.
 
 use bevy::math::{UVec2, Vec3};
 
-use super::Exercise;
-use crate::{lighting::SurfaceCoefficients, texture::TextureFilter};
+use super::{Exercise, probe::probe_texel};
+use crate::{
+    lighting::SurfaceCoefficients,
+    texture::{Texture, TextureFilter},
+};
 
 /// One view the student's formula is checked in.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -18,8 +22,10 @@ pub struct Case {
     pub camera: Vec3,
     /// The light's position.
     pub light_position: Vec3,
-    /// The light's colour (its `Ia` too).
+    /// The light's colour.
     pub light_color: Vec3,
+    /// `Ia`; `None`: the light's colour, as the lecture has it.
+    pub ambient: Option<Vec3>,
     /// The light's intensity (`Ip = colour × intensity`).
     pub intensity: f32,
     /// The sphere's material.
@@ -28,6 +34,9 @@ pub struct Case {
     pub sphere: UVec2,
     /// A flat floor (a subdivided square in the plane y = 0) instead of the sphere.
     pub floor: bool,
+    /// The object's scale: above 1, its normals in world space are not unit length before
+    /// they are normalized (at the vertices too).
+    pub scale: f32,
     /// How the texture is read (the texture exercise).
     pub filter: TextureFilter,
 }
@@ -54,10 +63,12 @@ pub fn cases(exercise: &Exercise) -> Vec<Case> {
         camera: Vec3::new(0.0, 0.0, 3.2),
         light_position: Vec3::new(2.0, 2.0, 2.5),
         light_color: Vec3::ONE,
+        ambient: None,
         intensity: bright(1.0),
         surface: SURFACE,
         sphere: FINE,
         floor: false,
+        scale: 1.0,
         filter: TextureFilter::Linear,
     };
     let mut all = vec![
@@ -125,6 +136,23 @@ pub fn cases(exercise: &Exercise) -> Vec<Case> {
             ..base
         },
         Case {
+            name: "a sphere scaled 1.5",
+            scale: 1.5,
+            camera: Vec3::new(0.6, 0.9, 4.3),
+            light_position: Vec3::new(2.4, 2.2, 3.0),
+            sphere: COARSE,
+            ..base
+        },
+        Case {
+            name: "an ambient light unlike the light",
+            light_color: Vec3::new(1.0, 0.9, 0.75),
+            ambient: Some(Vec3::new(0.25, 0.5, 1.0)),
+            surface: SurfaceCoefficients { ka: 0.5, ..SURFACE },
+            camera: Vec3::new(-1.2, 0.4, 2.9),
+            sphere: COARSE,
+            ..base
+        },
+        Case {
             name: "a floor seen at a slant",
             floor: true,
             camera: Vec3::new(0.0, 1.1, 2.6),
@@ -134,10 +162,12 @@ pub fn cases(exercise: &Exercise) -> Vec<Case> {
         },
     ];
     if exercise.spot {
-        // The spot stands in front, aimed at the centre; its cone's edge crosses the sphere.
-        for case in &mut all {
-            case.light_position = case.light_position.normalize() * 3.0;
-            case.intensity = 3.5;
+        // The spot stands in front, aimed at the centre, at three distances in turn; its
+        // cone's edge crosses the sphere.
+        for (i, case) in all.iter_mut().enumerate() {
+            let distance = [3.0, 2.2, 4.5][i % 3];
+            case.light_position = case.light_position.normalize() * distance;
+            case.intensity = 3.5 * distance / 3.0;
         }
     }
     all
@@ -163,9 +193,28 @@ impl Case {
             intensity: json["intensity"].as_f64()? as f32,
             sphere: UVec2::new(count(0)?, count(1)?),
             floor: false,
+            scale: 1.0,
             ..cases(exercise)[0]
         })
     }
+}
+
+/// The texture of the texture exercise: the probes' picture ([`probe_texel`]: no flip of u or v
+/// and no swap of the two leaves it as it is) in 64 × 64 texels, every other 8 × 8 square a
+/// little darker, so that nearest and linear reads differ at the squares' edges.
+pub fn grading_texture() -> Texture {
+    const SIZE: u32 = 64;
+    let mut bytes = Vec::with_capacity((SIZE * SIZE * 4) as usize);
+    for y in 0..SIZE {
+        for x in 0..SIZE {
+            let uv = bevy::math::Vec2::new(x as f32 + 0.5, y as f32 + 0.5) / SIZE as f32;
+            let shade = if (x / 8 + y / 8) % 2 == 0 { 1.0 } else { 0.8 };
+            let c = probe_texel(uv) * shade;
+            let byte = |v: f32| (v.clamp(0.0, 1.0) * 255.0).round() as u8;
+            bytes.extend([byte(c.x), byte(c.y), byte(c.z), 255]);
+        }
+    }
+    Texture::from_rgba8(SIZE, SIZE, &bytes)
 }
 
 /// The spot's cone in the spot exercise, degrees: inner, outer.
@@ -175,6 +224,41 @@ pub const SPOT_CONE_DEG: (f32, f32) = (9.0, 16.0);
 mod tests {
     use super::*;
     use crate::exercise::EXERCISES;
+
+    /// A texture read flipped or with u and v swapped is another picture.
+    #[test]
+    fn the_grading_texture_changes_under_a_flip_or_a_swap() {
+        let texture = grading_texture();
+        let at = |u: f32, v: f32| {
+            texture
+                .sample(bevy::math::Vec2::new(u, v), TextureFilter::Nearest, 0.0)
+                .value
+                .truncate()
+        };
+        for (u, v) in [(0.2, 0.7), (0.6, 0.3), (0.9, 0.55)] {
+            let here = at(u, v);
+            for other in [
+                at(1.0 - u, v),
+                at(u, 1.0 - v),
+                at(v, u),
+                at(1.0 - u, 1.0 - v),
+            ] {
+                assert!((here - other).abs().max_element() > 0.05, "{u} {v}");
+            }
+        }
+    }
+
+    #[test]
+    fn the_spot_cases_stand_at_more_than_one_distance() {
+        let spot = crate::exercise::Exercise::get(7).unwrap();
+        let mut distances: Vec<f32> = cases(spot)
+            .iter()
+            .map(|c| c.light_position.length())
+            .collect();
+        distances.sort_by(f32::total_cmp);
+        distances.dedup_by(|a, b| (*a - *b).abs() < 0.01);
+        assert_eq!(distances.len(), 3, "{distances:?}");
+    }
 
     #[test]
     fn every_exercise_has_at_least_six_different_cases() {
@@ -186,6 +270,10 @@ mod tests {
             }
             assert!(all.iter().any(|c| c.sphere == COARSE));
             assert!(all.iter().any(|c| c.floor));
+            assert!(
+                all.iter()
+                    .any(|c| c.ambient.is_some_and(|a| a != c.light_color))
+            );
             assert!(
                 all.iter()
                     .any(|c| c.light_position.z < 0.0 || exercise.spot)

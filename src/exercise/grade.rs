@@ -1,12 +1,11 @@
 //! The grader's judgement over the images the check drew: a case passes at the project's parity
-//! bar (99.5 % of the object's pixels within 2/255, none beyond 16/255), and a file that fails
-//! gets a diagnosis — the known mistake whose image it matches in every case, or else the term
-//! its difference is (a multiple of), or else no more than that it differs.
+//! bar (99.5 % of the object's pixels within 2/255, none beyond 16/255, and the object covering
+//! at least [`MIN_COVERED`] pixels). When every probe agrees and a case still fails, the
+//! difference is fitted to the term images to say which term it is.
 
 use image::RgbImage;
 
-use super::mistakes::Mistake;
-use crate::text::Texts;
+use super::probe::Term;
 
 /// A pixel channel this close to the expected one counts as right (rounding).
 pub const WITHIN: u8 = 2;
@@ -14,6 +13,8 @@ pub const WITHIN: u8 = 2;
 pub const PASS_SHARE: f64 = 0.995;
 /// No pixel channel of a passing case is further off than this.
 pub const MAX_WORST: u8 = 16;
+/// The fewest of the object's pixels a case passes on (an empty image proves nothing).
+pub const MIN_COVERED: u64 = 400;
 
 /// How close one image is to another over the object's pixels.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -24,12 +25,14 @@ pub struct Closeness {
     pub worst: u8,
     /// The sum of every channel's difference (to rank near matches).
     pub total: u64,
+    /// How many of the image's pixels are the object's.
+    pub covered: u64,
 }
 
 impl Closeness {
     /// Whether it is within the parity bar.
     pub fn passes(&self) -> bool {
-        self.within >= PASS_SHARE && self.worst <= MAX_WORST
+        self.within >= PASS_SHARE && self.worst <= MAX_WORST && self.covered >= MIN_COVERED
     }
 }
 
@@ -57,6 +60,7 @@ pub fn closeness(a: &RgbImage, b: &RgbImage, object: &RgbImage) -> Closeness {
         within,
         worst,
         total,
+        covered: pixels,
     }
 }
 
@@ -71,8 +75,8 @@ pub fn difference_image(yours: &RgbImage, expected: &RgbImage) -> RgbImage {
     out
 }
 
-/// What one case drew: the expected image, the student's, the object's coverage, each
-/// applicable mistake's and each term's alone (ambient, diffuse, specular).
+/// What one case drew: the expected image, the student's, the object's coverage and each
+/// term alone (ambient, diffuse, specular).
 #[derive(Clone, Debug)]
 pub struct CaseImages {
     /// The course's formula.
@@ -81,85 +85,14 @@ pub struct CaseImages {
     pub yours: RgbImage,
     /// White where the object is.
     pub coverage: RgbImage,
-    /// Each mistake's image.
-    pub mistakes: Vec<(Mistake, RgbImage)>,
     /// The ambient, diffuse and specular terms alone.
     pub terms: [RgbImage; 3],
 }
 
-/// What is wrong with a file that fails.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub enum Diagnosis {
-    /// It matches this known mistake in every case.
-    Mistake(Mistake),
-    /// Its difference is about `factor − 1` times this term (0 ambient, 1 diffuse, 2 specular):
-    /// `factor` 0 means the term is missing.
-    Term {
-        /// 0 ambient, 1 diffuse, 2 specular.
-        term: usize,
-        /// What the student's term is, as a multiple of the right one.
-        factor: f64,
-    },
-    /// Nothing known explains it.
-    Unknown,
-}
-
-impl Diagnosis {
-    /// The sentence for the student, in the language of `texts`.
-    pub fn message(&self, texts: &Texts) -> String {
-        use crate::text_id;
-        let names = [
-            text_id!("term.name.ambient"),
-            text_id!("term.name.diffuse"),
-            text_id!("term.name.specular"),
-        ];
-        match *self {
-            Diagnosis::Mistake(mistake) => texts.get(mistake.message()).to_string(),
-            Diagnosis::Term { term, factor } if factor.abs() < 0.15 => {
-                texts.fill(text_id!("check.term_missing"), &[&texts.get(names[term])])
-            }
-            Diagnosis::Term { term, factor } => texts.fill(
-                text_id!("check.term_scaled"),
-                &[&texts.get(names[term]), &format_args!("{factor:.1}")],
-            ),
-            Diagnosis::Unknown => texts.get(text_id!("check.unknown_difference")).to_string(),
-        }
-    }
-
-    /// Its name in `--json`: the mistake's id, `term` or `unknown`.
-    pub fn id(&self) -> &'static str {
-        match self {
-            Diagnosis::Mistake(mistake) => mistake.id(),
-            Diagnosis::Term { .. } => "term",
-            Diagnosis::Unknown => "unknown",
-        }
-    }
-}
-
-/// The diagnosis of a file that fails some of `cases`.
-pub fn diagnose(cases: &[CaseImages]) -> Diagnosis {
-    let count = cases.first().map_or(0, |c| c.mistakes.len());
-    let mut matched: Option<(Mistake, u64)> = None;
-    for index in 0..count {
-        let mut total = 0;
-        let all = cases.iter().all(|case| {
-            let close = closeness(&case.yours, &case.mistakes[index].1, &case.coverage);
-            total += close.total;
-            close.passes()
-        });
-        if all && matched.is_none_or(|(_, best)| total < best) {
-            matched = Some((cases[0].mistakes[index].0, total));
-        }
-    }
-    if let Some((mistake, _)) = matched {
-        return Diagnosis::Mistake(mistake);
-    }
-    fit_terms(cases)
-}
-
 /// Fits `yours − expected` to the three term images by least squares over every case's object
-/// pixels; names the term that explains most of it, when the fit explains most of it.
-fn fit_terms(cases: &[CaseImages]) -> Diagnosis {
+/// pixels: the term that explains most of it and what the student's term is as a multiple of
+/// the right one (0: missing), when the fit explains most of it.
+pub fn fit_terms(cases: &[CaseImages]) -> Option<(Term, f64)> {
     let mut ata = [[0.0f64; 3]; 3];
     let mut atb = [0.0f64; 3];
     let mut samples: Vec<([f64; 3], f64)> = Vec::new();
@@ -190,9 +123,7 @@ fn fit_terms(cases: &[CaseImages]) -> Diagnosis {
             }
         }
     }
-    let Some(k) = solve3(ata, atb) else {
-        return Diagnosis::Unknown;
-    };
+    let k = solve3(ata, atb)?;
     let (mut left, mut all) = (0.0, 0.0);
     for (row, residual) in &samples {
         let fit: f64 = (0..3).map(|t| k[t] * row[t]).sum();
@@ -207,14 +138,8 @@ fn fit_terms(cases: &[CaseImages]) -> Diagnosis {
         .iter()
         .map(|(row, residual)| (residual - k[term] * row[term]).powi(2))
         .sum();
-    if all > 0.0 && left / all < 0.2 && alone / all < 0.3 && k[term].abs() > 0.1 {
-        Diagnosis::Term {
-            term,
-            factor: 1.0 + k[term],
-        }
-    } else {
-        Diagnosis::Unknown
-    }
+    (all > 0.0 && left / all < 0.2 && alone / all < 0.3 && k[term].abs() > 0.1)
+        .then(|| (Term::ALL[term], 1.0 + k[term]))
 }
 
 /// `m x = b` for a 3 × 3 `m` (Cramer's rule), or `None` when `m` is singular.
@@ -242,22 +167,28 @@ mod tests {
     use super::*;
 
     fn flat(value: u8) -> RgbImage {
-        RgbImage::from_pixel(4, 4, image::Rgb([value; 3]))
+        RgbImage::from_pixel(32, 32, image::Rgb([value; 3]))
     }
 
     #[test]
     fn the_parity_bar_and_the_term_fit() {
-        let object = flat(255);
+        let object = RgbImage::from_pixel(32, 32, image::Rgb([255; 3]));
         let close = closeness(&flat(100), &flat(102), &object);
         assert!(close.passes() && close.worst == 2);
         assert!(!closeness(&flat(100), &flat(103), &object).passes());
+        // An object that covers nothing (or next to nothing) proves nothing.
+        let nothing = RgbImage::new(32, 32);
+        let empty = closeness(&flat(100), &flat(100), &nothing);
+        assert_eq!((empty.covered, empty.passes()), (0, false));
+        let mut speck = nothing.clone();
+        speck.put_pixel(3, 3, image::Rgb([255; 3]));
+        assert!(!closeness(&flat(100), &flat(100), &speck).passes());
         // The diffuse term twice what it should be, the others right.
         let (ambient, diffuse, specular) = (flat(20), flat(50), flat(10));
         let case = CaseImages {
             expected: flat(80),
             yours: flat(130),
             coverage: object.clone(),
-            mistakes: Vec::new(),
             terms: [ambient, diffuse.clone(), specular],
         };
         let mut second = case.clone();
@@ -268,11 +199,8 @@ mod tests {
         third.terms = [flat(10), flat(10), flat(60)];
         third.expected = flat(80);
         third.yours = flat(90);
-        let diagnosis = diagnose(&[case, second, third]);
-        let Diagnosis::Term { term, factor } = diagnosis else {
-            panic!("{diagnosis:?}");
-        };
-        assert_eq!(term, 1);
+        let (term, factor) = fit_terms(&[case, second, third]).unwrap();
+        assert_eq!(term, Term::Diffuse);
         assert!((factor - 2.0).abs() < 0.05, "{factor}");
         assert_eq!(solve3([[0.0; 3]; 3], [1.0; 3]), None);
         assert_eq!(

@@ -1,12 +1,21 @@
 //! Exercise mode's library: the seven exercises of the handout, in its order, as data — each
 //! one's name, title and lesson (both languages, in the text tables), its starter file, the
 //! function the student writes and the formula its expected image uses — and the student's
-//! file, checked before any GPU work ([`student_file`]). The cases and the grader are in
-//! [`cases`] and [`grade`]; the catalogue of known mistakes in [`mistakes`].
+//! file, checked before any GPU work ([`student_file`]). The grader ([`grader`]) probes the
+//! student's function ([`probe`], run on the GPU by [`gpu_probe`]) and says what fails
+//! ([`diagnosis`]); it draws the [`cases`] and compares them ([`grade`]), with each term's image
+//! ([`basis`]) to fit a difference no probe explains. [`report`] is its result, typed.
 
+pub mod basis;
 pub mod cases;
+pub mod diagnosis;
+pub mod gpu_probe;
 pub mod grade;
-pub mod mistakes;
+pub mod grader;
+pub mod probe;
+#[cfg(test)]
+mod probe_tests;
+pub mod report;
 pub mod student_file;
 pub mod window;
 

@@ -140,7 +140,159 @@ pub fn check_source(source: &str, stage: StudentStage) -> Result<(), SourceError
         at: at(error.location(&composed)),
         message: error.as_inner().to_string(),
     })?;
+    check_globals(&module, &composed, offset)?;
     check_signature(&module, stage)
+}
+
+/// The names a student from GLSL gives the inputs, and where the contract has them.
+const GLSL_NAMES: [(&str, &str); 10] = [
+    ("lightpos", "light.position"),
+    ("lightcolor", "light.color"),
+    ("lightdir", "light.direction"),
+    ("viewpos", "fragment.view_position"),
+    ("campos", "fragment.view_position"),
+    ("fragpos", "fragment.position"),
+    ("normal", "fragment.normal"),
+    ("objectcolor", "material.color"),
+    ("shininess", "material.shininess"),
+    ("ambient", "light.ambient"),
+];
+
+/// No bindings, no module-scope `var` and no entry points of the student's own: the inputs
+/// come as the function's arguments, and the app writes the shader around it. (Left in, they
+/// compile alone and break only in the GPU pipeline, where the app's bindings are.)
+fn check_globals(module: &naga::Module, composed: &str, offset: u32) -> Result<(), SourceError> {
+    let at = |span: naga::Span| {
+        span.location(composed)
+            .line_number
+            .checked_sub(offset)
+            .filter(|line| *line > 0)
+            .map(|line| (line, span.location(composed).line_position))
+    };
+    for (handle, global) in module.global_variables.iter() {
+        let Some(at) = at(module.global_variables.get_span(handle)) else {
+            continue;
+        };
+        let name = global.name.clone().unwrap_or_default();
+        let lower = name.to_lowercase();
+        let hint = GLSL_NAMES
+            .iter()
+            .find(|(glsl, _)| lower.contains(glsl))
+            .map(|(_, contract)| format!(" (`{name}` is `{contract}`)"))
+            .unwrap_or_default();
+        return Err(SourceError {
+            at: Some(at),
+            message: format!(
+                "`var {name}` is a global or a binding, which an exercise file has none of: the inputs come in Fragment, Light and Material{hint}"
+            ),
+        });
+    }
+    if let Some(entry) = module.entry_points.first() {
+        // The attribute's line in the student's file.
+        let line = composed
+            .lines()
+            .enumerate()
+            .skip(offset as usize)
+            .find(|(_, l)| {
+                ["@vertex", "@fragment", "@compute"]
+                    .iter()
+                    .any(|a| l.contains(a))
+            })
+            .map(|(i, l)| (i as u32 + 1 - offset, l.find('@').unwrap_or(0) as u32 + 1));
+        return Err(SourceError {
+            at: line,
+            message: format!(
+                "`fn {}` is an entry point (@vertex, @fragment or @compute): the app writes the shader's entry points, an exercise file defines its function and helpers only",
+                entry.name
+            ),
+        });
+    }
+    if let Some((_, over)) = module.overrides.iter().next() {
+        return Err(SourceError {
+            at: None,
+            message: format!(
+                "`override {}` is a pipeline constant, which an exercise file has none of: use `const`",
+                over.name.clone().unwrap_or_default()
+            ),
+        });
+    }
+    Ok(())
+}
+
+/// The name of the probe shader's entry point.
+pub const PROBE_ENTRY: &str = "phong_lab_probe_main";
+
+/// The probe shader (labs.md §11): the contract with the probes' `texel`, the student's file
+/// (its lines as they are), and a compute entry point that calls the student's `stage` function
+/// on every input of a storage buffer (eleven `vec4`s each, see `probe::ProbeInput::to_gpu`)
+/// and writes each answer to another. Validated here, so an error is in the student's lines.
+pub fn probe_source(source: &str, stage: StudentStage) -> Result<String, SourceError> {
+    let prelude = probe_prelude();
+    let offset = prelude.lines().count() as u32;
+    let function = stage.function();
+    let entry = format!(
+        "
+@group(0) @binding(0) var<storage, read> phong_lab_probe_in: array<vec4<f32>>;
+@group(0) @binding(1) var<storage, read_write> phong_lab_probe_out: array<vec4<f32>>;
+
+@compute @workgroup_size(1)
+fn {PROBE_ENTRY}(@builtin(global_invocation_id) id: vec3<u32>) {{
+    let b = id.x * 11u;
+    let fragment = Fragment(phong_lab_probe_in[b].xyz, phong_lab_probe_in[b + 1u].xyz,
+        phong_lab_probe_in[b + 2u].xyz, phong_lab_probe_in[b + 3u].xy);
+    let light = Light(phong_lab_probe_in[b + 4u].xyz, phong_lab_probe_in[b + 5u].xyz,
+        phong_lab_probe_in[b + 6u].xyz, phong_lab_probe_in[b + 7u].xyz,
+        phong_lab_probe_in[b + 8u].x, phong_lab_probe_in[b + 8u].y);
+    let m = phong_lab_probe_in[b + 10u];
+    let material = Material(phong_lab_probe_in[b + 9u].xyz, m.x, m.y, m.z, m.w);
+    phong_lab_probe_out[id.x] = vec4({function}(fragment, light, material), 0.0);
+}}
+"
+    );
+    let mut student = without_imports(source);
+    if !student.ends_with('\n') {
+        student.push('\n');
+    }
+    let composed = prelude + &student + &entry;
+    let at = |location: Option<naga::SourceLocation>| {
+        location
+            .filter(|l| l.line_number > offset)
+            .map(|l| (l.line_number - offset, l.line_position))
+    };
+    let module = naga::front::wgsl::parse_str(&composed).map_err(|error| SourceError {
+        at: at(error.location(&composed)),
+        message: error.message().to_string(),
+    })?;
+    naga::valid::Validator::new(
+        naga::valid::ValidationFlags::all(),
+        naga::valid::Capabilities::default(),
+    )
+    .validate(&module)
+    .map_err(|error| SourceError {
+        at: at(error.location(&composed)),
+        message: error.as_inner().to_string(),
+    })?;
+    Ok(composed)
+}
+
+/// The contract's structs with the probes' `texel` (a known picture, no texture bound).
+fn probe_prelude() -> String {
+    let source = std::str::from_utf8(EXERCISE.source()).expect("the contract is UTF-8");
+    let mut out = String::new();
+    for line in source.lines() {
+        if line.trim() == "#ifdef TEXTURED" {
+            break;
+        }
+        if !line.trim_start().starts_with("#define_import_path") {
+            out += line;
+            out.push('\n');
+        }
+    }
+    out += &format!(
+        "fn texel(uv: vec2<f32>) -> vec3<f32> {{ return {}; }}\n",
+        super::probe::PROBE_TEXEL_WGSL
+    );
+    out
 }
 
 fn check_signature(module: &naga::Module, stage: StudentStage) -> Result<(), SourceError> {

@@ -14,7 +14,7 @@ use std::{
 
 use bevy::{camera::visibility::RenderLayers, prelude::*};
 
-use super::{Exercise, cases::SPOT_CONE_DEG, student_file::read_student_file};
+use super::{Exercise, cases::SPOT_CONE_DEG, report::FileResult, student_file::read_student_file};
 use crate::{
     AppSet,
     input::{keymap::Binding, keymap::Triggered, keys::KeyName},
@@ -370,37 +370,42 @@ fn read_verdict(mut status: ResMut<ExerciseStatus>, texts: Res<crate::text::Text
     };
     status.grader = None;
     status.checking = false;
-    let result: serde_json::Value = serde_json::from_str(text.trim()).unwrap_or_default();
-    let passed = result["pass"] == true;
-    let file = result["file"].as_str().unwrap_or_default();
-    let cases = result["cases"].as_array().map_or(0, Vec::len);
-    let done = result["passed_cases"].as_u64().unwrap_or(0);
-    let exercise = &result["exercise"];
-    let verdict = if result["timed_out"] == true {
-        texts.fill(text_id!("check.timed_out"), &[&file, &result["timeout_s"]])
-    } else if let Some(error) = result["error"].as_str() {
-        error.to_string()
-    } else if passed {
-        texts.fill(text_id!("check.passed"), &[&file, exercise, &done])
+    let Some(result) = text
+        .lines()
+        .rev()
+        .find_map(|line| serde_json::from_str::<FileResult>(line).ok())
+    else {
+        return;
+    };
+    let (file, exercise) = (result.file.as_str(), result.exercise);
+    let (cases, done) = (result.cases.len(), result.passed_cases);
+    let verdict = if result.timed_out {
+        let limit = result.timeout_s.unwrap_or_default();
+        texts.fill(text_id!("check.timed_out"), &[&file, &limit])
+    } else if let Some(error) = &result.error {
+        error.clone()
+    } else if result.pass {
+        texts.fill(text_id!("check.passed"), &[&file, &exercise, &done])
     } else {
-        let line = texts.fill(text_id!("check.failed"), &[&file, exercise, &done, &cases]);
-        match result["diagnosis"]["message"].as_str() {
-            Some(diagnosis) => format!("{line}\n{diagnosis}"),
+        let line = texts.fill(text_id!("check.failed"), &[&file, &exercise, &done, &cases]);
+        match &result.diagnosis {
+            Some(diagnosis) => format!("{line}\n{}", diagnosis.message),
             None => line,
         }
     };
-    let verdict = match result["view"]["within"].as_f64() {
-        Some(within) => {
-            let id = if result["view"]["pass"] == true {
+    let verdict = match &result.view {
+        Some(view) => {
+            let id = if view.pass {
                 text_id!("exercise.panel.view_passes")
             } else {
                 text_id!("exercise.panel.view_fails")
             };
-            let share = format!("{:.1}", within * 100.0);
+            let share = format!("{:.1}", view.within * 100.0);
             format!("{}\n{verdict}", texts.fill(id, &[&share]))
         }
         None => verdict,
     };
+    let passed = result.pass;
     println!("check: {}", verdict.replace('\n', " "));
     status.verdict = Some((verdict, passed));
 }

@@ -395,6 +395,37 @@ impl HeadlessApp {
     }
 }
 
+/// The grader draws through a headless app: its views side by side in the target.
+impl crate::exercise::grader::GraderApp for HeadlessApp {
+    fn world_mut(&mut self) -> &mut World {
+        self.app.world_mut()
+    }
+
+    fn gpu(
+        &self,
+    ) -> Option<(
+        bevy::render::renderer::RenderDevice,
+        bevy::render::renderer::RenderQueue,
+    )> {
+        let world = gpu_render_world(&self.app)?;
+        Some((
+            world
+                .resource::<bevy::render::renderer::RenderDevice>()
+                .clone(),
+            world
+                .resource::<bevy::render::renderer::RenderQueue>()
+                .clone(),
+        ))
+    }
+
+    fn draw(&mut self) -> Result<image::RgbImage, String> {
+        self.step();
+        self.run_until_ready().map_err(|e| e.to_string())?;
+        let image = self.capture().map_err(|e| e.to_string())?;
+        Ok(image::DynamicImage::ImageRgba8(image).into_rgb8())
+    }
+}
+
 /// Cameras meant for the (absent) window render into the headless target instead; a camera
 /// given an image target of its own keeps it.
 fn render_cameras_to_target(

@@ -386,6 +386,7 @@ as the handout's Gouraud shader computes the light in the vertex shader. Compare
         "check.unknown_difference",
         "The image differs in a way no known mistake and no single term explains; look at the difference images (--out DIR).",
     ),
+    ("check.gpu_refused", "{0}: the GPU refused the shader: {1}"),
     ("check.term_missing", "The {0} term is missing."),
     (
         "check.term_scaled",
@@ -395,89 +396,199 @@ as the handout's Gouraud shader computes the light in the vertex shader. Compare
     ("term.name.diffuse", "diffuse"),
     ("term.name.specular", "specular"),
     (
-        "mistake.light_reversed",
-        "L points from the light to the surface: use normalize(light.position − fragment.position).",
+        "probe.no_coefficient",
+        "The {0} term is not multiplied by {1}: with every coefficient at 0 it is still there.",
     ),
     (
-        "mistake.no_max_diffuse",
-        "N·L is not clamped: use max(dot(N, L), 0.0), so the unlit side gets no negative light.",
+        "probe.not_zero",
+        "With Ka, Kd and Ks all 0 the answer is {0}, not black: every term is multiplied by its coefficient.",
     ),
     (
-        "mistake.no_max_specular",
-        "V·R is not clamped: use pow(max(dot(V, R), 0.0), n).",
+        "probe.swapped_coefficient",
+        "The {0} term is multiplied by {1} where {2} is due.",
     ),
     (
-        "mistake.reflection_reversed",
-        "V·R has the wrong sign: R = reflect(L, N) reflects the wrong vector (use reflect(−L, N): reflect takes the incoming direction), or V points from the camera to the surface (use normalize(fragment.view_position − fragment.position)); both give this image.",
+        "probe.ks_in_power",
+        "Ks is inside the power: halving Ks takes the specular term to 0.5^n of itself; it is Ks × pow(max(V·R, 0), n).",
     ),
     (
-        "mistake.not_normalized",
-        "The normal is not normalized: the interpolated fragment.normal is not unit length, use normalize(fragment.normal).",
+        "probe.direction",
+        "The highlight is brightest with the camera at {0}° from the normal, where the mirror direction R is at {1}° (on the far side from the light): R = reflect(−L, N) = 2(N·L)N − L, V = normalize(fragment.view_position − fragment.position).",
+    ),
+    ("probe.also", "Also:"),
+    (
+        "probe.black",
+        "Your function returns black for every input: write the formula (phong-lab exercise start {0} prints the lesson).",
     ),
     (
-        "mistake.inverse_square",
-        "The light falls off as 1/d²: the lecture's formula divides by d once.",
+        "probe.not_finite",
+        "Your function returns a value that is not a number (NaN or ∞) on the probes {0}: usually normalize() of a zero vector, a division by zero, or pow() of a negative number.",
+    ),
+    ("probe.missing", "The {0} term is missing: it is {1}."),
+    (
+        "probe.unwanted",
+        "There is a {0} term, which exercise {1} does not have yet: leave it out.",
     ),
     (
-        "mistake.no_distance",
-        "There is no 1/d: divide the diffuse and specular terms by d = length(light.position − fragment.position).",
+        "probe.value",
+        "The {0} term alone is {1} where the formula gives {2}: it is {3}.",
     ),
     (
-        "mistake.unwanted_distance",
-        "This exercise has no 1/d yet (the handout's listing): leave the distance out.",
+        "probe.follows_missing",
+        "The {0} term does not change with {1}: it is {2}.",
     ),
     (
-        "mistake.blinn",
-        "This is Blinn's N·H: the lecture's specular term is max(V·R, 0)^n with R = reflect(−L, N).",
+        "probe.follows_extra",
+        "The {0} term changes with {1}, which is not in it: it is {2}.",
     ),
     (
-        "mistake.no_ka",
-        "Ka is missing: the ambient term is material.ka × light.ambient.",
+        "probe.follows_scaled",
+        "When {1} is halved, the {0} term keeps ×{3} where the formula keeps ×{4}: it is {2}.",
     ),
     (
-        "mistake.no_kd",
-        "Kd is missing: the diffuse term is material.kd × max(N·L, 0) × Ip.",
+        "probe.ia_ip_ambient",
+        "The ambient term uses Ip (light.color) where Ia (light.ambient) is due: it is Ka·Ia = material.ka × light.ambient.",
     ),
     (
-        "mistake.no_ks",
-        "Ks is missing: the specular term is material.ks × max(V·R, 0)^n × Ip.",
+        "probe.ia_ip_light",
+        "The {0} term uses Ia (light.ambient) where Ip (light.color) is due.",
     ),
     (
-        "mistake.no_ia",
-        "Ia is missing: the ambient term is Ka × light.ambient, the ambient light's colour.",
+        "probe.distance",
+        "The {0} term falls off as d^{1} where the formula's goes as d^{2}: {3}.",
     ),
     (
-        "mistake.no_ip",
-        "Ip is missing: the diffuse and specular terms are times light.color.",
+        "probe.hint.no_distance",
+        "divide it by d once, Ip / d with d = length(light.position − fragment.position)",
     ),
     (
-        "mistake.no_color",
-        "The object's colour is not multiplied in: the pixel is I × material.color.",
-    ),
-    ("mistake.no_ambient", "The ambient term Ka·Ia is missing."),
-    (
-        "mistake.no_diffuse",
-        "The diffuse term Kd·max(N·L, 0)·Ip is missing.",
+        "probe.hint.unwanted_distance",
+        "this exercise has no 1/d yet (the handout's listing)",
     ),
     (
-        "mistake.no_specular",
-        "The specular term Ks·max(V·R, 0)^n·Ip is missing.",
+        "probe.hint.square",
+        "that is 1/d²; the lecture's formula divides by d once",
     ),
     (
-        "mistake.per_pixel",
+        "probe.hint.distance",
+        "d is length(light.position − fragment.position), the distance from the surface to the light",
+    ),
+    (
+        "probe.light_not_normalized",
+        "L is not normalized: the diffuse term goes as d^{0} with the light's distance where the formula's goes as d^{1}; L = normalize(light.position − fragment.position).",
+    ),
+    (
+        "probe.normal",
+        "The {0} term changes when fragment.normal is longer: normalize(fragment.normal) (the interpolated normal is not unit length).",
+    ),
+    (
+        "probe.view_length",
+        "The {0} term changes when the camera moves back along its line of sight: V is a direction, normalize(fragment.view_position − fragment.position).",
+    ),
+    (
+        "probe.origin",
+        "The {0} term changes when the point, the light and the camera all move together: a direction is measured from the world origin; L = light.position − fragment.position, V = fragment.view_position − fragment.position.",
+    ),
+    (
+        "probe.point_light",
+        "The {0} term changes with light.direction or the cone (light.cos_inner, light.cos_outer), which a point light does not use.",
+    ),
+    (
+        "probe.cosine",
+        "The diffuse term does not follow N·L as the light moves round the point (×{0} where the formula's cos 60° / cos 35° gives ×{1}): N·L = dot(normalize(fragment.normal), normalize(light.position − fragment.position)).",
+    ),
+    (
+        "probe.diffuse_negative",
+        "The diffuse term is negative (or not a number) where the light is behind the surface: max(dot(N, L), 0.0).",
+    ),
+    (
+        "probe.back_lit",
+        "The side away from the light is lit and the side facing it is dark: L points from the light to the surface; L = normalize(light.position − fragment.position).",
+    ),
+    (
+        "probe.peak",
+        "Where V is the mirror direction R, the specular term is {0} where the formula gives {1} (its peak, Ks·Ip).",
+    ),
+    (
+        "probe.shininess",
+        "The highlight falls off as (V·R)^{0} where n = {1} (and as ^{2} where n = {3}): the exponent is material.shininess.",
+    ),
+    (
+        "probe.shininess_fixed",
+        "The highlight does not narrow with material.shininess (its exponent measures {0} for n = {1} and {2} for n = {3}): pow(max(V·R, 0.0), material.shininess).",
+    ),
+    (
+        "probe.specular_negative",
+        "The specular term is negative or not a number where V·R < 0: pow(max(dot(V, R), 0.0), n).",
+    ),
+    (
+        "probe.wrong_side",
+        "The highlight is on the wrong side (it shows where V·R < 0 and is dark where V = R): R = reflect(−L, N) (reflect takes the incoming direction) and V = normalize(fragment.view_position − fragment.position).",
+    ),
+    (
+        "probe.blinn",
+        "This is Blinn's (N·H)^n: the lecture's specular term is max(V·R, 0)^n with R = reflect(−L, N).",
+    ),
+    (
+        "probe.cone_inside",
+        "Inside the inner angle the light is {0} of what it is on the spot's axis: the cone factor is 1 all through the inner angle, clamp((cos θ − cos_outer) / (cos_inner − cos_outer), 0.0, 1.0).",
+    ),
+    (
+        "probe.cone_outside",
+        "Beyond the outer angle the light is {0} of what it is on the spot's axis: none is left there (the cone factor is 0, clamped).",
+    ),
+    (
+        "probe.cone_between",
+        "Between the inner and the outer angle the light is {0} of what it is on the spot's axis where the formula's cone factor is {1}: (cos θ − cos_outer) / (cos_inner − cos_outer), cos θ = dot(−L, light.direction).",
+    ),
+    (
+        "probe.cone_missing",
+        "The light does not stop at the spot's cone: multiply the diffuse and specular terms by clamp((cos θ − light.cos_outer) / (light.cos_inner − light.cos_outer), 0.0, 1.0), cos θ = dot(−L, light.direction).",
+    ),
+    (
+        "probe.ambient_cone",
+        "The ambient term changes with the spot's cone: only the diffuse and specular terms are in it.",
+    ),
+    (
+        "probe.texture_missing",
+        "The {0} term is not multiplied by texel(fragment.uv): C = texel(fragment.uv) × material.color multiplies the whole I.",
+    ),
+    (
+        "probe.texture_where",
+        "The texture is read at {0}: read it at fragment.uv.",
+    ),
+    (
+        "probe.texture_value",
+        "The {0} term with the texture is {1} where the formula gives {2}: C = texel(fragment.uv) × material.color.",
+    ),
+    (
+        "probe.images",
+        "Every probe of your function agrees with the formula, but the case '{0}' differs: look at its difference image (--out DIR).",
+    ),
+    (
+        "probe.per_pixel",
         "The formula is evaluated per pixel (fn shade): exercise 5 computes it per vertex, in fn vertex_color.",
     ),
     (
-        "mistake.no_texel",
-        "The texel is not multiplied in: C = texel(fragment.uv) × material.color.",
+        "probe.formula.ambient",
+        "Ka·Ia (material.ka × light.ambient), times C",
     ),
     (
-        "mistake.no_cone",
-        "The spot's cone factor is missing: the diffuse and specular terms are times clamp((cos θ − cos_outer) / (cos_inner − cos_outer), 0, 1).",
+        "probe.formula.diffuse",
+        "Kd·max(N·L, 0)·Ip{0}{1} (material.kd, light.color), times C",
     ),
     (
-        "mistake.cone_on_ambient",
-        "The cone factor multiplies the ambient term too: only the diffuse and specular terms are in the cone.",
+        "probe.formula.specular",
+        "Ks·max(V·R, 0)^n·Ip{0}{1} (material.ks, material.shininess, light.color), times C",
+    ),
+    ("probe.input.ka", "Ka (material.ka)"),
+    ("probe.input.kd", "Kd (material.kd)"),
+    ("probe.input.ks", "Ks (material.ks)"),
+    ("probe.input.ia", "Ia (light.ambient)"),
+    ("probe.input.ip", "Ip (light.color)"),
+    (
+        "probe.input.color",
+        "the red channel of C (material.color.r)",
     ),
     (
         "exercise.key.sphere",

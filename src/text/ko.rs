@@ -369,6 +369,10 @@ V는 표면에서 카메라를 향합니다: normalize(fragment.view_position �
         "check.unknown_difference",
         "알려진 실수나 한 항만으로는 설명되지 않게 다릅니다. 차이 이미지(--out DIR)를 보세요.",
     ),
+    (
+        "check.gpu_refused",
+        "{0}: GPU가 셰이더를 받아들이지 않았습니다: {1}",
+    ),
     ("check.term_missing", "{0} 항이 빠졌습니다."),
     (
         "check.term_scaled",
@@ -378,90 +382,197 @@ V는 표면에서 카메라를 향합니다: normalize(fragment.view_position �
     ("term.name.diffuse", "산란반사 조명"),
     ("term.name.specular", "거울반사 조명"),
     (
-        "mistake.light_reversed",
-        "L이 조명에서 표면을 향합니다: normalize(light.position − fragment.position)을 쓰세요.",
+        "probe.no_coefficient",
+        "{0} 항에 {1}이(가) 곱해지지 않았습니다: 계수를 모두 0으로 해도 남아 있습니다.",
     ),
     (
-        "mistake.no_max_diffuse",
-        "N·L이 잘리지 않았습니다: max(dot(N, L), 0.0)을 써서 어두운 쪽에 음의 빛이 없게 하세요.",
+        "probe.not_zero",
+        "Ka, Kd, Ks가 모두 0인데 결과가 검은색이 아니라 {0}입니다: 각 항에는 그 계수를 곱합니다.",
     ),
     (
-        "mistake.no_max_specular",
-        "V·R이 잘리지 않았습니다: pow(max(dot(V, R), 0.0), n)을 쓰세요.",
+        "probe.swapped_coefficient",
+        "{0} 항에 {2} 대신 {1}을(를) 곱했습니다.",
     ),
     (
-        "mistake.reflection_reversed",
-        "V·R의 부호가 반대입니다: R = reflect(L, N)이 잘못된 벡터를 반사하거나 (reflect(−L, N)을 쓰세요: reflect는 들어오는 방향을 받습니다), V가 카메라에서 표면을 향합니다 (normalize(fragment.view_position − fragment.position)을 쓰세요). 둘 다 이 이미지가 됩니다.",
+        "probe.ks_in_power",
+        "Ks가 거듭제곱 안에 있습니다: Ks를 절반으로 하면 거울반사 항이 0.5^n배가 됩니다. Ks × pow(max(V·R, 0), n)입니다.",
     ),
     (
-        "mistake.not_normalized",
-        "노말이 정규화되지 않았습니다: 보간된 fragment.normal은 단위 길이가 아니니 normalize(fragment.normal)을 쓰세요.",
+        "probe.direction",
+        "하이라이트가 카메라가 법선에서 {0}°일 때 가장 밝은데, 거울 방향 R은 {1}°입니다 (조명의 반대편): R = reflect(−L, N) = 2(N·L)N − L, V = normalize(fragment.view_position − fragment.position).",
+    ),
+    ("probe.also", "그 밖에:"),
+    (
+        "probe.black",
+        "함수가 모든 입력에 검은색을 돌려줍니다. 공식을 작성하세요 (phong-lab exercise start {0} 이 설명을 보여 줍니다).",
     ),
     (
-        "mistake.inverse_square",
-        "빛이 1/d²로 줄어듭니다: 강의의 공식은 d로 한 번 나눕니다.",
+        "probe.not_finite",
+        "함수가 탐침 {0}에서 수가 아닌 값(NaN 또는 ∞)을 돌려줍니다. 흔한 원인: 길이 0인 벡터의 normalize(), 0으로 나누기, 음수의 pow().",
+    ),
+    ("probe.missing", "{0} 항이 빠졌습니다: {1}입니다."),
+    (
+        "probe.unwanted",
+        "실습 {1}에는 아직 없는 {0} 항이 있습니다. 빼세요.",
     ),
     (
-        "mistake.no_distance",
-        "1/d가 없습니다: 산란반사 항과 거울반사 항을 d = length(light.position − fragment.position)로 나누세요.",
+        "probe.value",
+        "{0} 항만의 값이 {1}인데 공식은 {2}입니다: {3}입니다.",
     ),
     (
-        "mistake.unwanted_distance",
-        "이 실습에는 아직 1/d가 없습니다 (실습 자료의 코드): 거리는 빼세요.",
+        "probe.follows_missing",
+        "{0} 항이 {1}에 따라 변하지 않습니다: {2}입니다.",
     ),
     (
-        "mistake.blinn",
-        "블린의 N·H입니다: 강의의 거울반사 항은 R = reflect(−L, N)인 max(V·R, 0)^n 입니다.",
+        "probe.follows_extra",
+        "{0} 항이 그 항에 없는 {1}에 따라 변합니다: {2}입니다.",
     ),
     (
-        "mistake.no_ka",
-        "Ka가 빠졌습니다: 주변 조명 항은 material.ka × light.ambient 입니다.",
+        "probe.follows_scaled",
+        "{1}을(를) 절반으로 하면 {0} 항이 ×{3}로 되는데 공식은 ×{4}입니다: {2}입니다.",
     ),
     (
-        "mistake.no_kd",
-        "Kd가 빠졌습니다: 산란반사 항은 material.kd × max(N·L, 0) × Ip 입니다.",
+        "probe.ia_ip_ambient",
+        "주변 조명 항에 Ia(light.ambient) 대신 Ip(light.color)를 썼습니다: Ka·Ia = material.ka × light.ambient입니다.",
     ),
     (
-        "mistake.no_ks",
-        "Ks가 빠졌습니다: 거울반사 항은 material.ks × max(V·R, 0)^n × Ip 입니다.",
+        "probe.ia_ip_light",
+        "{0} 항에 Ip(light.color) 대신 Ia(light.ambient)를 썼습니다.",
     ),
     (
-        "mistake.no_ia",
-        "Ia가 빠졌습니다: 주변 조명 항은 Ka × light.ambient, 주변 조명의 색입니다.",
+        "probe.distance",
+        "{0} 항이 d^{1}로 줄어드는데 공식은 d^{2}입니다: {3}.",
     ),
     (
-        "mistake.no_ip",
-        "Ip가 빠졌습니다: 산란반사 항과 거울반사 항에 light.color를 곱하세요.",
+        "probe.hint.no_distance",
+        "d로 한 번 나누세요, Ip / d, d = length(light.position − fragment.position)",
     ),
     (
-        "mistake.no_color",
-        "객체 색상을 곱하지 않았습니다: 픽셀은 I × material.color 입니다.",
-    ),
-    ("mistake.no_ambient", "주변 조명 항 Ka·Ia가 빠졌습니다."),
-    (
-        "mistake.no_diffuse",
-        "산란반사 항 Kd·max(N·L, 0)·Ip가 빠졌습니다.",
+        "probe.hint.unwanted_distance",
+        "이 실습에는 아직 1/d가 없습니다 (강의 자료의 코드)",
     ),
     (
-        "mistake.no_specular",
-        "거울반사 항 Ks·max(V·R, 0)^n·Ip가 빠졌습니다.",
+        "probe.hint.square",
+        "1/d²입니다. 강의의 공식은 d로 한 번 나눕니다",
     ),
     (
-        "mistake.per_pixel",
+        "probe.hint.distance",
+        "d는 표면에서 조명까지의 거리 length(light.position − fragment.position)입니다",
+    ),
+    (
+        "probe.light_not_normalized",
+        "L이 정규화되지 않았습니다: 산란반사 항이 조명 거리에 대해 d^{0}로 변하는데 공식은 d^{1}입니다. L = normalize(light.position − fragment.position).",
+    ),
+    (
+        "probe.normal",
+        "fragment.normal이 길어지면 {0} 항이 변합니다: normalize(fragment.normal)을 쓰세요 (보간된 법선은 단위 길이가 아닙니다).",
+    ),
+    (
+        "probe.view_length",
+        "카메라가 시선을 따라 뒤로 물러나면 {0} 항이 변합니다: V는 방향입니다, normalize(fragment.view_position − fragment.position).",
+    ),
+    (
+        "probe.origin",
+        "점, 조명, 카메라를 함께 옮기면 {0} 항이 변합니다: 방향을 세계 원점에서 재고 있습니다. L = light.position − fragment.position, V = fragment.view_position − fragment.position.",
+    ),
+    (
+        "probe.point_light",
+        "{0} 항이 점 조명에는 없는 light.direction이나 원뿔(light.cos_inner, light.cos_outer)에 따라 변합니다.",
+    ),
+    (
+        "probe.cosine",
+        "조명이 점 둘레를 돌 때 산란반사 항이 N·L을 따르지 않습니다 (×{0}, 공식의 cos 60° / cos 35°는 ×{1}): N·L = dot(normalize(fragment.normal), normalize(light.position − fragment.position)).",
+    ),
+    (
+        "probe.diffuse_negative",
+        "조명이 표면 뒤에 있을 때 산란반사 항이 음수(또는 수가 아님)입니다: max(dot(N, L), 0.0).",
+    ),
+    (
+        "probe.back_lit",
+        "조명 반대쪽이 밝고 조명을 향한 쪽이 어둡습니다: L이 조명에서 표면을 향합니다. L = normalize(light.position − fragment.position).",
+    ),
+    (
+        "probe.peak",
+        "V가 거울 방향 R일 때 거울반사 항이 {0}인데 공식은 {1}입니다 (최대값 Ks·Ip).",
+    ),
+    (
+        "probe.shininess",
+        "하이라이트가 n = {1}에서 (V·R)^{0}로 (n = {3}에서 ^{2}로) 줄어듭니다: 지수는 material.shininess입니다.",
+    ),
+    (
+        "probe.shininess_fixed",
+        "하이라이트가 material.shininess에 따라 좁아지지 않습니다 (지수 측정값: n = {1}에서 {0}, n = {3}에서 {2}): pow(max(V·R, 0.0), material.shininess).",
+    ),
+    (
+        "probe.specular_negative",
+        "V·R < 0인 곳에서 거울반사 항이 음수이거나 수가 아닙니다: pow(max(dot(V, R), 0.0), n).",
+    ),
+    (
+        "probe.wrong_side",
+        "하이라이트가 반대쪽에 있습니다 (V·R < 0인 곳에 보이고 V = R인 곳은 어둡습니다): R = reflect(−L, N) (reflect는 들어오는 방향을 받습니다), V = normalize(fragment.view_position − fragment.position).",
+    ),
+    (
+        "probe.blinn",
+        "Blinn의 (N·H)^n입니다: 강의의 거울반사 항은 R = reflect(−L, N)인 max(V·R, 0)^n입니다.",
+    ),
+    (
+        "probe.cone_inside",
+        "안쪽 각 안에서 빛이 스포트라이트 축 위의 {0}배입니다: 안쪽 각 안에서는 원뿔 계수가 1입니다, clamp((cos θ − cos_outer) / (cos_inner − cos_outer), 0.0, 1.0).",
+    ),
+    (
+        "probe.cone_outside",
+        "바깥쪽 각 너머에서 빛이 스포트라이트 축 위의 {0}배입니다: 남지 않아야 합니다 (원뿔 계수는 그곳에서 0, clamp).",
+    ),
+    (
+        "probe.cone_between",
+        "안쪽 각과 바깥쪽 각 사이에서 빛이 스포트라이트 축 위의 {0}배인데 공식의 원뿔 계수는 {1}입니다: (cos θ − cos_outer) / (cos_inner − cos_outer), cos θ = dot(−L, light.direction).",
+    ),
+    (
+        "probe.cone_missing",
+        "빛이 스포트라이트의 원뿔에서 멈추지 않습니다: 산란반사와 거울반사 항에 clamp((cos θ − light.cos_outer) / (light.cos_inner − light.cos_outer), 0.0, 1.0)을 곱하세요, cos θ = dot(−L, light.direction).",
+    ),
+    (
+        "probe.ambient_cone",
+        "주변 조명 항이 스포트라이트의 원뿔에 따라 변합니다: 원뿔은 산란반사와 거울반사 항에만 곱합니다.",
+    ),
+    (
+        "probe.texture_missing",
+        "{0} 항에 texel(fragment.uv)가 곱해지지 않았습니다: C = texel(fragment.uv) × material.color가 I 전체에 곱해집니다.",
+    ),
+    (
+        "probe.texture_where",
+        "텍스처를 {0}에서 읽습니다: fragment.uv에서 읽으세요.",
+    ),
+    (
+        "probe.texture_value",
+        "텍스처가 있는 {0} 항이 {1}인데 공식은 {2}입니다: C = texel(fragment.uv) × material.color.",
+    ),
+    (
+        "probe.images",
+        "함수의 모든 탐침이 공식과 같지만 경우 '{0}'가 다릅니다: 그 차이 이미지를 보세요 (--out DIR).",
+    ),
+    (
+        "probe.per_pixel",
         "공식을 픽셀마다 계산합니다 (fn shade): 실습 5는 정점마다, fn vertex_color에서 계산합니다.",
     ),
     (
-        "mistake.no_texel",
-        "텍셀을 곱하지 않았습니다: C = texel(fragment.uv) × material.color 입니다.",
+        "probe.formula.ambient",
+        "Ka·Ia (material.ka × light.ambient)에 C를 곱한 것",
     ),
     (
-        "mistake.no_cone",
-        "스포트라이트의 원뿔 인자가 빠졌습니다: 산란반사 항과 거울반사 항에 clamp((cos θ − cos_outer) / (cos_inner − cos_outer), 0, 1)을 곱하세요.",
+        "probe.formula.diffuse",
+        "Kd·max(N·L, 0)·Ip{0}{1} (material.kd, light.color)에 C를 곱한 것",
     ),
     (
-        "mistake.cone_on_ambient",
-        "원뿔 인자가 주변 조명 항에도 곱해졌습니다: 원뿔은 산란반사 항과 거울반사 항에만 적용됩니다.",
+        "probe.formula.specular",
+        "Ks·max(V·R, 0)^n·Ip{0}{1} (material.ks, material.shininess, light.color)에 C를 곱한 것",
     ),
+    ("probe.input.ka", "Ka(material.ka)"),
+    ("probe.input.kd", "Kd(material.kd)"),
+    ("probe.input.ks", "Ks(material.ks)"),
+    ("probe.input.ia", "Ia(light.ambient)"),
+    ("probe.input.ip", "Ip(light.color)"),
+    ("probe.input.color", "C의 빨강 채널(material.color.r)"),
     (
         "exercise.key.sphere",
         "고운 구 / 거친 구 (64 × 32 / 16 × 8)",

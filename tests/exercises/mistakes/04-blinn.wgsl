@@ -1,4 +1,5 @@
-// A usual mistake; the grader must say: blinn
+// expect: fail blinn
+// A usual mistake.
 #import phong_lab::exercise::{Fragment, Light, Material, texel}
 
 fn shade(fragment: Fragment, light: Light, material: Material) -> vec3<f32> {

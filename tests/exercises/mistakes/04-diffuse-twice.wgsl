@@ -1,4 +1,5 @@
-// Not a catalogued mistake: the diffuse term twice what it is. The grader must say: term (diffuse 2.0)
+// expect: fail diffuse
+// Not a catalogued mistake: the diffuse term twice what it is.
 #import phong_lab::exercise::{Fragment, Light, Material, texel}
 
 fn shade(fragment: Fragment, light: Light, material: Material) -> vec3<f32> {

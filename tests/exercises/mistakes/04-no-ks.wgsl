@@ -1,4 +1,5 @@
-// A usual mistake; the grader must say: no_ks
+// expect: fail specular
+// A usual mistake.
 #import phong_lab::exercise::{Fragment, Light, Material, texel}
 
 fn shade(fragment: Fragment, light: Light, material: Material) -> vec3<f32> {

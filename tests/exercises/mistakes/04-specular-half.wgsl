@@ -1,4 +1,5 @@
-// Not a catalogued mistake: the specular term half what it is. The grader must say: term (specular 0.5)
+// expect: fail specular
+// Not a catalogued mistake: the specular term half what it is.
 #import phong_lab::exercise::{Fragment, Light, Material, texel}
 
 fn shade(fragment: Fragment, light: Light, material: Material) -> vec3<f32> {

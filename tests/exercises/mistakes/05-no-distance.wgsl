@@ -1,4 +1,5 @@
-// A usual mistake; the grader must say: no_distance
+// expect: fail distance
+// A usual mistake.
 #import phong_lab::exercise::{Fragment, Light, Material}
 
 fn vertex_color(vertex: Fragment, light: Light, material: Material) -> vec3<f32> {

@@ -1,0 +1,851 @@
+//! What a failing file is told (labs.md §11): the failing [`Property`]s of the probes, said in
+//! the course's words and the contract's names. Properties with one cause are gathered in one
+//! [`Finding`] (the normal not normalized changes the diffuse and the specular term alike); the
+//! finding that explains the most failing properties comes first, the others after it. Nothing
+//! is said that no probe showed.
+
+use bevy::math::Vec3;
+use serde::{Deserialize, Serialize};
+
+use super::{
+    Exercise,
+    probe::{Answers, Property, Term, expected_blinn, expected_with, probe_texel},
+};
+use crate::{lighting::Attenuation, text::Texts, text_id};
+
+/// One cause, and the failing properties it explains.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Finding {
+    /// Its name: `normal`, `follows.ip.missing`, `blinn`, …
+    pub id: String,
+    /// The parts of the formula it is about, in the course's vocabulary: `ambient`, `diffuse`,
+    /// `specular`, `ip`, `color`, `normal`, `light`, `view`, `reflect`, `max`, `shininess`,
+    /// `blinn`, `distance`, `cone`, `texture`.
+    pub tags: Vec<String>,
+    /// The sentence for the student.
+    pub message: String,
+    /// The ids of the failing properties it explains.
+    pub explains: Vec<String>,
+}
+
+/// How one part of the formula came out.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Status {
+    /// As the formula has it.
+    Right,
+    /// There, but not as the formula has it.
+    Wrong,
+    /// Not there.
+    Missing,
+    /// Not part of this exercise (and not there).
+    NotAsked,
+}
+
+/// Each part of the formula's status, for `--json`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct TermStatus {
+    /// `Ka·Ia`.
+    pub ambient: Status,
+    /// `Kd·max(N·L, 0)·Ip`.
+    pub diffuse: Status,
+    /// `Ks·max(V·R, 0)^n·Ip`.
+    pub specular: Status,
+    /// The distance factor.
+    pub distance: Status,
+    /// The spot's cone factor.
+    pub cone: Status,
+    /// The texel in C.
+    pub texture: Status,
+}
+
+/// The status of each part from the properties.
+pub fn term_status(exercise: &Exercise, properties: &[Property]) -> TermStatus {
+    let failing = |f: &dyn Fn(&Property) -> bool| properties.iter().any(|p| !p.pass && f(p));
+    let of_term = |term: Term| {
+        let t = term.name();
+        if !term.asked(exercise) {
+            return if failing(&|p| p.id == format!("{t}.absent")) {
+                Status::Wrong
+            } else {
+                Status::NotAsked
+            };
+        }
+        if failing(&|p| p.id == format!("{t}.present")) {
+            Status::Missing
+        } else if failing(&|p| p.id.starts_with(&format!("{t}.")) && !p.id.ends_with("distance")) {
+            Status::Wrong
+        } else {
+            Status::Right
+        }
+    };
+    let part = |asked: bool, prefix: &str, missing: &dyn Fn(&Property) -> bool| {
+        if failing(&|p| p.term == prefix && missing(p)) {
+            Status::Missing
+        } else if failing(&|p| p.term == prefix) {
+            Status::Wrong
+        } else if asked {
+            Status::Right
+        } else {
+            Status::NotAsked
+        }
+    };
+    let due = exercise.attenuation != Attenuation::None;
+    TermStatus {
+        ambient: of_term(Term::Ambient),
+        diffuse: of_term(Term::Diffuse),
+        specular: of_term(Term::Specular),
+        distance: part(exercise.terms.diffuse, "distance", &|p| {
+            due && p.yours.first().is_some_and(|y| y.abs() < 0.05)
+        }),
+        cone: part(exercise.spot, "cone", &|p| {
+            p.id == "cone.outside" && p.yours.first().is_some_and(|y| *y > 0.9)
+        }),
+        texture: part(exercise.textured, "texture", &|_| false),
+    }
+}
+
+/// The diagnosis of a file: the findings, the one that explains most first.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Diagnosis {
+    /// The first finding's id.
+    pub id: String,
+    /// The first finding's tags.
+    pub tags: Vec<String>,
+    /// The first finding's sentence, then the others'.
+    pub message: String,
+    /// Every finding, the first one first.
+    pub findings: Vec<Finding>,
+}
+
+impl Diagnosis {
+    /// One finding alone.
+    pub fn single(id: &str, tags: &[&str], message: String) -> Self {
+        let finding = Finding {
+            id: id.into(),
+            tags: tags.iter().map(|t| t.to_string()).collect(),
+            message,
+            explains: Vec::new(),
+        };
+        Self::from_findings(vec![finding], &Texts::default()).expect("one finding")
+    }
+
+    fn from_findings(findings: Vec<Finding>, texts: &Texts) -> Option<Self> {
+        let first = findings.first()?.clone();
+        let mut message = first.message.clone();
+        if findings.len() > 1 {
+            message += &format!(" {}", texts.get(text_id!("probe.also")));
+            for other in &findings[1..] {
+                message += &format!(" {}", other.message);
+            }
+        }
+        Some(Self {
+            id: first.id,
+            tags: first.tags,
+            message,
+            findings,
+        })
+    }
+}
+
+/// `v` as the student reads it: `(0.123, 0.456, 0.789)`.
+fn show(v: &[f32]) -> String {
+    let parts: Vec<String> = v.iter().map(|x| format!("{x:.3}")).collect();
+    if parts.len() == 1 {
+        parts[0].clone()
+    } else {
+        format!("({})", parts.join(", "))
+    }
+}
+
+/// Findings under construction: one per id, gathering the properties it explains.
+struct Findings<'t> {
+    texts: &'t Texts,
+    list: Vec<Finding>,
+}
+
+impl Findings<'_> {
+    fn add(&mut self, id: &str, tags: &[&str], message: String, explains: &[&str]) {
+        let explains: Vec<String> = explains.iter().map(|s| s.to_string()).collect();
+        if let Some(found) = self.list.iter_mut().find(|f| f.id == id) {
+            for e in explains {
+                if !found.explains.contains(&e) {
+                    found.explains.push(e);
+                }
+            }
+            return;
+        }
+        self.list.push(Finding {
+            id: id.into(),
+            tags: tags.iter().map(|t| t.to_string()).collect(),
+            message,
+            explains,
+        });
+    }
+
+    fn term_name(&self, term: &str) -> String {
+        let id = match term {
+            "ambient" => text_id!("term.name.ambient"),
+            "diffuse" => text_id!("term.name.diffuse"),
+            _ => text_id!("term.name.specular"),
+        };
+        self.texts.get(id).to_string()
+    }
+}
+
+/// The formula of a term, in the contract's names, for `exercise`.
+fn term_formula(texts: &Texts, exercise: &Exercise, term: &str) -> String {
+    let over_d = if exercise.attenuation == Attenuation::None {
+        ""
+    } else {
+        " / d"
+    };
+    let cone = if exercise.spot { " · cone" } else { "" };
+    match term {
+        "ambient" => texts.get(text_id!("probe.formula.ambient")).to_string(),
+        "diffuse" => texts.fill(text_id!("probe.formula.diffuse"), &[&over_d, &cone]),
+        _ => texts.fill(text_id!("probe.formula.specular"), &[&over_d, &cone]),
+    }
+}
+
+fn input_name(texts: &Texts, input: &str) -> String {
+    let id = match input {
+        "ka" => text_id!("probe.input.ka"),
+        "kd" => text_id!("probe.input.kd"),
+        "ks" => text_id!("probe.input.ks"),
+        "ia" => text_id!("probe.input.ia"),
+        "ip" => text_id!("probe.input.ip"),
+        _ => text_id!("probe.input.color"),
+    };
+    texts.get(id).to_string()
+}
+
+/// The tag of a halved input: what a student who got it wrong got wrong.
+fn input_tag(input: &str) -> &'static str {
+    match input {
+        "ka" => "ambient",
+        "kd" => "diffuse",
+        "ks" => "specular",
+        "ia" | "ip" => "ip",
+        _ => "color",
+    }
+}
+
+/// The diagnosis of a file from its probes, or `None` when every property holds.
+pub fn diagnose(
+    exercise: &Exercise,
+    answers: &Answers,
+    properties: &mut [Property],
+    texts: &Texts,
+) -> Option<Diagnosis> {
+    let failing: Vec<Property> = properties.iter().filter(|p| !p.pass).cloned().collect();
+    let not_finite = answers.not_finite();
+    if failing.is_empty() && not_finite.is_empty() {
+        return None;
+    }
+    let mut findings = Findings {
+        texts,
+        list: Vec::new(),
+    };
+    let all: Vec<&str> = failing.iter().map(|p| p.id.as_str()).collect();
+    if answers.all_black() {
+        let message = texts.fill(text_id!("probe.black"), &[&exercise.number]);
+        findings.add("black", &[], message, &all);
+    }
+    composite_findings(exercise, answers, &failing, &mut findings);
+    for property in &failing {
+        property_finding(exercise, answers, property, &failing, &mut findings);
+    }
+    if !not_finite.is_empty() {
+        let nan: Vec<&str> = failing
+            .iter()
+            .filter(|p| p.yours.iter().any(|y| !y.is_finite()))
+            .map(|p| p.id.as_str())
+            .collect();
+        let message = texts.fill(text_id!("probe.not_finite"), &[&not_finite.join(", ")]);
+        findings.add("not_finite", &[], message, &nan);
+    }
+    // Each failing property's sentence is its finding's.
+    for property in properties.iter_mut().filter(|p| !p.pass) {
+        if let Some(f) = findings
+            .list
+            .iter()
+            .find(|f| f.explains.contains(&property.id))
+        {
+            property.message = f.message.clone();
+        }
+    }
+    let mut list = findings.list;
+    let explained = |f: &Finding| {
+        f.explains
+            .iter()
+            .filter(|e| all.contains(&e.as_str()))
+            .count()
+    };
+    // The finding that explains the most first (the earliest among equals: the list is in the
+    // order of the properties, the most basic first).
+    let mut ordered: Vec<Finding> = Vec::new();
+    while !list.is_empty() {
+        let best = (0..list.len())
+            .max_by(|a, b| {
+                explained(&list[*a])
+                    .cmp(&explained(&list[*b]))
+                    .then(b.cmp(a))
+            })
+            .unwrap_or(0);
+        let chosen = list.remove(best);
+        // What the chosen one explains is said: findings left with nothing new go.
+        list.retain(|f| {
+            f.id == "not_finite"
+                || f.explains.is_empty()
+                || f.explains.iter().any(|e| {
+                    !chosen.explains.contains(e) && !ordered.iter().any(|o| o.explains.contains(e))
+                })
+        });
+        ordered.push(chosen);
+    }
+    Diagnosis::from_findings(ordered, texts)
+}
+
+fn failing_id<'a>(failing: &'a [Property], id: &str) -> Option<&'a Property> {
+    failing.iter().find(|p| p.id == id)
+}
+
+/// Findings with one cause behind several properties: L reversed, R or V reversed, Blinn's
+/// highlight, L not normalized, Ia and Ip swapped, no cone at all.
+fn composite_findings(
+    exercise: &Exercise,
+    answers: &Answers,
+    failing: &[Property],
+    findings: &mut Findings,
+) {
+    let texts = findings.texts;
+    let specular_ids = [
+        "specular.present",
+        "specular.value",
+        "specular.peak",
+        "specular.behind",
+        "specular.exponent",
+        "specular.cosine",
+    ];
+    let yours = |probe: &str| answers.get(probe).map(|(y, _)| y);
+    let lit = |v: Option<Vec3>| v.is_some_and(|v| v.is_finite() && v.max_element() > 1e-4);
+    let dark = |v: Option<Vec3>| v.is_some_and(|v| v.is_finite() && v.max_element() <= 1e-4);
+    if exercise.terms.diffuse
+        && lit(yours("diffuse.behind"))
+        && !lit(yours("diffuse"))
+        && failing_id(failing, "diffuse.behind").is_some()
+    {
+        let mut explains = vec![
+            "diffuse.present",
+            "diffuse.value",
+            "diffuse.behind",
+            "diffuse.cosine",
+        ];
+        explains.extend(specular_ids);
+        let message = texts.get(text_id!("probe.back_lit")).to_string();
+        findings.add("light.reversed", &["light"], message, &explains);
+    }
+    if exercise.terms.specular && lit(yours("specular.behind")) && dark(yours("specular.peak")) {
+        let message = texts.get(text_id!("probe.wrong_side")).to_string();
+        findings.add(
+            "specular.wrong_side",
+            &["reflect", "view"],
+            message,
+            &specular_ids,
+        );
+    }
+    if exercise.terms.specular && failing_id(failing, "specular.value").is_some() {
+        let blinn = ["specular", "specular.off", "specular.off_half_n"]
+            .iter()
+            .all(|probe| {
+                let (Some(y), Some(input)) = (yours(probe), answers.input(probe)) else {
+                    return false;
+                };
+                let b = expected_blinn(exercise, &input);
+                (0..3).all(|c| super::probe::close(y[c], b[c]))
+            });
+        if blinn {
+            let message = texts.get(text_id!("probe.blinn")).to_string();
+            findings.add("blinn", &["blinn"], message, &specular_ids);
+        }
+    }
+    if let Some(diffuse) = failing_id(failing, "diffuse.distance") {
+        let off = diffuse.yours[0] - diffuse.expected[0];
+        let specular = failing_id(failing, "specular.distance");
+        let specular_far_off = specular.is_some_and(|s| s.yours[0] - s.expected[0] > 1.5);
+        let no_specular_measure = properties_lack(failing, "specular.distance");
+        if (off - 1.0).abs() < 0.15
+            && (!exercise.terms.specular
+                || specular_far_off
+                || no_specular_measure && !exercise.terms.specular)
+        {
+            let message = texts.fill(
+                text_id!("probe.light_not_normalized"),
+                &[&show(&diffuse.yours), &show(&diffuse.expected)],
+            );
+            let mut explains = vec!["diffuse.distance", "diffuse.value", "specular.distance"];
+            explains.extend(specular_ids);
+            findings.add("light.not_normalized", &["light"], message, &explains);
+        }
+    }
+    for term in Term::ALL {
+        let t = term.name();
+        let (ia, ip) = (format!("{t}.follows.ia"), format!("{t}.follows.ip"));
+        if failing_id(failing, &ia).is_some() && failing_id(failing, &ip).is_some() {
+            let value = format!("{t}.value");
+            let explains = [ia.as_str(), ip.as_str(), value.as_str()];
+            if term == Term::Ambient {
+                let message = texts.get(text_id!("probe.ia_ip_ambient")).to_string();
+                findings.add("ambient.ia_ip", &["ambient", "ip"], message, &explains);
+            } else {
+                let message = texts.fill(text_id!("probe.ia_ip_light"), &[&findings.term_name(t)]);
+                findings.add("light.ia_ip", &["ip"], message, &explains);
+            }
+        }
+    }
+    coefficient_swaps(exercise, answers, failing, findings);
+    if let Some(direction) = failing_id(failing, "specular.direction") {
+        let message = texts.fill(
+            text_id!("probe.direction"),
+            &[&show(&direction.yours), &show(&direction.expected)],
+        );
+        let all: Vec<&str> = failing
+            .iter()
+            .map(|p| p.id.as_str())
+            .filter(|p| p.starts_with("specular."))
+            .collect();
+        findings.add("specular.direction", &["reflect", "view"], message, &all);
+    }
+    if failing_id(failing, "coefficients.zero").is_some() {
+        coefficient_finding(exercise, answers, failing, findings);
+    }
+    let outside = failing_id(failing, "cone.outside");
+    if outside.is_some_and(|p| p.yours[0] > 0.9) {
+        let message = texts.get(text_id!("probe.cone_missing")).to_string();
+        let explains = [
+            "cone.outside",
+            "cone.between",
+            "cone.inside",
+            "diffuse.value",
+            "specular.value",
+            "specular.peak",
+        ];
+        findings.add("cone.missing", &["cone"], message, &explains);
+    }
+}
+
+/// An answer left with every coefficient at 0: a term not multiplied by its coefficient (the
+/// one whose shape it has), which is in every term-alone probe then, and so explains them all.
+fn coefficient_finding(
+    exercise: &Exercise,
+    answers: &Answers,
+    failing: &[Property],
+    findings: &mut Findings,
+) {
+    let texts = findings.texts;
+    let Some(((yours, _), none)) = answers.get("none").zip(answers.input("none")) else {
+        return;
+    };
+    let all: Vec<&str> = failing.iter().map(|p| p.id.as_str()).collect();
+    let turned = answers
+        .get("none.angle60")
+        .zip(answers.input("none.angle60"));
+    for term in Term::ALL.into_iter().filter(|t| t.asked(exercise)) {
+        // The term with its coefficient 1: what is left is a multiple of it, the same
+        // multiple with the light elsewhere (the other terms change otherwise with it).
+        let ratio = |yours: Vec3, mut input: super::probe::ProbeInput| {
+            match term {
+                Term::Ambient => input.material.ka = 1.0,
+                Term::Diffuse => input.material.kd = 1.0,
+                Term::Specular => input.material.ks = 1.0,
+            }
+            let shape = super::probe::expected(exercise, &input);
+            let ratios: Vec<f32> = (0..3)
+                .filter(|c| shape[*c].abs() > 1e-4)
+                .map(|c| yours[c] / shape[c])
+                .collect();
+            let same = |a: f32, b: f32| (a - b).abs() < 0.01 * a.abs().max(b.abs()).max(1e-3);
+            let first = *ratios.first()?;
+            (first.is_finite() && first > 1e-3 && ratios.iter().all(|r| same(*r, first)))
+                .then_some(first)
+        };
+        let here = ratio(yours, none);
+        let there = turned.and_then(|((y, _), input)| ratio(y, input));
+        let proportional = match (here, there) {
+            (Some(a), Some(b)) => (a - b).abs() < 0.01 * a.abs().max(b.abs()),
+            (Some(_), None) => term == Term::Ambient,
+            _ => false,
+        };
+        if proportional {
+            let t = term.name();
+            let message = texts.fill(
+                text_id!("probe.no_coefficient"),
+                &[
+                    &findings.term_name(t),
+                    &input_name(texts, ["ka", "kd", "ks"][term as usize]),
+                ],
+            );
+            findings.add(&format!("{t}.no_coefficient"), &[t], message, &all);
+            return;
+        }
+    }
+    let message = texts.fill(
+        text_id!("probe.not_zero"),
+        &[&show(&[yours.x, yours.y, yours.z])],
+    );
+    findings.add("coefficients.zero", &[], message, &all);
+}
+
+/// A term multiplied by another term's coefficient (the diffuse term by Ks): it is black where
+/// its own coefficient is alone, and shows up, as it should be with the other coefficient, in
+/// the other term's probe.
+fn coefficient_swaps(
+    exercise: &Exercise,
+    answers: &Answers,
+    failing: &[Property],
+    findings: &mut Findings,
+) {
+    let texts = findings.texts;
+    for missing in Term::ALL.into_iter().filter(|t| t.asked(exercise)) {
+        if failing_id(failing, &format!("{}.present", missing.name())).is_none() {
+            continue;
+        }
+        for other in Term::ALL
+            .into_iter()
+            .filter(|t| *t != missing && t.asked(exercise))
+        {
+            let (Some((yours, expected)), Some(mut input)) =
+                (answers.get(other.name()), answers.input(other.name()))
+            else {
+                continue;
+            };
+            let coefficient = |t: Term, m: &super::probe::MaterialInput| match t {
+                Term::Ambient => m.ka,
+                Term::Diffuse => m.kd,
+                Term::Specular => m.ks,
+            };
+            let k = coefficient(other, &input.material);
+            let m = &mut input.material;
+            (m.ka, m.kd, m.ks) = (0.0, 0.0, 0.0);
+            match missing {
+                Term::Ambient => m.ka = k,
+                Term::Diffuse => m.kd = k,
+                Term::Specular => m.ks = k,
+            }
+            let borrowed = expected + super::probe::expected(exercise, &input);
+            if (0..3).all(|c| super::probe::close(yours[c], borrowed[c])) {
+                let names = ["ka", "kd", "ks"];
+                let message = texts.fill(
+                    text_id!("probe.swapped_coefficient"),
+                    &[
+                        &findings.term_name(missing.name()),
+                        &input_name(texts, names[other as usize]),
+                        &input_name(texts, names[missing as usize]),
+                    ],
+                );
+                let explains: Vec<&str> = failing
+                    .iter()
+                    .map(|p| p.id.as_str())
+                    .filter(|p| p.starts_with(missing.name()) || p.starts_with(other.name()))
+                    .collect();
+                let id = format!("{}.coefficient", missing.name());
+                findings.add(&id, &[missing.name()], message, &explains);
+            }
+        }
+    }
+}
+
+fn properties_lack(failing: &[Property], id: &str) -> bool {
+    failing.iter().all(|p| p.id != id)
+}
+
+/// The finding of one failing property, gathered with others of the same cause.
+fn property_finding(
+    exercise: &Exercise,
+    answers: &Answers,
+    property: &Property,
+    failing: &[Property],
+    findings: &mut Findings,
+) {
+    let texts = findings.texts;
+    let id = property.id.as_str();
+    let (head, rest) = id.split_once('.').unwrap_or((id, ""));
+    let term = head;
+    let term_name = findings.term_name(term);
+    let formula = term_formula(texts, exercise, term);
+    let value_of = format!("{term}.value");
+    let (y, e) = (&property.yours, &property.expected);
+    let negative_or_nan = y.iter().any(|v| !v.is_finite() || *v < -1e-4);
+    // What a change that must not matter explains: every other failing property of the term.
+    let prefix = format!("{term}.");
+    let of_term: Vec<&str> = failing
+        .iter()
+        .map(|p| p.id.as_str())
+        .filter(|p| {
+            p.starts_with(&prefix)
+                || (term == "diffuse" || term == "specular") && p.starts_with("texture.")
+        })
+        .collect();
+    match (head, rest) {
+        // Said by `coefficient_finding`, with what it explains.
+        ("coefficients", _) => {}
+        ("texture", probe) => texture_finding(exercise, answers, probe, property, findings),
+        ("cone", kind) => {
+            let message = match kind {
+                "inside" => texts.fill(text_id!("probe.cone_inside"), &[&show(y)]),
+                "outside" => texts.fill(text_id!("probe.cone_outside"), &[&show(y)]),
+                _ => texts.fill(text_id!("probe.cone_between"), &[&show(y), &show(e)]),
+            };
+            // The base probes stand in the cone: a wrong factor shows in their values too.
+            let explains = [id, "diffuse.value", "specular.value", "specular.peak"];
+            findings.add("cone", &["cone"], message, &explains);
+        }
+        (_, "present") => {
+            let message = texts.fill(text_id!("probe.missing"), &[&term_name, &formula]);
+            findings.add(
+                &format!("{term}.missing"),
+                &[term],
+                message,
+                &[id, &value_of],
+            );
+        }
+        (_, "absent") => {
+            let message = texts.fill(text_id!("probe.unwanted"), &[&term_name, &exercise.number]);
+            findings.add(&format!("{term}.unwanted"), &[term], message, &[id]);
+        }
+        (_, "value") => {
+            let message = texts.fill(
+                text_id!("probe.value"),
+                &[&term_name, &show(y), &show(e), &formula],
+            );
+            findings.add(id, &[term], message, &[id]);
+        }
+        (_, follows) if follows.starts_with("follows.") => {
+            let input = &follows["follows.".len()..];
+            follows_finding(exercise, term, input, property, findings);
+        }
+        (_, "distance") => {
+            let hint = distance_hint(texts, exercise, y[0], e[0]);
+            let message = texts.fill(
+                text_id!("probe.distance"),
+                &[
+                    &term_name,
+                    &format!("{:.2}", y[0]),
+                    &format!("{:.0}", e[0]),
+                    &hint,
+                ],
+            );
+            findings.add("distance", &["distance"], message, &[id, &value_of]);
+        }
+        (_, "normal_length") => {
+            let message = texts.fill(text_id!("probe.normal"), &[&term_name]);
+            findings.add("normal", &["normal"], message, &of_term);
+        }
+        (_, "camera_distance") => {
+            let message = texts.fill(text_id!("probe.view_length"), &[&term_name]);
+            findings.add("view.length", &["view"], message, &of_term);
+        }
+        (_, "moved") => {
+            let message = texts.fill(text_id!("probe.origin"), &[&term_name]);
+            let tags: &[&str] = if term == "diffuse" {
+                &["light"]
+            } else {
+                &["view", "light"]
+            };
+            findings.add(&format!("{term}.origin"), tags, message, &of_term);
+        }
+        (_, "spot_inputs") => {
+            let message = texts.fill(text_id!("probe.point_light"), &[&term_name]);
+            findings.add("point_light", &["cone", "light"], message, &of_term);
+        }
+        ("ambient", "cone") => {
+            let message = texts.get(text_id!("probe.ambient_cone")).to_string();
+            findings.add("ambient.cone", &["ambient", "cone"], message, &[id]);
+        }
+        ("diffuse", "cosine") => {
+            let message = texts.fill(text_id!("probe.cosine"), &[&show(y), &show(e)]);
+            findings.add(id, &["light", "diffuse"], message, &[id, "diffuse.value"]);
+        }
+        ("diffuse", "behind") if negative_or_nan => {
+            let message = texts.get(text_id!("probe.diffuse_negative")).to_string();
+            findings.add("diffuse.negative", &["max"], message, &[id]);
+        }
+        ("diffuse", "behind") => {
+            let message = texts.get(text_id!("probe.back_lit")).to_string();
+            findings.add("light.reversed", &["light"], message, &[id]);
+        }
+        ("specular", "behind") if negative_or_nan => {
+            let message = texts.get(text_id!("probe.specular_negative")).to_string();
+            findings.add("specular.negative", &["max"], message, &[id]);
+        }
+        ("specular", "behind") => {
+            let message = texts.get(text_id!("probe.wrong_side")).to_string();
+            findings.add("specular.wrong_side", &["reflect", "view"], message, &[id]);
+        }
+        ("specular", "peak") => {
+            let message = texts.fill(text_id!("probe.peak"), &[&show(y), &show(e)]);
+            findings.add(id, &["specular"], message, &[id]);
+        }
+        ("specular", "exponent") => {
+            let fixed = (y[0] - y[1]).abs() < 0.05 * y[0].abs().max(1.0);
+            let args: [&dyn std::fmt::Display; 4] = [
+                &format!("{:.1}", y[0]),
+                &format!("{:.0}", e[0]),
+                &format!("{:.1}", y[1]),
+                &format!("{:.0}", e[1]),
+            ];
+            let message = if fixed {
+                texts.fill(text_id!("probe.shininess_fixed"), &args)
+            } else {
+                texts.fill(text_id!("probe.shininess"), &args)
+            };
+            findings.add(
+                "shininess",
+                &["shininess"],
+                message,
+                &[id, "specular.value", "specular.peak"],
+            );
+        }
+        _ => {
+            let message = texts.fill(
+                text_id!("probe.value"),
+                &[&term_name, &show(y), &show(e), &formula],
+            );
+            findings.add(id, &[term], message, &[id]);
+        }
+    }
+}
+
+/// What a wrong exponent of `d` means.
+fn distance_hint(texts: &Texts, exercise: &Exercise, yours: f32, expected: f32) -> String {
+    let near = |a: f32, b: f32| (a - b).abs() < 0.1;
+    let id = if near(expected, -1.0) && near(yours, 0.0) {
+        text_id!("probe.hint.no_distance")
+    } else if near(expected, 0.0) && near(yours, -1.0) {
+        text_id!("probe.hint.unwanted_distance")
+    } else if near(yours, -2.0) {
+        text_id!("probe.hint.square")
+    } else {
+        text_id!("probe.hint.distance")
+    };
+    let _ = exercise;
+    texts.get(id).to_string()
+}
+
+/// A term that follows a halved input where the formula does not, or not where it does.
+fn follows_finding(
+    exercise: &Exercise,
+    term: &str,
+    input: &str,
+    property: &Property,
+    findings: &mut Findings,
+) {
+    let texts = findings.texts;
+    let near = |a: &[f32], b: f32| a.iter().all(|x| (x - b).abs() < 0.02);
+    let (y, e) = (&property.yours, &property.expected);
+    let term_name = findings.term_name(term);
+    let input_text = input_name(texts, input);
+    let formula = term_formula(texts, exercise, term);
+    let (kind, message) = if near(e, 1.0) {
+        (
+            "extra",
+            texts.fill(
+                text_id!("probe.follows_extra"),
+                &[&term_name, &input_text, &formula],
+            ),
+        )
+    } else if near(y, 1.0) {
+        (
+            "missing",
+            texts.fill(
+                text_id!("probe.follows_missing"),
+                &[&term_name, &input_text, &formula],
+            ),
+        )
+    } else if term == "specular"
+        && input == "ks"
+        && y.iter()
+            .all(|r| (r.ln() / 0.5f32.ln() - super::probe::SHININESS).abs() < 0.1)
+    {
+        (
+            "in_power",
+            texts.get(text_id!("probe.ks_in_power")).to_string(),
+        )
+    } else {
+        (
+            "scaled",
+            texts.fill(
+                text_id!("probe.follows_scaled"),
+                &[&term_name, &input_text, &formula, &show(y), &show(e)],
+            ),
+        )
+    };
+    let id = format!("follows.{input}.{kind}.{term}");
+    let value = format!("{term}.value");
+    let tags: &[&str] = if kind == "in_power" {
+        &["specular", "shininess"]
+    } else {
+        &[term, input_tag(input)]
+    };
+    let explains = [property.id.as_str(), value.as_str(), "specular.peak"];
+    findings.add(&id, tags, message, &explains);
+}
+
+/// The texel in a term: not used, read elsewhere, or something else.
+fn texture_finding(
+    exercise: &Exercise,
+    answers: &Answers,
+    probe: &str,
+    property: &Property,
+    findings: &mut Findings,
+) {
+    let texts = findings.texts;
+    let term = probe.split('.').next().unwrap_or(probe);
+    let term_name = findings.term_name(term);
+    let Some((yours, _)) = answers.get(probe) else {
+        return;
+    };
+    let Some(input) = answers.input(probe) else {
+        return;
+    };
+    let agrees = |v: Vec3| (0..3).all(|c| super::probe::close(yours[c], v[c]));
+    let plain = expected_with(exercise, &input, Default::default(), false);
+    let uv = input.fragment.uv;
+    let read_at = [
+        ("(1 − u, v)", bevy::math::Vec2::new(1.0 - uv.x, uv.y)),
+        ("(u, 1 − v)", bevy::math::Vec2::new(uv.x, 1.0 - uv.y)),
+        (
+            "(1 − u, 1 − v)",
+            bevy::math::Vec2::new(1.0 - uv.x, 1.0 - uv.y),
+        ),
+        ("(v, u)", bevy::math::Vec2::new(uv.y, uv.x)),
+    ];
+    let explains = [property.id.as_str()];
+    if agrees(plain) {
+        let message = texts.fill(text_id!("probe.texture_missing"), &[&term_name]);
+        findings.add("texture.missing", &["texture"], message, &explains);
+        return;
+    }
+    for (name, at) in read_at {
+        if agrees(plain * probe_texel(at)) {
+            let message = texts.fill(text_id!("probe.texture_where"), &[&name]);
+            findings.add("texture.where", &["texture"], message, &explains);
+            return;
+        }
+    }
+    let message = texts.fill(
+        text_id!("probe.texture_value"),
+        &[
+            &term_name,
+            &show(&property.yours),
+            &show(&property.expected),
+        ],
+    );
+    findings.add(
+        &format!("texture.{term}"),
+        &["texture", term],
+        message,
+        &explains,
+    );
+}

@@ -1,0 +1,294 @@
+//! The probes and the diagnosis on the CPU: a student's formula written out in Rust (apart from
+//! `lighting.rs`), right, and then with one slip at a time. The right one has every property;
+//! each slip breaks the property it is about, and the diagnosis's first finding is about it.
+
+use bevy::math::{Vec2, Vec3};
+
+use super::{
+    Exercise,
+    diagnosis::{Status, diagnose, term_status},
+    probe::{Answers, ProbeInput, probe_table, probe_texel, properties},
+};
+use crate::text::Texts;
+
+/// One slip a student makes.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Slip {
+    None,
+    RawNormal,
+    LightReversed,
+    LightNotNormalized,
+    NoMaxDiffuse,
+    NoMaxSpecular,
+    ReflectL,
+    ViewNotNormalized,
+    ViewFromOrigin,
+    Blinn,
+    SquareDistance,
+    NoDistance,
+    AmbientUsesIp,
+    NoKa,
+    NoIp,
+    NoColor,
+    HalfExponent,
+    FixedExponent,
+    DiffuseTwice,
+    SpecularInExercise2,
+    NoCone,
+    UnclampedCone,
+    ConeOnAmbient,
+    ConeOnPointLight,
+    TexelFlippedU,
+    TexelOnDiffuseOnly,
+    Black,
+    NotANumber,
+}
+
+/// The student's formula, as a student writes it (not `lighting.rs`), with `slip` made.
+fn student(exercise: &Exercise, slip: Slip, input: &ProbeInput) -> Vec3 {
+    let (f, l, m) = (&input.fragment, &input.light, &input.material);
+    let n = if slip == Slip::RawNormal {
+        f.normal
+    } else {
+        f.normal.normalize()
+    };
+    let to_light = l.position - f.position;
+    let d = to_light.length();
+    let lv = match slip {
+        Slip::LightNotNormalized => to_light,
+        Slip::LightReversed => -to_light / d,
+        _ => to_light / d,
+    };
+    let v = match slip {
+        Slip::ViewNotNormalized => f.view_position - f.position,
+        Slip::ViewFromOrigin => f.view_position.normalize(),
+        _ => (f.view_position - f.position).normalize(),
+    };
+    let r = if slip == Slip::ReflectL {
+        lv - 2.0 * n.dot(lv) * n
+    } else {
+        2.0 * n.dot(lv) * n - lv
+    };
+    let falloff = match (
+        exercise.attenuation != crate::lighting::Attenuation::None,
+        slip,
+    ) {
+        (true, Slip::SquareDistance) => 1.0 / (d * d),
+        (true, Slip::NoDistance) | (false, _) => 1.0,
+        (true, _) => 1.0 / d,
+    };
+    let cos_theta = (-lv).dot(l.direction);
+    let step = (cos_theta - l.cos_outer) / (l.cos_inner - l.cos_outer);
+    let cone = match slip {
+        Slip::NoCone => 1.0,
+        Slip::UnclampedCone => step,
+        _ if exercise.spot || slip == Slip::ConeOnPointLight => step.clamp(0.0, 1.0),
+        _ => 1.0,
+    };
+    let ip = if slip == Slip::NoIp {
+        Vec3::ONE
+    } else {
+        l.color
+    };
+    let ka = if slip == Slip::NoKa { 1.0 } else { m.ka };
+    let ia = if slip == Slip::AmbientUsesIp {
+        l.color
+    } else {
+        l.ambient
+    };
+    let ambient_cone = if slip == Slip::ConeOnAmbient {
+        cone
+    } else {
+        1.0
+    };
+    let ambient = ka * ia * ambient_cone;
+    let n_dot_l = if slip == Slip::NoMaxDiffuse {
+        n.dot(lv)
+    } else {
+        n.dot(lv).max(0.0)
+    };
+    let kd = if slip == Slip::DiffuseTwice {
+        2.0 * m.kd
+    } else {
+        m.kd
+    };
+    let diffuse = kd * n_dot_l * ip * falloff * cone;
+    let highlight = match slip {
+        Slip::Blinn => n.dot((lv + v).normalize()).max(0.0),
+        Slip::NoMaxSpecular => v.dot(r),
+        _ => v.dot(r).max(0.0),
+    };
+    let exponent = match slip {
+        Slip::HalfExponent => m.shininess * 0.5,
+        Slip::FixedExponent => 32.0,
+        _ => m.shininess,
+    };
+    let specular = m.ks * highlight.powf(exponent) * ip * falloff * cone;
+    let texel = |uv: Vec2| {
+        if !exercise.textured {
+            Vec3::ONE
+        } else if slip == Slip::TexelFlippedU {
+            probe_texel(Vec2::new(1.0 - uv.x, uv.y))
+        } else {
+            probe_texel(uv)
+        }
+    };
+    let c = if slip == Slip::NoColor {
+        Vec3::ONE
+    } else {
+        m.color
+    };
+    let t = texel(f.uv);
+    let mut total = Vec3::ZERO;
+    if exercise.terms.ambient {
+        let t = if slip == Slip::TexelOnDiffuseOnly {
+            Vec3::ONE
+        } else {
+            t
+        };
+        total += ambient * c * t;
+    }
+    if exercise.terms.diffuse {
+        total += diffuse * c * t;
+    }
+    if exercise.terms.specular || slip == Slip::SpecularInExercise2 {
+        let t = if slip == Slip::TexelOnDiffuseOnly {
+            Vec3::ONE
+        } else {
+            t
+        };
+        total += specular * c * t;
+    }
+    match slip {
+        Slip::Black => Vec3::ZERO,
+        // 0 / 0, as a student's normalize() of a zero vector gives on the GPU.
+        Slip::NotANumber => total * ((d - d) / (d - d)),
+        _ => total,
+    }
+}
+
+/// The properties that fail and the diagnosis's first tags, for `slip` in exercise `number`.
+fn probed(number: u32, slip: Slip) -> (Vec<String>, Vec<String>, String) {
+    let exercise = Exercise::get(number).unwrap();
+    let table = probe_table(exercise);
+    let yours: Vec<Vec3> = table
+        .entries
+        .iter()
+        .map(|(_, input)| student(exercise, slip, input))
+        .collect();
+    let answers = Answers::new(exercise, &table, &yours);
+    let mut measured = properties(exercise, &answers);
+    let diagnosis = diagnose(exercise, &answers, &mut measured, &Texts::default());
+    let failing = measured
+        .iter()
+        .filter(|p| !p.pass)
+        .map(|p| p.id.clone())
+        .collect();
+    let (tags, message) = diagnosis.map_or((Vec::new(), String::new()), |d| (d.tags, d.message));
+    (failing, tags, message)
+}
+
+#[test]
+fn a_right_formula_has_every_property_in_every_exercise() {
+    for exercise in &super::EXERCISES {
+        let (failing, tags, message) = probed(exercise.number, Slip::None);
+        assert!(failing.is_empty(), "{}: {failing:?}", exercise.number);
+        assert!(tags.is_empty() && message.is_empty(), "{message}");
+    }
+}
+
+/// Each slip, the exercise it is made in, the property it breaks and the tag its diagnosis
+/// leads with.
+const SLIPS: &[(Slip, u32, &str, &str)] = &[
+    (Slip::RawNormal, 4, "diffuse.normal_length", "normal"),
+    (Slip::LightReversed, 4, "diffuse.behind", "light"),
+    (Slip::LightNotNormalized, 4, "diffuse.distance", "light"),
+    (Slip::LightNotNormalized, 2, "diffuse.distance", "light"),
+    (Slip::NoMaxDiffuse, 4, "diffuse.behind", "max"),
+    (Slip::NoMaxSpecular, 3, "specular.behind", "max"),
+    (Slip::ReflectL, 3, "specular.behind", "reflect"),
+    (
+        Slip::ViewNotNormalized,
+        4,
+        "specular.camera_distance",
+        "view",
+    ),
+    (Slip::ViewFromOrigin, 4, "specular.moved", "view"),
+    (Slip::Blinn, 4, "specular.exponent", "blinn"),
+    (Slip::SquareDistance, 4, "diffuse.distance", "distance"),
+    (Slip::NoDistance, 4, "specular.distance", "distance"),
+    (Slip::AmbientUsesIp, 1, "ambient.follows.ip", "ambient"),
+    (Slip::NoKa, 4, "ambient.follows.ka", "ambient"),
+    (Slip::NoIp, 4, "diffuse.follows.ip", "ip"),
+    (Slip::NoColor, 2, "diffuse.follows.color", "color"),
+    (Slip::HalfExponent, 3, "specular.exponent", "shininess"),
+    (Slip::FixedExponent, 7, "specular.exponent", "shininess"),
+    (Slip::DiffuseTwice, 4, "diffuse.value", "diffuse"),
+    (Slip::SpecularInExercise2, 2, "specular.absent", "specular"),
+    (Slip::NoCone, 7, "cone.outside", "cone"),
+    (Slip::UnclampedCone, 7, "cone.inside", "cone"),
+    (Slip::ConeOnAmbient, 7, "ambient.cone", "ambient"),
+    (Slip::ConeOnPointLight, 4, "diffuse.spot_inputs", "cone"),
+    (Slip::TexelFlippedU, 6, "texture.diffuse", "texture"),
+    (Slip::TexelOnDiffuseOnly, 6, "texture.ambient", "texture"),
+    (Slip::Black, 4, "diffuse.present", ""),
+];
+
+#[test]
+fn each_slip_breaks_its_property_and_is_named() {
+    let mut wrong = Vec::new();
+    for (slip, number, property, tag) in SLIPS {
+        let (failing, tags, message) = probed(*number, *slip);
+        if !failing.iter().any(|f| f == property) {
+            wrong.push(format!(
+                "{slip:?} in {number}: {property} holds; failing: {failing:?}"
+            ));
+        }
+        let named = if tag.is_empty() {
+            tags.is_empty()
+        } else {
+            tags.iter().any(|t| t == tag)
+        };
+        if !named {
+            wrong.push(format!("{slip:?} in {number}: {tags:?}: {message}"));
+        }
+    }
+    assert!(wrong.is_empty(), "{}", wrong.join("\n"));
+}
+
+#[test]
+fn the_starter_is_told_to_write_the_formula() {
+    let (_, _, message) = probed(4, Slip::Black);
+    assert!(
+        message.starts_with("Your function returns black"),
+        "{message}"
+    );
+}
+
+#[test]
+fn a_value_that_is_not_a_number_is_said_so() {
+    let (failing, _, message) = probed(4, Slip::NotANumber);
+    assert!(message.contains("not a number"), "{failing:?} {message}");
+}
+
+#[test]
+fn the_terms_status_says_what_is_missing_and_what_is_wrong() {
+    let exercise = Exercise::get(4).unwrap();
+    let status_of = |slip| {
+        let table = probe_table(exercise);
+        let yours: Vec<Vec3> = table
+            .entries
+            .iter()
+            .map(|(_, input)| student(exercise, slip, input))
+            .collect();
+        let answers = Answers::new(exercise, &table, &yours);
+        term_status(exercise, &properties(exercise, &answers))
+    };
+    let right = status_of(Slip::None);
+    assert_eq!(
+        (right.ambient, right.cone, right.texture),
+        (Status::Right, Status::NotAsked, Status::NotAsked)
+    );
+    assert_eq!(status_of(Slip::NoDistance).distance, Status::Missing);
+    assert_eq!(status_of(Slip::DiffuseTwice).diffuse, Status::Wrong);
+}
