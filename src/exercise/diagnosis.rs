@@ -262,8 +262,15 @@ pub fn diagnose(
             .filter(|p| p.yours.iter().any(|y| !y.is_finite()))
             .map(|p| p.id.as_str())
             .collect();
-        let message = texts.fill(text_id!("probe.not_finite"), &[&not_finite.join(", ")]);
-        findings.add("not_finite", &[], message, &nan);
+        let (id, tags, message) = match nan_cause(exercise, answers, &not_finite) {
+            Some((id, tags, text)) => (id, tags, texts.get(text).to_string()),
+            None => (
+                "not_finite",
+                &[][..],
+                texts.fill(text_id!("probe.not_finite"), &[&not_finite.join(", ")]),
+            ),
+        };
+        findings.add(id, tags, message, &nan);
     }
     // Each failing property's sentence is its finding's.
     for property in properties.iter_mut().filter(|p| !p.pass) {
@@ -305,6 +312,43 @@ pub fn diagnose(
         ordered.push(chosen);
     }
     Diagnosis::from_findings(ordered, texts)
+}
+
+/// What the probes that gave NaN have in common: V·R < 0 (a power of a negative number, no
+/// max), or N·L < 0.
+fn nan_cause(
+    exercise: &Exercise,
+    answers: &Answers,
+    probes: &[String],
+) -> Option<(&'static str, &'static [&'static str], &'static str)> {
+    let dots = |name: &String| {
+        let input = answers.input(name)?;
+        let f = input.fragment;
+        let n = f.normal.normalize();
+        let l = (input.light.position - f.position).normalize();
+        let v = (f.view_position - f.position).normalize();
+        Some((n.dot(l), v.dot(2.0 * n.dot(l) * n - l)))
+    };
+    let all = |test: &dyn Fn(f32, f32) -> bool| {
+        probes
+            .iter()
+            .all(|p| dots(p).is_some_and(|(nl, vr)| test(nl, vr)))
+    };
+    if exercise.terms.specular && all(&|_, vr| vr < 0.0) {
+        Some((
+            "specular.negative",
+            &["max"],
+            text_id!("probe.specular_negative"),
+        ))
+    } else if all(&|nl, _| nl < 0.0) {
+        Some((
+            "diffuse.negative",
+            &["max"],
+            text_id!("probe.diffuse_negative"),
+        ))
+    } else {
+        None
+    }
 }
 
 fn failing_id<'a>(failing: &'a [Property], id: &str) -> Option<&'a Property> {
@@ -405,17 +449,95 @@ fn composite_findings(
         }
     }
     coefficient_swaps(exercise, answers, failing, findings);
+    for term in [Term::Diffuse, Term::Specular] {
+        let t = term.name();
+        if failing_id(failing, &format!("{t}.present")).is_none() {
+            continue;
+        }
+        let of_term: Vec<&str> = failing
+            .iter()
+            .map(|p| p.id.as_str())
+            .filter(|p| p.starts_with(&format!("{t}.")))
+            .collect();
+        let right_at = |probe: &str| {
+            answers.get(&format!("{t}.{probe}")).is_some_and(|(y, e)| {
+                lit(Some(y)) && (0..3).all(|c| super::probe::close(y[c], e[c]))
+            })
+        };
+        if right_at("camera_at_origin") {
+            let message = texts.fill(text_id!("probe.origin"), &[&findings.term_name(t)]);
+            findings.add(
+                &format!("{t}.origin"),
+                &["view", "light"],
+                message,
+                &of_term,
+            );
+        } else if lit(yours(&format!("{t}.near"))) {
+            let message = texts.fill(
+                text_id!("probe.dark_at_distance"),
+                &[&findings.term_name(t)],
+            );
+            let mut explains = of_term.clone();
+            explains.extend(
+                failing
+                    .iter()
+                    .map(|p| p.id.as_str())
+                    .filter(|p| p.starts_with("specular.")),
+            );
+            findings.add("distance.whole", &["distance"], message, &explains);
+        }
+    }
+    let peak_right = answers
+        .get("specular.peak")
+        .is_some_and(|(y, e)| (0..3).all(|c| super::probe::close(y[c], e[c])));
+    if failing_id(failing, "specular.present").is_some() && peak_right {
+        let message = texts.get(text_id!("probe.too_narrow")).to_string();
+        let explains = ["specular.present", "specular.value", "specular.exponent"];
+        findings.add("shininess", &["shininess"], message, &explains);
+    }
+    if exercise.spot && !lit(yours("diffuse")) {
+        let lit_elsewhere = [
+            "diffuse.cone_outside",
+            "diffuse.cone_away",
+            "diffuse.cone_0.25",
+        ]
+        .iter()
+        .any(|p| lit(yours(p)));
+        if lit_elsewhere {
+            let message = texts.get(text_id!("probe.cone_inverted")).to_string();
+            let explains: Vec<&str> = failing
+                .iter()
+                .map(|p| p.id.as_str())
+                .filter(|p| {
+                    p.starts_with("diffuse.")
+                        || p.starts_with("specular.")
+                        || p.starts_with("cone.")
+                })
+                .collect();
+            findings.add("cone.inverted", &["cone"], message, &explains);
+        }
+    }
     if let Some(direction) = failing_id(failing, "specular.direction") {
-        let message = texts.fill(
-            text_id!("probe.direction"),
-            &[&show(&direction.yours), &show(&direction.expected)],
-        );
+        let along_normal = direction.yours[0] == 0.0;
+        let message = if along_normal {
+            texts.get(text_id!("probe.direction_normal")).to_string()
+        } else {
+            texts.fill(
+                text_id!("probe.direction"),
+                &[&show(&direction.yours), &show(&direction.expected)],
+            )
+        };
         let all: Vec<&str> = failing
             .iter()
             .map(|p| p.id.as_str())
             .filter(|p| p.starts_with("specular."))
             .collect();
-        findings.add("specular.direction", &["reflect", "view"], message, &all);
+        let tags: &[&str] = if along_normal {
+            &["blinn", "view", "reflect"]
+        } else {
+            &["reflect", "view"]
+        };
+        findings.add("specular.direction", tags, message, &all);
     }
     if failing_id(failing, "coefficients.zero").is_some() {
         coefficient_finding(exercise, answers, failing, findings);
@@ -489,6 +611,11 @@ fn coefficient_finding(
             findings.add(&format!("{t}.no_coefficient"), &[t], message, &all);
             return;
         }
+    }
+    if (0..3).all(|c| super::probe::close(yours[c], none.material.color[c])) {
+        let message = texts.get(text_id!("probe.color_added")).to_string();
+        findings.add("color.added", &["color"], message, &all);
+        return;
     }
     let message = texts.fill(
         text_id!("probe.not_zero"),
@@ -594,7 +721,8 @@ fn property_finding(
         ("cone", kind) => {
             let message = match kind {
                 "inside" => texts.fill(text_id!("probe.cone_inside"), &[&show(y)]),
-                "outside" => texts.fill(text_id!("probe.cone_outside"), &[&show(y)]),
+                "outside" | "away" => texts.fill(text_id!("probe.cone_outside"), &[&show(y)]),
+                "specular" => texts.get(text_id!("probe.cone_specular")).to_string(),
                 _ => texts.fill(text_id!("probe.cone_between"), &[&show(y), &show(e)]),
             };
             // The base probes stand in the cone: a wrong factor shows in their values too.
@@ -642,9 +770,22 @@ fn property_finding(
             let message = texts.fill(text_id!("probe.normal"), &[&term_name]);
             findings.add("normal", &["normal"], message, &of_term);
         }
-        (_, "camera_distance") => {
+        ("specular", "camera_distance") => {
             let message = texts.fill(text_id!("probe.view_length"), &[&term_name]);
             findings.add("view.length", &["view"], message, &of_term);
+        }
+        (_, "camera_distance") => {
+            let message = texts.fill(text_id!("probe.camera_in_term"), &[&term_name]);
+            let tags: &[&str] = &[term, "distance", "light"];
+            // L and d are the specular term's too: what put the camera in them explains it.
+            let mut explains = of_term.clone();
+            explains.extend(
+                failing
+                    .iter()
+                    .map(|p| p.id.as_str())
+                    .filter(|p| p.starts_with("specular.")),
+            );
+            findings.add(&format!("{term}.camera"), tags, message, &explains);
         }
         (_, "moved") => {
             let message = texts.fill(text_id!("probe.origin"), &[&term_name]);
@@ -672,8 +813,16 @@ fn property_finding(
             findings.add("diffuse.negative", &["max"], message, &[id]);
         }
         ("diffuse", "behind") => {
-            let message = texts.get(text_id!("probe.back_lit")).to_string();
-            findings.add("light.reversed", &["light"], message, &[id]);
+            let front_right = answers
+                .get("diffuse")
+                .is_some_and(|(y, e)| (0..3).all(|c| super::probe::close(y[c], e[c])));
+            if front_right {
+                let message = texts.get(text_id!("probe.two_sided")).to_string();
+                findings.add("diffuse.two_sided", &["max"], message, &[id]);
+            } else {
+                let message = texts.get(text_id!("probe.back_lit")).to_string();
+                findings.add("light.reversed", &["light"], message, &[id]);
+            }
         }
         ("specular", "behind") if negative_or_nan => {
             let message = texts.get(text_id!("probe.specular_negative")).to_string();
@@ -831,6 +980,26 @@ fn texture_finding(
         if agrees(plain * probe_texel(at)) {
             let message = texts.fill(text_id!("probe.texture_where"), &[&name]);
             findings.add("texture.where", &["texture"], message, &explains);
+            return;
+        }
+    }
+    let t = probe_texel(uv);
+    let swizzles = [
+        ("bgr", Vec3::new(t.z, t.y, t.x)),
+        ("brg", Vec3::new(t.z, t.x, t.y)),
+        ("gbr", Vec3::new(t.y, t.z, t.x)),
+        ("grb", Vec3::new(t.y, t.x, t.z)),
+        ("rbg", Vec3::new(t.x, t.z, t.y)),
+    ];
+    for (name, swizzled) in swizzles {
+        if agrees(plain * swizzled) {
+            let message = texts.fill(text_id!("probe.texture_channels"), &[&name]);
+            findings.add(
+                "texture.channels",
+                &["texture", "color"],
+                message,
+                &explains,
+            );
             return;
         }
     }

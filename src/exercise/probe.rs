@@ -482,12 +482,21 @@ pub fn probe_table(exercise: &Exercise) -> ProbeTable {
         back.fragment.view_position = alone.fragment.position
             + (alone.fragment.view_position - alone.fragment.position) * 2.0;
         table.add(format!("{t}.camera_back"), back);
-        let offset = Vec3::new(1.5, -0.8, 2.0);
-        let mut moved = alone;
-        moved.fragment.position += offset;
-        moved.fragment.view_position += offset;
-        moved.light.position += offset;
-        table.add(format!("{t}.moved"), moved);
+        let moved = |offset: Vec3| {
+            let mut moved = alone;
+            moved.fragment.position += offset;
+            moved.fragment.view_position += offset;
+            moved.light.position += offset;
+            moved
+        };
+        table.add(format!("{t}.moved"), moved(Vec3::new(4.0, -3.0, 5.0)));
+        // The camera at the world origin: where a direction taken from the origin (as in view
+        // space) happens to be right.
+        table.add(
+            format!("{t}.camera_at_origin"),
+            moved(-alone.fragment.view_position),
+        );
+        table.add(format!("{t}.near"), light_at_distance(&alone, 0.5));
         if !exercise.spot {
             let mut other = alone;
             other.light.direction = Vec3::new(0.6, -0.64, 0.48);
@@ -541,7 +550,14 @@ pub fn probe_table(exercise: &Exercise) -> ProbeTable {
             for f in CONE_STEPS {
                 table.add(format!("{t}.cone_{f}"), spot_turned(&alone, cone_angle(f)));
             }
+            table.add(format!("{t}.cone_away"), spot_turned(&alone, 180.0));
         }
+        let specular = only(Term::Specular, &base);
+        table.add(
+            "specular.cone_outside",
+            spot_turned(&specular, SPOT_OUTER_DEG + 6.0),
+        );
+        {}
     }
     table
 }
@@ -556,15 +572,33 @@ pub struct Property {
     pub term: String,
     /// Whether the student's function has it.
     pub pass: bool,
-    /// What the student's function gave (a value's channels, a ratio, an exponent).
+    /// What the student's function gave (a value's channels, a ratio, an exponent; `null`
+    /// in JSON for what is not a number).
+    #[serde(with = "numbers")]
     pub yours: Vec<f32>,
     /// What the course's formula gives.
+    #[serde(with = "numbers")]
     pub expected: Vec<f32>,
     /// What was measured, for the diagnosis: see [`Measure`].
     #[serde(skip)]
     pub measure: Measure,
     /// The sentence for the student (filled by the diagnosis when it fails).
     pub message: String,
+}
+
+/// Numbers in JSON, NaN and ±∞ as `null` (JSON has no such numbers) and back as NaN.
+mod numbers {
+    use serde::{Deserialize, Deserializer, Serialize, Serializer};
+
+    pub fn serialize<S: Serializer>(values: &[f32], serializer: S) -> Result<S::Ok, S::Error> {
+        let values: Vec<Option<f32>> = values.iter().map(|v| v.is_finite().then_some(*v)).collect();
+        values.serialize(serializer)
+    }
+
+    pub fn deserialize<'de, D: Deserializer<'de>>(deserializer: D) -> Result<Vec<f32>, D::Error> {
+        let values = Vec::<Option<f32>>::deserialize(deserializer)?;
+        Ok(values.into_iter().map(|v| v.unwrap_or(f32::NAN)).collect())
+    }
 }
 
 /// What a property compares.
@@ -816,7 +850,7 @@ fn ratio_property(answers: &Answers, term: &str, id: &str, probe: &str) -> Optio
     let pass = yours
         .iter()
         .zip(&expected)
-        .all(|(y, e)| (y - e).abs() <= 0.01 + 0.01 * e.abs());
+        .all(|(y, e)| (y - e).abs() <= 0.003 + 0.003 * e.abs());
     Some(property(
         id.into(),
         term,
@@ -957,6 +991,7 @@ fn cone_properties(answers: &Answers, out: &mut Vec<Property>) {
     };
     let mut steps = vec![("inside", "diffuse.cone_inside".to_string())];
     steps.push(("outside", "diffuse.cone_outside".into()));
+    steps.push(("away", "diffuse.cone_away".into()));
     for f in CONE_STEPS {
         steps.push(("between", format!("diffuse.cone_{f}")));
     }
@@ -996,6 +1031,16 @@ fn cone_properties(answers: &Answers, out: &mut Vec<Property>) {
     }
     if let Some(p) = ratio_property(answers, "ambient", "ambient.cone", "ambient.cone_outside") {
         out.push(p);
+    }
+    if let Some((y, e)) = answers.get("specular.cone_outside") {
+        out.push(property(
+            "cone.specular".into(),
+            "cone",
+            finite3(y) && close3(y, e),
+            arr(y),
+            arr(e),
+            Measure::Value,
+        ));
     }
 }
 

@@ -415,6 +415,42 @@ as the handout's Gouraud shader computes the light in the vertex shader. Compare
         "probe.direction",
         "The highlight is brightest with the camera at {0}° from the normal, where the mirror direction R is at {1}° (on the far side from the light): R = reflect(−L, N) = 2(N·L)N − L, V = normalize(fragment.view_position − fragment.position).",
     ),
+    (
+        "probe.too_narrow",
+        "The highlight is only where V is exactly the mirror direction R: its exponent is far above material.shininess; pow(max(V·R, 0.0), material.shininess).",
+    ),
+    (
+        "probe.cone_inverted",
+        "The spot is dark along its axis and lights where it does not point: cos θ = dot(−L, light.direction) (L from the surface to the light), factor = clamp((cos θ − light.cos_outer) / (light.cos_inner − light.cos_outer), 0.0, 1.0), 1 inside the inner angle.",
+    ),
+    (
+        "probe.camera_in_term",
+        "The {0} term changes when the camera moves back along its line of sight, and it has no camera in it: L and d are from the surface to the light, light.position − fragment.position.",
+    ),
+    (
+        "probe.texture_channels",
+        "The texel's channels are read as .{0}: C = texel(fragment.uv) × material.color, red with red.",
+    ),
+    (
+        "probe.cone_specular",
+        "The specular term is not in the spot's cone: it is lit beyond the outer angle; the cone factor multiplies the diffuse and the specular term.",
+    ),
+    (
+        "probe.two_sided",
+        "The diffuse term lights the side away from the light as well: max(dot(N, L), 0.0), not abs() (the back side gets no light).",
+    ),
+    (
+        "probe.direction_normal",
+        "The highlight is brightest with the camera along the normal, where the mirror direction R is 35° off it: the term follows N·V or N·(L + V), not V·R with R = reflect(−L, N) (a half vector must be normalized, and the lecture's term is V·R).",
+    ),
+    (
+        "probe.dark_at_distance",
+        "The {0} term is dark with the light at distance 2 and lit at distance 1: its distance factor is wrong; Ip / d with d = length(light.position − fragment.position), a float.",
+    ),
+    (
+        "probe.color_added",
+        "With Ka, Kd and Ks all 0 the answer is C: the colour is added; the pixel is I × C (material.color multiplies the light).",
+    ),
     ("probe.also", "Also:"),
     (
         "probe.black",

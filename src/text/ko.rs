@@ -401,6 +401,42 @@ V는 표면에서 카메라를 향합니다: normalize(fragment.view_position �
         "probe.direction",
         "하이라이트가 카메라가 법선에서 {0}°일 때 가장 밝은데, 거울 방향 R은 {1}°입니다 (조명의 반대편): R = reflect(−L, N) = 2(N·L)N − L, V = normalize(fragment.view_position − fragment.position).",
     ),
+    (
+        "probe.too_narrow",
+        "하이라이트가 V가 정확히 거울 방향 R일 때만 있습니다: 지수가 material.shininess보다 훨씬 큽니다. pow(max(V·R, 0.0), material.shininess).",
+    ),
+    (
+        "probe.cone_inverted",
+        "스포트라이트가 축 방향으로는 어둡고 비추지 않는 곳을 밝힙니다: cos θ = dot(−L, light.direction) (L은 표면에서 조명으로), 계수 = clamp((cos θ − light.cos_outer) / (light.cos_inner − light.cos_outer), 0.0, 1.0), 안쪽 각 안에서 1.",
+    ),
+    (
+        "probe.camera_in_term",
+        "카메라가 시선을 따라 물러나면 {0} 항이 변하는데, 그 항에는 카메라가 없습니다: L과 d는 표면에서 조명까지, light.position − fragment.position입니다.",
+    ),
+    (
+        "probe.texture_channels",
+        "텍셀의 채널을 .{0}로 읽습니다: C = texel(fragment.uv) × material.color, 빨강은 빨강과 곱합니다.",
+    ),
+    (
+        "probe.cone_specular",
+        "거울반사 항이 스포트라이트의 원뿔에 들어 있지 않습니다: 바깥쪽 각 너머에서도 밝습니다. 원뿔 계수는 산란반사와 거울반사 항에 곱합니다.",
+    ),
+    (
+        "probe.two_sided",
+        "산란반사 항이 조명 반대쪽도 밝힙니다: abs()가 아니라 max(dot(N, L), 0.0)입니다 (뒷면은 빛을 받지 않습니다).",
+    ),
+    (
+        "probe.direction_normal",
+        "하이라이트가 카메라가 법선 방향일 때 가장 밝은데, 거울 방향 R은 법선에서 35° 떨어져 있습니다: 항이 V·R이 아니라 N·V나 N·(L + V)를 따릅니다 (중간 벡터는 정규화해야 하고, 강의의 항은 R = reflect(−L, N)인 V·R입니다).",
+    ),
+    (
+        "probe.dark_at_distance",
+        "{0} 항이 조명 거리 2에서는 어둡고 거리 1에서는 밝습니다: 거리 계수가 틀렸습니다. Ip / d, d = length(light.position − fragment.position)는 실수입니다.",
+    ),
+    (
+        "probe.color_added",
+        "Ka, Kd, Ks가 모두 0인데 결과가 C입니다: 색을 더했습니다. 픽셀은 I × C입니다 (material.color를 곱합니다).",
+    ),
     ("probe.also", "그 밖에:"),
     (
         "probe.black",

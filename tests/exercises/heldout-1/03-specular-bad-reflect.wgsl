@@ -1,0 +1,14 @@
+// expect: fail reflect
+// Hand-written reflection that forgot the factor 2: R = normalize((N.L)N - L).
+#import phong_lab::exercise::{Fragment, Light, Material, texel}
+
+fn shade(fragment: Fragment, light: Light, material: Material) -> vec3<f32> {
+    let N = normalize(fragment.normal);
+    let L = normalize(light.position - fragment.position);
+    let V = normalize(fragment.view_position - fragment.position);
+    let R = normalize(dot(N, L) * N - L);
+    let ambient = material.ka * light.ambient;
+    let diffuse = material.kd * max(dot(N, L), 0.0) * light.color;
+    let specular = material.ks * pow(max(dot(V, R), 0.0), material.shininess) * light.color;
+    return (ambient + diffuse + specular) * material.color;
+}

@@ -1,0 +1,14 @@
+// expect: fail ip
+// The specular term is a plain white highlight: Ks*(V.R)^n without Ip.
+#import phong_lab::exercise::{Fragment, Light, Material, texel}
+
+fn shade(fragment: Fragment, light: Light, material: Material) -> vec3<f32> {
+    let N = normalize(fragment.normal);
+    let L = normalize(light.position - fragment.position);
+    let V = normalize(fragment.view_position - fragment.position);
+    let R = reflect(-L, N);
+    let ambient = material.ka * light.ambient;
+    let diffuse = material.kd * max(dot(N, L), 0.0) * light.color;
+    let s = material.ks * pow(max(dot(V, R), 0.0), material.shininess);
+    return (ambient + diffuse + vec3(s)) * material.color;
+}

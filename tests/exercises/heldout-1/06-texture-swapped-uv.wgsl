@@ -1,0 +1,16 @@
+// expect: fail texture
+// Sampled with the coordinates swapped (uv.yx).
+#import phong_lab::exercise::{Fragment, Light, Material, texel}
+
+fn shade(fragment: Fragment, light: Light, material: Material) -> vec3<f32> {
+    let toLight = light.position - fragment.position;
+    let d = length(toLight);
+    let N = normalize(fragment.normal);
+    let L = normalize(toLight);
+    let V = normalize(fragment.view_position - fragment.position);
+    let R = reflect(-L, N);
+    let I = material.ka * light.ambient
+          + light.color / d * (material.kd * max(dot(N, L), 0.0) + material.ks * pow(max(dot(V, R), 0.0), material.shininess));
+    let C = texel(fragment.uv.yx) * material.color;
+    return I * C;
+}

@@ -1,0 +1,23 @@
+// expect: pass
+// Piecewise if/else version of the cone factor (1 inside inner, 0 outside outer, linear between).
+#import phong_lab::exercise::{Fragment, Light, Material, texel}
+
+fn shade(fragment: Fragment, light: Light, material: Material) -> vec3<f32> {
+    let toLight = light.position - fragment.position;
+    let d = length(toLight);
+    let N = normalize(fragment.normal);
+    let L = normalize(toLight);
+    let V = normalize(fragment.view_position - fragment.position);
+    let R = reflect(-L, N);
+    let ambient = material.ka * light.ambient;
+    let diffuse = material.kd * max(dot(N, L), 0.0);
+    let specular = material.ks * pow(max(dot(V, R), 0.0), material.shininess);
+    let cosTheta = dot(-L, light.direction);
+    var spot = 0.0;
+    if (cosTheta >= light.cos_inner) {
+        spot = 1.0;
+    } else if (cosTheta > light.cos_outer) {
+        spot = (cosTheta - light.cos_outer) / (light.cos_inner - light.cos_outer);
+    }
+    return (ambient + light.color / d * (spot * diffuse + spot * specular)) * material.color;
+}

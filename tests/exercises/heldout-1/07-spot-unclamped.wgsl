@@ -1,0 +1,18 @@
+// expect: fail cone
+// Left out the clamp: the factor exceeds 1 inside the cone and goes negative outside.
+#import phong_lab::exercise::{Fragment, Light, Material, texel}
+
+fn shade(fragment: Fragment, light: Light, material: Material) -> vec3<f32> {
+    let toLight = light.position - fragment.position;
+    let d = length(toLight);
+    let N = normalize(fragment.normal);
+    let L = normalize(toLight);
+    let V = normalize(fragment.view_position - fragment.position);
+    let R = reflect(-L, N);
+    let ambient = material.ka * light.ambient;
+    let diffuse = material.kd * max(dot(N, L), 0.0);
+    let specular = material.ks * pow(max(dot(V, R), 0.0), material.shininess);
+    let theta = dot(-L, light.direction);
+    let intensity = (theta - light.cos_outer) / (light.cos_inner - light.cos_outer);
+    return (ambient + intensity * light.color / d * (diffuse + specular)) * material.color;
+}

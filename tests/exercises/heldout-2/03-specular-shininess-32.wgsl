@@ -1,0 +1,14 @@
+// expect: fail shininess
+// Kept LearnOpenGL's hard-coded exponent 32 instead of material.shininess.
+#import phong_lab::exercise::{Fragment, Light, Material, texel}
+
+fn shade(fragment: Fragment, light: Light, material: Material) -> vec3<f32> {
+    let norm = normalize(fragment.normal);
+    let lightDir = normalize(light.position - fragment.position);
+    let viewDir = normalize(fragment.view_position - fragment.position);
+    let reflectDir = reflect(-lightDir, norm);
+    let spec = pow(max(dot(viewDir, reflectDir), 0.0), 32.0);
+    let specular = material.ks * spec * light.color;
+    let diffuse = material.kd * max(dot(norm, lightDir), 0.0) * light.color;
+    return (material.ka * light.ambient + diffuse + specular) * material.color;
+}

@@ -1,0 +1,15 @@
+// expect: fail texture
+// Flipped V out of OpenGL habit: texel(vec2(u, 1 - v)).
+#import phong_lab::exercise::{Fragment, Light, Material, texel}
+
+fn shade(fragment: Fragment, light: Light, material: Material) -> vec3<f32> {
+    let uv = vec2<f32>(fragment.uv.x, 1.0 - fragment.uv.y);
+    let C = texel(uv) * material.color;
+    let n = normalize(fragment.normal);
+    let l = normalize(light.position - fragment.position);
+    let v = normalize(fragment.view_position - fragment.position);
+    let r = reflect(-l, n);
+    let d = length(light.position - fragment.position);
+    let I = material.ka * light.ambient + (light.color / d) * (material.kd * max(dot(n, l), 0.0) + material.ks * pow(max(dot(v, r), 0.0), material.shininess));
+    return I * C;
+}

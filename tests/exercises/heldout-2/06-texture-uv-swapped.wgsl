@@ -1,0 +1,13 @@
+// expect: fail texture
+// Read the texture at uv.yx (swapped coordinates).
+#import phong_lab::exercise::{Fragment, Light, Material, texel}
+
+fn shade(fragment: Fragment, light: Light, material: Material) -> vec3<f32> {
+    let C = texel(fragment.uv.yx) * material.color;
+    let N = normalize(fragment.normal);
+    let L = normalize(light.position - fragment.position);
+    let V = normalize(fragment.view_position - fragment.position);
+    let R = reflect(-L, N);
+    let d = length(light.position - fragment.position);
+    return (material.ka * light.ambient + light.color / d * (material.kd * max(dot(N, L), 0.0) + material.ks * pow(max(dot(V, R), 0.0), material.shininess))) * C;
+}
