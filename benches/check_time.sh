@@ -10,7 +10,8 @@ median() { sort -n | awk '{a[NR]=$1} END {print a[int((NR+1)/2)]}'; }
 time_of() { local s e; s=$(date +%s.%N); "$@" >/dev/null 2>&1 || true; e=$(date +%s.%N); echo "$e - $s" | bc; }
 run() { local name=$1; shift; for _ in $(seq "$RUNS"); do time_of "$@"; done | median | sed "s/^/$name\t/"; }
 run "render one 128x128 probe (cold process, the floor)" "$BIN" render --scene probe --width 128 --height 128 --out "$tmp/p.png"
-run "check one file, exercise 4 (9 cases, 21 views each)" "$BIN" check tests/exercises/04-distance.wgsl
-run "check one file, exercise 1 (9 cases, 9 views each)" "$BIN" check tests/exercises/01-ambient.wgsl
+run "check one file, exercise 4 (11 cases, 6 views each, the probes)" "$BIN" check tests/exercises/04-distance.wgsl
+run "check one file, exercise 1 (11 cases, 6 views each, the probes)" "$BIN" check tests/exercises/01-ambient.wgsl
 run "check the folder of seven" "$BIN" check tests/exercises
+run "check a class of 74 files (tests/exercises/heldout-2)" "$BIN" check tests/exercises/heldout-2
 rm -rf "$tmp"

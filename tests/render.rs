@@ -2051,6 +2051,14 @@ fn student_files_are_told_what_the_probes_find() {
     assert_eq!(graded_as_expected("tests/exercises/students"), (17, 55));
 }
 
+/// Two more classes, written by people who never read the grader, after it was designed
+/// (`tests/exercises/heldout-1/` and `-2/`; their first runs are in BENCHMARKS.md).
+#[test]
+fn held_out_classes_are_told_what_the_probes_find() {
+    assert_eq!(graded_as_expected("tests/exercises/heldout-1"), (17, 57));
+    assert_eq!(graded_as_expected("tests/exercises/heldout-2"), (20, 54));
+}
+
 /// The usual mistakes, each the reference with one change, are told theirs too; in Korean as
 /// in English.
 #[test]
@@ -2130,8 +2138,9 @@ fn bad_exercise_files_get_one_line_and_exit_2() {
     }
 }
 
-/// A shader that never finishes is stopped at the time limit and is that file's failure;
-/// the next file is still checked.
+/// A shader that never finishes, in the middle of a batch, is stopped at the time limit (counted
+/// from its own start, not the worker's) and is that file's failure; the files before and after
+/// it are checked.
 #[test]
 fn a_shader_that_never_finishes_is_stopped_and_the_next_file_checked() {
     let dir = out_path("endless-shader");
@@ -2142,16 +2151,19 @@ fn a_shader_that_never_finishes_is_stopped_and_the_next_file_checked() {
         "    return (ambient",
         "    var x = 0.0;\n    for (var i = 0u; i < 1000000000u; i++) { x += sin(f32(i)); }\n    return vec3(x * 1e-30) + (ambient",
     );
-    std::fs::write(dir.join("04-endless.wgsl"), endless).unwrap();
-    std::fs::write(dir.join("04-right.wgsl"), &reference).unwrap();
+    std::fs::write(dir.join("04-b-endless.wgsl"), endless).unwrap();
+    std::fs::write(dir.join("04-a-right.wgsl"), &reference).unwrap();
+    std::fs::write(dir.join("04-c-right.wgsl"), &reference).unwrap();
     let start = std::time::Instant::now();
     let (code, stdout, stderr) = check(&[dir.to_str().unwrap(), "--timeout", "8", "--json"]);
     assert_eq!(code, 1, "{stdout}{stderr}");
     let results = check_results(&stdout);
-    assert_eq!(results.len(), 2, "{stdout}");
-    assert_eq!(results[0].0, "04-endless.wgsl");
-    assert_eq!(results[0].1["timed_out"], true, "{stdout}");
-    assert_eq!(results[1].1["pass"], true, "{stdout}");
+    assert_eq!(results.len(), 3, "{stdout}");
+    assert_eq!(results[0].1["pass"], true, "{stdout}");
+    assert_eq!(results[1].0, "04-b-endless.wgsl");
+    assert_eq!(results[1].1["timed_out"], true, "{stdout}");
+    assert_eq!(results[2].1["pass"], true, "{stdout}");
+    assert!(stderr.is_empty(), "{stderr}");
     assert!(start.elapsed().as_secs() < 60, "{:?}", start.elapsed());
 }
 

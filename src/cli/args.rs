@@ -8,7 +8,7 @@ use bevy::math::{UVec2, Vec2, Vec3};
 use clap::{Args, CommandFactory, FromArgMatches, Parser, Subcommand};
 
 use super::parse::*;
-pub(crate) use crate::input::script::KeyScript;
+pub(crate) use super::parse::{KeyScript, Terms};
 use crate::{
     input::keys::script_key_names,
     lighting::{
@@ -142,39 +142,6 @@ pub struct LightingArgs {
     /// of 3).
     #[arg(long)]
     pub compare: bool,
-}
-
-/// Which terms are on.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct Terms {
-    pub ambient: bool,
-    pub diffuse: bool,
-    pub specular: bool,
-}
-
-impl From<LightingOptions> for Terms {
-    fn from(options: LightingOptions) -> Self {
-        Self {
-            ambient: options.ambient,
-            diffuse: options.diffuse,
-            specular: options.specular,
-        }
-    }
-}
-
-impl std::fmt::Display for Terms {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        let on: Vec<&str> = [
-            (self.ambient, "ambient"),
-            (self.diffuse, "diffuse"),
-            (self.specular, "specular"),
-        ]
-        .into_iter()
-        .filter(|(on, _)| *on)
-        .map(|(_, name)| name)
-        .collect();
-        f.write_str(&on.join(","))
-    }
 }
 
 impl LightingArgs {

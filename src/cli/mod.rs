@@ -11,6 +11,7 @@ mod check_worker;
 mod exercise;
 mod keys;
 mod parse;
+mod probe_options;
 mod render;
 
 #[cfg(test)]

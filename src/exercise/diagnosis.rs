@@ -767,7 +767,7 @@ fn property_finding(
             findings.add("distance", &["distance"], message, &[id, &value_of]);
         }
         (_, "normal_length") => {
-            let message = texts.fill(text_id!("probe.normal"), &[&term_name]);
+            let message = texts.get(text_id!("probe.normal")).to_string();
             findings.add("normal", &["normal"], message, &of_term);
         }
         ("specular", "camera_distance") => {

@@ -515,7 +515,7 @@ as the handout's Gouraud shader computes the light in the vertex shader. Compare
     ),
     (
         "probe.normal",
-        "The {0} term changes when fragment.normal is longer: normalize(fragment.normal) (the interpolated normal is not unit length).",
+        "The answer changes when fragment.normal is longer: normalize(fragment.normal) (the interpolated normal is not unit length).",
     ),
     (
         "probe.view_length",

@@ -501,7 +501,7 @@ V는 표면에서 카메라를 향합니다: normalize(fragment.view_position �
     ),
     (
         "probe.normal",
-        "fragment.normal이 길어지면 {0} 항이 변합니다: normalize(fragment.normal)을 쓰세요 (보간된 법선은 단위 길이가 아닙니다).",
+        "fragment.normal이 길어지면 결과가 변합니다: normalize(fragment.normal)을 쓰세요 (보간된 법선은 단위 길이가 아닙니다).",
     ),
     (
         "probe.view_length",
@@ -603,11 +603,11 @@ V는 표면에서 카메라를 향합니다: normalize(fragment.view_position �
         "probe.formula.specular",
         "Ks·max(V·R, 0)^n·Ip{0}{1} (material.ks, material.shininess, light.color)에 C를 곱한 것",
     ),
-    ("probe.input.ka", "Ka(material.ka)"),
-    ("probe.input.kd", "Kd(material.kd)"),
-    ("probe.input.ks", "Ks(material.ks)"),
-    ("probe.input.ia", "Ia(light.ambient)"),
-    ("probe.input.ip", "Ip(light.color)"),
+    ("probe.input.ka", "주변 조명 계수 Ka(material.ka)"),
+    ("probe.input.kd", "산란반사 계수 Kd(material.kd)"),
+    ("probe.input.ks", "거울반사 계수 Ks(material.ks)"),
+    ("probe.input.ia", "주변 조명 색 Ia(light.ambient)"),
+    ("probe.input.ip", "조명 색 Ip(light.color)"),
     ("probe.input.color", "C의 빨강 채널(material.color.r)"),
     (
         "exercise.key.sphere",
