@@ -2376,9 +2376,10 @@ fn hostile_files_get_one_line_and_no_gpu_errors() {
             assert!(stderr.starts_with(&at), "{name}: {stderr}");
         }
     }
+    // 0 / 0 at run time, as a length that is 0 divides.
     let nan = reference.replace(
-        "let normalVector = normalize(fragment.normal);",
-        "let normalVector = normalize(fragment.normal * 0.0);",
+        "    return (ambient",
+        "    let zero = length(fragment.normal * 0.0);\n    return vec3(zero / zero) + (ambient",
     );
     std::fs::write(dir.join("04-nan.wgsl"), nan).unwrap();
     let (code, stdout, stderr) = check(&[dir.join("04-nan.wgsl").to_str().unwrap(), "--json"]);

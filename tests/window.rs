@@ -347,7 +347,7 @@ fn the_exercise_window_regrades_on_save_and_the_difference_goes_black() {
     sleep(Duration::from_millis(1100));
     std::fs::copy(project.join("tests/exercises/04-distance.wgsl"), &file).unwrap();
     let verdict = app.wait_for_line("check: ");
-    assert!(verdict.contains("passes (9 of 9 cases)"), "{verdict}");
+    assert!(verdict.contains("passes (11 of 11 cases)"), "{verdict}");
     let started = Instant::now();
     loop {
         let after = app.screenshot(&display, STEP_TIMEOUT);

@@ -208,8 +208,14 @@ fn check_globals(module: &naga::Module, composed: &str, offset: u32) -> Result<(
         });
     }
     if let Some((_, over)) = module.overrides.iter().next() {
+        let line = composed
+            .lines()
+            .enumerate()
+            .skip(offset as usize)
+            .find(|(_, l)| l.trim_start().starts_with("override"))
+            .map(|(i, l)| (i as u32 + 1 - offset, l.find('o').unwrap_or(0) as u32 + 1));
         return Err(SourceError {
-            at: None,
+            at: line,
             message: format!(
                 "`override {}` is a pipeline constant, which an exercise file has none of: use `const`",
                 over.name.clone().unwrap_or_default()
@@ -268,9 +274,17 @@ fn {PROBE_ENTRY}(@builtin(global_invocation_id) id: vec3<u32>) {{
         naga::valid::Capabilities::default(),
     )
     .validate(&module)
-    .map_err(|error| SourceError {
-        at: at(error.location(&composed)),
-        message: error.as_inner().to_string(),
+    .map_err(|error| {
+        // The probe's own entry point is not the student's: say why the student's function
+        // cannot run there (the deepest cause), in the stage the exercise calls it in.
+        let mut cause: &dyn std::error::Error = error.as_inner();
+        while let Some(deeper) = cause.source() {
+            cause = deeper;
+        }
+        SourceError {
+            at: at(error.location(&composed)),
+            message: format!("`{function}` cannot run on the GPU: {cause}"),
+        }
     })?;
     Ok(composed)
 }
