@@ -13,5 +13,5 @@ run "render one 128x128 probe (cold process, the floor)" "$BIN" render --scene p
 run "check one file, exercise 4 (11 cases, 6 views each, the probes)" "$BIN" check tests/exercises/04-distance.wgsl
 run "check one file, exercise 1 (11 cases, 6 views each, the probes)" "$BIN" check tests/exercises/01-ambient.wgsl
 run "check the folder of seven" "$BIN" check tests/exercises
-run "check a class of 74 files (tests/exercises/heldout-2)" "$BIN" check tests/exercises/heldout-2
+run "check a class of 74 files (heldout-2)" "$BIN" check tests/exercises/heldout-2
 rm -rf "$tmp"

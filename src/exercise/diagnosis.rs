@@ -267,7 +267,7 @@ pub fn diagnose(
             None => (
                 "not_finite",
                 &[][..],
-                texts.fill(text_id!("probe.not_finite"), &[&not_finite.join(", ")]),
+                texts.fill(text_id!("probe.not_finite"), &[&shown_probes(&not_finite)]),
             ),
         };
         findings.add(id, tags, message, &nan);
@@ -306,12 +306,22 @@ pub fn diagnose(
             f.id == "not_finite"
                 || f.explains.is_empty()
                 || f.explains.iter().any(|e| {
-                    !chosen.explains.contains(e) && !ordered.iter().any(|o| o.explains.contains(e))
+                    all.contains(&e.as_str())
+                        && !chosen.explains.contains(e)
+                        && !ordered.iter().any(|o| o.explains.contains(e))
                 })
         });
         ordered.push(chosen);
     }
     Diagnosis::from_findings(ordered, texts)
+}
+
+/// The first three of `probes`, and how many there are.
+fn shown_probes(probes: &[String]) -> String {
+    match probes.len() {
+        0..=3 => probes.join(", "),
+        n => format!("{}, … ({n})", probes[..3].join(", ")),
+    }
 }
 
 /// What the probes that gave NaN have in common: V·R < 0 (a power of a negative number, no
@@ -355,204 +365,227 @@ fn failing_id<'a>(failing: &'a [Property], id: &str) -> Option<&'a Property> {
     failing.iter().find(|p| p.id == id)
 }
 
-/// Findings with one cause behind several properties: L reversed, R or V reversed, Blinn's
-/// highlight, L not normalized, Ia and Ip swapped, no cone at all.
+/// What the findings read: the exercise, the answers and the failing properties.
+struct Evidence<'a> {
+    exercise: &'a Exercise,
+    answers: &'a Answers<'a>,
+    failing: &'a [Property],
+}
+
+impl Evidence<'_> {
+    fn yours(&self, probe: &str) -> Option<Vec3> {
+        self.answers.get(probe).map(|(y, _)| y)
+    }
+
+    fn lit(&self, probe: &str) -> bool {
+        self.yours(probe)
+            .is_some_and(|v| v.is_finite() && v.max_element() > 1e-4)
+    }
+
+    fn dark(&self, probe: &str) -> bool {
+        self.yours(probe)
+            .is_some_and(|v| v.is_finite() && v.max_element() <= 1e-4)
+    }
+
+    /// Probe `probe`'s answer is the formula's, and lit.
+    fn right(&self, probe: &str) -> bool {
+        self.lit(probe)
+            && self
+                .answers
+                .get(probe)
+                .is_some_and(|(y, e)| (0..3).all(|c| super::probe::close(y[c], e[c])))
+    }
+
+    fn fails(&self, id: &str) -> Option<&Property> {
+        failing_id(self.failing, id)
+    }
+
+    /// The failing properties whose ids start with one of `prefixes`.
+    fn failing_of(&self, prefixes: &[&str]) -> Vec<&str> {
+        self.failing
+            .iter()
+            .map(|p| p.id.as_str())
+            .filter(|id| prefixes.iter().any(|prefix| id.starts_with(prefix)))
+            .collect()
+    }
+}
+
+/// Findings with one cause behind several properties, each from what the probes show.
 fn composite_findings(
     exercise: &Exercise,
     answers: &Answers,
     failing: &[Property],
     findings: &mut Findings,
 ) {
+    let evidence = Evidence {
+        exercise,
+        answers,
+        failing,
+    };
+    light_vector_findings(&evidence, findings);
+    highlight_findings(&evidence, findings);
+    light_colour_findings(&evidence, findings);
+    coefficient_swaps(exercise, answers, failing, findings);
+    lit_elsewhere_findings(&evidence, findings);
+    cone_findings(&evidence, findings);
+    if evidence.fails("coefficients.zero").is_some() {
+        coefficient_finding(exercise, answers, failing, findings);
+    }
+}
+
+/// L reversed (the back lit, the front dark), L not normalized (the diffuse term grows with d
+/// by one power, the specular by n).
+fn light_vector_findings(evidence: &Evidence, findings: &mut Findings) {
     let texts = findings.texts;
-    let specular_ids = [
-        "specular.present",
-        "specular.value",
-        "specular.peak",
-        "specular.behind",
-        "specular.exponent",
-        "specular.cosine",
-    ];
-    let yours = |probe: &str| answers.get(probe).map(|(y, _)| y);
-    let lit = |v: Option<Vec3>| v.is_some_and(|v| v.is_finite() && v.max_element() > 1e-4);
-    let dark = |v: Option<Vec3>| v.is_some_and(|v| v.is_finite() && v.max_element() <= 1e-4);
-    if exercise.terms.diffuse
-        && lit(yours("diffuse.behind"))
-        && !lit(yours("diffuse"))
-        && failing_id(failing, "diffuse.behind").is_some()
+    let terms = evidence.exercise.terms;
+    if terms.diffuse
+        && evidence.lit("diffuse.behind")
+        && !evidence.lit("diffuse")
+        && evidence.fails("diffuse.behind").is_some()
     {
-        let mut explains = vec![
-            "diffuse.present",
-            "diffuse.value",
-            "diffuse.behind",
-            "diffuse.cosine",
-        ];
-        explains.extend(specular_ids);
         let message = texts.get(text_id!("probe.back_lit")).to_string();
+        let explains = evidence.failing_of(&["diffuse.", "specular."]);
         findings.add("light.reversed", &["light"], message, &explains);
     }
-    if exercise.terms.specular && lit(yours("specular.behind")) && dark(yours("specular.peak")) {
+    let Some(diffuse) = evidence.fails("diffuse.distance") else {
+        return;
+    };
+    let off = diffuse.yours[0] - diffuse.expected[0];
+    let specular_far_off = evidence
+        .fails("specular.distance")
+        .is_some_and(|s| s.yours[0] - s.expected[0] > 1.5);
+    if (off - 1.0).abs() < 0.15 && (!terms.specular || specular_far_off) {
+        let message = texts.fill(
+            text_id!("probe.light_not_normalized"),
+            &[&show(&diffuse.yours), &show(&diffuse.expected)],
+        );
+        let mut explains = evidence.failing_of(&["specular."]);
+        explains.extend(["diffuse.distance", "diffuse.value"]);
+        findings.add("light.not_normalized", &["light"], message, &explains);
+    }
+}
+
+/// The highlight on the wrong side, Blinn's, too narrow to measure, brightest away from R.
+fn highlight_findings(evidence: &Evidence, findings: &mut Findings) {
+    let texts = findings.texts;
+    if !evidence.exercise.terms.specular {
+        return;
+    }
+    let specular = evidence.failing_of(&["specular."]);
+    if evidence.lit("specular.behind") && evidence.dark("specular.peak") {
         let message = texts.get(text_id!("probe.wrong_side")).to_string();
         findings.add(
             "specular.wrong_side",
             &["reflect", "view"],
             message,
-            &specular_ids,
+            &specular,
         );
     }
-    if exercise.terms.specular && failing_id(failing, "specular.value").is_some() {
-        let blinn = ["specular", "specular.off", "specular.off_half_n"]
-            .iter()
-            .all(|probe| {
-                let (Some(y), Some(input)) = (yours(probe), answers.input(probe)) else {
-                    return false;
-                };
-                let b = expected_blinn(exercise, &input);
-                (0..3).all(|c| super::probe::close(y[c], b[c]))
-            });
-        if blinn {
-            let message = texts.get(text_id!("probe.blinn")).to_string();
-            findings.add("blinn", &["blinn"], message, &specular_ids);
-        }
+    let blinn = ["specular", "specular.off", "specular.off_half_n"]
+        .iter()
+        .all(|probe| {
+            let (Some(y), Some(input)) = (evidence.yours(probe), evidence.answers.input(probe))
+            else {
+                return false;
+            };
+            let b = expected_blinn(evidence.exercise, &input);
+            (0..3).all(|c| super::probe::close(y[c], b[c]))
+        });
+    if blinn && evidence.fails("specular.value").is_some() {
+        let message = texts.get(text_id!("probe.blinn")).to_string();
+        findings.add("blinn", &["blinn"], message, &specular);
     }
-    if let Some(diffuse) = failing_id(failing, "diffuse.distance") {
-        let off = diffuse.yours[0] - diffuse.expected[0];
-        let specular = failing_id(failing, "specular.distance");
-        let specular_far_off = specular.is_some_and(|s| s.yours[0] - s.expected[0] > 1.5);
-        let no_specular_measure = properties_lack(failing, "specular.distance");
-        if (off - 1.0).abs() < 0.15
-            && (!exercise.terms.specular
-                || specular_far_off
-                || no_specular_measure && !exercise.terms.specular)
-        {
-            let message = texts.fill(
-                text_id!("probe.light_not_normalized"),
-                &[&show(&diffuse.yours), &show(&diffuse.expected)],
-            );
-            let mut explains = vec!["diffuse.distance", "diffuse.value", "specular.distance"];
-            explains.extend(specular_ids);
-            findings.add("light.not_normalized", &["light"], message, &explains);
-        }
-    }
-    for term in Term::ALL {
-        let t = term.name();
-        let (ia, ip) = (format!("{t}.follows.ia"), format!("{t}.follows.ip"));
-        if failing_id(failing, &ia).is_some() && failing_id(failing, &ip).is_some() {
-            let value = format!("{t}.value");
-            let explains = [ia.as_str(), ip.as_str(), value.as_str()];
-            if term == Term::Ambient {
-                let message = texts.get(text_id!("probe.ia_ip_ambient")).to_string();
-                findings.add("ambient.ia_ip", &["ambient", "ip"], message, &explains);
-            } else {
-                let message = texts.fill(text_id!("probe.ia_ip_light"), &[&findings.term_name(t)]);
-                findings.add("light.ia_ip", &["ip"], message, &explains);
-            }
-        }
-    }
-    coefficient_swaps(exercise, answers, failing, findings);
-    for term in [Term::Diffuse, Term::Specular] {
-        let t = term.name();
-        if failing_id(failing, &format!("{t}.present")).is_none() {
-            continue;
-        }
-        let of_term: Vec<&str> = failing
-            .iter()
-            .map(|p| p.id.as_str())
-            .filter(|p| p.starts_with(&format!("{t}.")))
-            .collect();
-        let right_at = |probe: &str| {
-            answers.get(&format!("{t}.{probe}")).is_some_and(|(y, e)| {
-                lit(Some(y)) && (0..3).all(|c| super::probe::close(y[c], e[c]))
-            })
-        };
-        if right_at("camera_at_origin") {
-            let message = texts.fill(text_id!("probe.origin"), &[&findings.term_name(t)]);
-            findings.add(
-                &format!("{t}.origin"),
-                &["view", "light"],
-                message,
-                &of_term,
-            );
-        } else if lit(yours(&format!("{t}.near"))) {
-            let message = texts.fill(
-                text_id!("probe.dark_at_distance"),
-                &[&findings.term_name(t)],
-            );
-            let mut explains = of_term.clone();
-            explains.extend(
-                failing
-                    .iter()
-                    .map(|p| p.id.as_str())
-                    .filter(|p| p.starts_with("specular.")),
-            );
-            findings.add("distance.whole", &["distance"], message, &explains);
-        }
-    }
-    let peak_right = answers
-        .get("specular.peak")
-        .is_some_and(|(y, e)| (0..3).all(|c| super::probe::close(y[c], e[c])));
-    if failing_id(failing, "specular.present").is_some() && peak_right {
+    if evidence.fails("specular.present").is_some() && evidence.right("specular.peak") {
         let message = texts.get(text_id!("probe.too_narrow")).to_string();
         let explains = ["specular.present", "specular.value", "specular.exponent"];
         findings.add("shininess", &["shininess"], message, &explains);
     }
-    if exercise.spot && !lit(yours("diffuse")) {
-        let lit_elsewhere = [
-            "diffuse.cone_outside",
-            "diffuse.cone_away",
-            "diffuse.cone_0.25",
-        ]
-        .iter()
-        .any(|p| lit(yours(p)));
-        if lit_elsewhere {
-            let message = texts.get(text_id!("probe.cone_inverted")).to_string();
-            let explains: Vec<&str> = failing
-                .iter()
-                .map(|p| p.id.as_str())
-                .filter(|p| {
-                    p.starts_with("diffuse.")
-                        || p.starts_with("specular.")
-                        || p.starts_with("cone.")
-                })
-                .collect();
-            findings.add("cone.inverted", &["cone"], message, &explains);
+    if let Some(direction) = evidence.fails("specular.direction") {
+        let along_normal = direction.yours[0] == 0.0;
+        let (message, tags): (String, &[&str]) = if along_normal {
+            let message = texts.get(text_id!("probe.direction_normal")).to_string();
+            (message, &["blinn", "view", "reflect"])
+        } else {
+            let args: [&dyn std::fmt::Display; 2] =
+                [&show(&direction.yours), &show(&direction.expected)];
+            let message = texts.fill(text_id!("probe.direction"), &args);
+            (message, &["reflect", "view"])
+        };
+        findings.add("specular.direction", tags, message, &specular);
+    }
+}
+
+/// Ia and Ip swapped in a term: it follows the one it has not and not the one it has.
+fn light_colour_findings(evidence: &Evidence, findings: &mut Findings) {
+    let texts = findings.texts;
+    for term in Term::ALL {
+        let t = term.name();
+        let (ia, ip) = (format!("{t}.follows.ia"), format!("{t}.follows.ip"));
+        if evidence.fails(&ia).is_none() || evidence.fails(&ip).is_none() {
+            continue;
+        }
+        let value = format!("{t}.value");
+        let explains = [ia.as_str(), ip.as_str(), value.as_str()];
+        if term == Term::Ambient {
+            let message = texts.get(text_id!("probe.ia_ip_ambient")).to_string();
+            findings.add("ambient.ia_ip", &["ambient", "ip"], message, &explains);
+        } else {
+            let message = texts.fill(text_id!("probe.ia_ip_light"), &[&findings.term_name(t)]);
+            findings.add("light.ia_ip", &["ip"], message, &explains);
         }
     }
-    if let Some(direction) = failing_id(failing, "specular.direction") {
-        let along_normal = direction.yours[0] == 0.0;
-        let message = if along_normal {
-            texts.get(text_id!("probe.direction_normal")).to_string()
-        } else {
-            texts.fill(
-                text_id!("probe.direction"),
-                &[&show(&direction.yours), &show(&direction.expected)],
-            )
-        };
-        let all: Vec<&str> = failing
-            .iter()
-            .map(|p| p.id.as_str())
-            .filter(|p| p.starts_with("specular."))
-            .collect();
-        let tags: &[&str] = if along_normal {
-            &["blinn", "view", "reflect"]
-        } else {
-            &["reflect", "view"]
-        };
-        findings.add("specular.direction", tags, message, &all);
+}
+
+/// A term dark in the base probe that is right with the camera at the origin (a direction
+/// taken from the origin), or lit with the light nearer (a distance factor that is 0 at d = 2).
+fn lit_elsewhere_findings(evidence: &Evidence, findings: &mut Findings) {
+    let texts = findings.texts;
+    for term in [Term::Diffuse, Term::Specular] {
+        let t = term.name();
+        if evidence.fails(&format!("{t}.present")).is_none() {
+            continue;
+        }
+        let name = findings.term_name(t);
+        if evidence.right(&format!("{t}.camera_at_origin")) {
+            let message = texts.fill(text_id!("probe.origin"), &[&name]);
+            let explains = evidence.failing_of(&[&format!("{t}.")]);
+            findings.add(
+                &format!("{t}.origin"),
+                &["view", "light"],
+                message,
+                &explains,
+            );
+        } else if evidence.lit(&format!("{t}.near")) {
+            let message = texts.fill(text_id!("probe.dark_at_distance"), &[&name]);
+            let explains = evidence.failing_of(&[&format!("{t}."), "specular."]);
+            findings.add("distance.whole", &["distance"], message, &explains);
+        }
     }
-    if failing_id(failing, "coefficients.zero").is_some() {
-        coefficient_finding(exercise, answers, failing, findings);
+}
+
+/// The spot dark on its axis and lit where it does not point, or with no cone at all.
+fn cone_findings(evidence: &Evidence, findings: &mut Findings) {
+    let texts = findings.texts;
+    if !evidence.exercise.spot {
+        return;
     }
-    let outside = failing_id(failing, "cone.outside");
-    if outside.is_some_and(|p| p.yours[0] > 0.9) {
+    let elsewhere = [
+        "diffuse.cone_outside",
+        "diffuse.cone_away",
+        "diffuse.cone_0.25",
+    ];
+    if !evidence.lit("diffuse") && elsewhere.iter().any(|p| evidence.lit(p)) {
+        let message = texts.get(text_id!("probe.cone_inverted")).to_string();
+        let explains = evidence.failing_of(&["diffuse.", "specular.", "cone."]);
+        findings.add("cone.inverted", &["cone"], message, &explains);
+    }
+    if evidence
+        .fails("cone.outside")
+        .is_some_and(|p| p.yours[0] > 0.9)
+    {
         let message = texts.get(text_id!("probe.cone_missing")).to_string();
-        let explains = [
-            "cone.outside",
-            "cone.between",
-            "cone.inside",
-            "diffuse.value",
-            "specular.value",
-            "specular.peak",
-        ];
+        let mut explains = evidence.failing_of(&["cone."]);
+        explains.extend(["diffuse.value", "specular.value", "specular.peak"]);
         findings.add("cone.missing", &["cone"], message, &explains);
     }
 }
@@ -569,6 +602,9 @@ fn coefficient_finding(
     let Some(((yours, _), none)) = answers.get("none").zip(answers.input("none")) else {
         return;
     };
+    if !yours.is_finite() {
+        return;
+    }
     let all: Vec<&str> = failing.iter().map(|p| p.id.as_str()).collect();
     let turned = answers
         .get("none.angle60")
@@ -681,10 +717,6 @@ fn coefficient_swaps(
             }
         }
     }
-}
-
-fn properties_lack(failing: &[Property], id: &str) -> bool {
-    failing.iter().all(|p| p.id != id)
 }
 
 /// The finding of one failing property, gathered with others of the same cause.

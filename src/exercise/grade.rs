@@ -203,6 +203,36 @@ mod tests {
         assert_eq!(term, Term::Diffuse);
         assert!((factor - 2.0).abs() < 0.05, "{factor}");
         assert_eq!(solve3([[0.0; 3]; 3], [1.0; 3]), None);
+    }
+
+    /// A doubled term that saturates a channel says nothing there of how far off it is: the
+    /// fit leaves clamped channels out, and still finds 2×.
+    #[test]
+    fn the_term_fit_leaves_clamped_channels_out() {
+        let image = |f: &dyn Fn(u32) -> u8| RgbImage::from_fn(32, 32, |x, _| image::Rgb([f(x); 3]));
+        let diffuse = |x: u32| (20 + 7 * x) as u8;
+        let ambient = |x: u32| (30 + (x % 5) * 3) as u8;
+        let expected = |x: u32| ambient(x) + diffuse(x);
+        // The student's diffuse term is twice the formula's, clamped at 255 where it overflows.
+        let yours = |x: u32| (u32::from(ambient(x)) + 2 * u32::from(diffuse(x))).min(255) as u8;
+        assert!((0..32).any(|x| yours(x) == 255), "some channels clamp");
+        let case = CaseImages {
+            expected: image(&expected),
+            yours: image(&yours),
+            coverage: RgbImage::from_pixel(32, 32, image::Rgb([255; 3])),
+            terms: [
+                image(&ambient),
+                image(&diffuse),
+                image(&|x| (x % 3) as u8 * 10),
+            ],
+        };
+        let (term, factor) = fit_terms(&[case]).unwrap();
+        assert_eq!(term, Term::Diffuse);
+        assert!((factor - 2.0).abs() < 0.05, "{factor}");
+    }
+
+    #[test]
+    fn one_step_of_difference_shows() {
         assert_eq!(
             difference_image(&flat(10), &flat(11)).get_pixel(0, 0).0,
             [32; 3]

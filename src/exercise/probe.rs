@@ -825,6 +825,9 @@ fn term_properties(exercise: &Exercise, answers: &Answers, term: Term, out: &mut
 fn ratio_property(answers: &Answers, term: &str, id: &str, probe: &str) -> Option<Property> {
     let (y0, e0) = answers.get(term)?;
     let (y1, e1) = answers.get(probe)?;
+    if !finite3(y0) {
+        return None;
+    }
     if !finite3(y1) {
         return Some(property(
             id.into(),

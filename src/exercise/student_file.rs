@@ -97,6 +97,64 @@ fn contract_prelude() -> String {
     out
 }
 
+/// The names a file may import from the contract.
+const CONTRACT_NAMES: [&str; 4] = ["Fragment", "Light", "Material", "texel"];
+
+/// Each `#import` is the contract's, as the app's shader composer reads it:
+/// `#import phong_lab::exercise::{Fragment, Light, Material, texel}` (any of the four, over
+/// several lines too) or `#import phong_lab::exercise::Fragment`. Another import, or a
+/// malformed one, would pass naga here (the imports are blanked for it) and fail only in the
+/// GPU pipeline.
+fn check_imports(source: &str) -> Result<(), SourceError> {
+    let lines: Vec<&str> = source.lines().collect();
+    let mut i = 0;
+    while i < lines.len() {
+        let line = lines[i].trim();
+        if !line.starts_with("#import") {
+            i += 1;
+            continue;
+        }
+        let first = i;
+        let mut text = line.to_string();
+        while text.contains('{') && !text.contains('}') && i + 1 < lines.len() {
+            i += 1;
+            text += " ";
+            text += lines[i].trim();
+        }
+        i += 1;
+        if !import_is_the_contracts(&text) {
+            return Err(SourceError {
+                at: Some((first as u32 + 1, 1)),
+                message: format!(
+                    "`{}` is not the contract's import: `#import phong_lab::exercise::{{Fragment, Light, Material, texel}}`",
+                    text.split_whitespace().collect::<Vec<_>>().join(" ")
+                ),
+            });
+        }
+    }
+    Ok(())
+}
+
+fn import_is_the_contracts(text: &str) -> bool {
+    let Some(path) = text.strip_prefix("#import") else {
+        return false;
+    };
+    let path = path.split("//").next().unwrap_or_default().trim();
+    let Some(names) = path.strip_prefix("phong_lab::exercise::") else {
+        return false;
+    };
+    let names = names.trim();
+    let listed = match names.strip_prefix('{').and_then(|n| n.strip_suffix('}')) {
+        Some(inside) => inside
+            .split(',')
+            .map(str::trim)
+            .filter(|n| !n.is_empty())
+            .collect::<Vec<_>>(),
+        None => vec![names],
+    };
+    !listed.is_empty() && listed.iter().all(|n| CONTRACT_NAMES.contains(n))
+}
+
 /// The student's source with its `#import` directives blanked (their lines kept, so the line
 /// numbers stay the student's): the contract is put in front instead.
 fn without_imports(source: &str) -> String {
@@ -120,6 +178,7 @@ fn without_imports(source: &str) -> String {
 /// Parses and validates `source` against the contract and checks that it defines `stage`'s
 /// function as `fn NAME(Fragment, Light, Material) -> vec3<f32>`.
 pub fn check_source(source: &str, stage: StudentStage) -> Result<(), SourceError> {
+    check_imports(source)?;
     let prelude = contract_prelude();
     let offset = prelude.lines().count() as u32;
     let composed = prelude + &without_imports(source);
@@ -393,6 +452,29 @@ mod tests {
         let wrong = "#import phong_lab::exercise::Fragment\nfn shade(f: Fragment) -> vec3<f32> { return vec3(1.0); }\n";
         let error = check_source(wrong, StudentStage::Fragment).unwrap_err();
         assert!(error.message.contains("must be"), "{error:?}");
+    }
+
+    /// An import the app's composer would refuse on the GPU is refused here, at its line.
+    #[test]
+    fn only_the_contracts_import_is_taken() {
+        for good in [
+            "#import phong_lab::exercise::{Fragment, Light, Material, texel}",
+            "#import phong_lab::exercise::{Fragment, Light, Material,}",
+            "#import phong_lab::exercise::{\n    Fragment,\n    Light,\n    Material,\n}",
+            "#import phong_lab::exercise::Fragment",
+        ] {
+            assert_eq!(check_imports(good), Ok(()), "{good}");
+        }
+        for bad in [
+            "#import phong_lab::exercise::{Fragment, Light Material, texel}",
+            "#import phong_lab::exercise::{Fragment, Lights}",
+            "#import bevy_pbr::mesh_view_bindings::view",
+            "#import phong_lab::exercise::{Fragment",
+        ] {
+            let source = format!("// mine\n{bad}\n");
+            let error = check_imports(&source).unwrap_err();
+            assert_eq!(error.at, Some((2, 1)), "{bad}");
+        }
     }
 
     #[test]
