@@ -187,12 +187,16 @@ enum WorkerLine {
     Other(String),
 }
 
+/// A worker process: its lines as they come, and the last lines of its stderr.
+struct Worker {
+    child: Child,
+    lines: mpsc::Receiver<WorkerLine>,
+    log: Arc<Mutex<Vec<String>>>,
+}
+
 /// Starts a worker for `jobs` and a thread that hands on its stdout, line by line; its stderr
 /// (Bevy's log, on a driver's failure) is kept, the last lines of it, for the parent's message.
-fn start_worker(
-    jobs: &[Job],
-    args: &CheckArgs,
-) -> Result<(Child, mpsc::Receiver<WorkerLine>, Arc<Mutex<Vec<String>>>), CliError> {
+fn start_worker(jobs: &[Job], args: &CheckArgs) -> Result<Worker, CliError> {
     let exe = std::env::current_exe()
         .map_err(|e| CliError::failed(format!("error: cannot start the grader: {e}")))?;
     let mut command = Command::new(&exe);
@@ -248,7 +252,11 @@ fn start_worker(
             }
         }
     });
-    Ok((child, receive, log))
+    Ok(Worker {
+        child,
+        lines: receive,
+        log,
+    })
 }
 
 /// Runs the worker over `jobs`, a file at a time within the time limit (counted from the
@@ -263,7 +271,11 @@ fn supervise(
     let mut results = Vec::new();
     let mut next = 0;
     while next < jobs.len() {
-        let (mut child, receive, log) = start_worker(&jobs[next..], args)?;
+        let Worker {
+            mut child,
+            lines: receive,
+            log,
+        } = start_worker(&jobs[next..], args)?;
         let first = next;
         let mut deadline = Instant::now() + START_UP + limit;
         let mut started = false;

@@ -470,7 +470,7 @@ pub fn probe_table(exercise: &Exercise) -> ProbeTable {
     for term in Term::ALL {
         let t = term.name();
         let alone = only(term, &base);
-        table.add(format!("{t}"), alone);
+        table.add(t, alone);
         for input in Input::ALL {
             table.add(format!("{t}.half.{}", input.name()), input.halved(&alone));
         }
@@ -787,10 +787,10 @@ fn term_properties(exercise: &Exercise, answers: &Answers, term: Term, out: &mut
             out.push(p);
         }
     }
-    if term != Term::Ambient {
-        if let Some(p) = distance_property(answers, t) {
-            out.push(p);
-        }
+    if term != Term::Ambient
+        && let Some(p) = distance_property(answers, t)
+    {
+        out.push(p);
     }
     let invariant = |name: &str| format!("{t}.{name}");
     for (id, probe) in [

@@ -162,7 +162,7 @@ fn student(exercise: &Exercise, slip: Slip, input: &ProbeInput) -> Vec3 {
     match slip {
         Slip::Black => Vec3::ZERO,
         // 0 / 0, as a student's normalize() of a zero vector gives on the GPU.
-        Slip::NotANumber => total * ((d - d) / (d - d)),
+        Slip::NotANumber => total * f32::NAN,
         _ => total,
     }
 }
