@@ -182,22 +182,8 @@ pub fn check_source(source: &str, stage: StudentStage) -> Result<(), SourceError
     let prelude = contract_prelude();
     let offset = prelude.lines().count() as u32;
     let composed = prelude + &without_imports(source);
-    let at = |location: Option<naga::SourceLocation>| {
-        location
-            .filter(|l| l.line_number > offset)
-            .map(|l| (l.line_number - offset, l.line_position))
-    };
-    let module = naga::front::wgsl::parse_str(&composed).map_err(|error| SourceError {
-        at: at(error.location(&composed)),
-        message: error.message().to_string(),
-    })?;
-    let mut validator = naga::valid::Validator::new(
-        naga::valid::ValidationFlags::all(),
-        naga::valid::Capabilities::all(),
-    );
-    validator.validate(&module).map_err(|error| SourceError {
-        at: at(error.location(&composed)),
-        message: error.as_inner().to_string(),
+    let module = parse_and_validate(&composed, offset, naga::valid::Capabilities::all(), &|e| {
+        e.to_string()
     })?;
     check_globals(&module, &composed, offset)?;
     check_signature(&module, stage)
@@ -319,33 +305,48 @@ fn {PROBE_ENTRY}(@builtin(global_invocation_id) id: vec3<u32>) {{
         student.push('\n');
     }
     let composed = prelude + &student + &entry;
+    // The probe's own entry point is not the student's: say why the student's function
+    // cannot run there (the deepest cause).
+    let deepest = |error: &naga::valid::ValidationError| {
+        let mut cause: &dyn std::error::Error = error;
+        while let Some(deeper) = cause.source() {
+            cause = deeper;
+        }
+        format!("`{function}` cannot run on the GPU: {cause}")
+    };
+    parse_and_validate(
+        &composed,
+        offset,
+        naga::valid::Capabilities::default(),
+        &deepest,
+    )?;
+    Ok(composed)
+}
+
+/// `composed` parsed and validated by naga, an error in the student's lines (those after the
+/// first `offset`), a validation error said by `say`.
+fn parse_and_validate(
+    composed: &str,
+    offset: u32,
+    capabilities: naga::valid::Capabilities,
+    say: &dyn Fn(&naga::valid::ValidationError) -> String,
+) -> Result<naga::Module, SourceError> {
     let at = |location: Option<naga::SourceLocation>| {
         location
             .filter(|l| l.line_number > offset)
             .map(|l| (l.line_number - offset, l.line_position))
     };
-    let module = naga::front::wgsl::parse_str(&composed).map_err(|error| SourceError {
-        at: at(error.location(&composed)),
+    let module = naga::front::wgsl::parse_str(composed).map_err(|error| SourceError {
+        at: at(error.location(composed)),
         message: error.message().to_string(),
     })?;
-    naga::valid::Validator::new(
-        naga::valid::ValidationFlags::all(),
-        naga::valid::Capabilities::default(),
-    )
-    .validate(&module)
-    .map_err(|error| {
-        // The probe's own entry point is not the student's: say why the student's function
-        // cannot run there (the deepest cause), in the stage the exercise calls it in.
-        let mut cause: &dyn std::error::Error = error.as_inner();
-        while let Some(deeper) = cause.source() {
-            cause = deeper;
-        }
-        SourceError {
-            at: at(error.location(&composed)),
-            message: format!("`{function}` cannot run on the GPU: {cause}"),
-        }
-    })?;
-    Ok(composed)
+    naga::valid::Validator::new(naga::valid::ValidationFlags::all(), capabilities)
+        .validate(&module)
+        .map_err(|error| SourceError {
+            at: at(error.location(composed)),
+            message: say(error.as_inner()),
+        })?;
+    Ok(module)
 }
 
 /// The contract's structs with the probes' `texel` (a known picture, no texture bound).
