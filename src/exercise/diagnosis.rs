@@ -749,7 +749,9 @@ fn property_finding(
     match (head, rest) {
         // Said by `coefficient_finding`, with what it explains.
         ("coefficients", _) => {}
-        ("texture", probe) => texture_finding(exercise, answers, probe, property, findings),
+        ("texture", probe) => {
+            texture_finding(exercise, answers, probe, property, failing, findings);
+        }
         ("cone", kind) => {
             let message = match kind {
                 "inside" => texts.fill(text_id!("probe.cone_inside"), &[&show(y)]),
@@ -979,6 +981,7 @@ fn texture_finding(
     answers: &Answers,
     probe: &str,
     property: &Property,
+    failing: &[Property],
     findings: &mut Findings,
 ) {
     let texts = findings.texts;
@@ -1002,7 +1005,14 @@ fn texture_finding(
         ),
         ("(v, u)", bevy::math::Vec2::new(uv.y, uv.x)),
     ];
-    let explains = [property.id.as_str()];
+    // Every probe reads the texel: a wrong read shows in the terms' values too.
+    let mut explains = vec![property.id.as_str()];
+    explains.extend(
+        failing
+            .iter()
+            .map(|p| p.id.as_str())
+            .filter(|id| id.ends_with(".value") || *id == "specular.peak"),
+    );
     if agrees(plain) {
         let message = texts.fill(text_id!("probe.texture_missing"), &[&term_name]);
         findings.add("texture.missing", &["texture"], message, &explains);
@@ -1043,10 +1053,7 @@ fn texture_finding(
             &show(&property.expected),
         ],
     );
-    findings.add(
-        &format!("texture.{term}"),
-        &["texture", term],
-        message,
-        &explains,
-    );
+    // No cause found: it explains itself alone.
+    let id = format!("texture.{term}");
+    findings.add(&id, &["texture", term], message, &[property.id.as_str()]);
 }
