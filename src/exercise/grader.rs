@@ -20,7 +20,7 @@ use super::{
     diagnosis::{Diagnosis, diagnose, term_status},
     gpu_probe::run_probes,
     grade::{CaseImages, closeness, difference_image, fit_terms},
-    probe::{Answers, probe_table, properties},
+    probe::{Answers, Property, probe_table, properties},
     report::{CaseResult, FileResult},
     student_file::{StudentFile, probe_source},
 };
@@ -174,25 +174,10 @@ impl<A: GraderApp> Grader<A> {
         let name = file.path.display().to_string();
         let refused = |message: String| FileResult::error(&name, exercise.number, message);
         // The probes first: a shader the GPU refuses is found here, before any pipeline.
-        let table = probe_table(exercise);
-        let source = match probe_source(&file.source, stage) {
-            Ok(source) => source,
-            Err(error) => return refused(error.line(&name)),
+        let (measured, probed) = match self.probe(exercise, file, stage, texts) {
+            Ok(probed) => probed,
+            Err(line) => return refused(line),
         };
-        let Some((device, queue)) = self.app.gpu() else {
-            return refused(format!("{name}: no GPU to run the probes on"));
-        };
-        let yours = match run_probes(&device, &queue, &source, &table.inputs()) {
-            Ok(yours) => yours,
-            Err(error) => {
-                let line = texts.fill(text_id!("check.gpu_refused"), &[&name, &error]);
-                return refused(line);
-            }
-        };
-        let answers = Answers::new(exercise, &table, &yours);
-        let mut measured = properties(exercise, &answers);
-        let probed = diagnose(exercise, &answers, &mut measured, texts);
-
         self.install(exercise, file, stage);
         let mut result = FileResult {
             file: name.clone(),
@@ -234,6 +219,30 @@ impl<A: GraderApp> Grader<A> {
         }
         result.properties = measured;
         result
+    }
+
+    /// Runs the probes on the student's function: the properties measured and what they
+    /// say, or the one line for a file the GPU refuses.
+    fn probe(
+        &self,
+        exercise: &Exercise,
+        file: &StudentFile,
+        stage: StudentStage,
+        texts: &Texts,
+    ) -> Result<(Vec<Property>, Option<Diagnosis>), String> {
+        let name = file.path.display().to_string();
+        let table = probe_table(exercise);
+        let source = probe_source(&file.source, stage).map_err(|error| error.line(&name))?;
+        let (device, queue) = self
+            .app
+            .gpu()
+            .ok_or_else(|| format!("{name}: no GPU to run the probes on"))?;
+        let yours = run_probes(&device, &queue, &source, &table.inputs())
+            .map_err(|error| texts.fill(text_id!("check.gpu_refused"), &[&name, &error]))?;
+        let answers = Answers::new(exercise, &table, &yours);
+        let mut measured = properties(exercise, &answers);
+        let probed = diagnose(exercise, &answers, &mut measured, texts);
+        Ok((measured, probed))
     }
 
     /// Puts the views' formulas in place: the term images once per exercise, the student's
