@@ -788,7 +788,7 @@ fn property_finding(
             follows_finding(exercise, term, input, property, findings);
         }
         (_, "distance") => {
-            let hint = distance_hint(texts, exercise, y[0], e[0]);
+            let hint = distance_hint(texts, y[0], e[0]);
             let message = texts.fill(
                 text_id!("probe.distance"),
                 &[
@@ -901,7 +901,7 @@ fn property_finding(
 }
 
 /// What a wrong exponent of `d` means.
-fn distance_hint(texts: &Texts, exercise: &Exercise, yours: f32, expected: f32) -> String {
+fn distance_hint(texts: &Texts, yours: f32, expected: f32) -> String {
     let near = |a: f32, b: f32| (a - b).abs() < 0.1;
     let id = if near(expected, -1.0) && near(yours, 0.0) {
         text_id!("probe.hint.no_distance")
@@ -912,7 +912,6 @@ fn distance_hint(texts: &Texts, exercise: &Exercise, yours: f32, expected: f32) 
     } else {
         text_id!("probe.hint.distance")
     };
-    let _ = exercise;
     texts.get(id).to_string()
 }
 

@@ -579,9 +579,6 @@ pub struct Property {
     /// What the course's formula gives.
     #[serde(with = "numbers")]
     pub expected: Vec<f32>,
-    /// What was measured, for the diagnosis: see [`Measure`].
-    #[serde(skip)]
-    pub measure: Measure,
     /// The sentence for the student (filled by the diagnosis when it fails).
     pub message: String,
 }
@@ -599,20 +596,6 @@ mod numbers {
         let values = Vec::<Option<f32>>::deserialize(deserializer)?;
         Ok(values.into_iter().map(|v| v.unwrap_or(f32::NAN)).collect())
     }
-}
-
-/// What a property compares.
-#[derive(Clone, Copy, Debug, PartialEq, Default)]
-pub enum Measure {
-    /// A value, channel by channel.
-    #[default]
-    Value,
-    /// How much a term keeps when an input is halved, channel by channel.
-    Ratio,
-    /// An exponent (of `d`, or of the highlight's `V·R`).
-    Exponent,
-    /// A share of the full light (the spot's cone factor).
-    Factor,
 }
 
 /// `a` and `b` agree to rounding: 0.5 % and 5·10⁻⁴ (the GPU's `pow` and `normalize` are not
@@ -686,21 +669,13 @@ impl<'a> Answers<'a> {
 /// A term's value too small to measure a ratio or an exponent on.
 const TINY: f32 = 1e-4;
 
-fn property(
-    id: String,
-    term: &str,
-    pass: bool,
-    yours: Vec<f32>,
-    expected: Vec<f32>,
-    measure: Measure,
-) -> Property {
+fn property(id: String, term: &str, pass: bool, yours: Vec<f32>, expected: Vec<f32>) -> Property {
     Property {
         id,
         term: term.into(),
         pass,
         yours,
         expected,
-        measure,
         message: String::new(),
     }
 }
@@ -729,7 +704,6 @@ pub fn properties(exercise: &Exercise, answers: &Answers) -> Vec<Property> {
                 finite3(y) && close3(y, e),
                 arr(y),
                 arr(e),
-                Measure::Value,
             ),
         );
     }
@@ -750,7 +724,6 @@ fn term_properties(exercise: &Exercise, answers: &Answers, term: Term, out: &mut
             finite3(y0) && y0.abs().max_element() <= TINY,
             arr(y0),
             arr(e0),
-            Measure::Value,
         ));
         return;
     }
@@ -764,7 +737,6 @@ fn term_properties(exercise: &Exercise, answers: &Answers, term: Term, out: &mut
         present,
         arr(y0),
         arr(e0),
-        Measure::Value,
     ));
     out.push(property(
         format!("{t}.value"),
@@ -772,7 +744,6 @@ fn term_properties(exercise: &Exercise, answers: &Answers, term: Term, out: &mut
         close3(y0, e0),
         arr(y0),
         arr(e0),
-        Measure::Value,
     ));
     if !present {
         return;
@@ -814,7 +785,6 @@ fn term_properties(exercise: &Exercise, answers: &Answers, term: Term, out: &mut
                 close3(y, e),
                 arr(y),
                 arr(e),
-                Measure::Value,
             ));
         }
     }
@@ -829,14 +799,7 @@ fn ratio_property(answers: &Answers, term: &str, id: &str, probe: &str) -> Optio
         return None;
     }
     if !finite3(y1) {
-        return Some(property(
-            id.into(),
-            term,
-            false,
-            arr(y1),
-            arr(e1),
-            Measure::Value,
-        ));
+        return Some(property(id.into(), term, false, arr(y1), arr(e1)));
     }
     let mut yours = Vec::new();
     let mut expected = Vec::new();
@@ -854,14 +817,7 @@ fn ratio_property(answers: &Answers, term: &str, id: &str, probe: &str) -> Optio
         .iter()
         .zip(&expected)
         .all(|(y, e)| (y - e).abs() <= 0.003 + 0.003 * e.abs());
-    Some(property(
-        id.into(),
-        term,
-        pass,
-        yours,
-        expected,
-        Measure::Ratio,
-    ))
+    Some(property(id.into(), term, pass, yours, expected))
 }
 
 /// The exponent of `d` in a term: the light moved to twice its distance along the same ray.
@@ -882,16 +838,16 @@ fn distance_property(answers: &Answers, term: &str) -> Option<Property> {
         (y - e).abs() < 0.05,
         vec![y],
         vec![e],
-        Measure::Exponent,
     ))
 }
 
 /// The diffuse term's own: it follows N·L as the light goes round, and is black behind.
 fn diffuse_properties(answers: &Answers, out: &mut Vec<Property>) {
-    let Some((y0, e0)) = answers.get("diffuse") else {
-        return;
-    };
-    if e0.max_element() <= TINY {
+    // Exercise 1 has no diffuse term to follow N·L.
+    if answers
+        .get("diffuse")
+        .is_none_or(|(_, e)| e.max_element() <= TINY)
+    {
         return;
     }
     if let Some(p) = ratio_property(answers, "diffuse", "diffuse.cosine", "diffuse.angle60") {
@@ -904,10 +860,8 @@ fn diffuse_properties(answers: &Answers, out: &mut Vec<Property>) {
             finite3(y) && close3(y, e),
             arr(y),
             arr(e),
-            Measure::Value,
         ));
     }
-    let _ = y0;
 }
 
 /// The specular term's own: its peak where V = R, its exponent (at n and n/2), and nothing where
@@ -920,7 +874,6 @@ fn specular_properties(answers: &Answers, out: &mut Vec<Property>) {
             finite3(y) && close3(y, e),
             arr(y),
             arr(e),
-            Measure::Value,
         ));
     }
     let exponent = |peak: &str, off: &str| {
@@ -942,7 +895,6 @@ fn specular_properties(answers: &Answers, out: &mut Vec<Property>) {
             pass,
             vec![y1, y2],
             vec![e1, e2],
-            Measure::Exponent,
         ));
     }
     let brightest = |of: &dyn Fn(&str) -> Option<f32>| {
@@ -967,7 +919,6 @@ fn specular_properties(answers: &Answers, out: &mut Vec<Property>) {
             y == e,
             vec![y],
             vec![e],
-            Measure::Value,
         ));
     }
     if let Some((y, e)) = answers.get("specular.behind") {
@@ -977,7 +928,6 @@ fn specular_properties(answers: &Answers, out: &mut Vec<Property>) {
             finite3(y) && close3(y, e),
             arr(y),
             arr(e),
-            Measure::Value,
         ));
     }
 }
@@ -1014,7 +964,6 @@ fn cone_properties(answers: &Answers, out: &mut Vec<Property>) {
             (y - e).abs() < 0.02,
             vec![y],
             vec![e],
-            Measure::Factor,
         ));
     }
     if !between.0.is_empty() {
@@ -1029,7 +978,6 @@ fn cone_properties(answers: &Answers, out: &mut Vec<Property>) {
             pass,
             between.0,
             between.1,
-            Measure::Factor,
         ));
     }
     if let Some(p) = ratio_property(answers, "ambient", "ambient.cone", "ambient.cone_outside") {
@@ -1042,13 +990,11 @@ fn cone_properties(answers: &Answers, out: &mut Vec<Property>) {
             finite3(y) && close3(y, e),
             arr(y),
             arr(e),
-            Measure::Value,
         ));
     }
 }
 
-/// The student's answers on `table` as `--json` shows them: each probe's name, its inputs'
-/// gist is in the name; the values side by side.
+/// [`expected`] with Blinn's specular term `max(N·H, 0)^n` (to recognise it in an answer).
 pub fn expected_blinn(exercise: &Exercise, input: &ProbeInput) -> Vec3 {
     expected_with(
         exercise,
