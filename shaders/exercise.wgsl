@@ -47,10 +47,16 @@ struct Material {
 @group(#{MATERIAL_BIND_GROUP}) @binding(3) var exercise_sampler: sampler;
 #endif
 
-// The bound texture at uv, read with the case's filter; white without a texture.
+// The bound texture at uv, read with the case's filter; white without a texture. In a vertex
+// stage (a scene's Gouraud shading with an exercise 6 file), its largest image: a vertex has no
+// screen footprint to pick a mip level by.
 fn texel(uv: vec2<f32>) -> vec3<f32> {
 #ifdef TEXTURED
+#ifdef VERTEX_STAGE
+    return textureSampleLevel(exercise_texture, exercise_sampler, uv, 0.0).rgb;
+#else
     return textureSample(exercise_texture, exercise_sampler, uv).rgb;
+#endif
 #else
     return vec3(1.0);
 #endif

@@ -8,13 +8,24 @@
 // right): each view's third of the target picks its mode, with the same code as the single
 // modes. FLAT_OUTPUT and GOURAUD_OUTPUT say which modes' interpolants the vertex writes.
 // TRANSLUCENT: the pixel's alpha (texel alpha × colour alpha) blends it over what is behind.
+// STUDENT_FORMULA (`--formula FILE`): a student's formula in place of the course's, in every
+// mode, summed over the lights by `student_lights.wgsl`; the app compiles this file again with
+// the line STUDENT_LIGHTS_IMPORT below replaced by that module's import.
 #import bevy_pbr::mesh_view_bindings::view
 #import phong_lab::lighting::{SurfaceCoefficients, shade, total_intensity, for_target}
-#import phong_lab::material::{Vertex, material, material_surface, world_vertex}
+#import phong_lab::material::{
+    Vertex, material, material_surface, world_normal_as_transformed, world_vertex
+}
+// STUDENT_LIGHTS_IMPORT
 
 #ifdef TEXTURED
+#ifdef STUDENT_FORMULA
+// The contract's binding, the one the student's `texel` reads.
+#import phong_lab::exercise::{exercise_texture as base_texture, exercise_sampler as base_sampler}
+#else
 @group(#{MATERIAL_BIND_GROUP}) @binding(2) var base_texture: texture_2d<f32>;
 @group(#{MATERIAL_BIND_GROUP}) @binding(3) var base_sampler: sampler;
+#endif
 #endif
 
 struct VertexOutput {
@@ -51,7 +62,7 @@ fn vertex(vertex: Vertex) -> VertexOutput {
     // Comparing, every view's vertices evaluate it, though only the Gouraud view shows it: a
     // branch on the view's uniform here is what lavapipe recompiles at every bind (see
     // `view_direction`), and a vertex has no pixel column to tell its view by.
-    out.vertex_color = vertex_formula(out.world_position, out.world_normal);
+    out.vertex_color = vertex_formula(vertex, out.world_position, out.world_normal);
 #endif
     return out;
 }
@@ -78,11 +89,46 @@ fn shading_mode(x: f32) -> u32 {
 
 // Gouraud shading's value at a vertex: clamp(I ⊙ C) untextured, I alone when textured (the
 // pixel's texel multiplies it).
-fn vertex_formula(position: vec3<f32>, normal: vec3<f32>) -> vec3<f32> {
-#ifdef TEXTURED
+fn vertex_formula(vertex: Vertex, position: vec3<f32>, normal: vec3<f32>) -> vec3<f32> {
+#ifdef STUDENT_FORMULA
+    return student_vertex_formula(vertex, position);
+#else ifdef TEXTURED
     return total_intensity(surface(), position, normal, view_direction(position));
 #else
     return shade(surface(), position, normal, view_direction(position));
+#endif
+}
+
+#ifdef STUDENT_FORMULA
+// The student's Gouraud value, with the contract's normal (not renormalized). Textured, C is 1
+// here and the pixel's C multiplies the interpolated sum, as the course's; unless the student
+// reads the texel (exercise 6): then the vertex's value is the colour, clamped.
+fn student_vertex_formula(vertex: Vertex, position: vec3<f32>) -> vec3<f32> {
+    let normal = world_normal_as_transformed(vertex);
+    var s = surface();
+#ifdef TEXTURED
+#ifdef STUDENT_READS_TEXEL
+    let total = student_lights_sum(s, position, normal, view_direction(position), vertex.uv);
+    return clamp(total, vec3(0.0), vec3(1.0));
+#else
+    s.color = vec3(1.0);
+    return student_lights_sum(s, position, normal, view_direction(position), vertex.uv);
+#endif
+#else
+    let total = student_lights_sum(s, position, normal, view_direction(position), vec2(0.0));
+    return clamp(total, vec3(0.0), vec3(1.0));
+#endif
+}
+#endif
+
+// The formula's value at a point, clamp(I ⊙ C): the course's, or the student's summed over the
+// lights (STUDENT_FORMULA).
+fn point_formula(s: SurfaceCoefficients, position: vec3<f32>, normal: vec3<f32>, uv: vec2<f32>) -> vec3<f32> {
+#ifdef STUDENT_FORMULA
+    let total = student_lights_sum(s, position, normal, view_direction(position), uv);
+    return clamp(total, vec3(0.0), vec3(1.0));
+#else
+    return shade(s, position, normal, view_direction(position));
 #endif
 }
 
@@ -122,7 +168,9 @@ fn coverage(alpha: f32) -> f32 {
 fn fragment(in: VertexOutput) -> @location(0) vec4<f32> {
     let base = base_color(in);
     var s = surface();
+#ifndef STUDENT_READS_TEXEL
     s.color = base.rgb;
+#endif
 #ifdef UNLIT
     let color = base.rgb;
 #else
@@ -135,18 +183,22 @@ fn fragment(in: VertexOutput) -> @location(0) vec4<f32> {
     var color = vec3(0.0);
     if mode == FLAT {
 #ifdef FLAT_OUTPUT
-        color = flat_shading(s, in.flat_position, dx, dy);
+        color = flat_shading(s, in.flat_position, dx, dy, pixel_uv(in));
 #endif
     } else if mode == GOURAUD {
 #ifdef GOURAUD_OUTPUT
 #ifdef TEXTURED
+#ifdef STUDENT_READS_TEXEL
+        color = in.vertex_color;
+#else
         color = in.vertex_color * base.rgb;
+#endif
 #else
         color = in.vertex_color;
 #endif
 #endif
     } else {
-        color = shade(s, in.world_position, in.world_normal, view_direction(in.world_position));
+        color = point_formula(s, in.world_position, in.world_normal, pixel_uv(in));
     }
 #endif
     return for_target(color, coverage(base.a));
@@ -154,11 +206,21 @@ fn fragment(in: VertexOutput) -> @location(0) vec4<f32> {
 
 // The formula at the triangle's first vertex with its plane's normal (from the screen-space
 // derivatives of the position), turned to face the viewer (only front faces are drawn).
-fn flat_shading(s: SurfaceCoefficients, position: vec3<f32>, dx: vec3<f32>, dy: vec3<f32>) -> vec3<f32> {
+fn flat_shading(
+    s: SurfaceCoefficients, position: vec3<f32>, dx: vec3<f32>, dy: vec3<f32>, uv: vec2<f32>
+) -> vec3<f32> {
     let v = view_direction(position);
     var face = normalize(cross(dx, dy));
     if dot(face, v) < 0.0 {
         face = -face;
     }
-    return shade(s, position, face, v);
+    return point_formula(s, position, face, uv);
+}
+
+fn pixel_uv(in: VertexOutput) -> vec2<f32> {
+#ifdef TEXTURED
+    return in.uv;
+#else
+    return vec2(0.0);
+#endif
 }

@@ -142,6 +142,12 @@ pub struct LightingArgs {
     /// of 3).
     #[arg(long)]
     pub compare: bool,
+    /// Light the scene with your exercise file's formula (NN-name.wgsl: the number says which
+    /// exercise), summed over the scene's lights; the kinds of light its exercise does not
+    /// cover keep the course's formula. In the window the file is watched, and F6 switches to
+    /// the course's formula and back.
+    #[arg(long, value_name = "FILE")]
+    pub formula: Option<PathBuf>,
 }
 
 impl LightingArgs {
@@ -156,6 +162,7 @@ impl LightingArgs {
                 specular_model: self.specular,
             },
             compare: self.compare,
+            student_formula: self.formula.is_some(),
         }
     }
 }

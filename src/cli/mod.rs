@@ -150,8 +150,12 @@ fn open_window(cli: Cli, extend: &dyn Fn(&mut App)) -> Result<(), CliError> {
     if let Some(notice) = crate::app::software_adapter_notice(&adapter) {
         eprintln!("{notice}");
     }
+    let formula = formula_plugin(cli.lighting.formula.as_deref())?;
     let mut app = window_app(cli.lighting.settings());
     extend(&mut app);
+    if let Some(formula) = formula {
+        app.add_plugins(formula);
+    }
     app.world_mut()
         .resource_mut::<Texts>()
         .set_lang(args::lang_or_locale(cli.lang));
@@ -186,6 +190,21 @@ fn open_exercise_window(
         .insert_state(crate::exercise::window::SCENE);
     app.run();
     Ok(())
+}
+
+/// `--formula FILE`'s plugin, the file checked first: a bad one is its one line (exit status 2).
+fn formula_plugin(
+    path: Option<&std::path::Path>,
+) -> Result<Option<impl Fn(&mut App) + Send + Sync + 'static>, CliError> {
+    let Some(path) = path else {
+        return Ok(None);
+    };
+    let exercise =
+        crate::exercise::scene_formula::check_formula_file(path).map_err(CliError::bad_argument)?;
+    let path = path.to_path_buf();
+    Ok(Some(crate::exercise::scene_formula::plugin(
+        exercise, path, true,
+    )))
 }
 
 /// winit panics without a display; say what to do instead.

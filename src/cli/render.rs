@@ -71,12 +71,16 @@ pub fn run(args: &RenderArgs, extend: &dyn Fn(&mut App)) -> Result<u32, CliError
     // A mistyped scene is refused before any GPU work.
     check_scene(&args.scene, extend)?;
     let probe = ProbeSettings::try_from(&args.probe).map_err(CliError::bad_argument)?;
+    let mut formula = super::formula_plugin(args.lighting.formula.as_deref())?;
     crate::app::check_gpu().map_err(CliError::no_gpu)?;
     let mut unknown_scene = None;
     let mut harness = HeadlessApp::new(args.width, args.height, |app| {
         app.add_plugins(PhongLabPlugin)
             .insert_resource(probe)
             .insert_resource(args.lighting.settings());
+        if let Some(formula) = formula.take() {
+            app.add_plugins(formula);
+        }
         extend(app);
         unknown_scene = open_scene(app, &args.scene).err();
     });

@@ -4,7 +4,9 @@
 //! file, checked before any GPU work ([`student_file`]). The grader ([`grader`]) probes the
 //! student's function ([`probe`], run on the GPU by [`gpu_probe`]) and says what fails
 //! ([`diagnosis`]); it draws the [`cases`] and compares them ([`grade`]), with each term's image
-//! ([`basis`]) to fit a difference no probe explains. [`report`] is its result, typed.
+//! ([`basis`]) to fit a difference no probe explains. [`report`] is its result, typed. A
+//! student's file also lights the labs' scenes ([`scene_formula`], `--formula FILE`); both it
+//! and the exercise window follow the file as editors save it ([`watch`]).
 
 pub mod basis;
 pub mod cases;
@@ -16,7 +18,9 @@ pub mod probe;
 #[cfg(test)]
 mod probe_tests;
 pub mod report;
+pub mod scene_formula;
 pub mod student_file;
+pub mod watch;
 pub mod window;
 
 use std::path::Path;

@@ -76,22 +76,28 @@ impl SourceError {
 }
 
 /// The contract as one plain WGSL prelude: no import path, the material's bind group written
-/// out, the textured variant (so `texel` is checked as the GPU sees it).
+/// out, the textured fragment stage's variant (so `texel` is checked as the GPU sees it).
 fn contract_prelude() -> String {
     let source = std::str::from_utf8(EXERCISE.source()).expect("the contract is UTF-8");
+    let defined = |def: &str| def == "TEXTURED";
     let mut out = String::new();
-    let mut keep = true;
+    // Whether each open `#ifdef` block's current branch is kept.
+    let mut kept: Vec<bool> = Vec::new();
     for line in source.lines() {
-        match line.trim() {
-            l if l.starts_with("#define_import_path") => {}
-            "#ifdef TEXTURED" => keep = true,
-            "#else" => keep = false,
-            "#endif" => keep = true,
-            _ if keep => {
-                out += &line.replace("#{MATERIAL_BIND_GROUP}", "3");
-                out.push('\n');
+        let trimmed = line.trim();
+        if let Some(def) = trimmed.strip_prefix("#ifdef ") {
+            kept.push(defined(def.trim()));
+        } else if let Some(def) = trimmed.strip_prefix("#ifndef ") {
+            kept.push(!defined(def.trim()));
+        } else if trimmed == "#else" {
+            if let Some(last) = kept.last_mut() {
+                *last = !*last;
             }
-            _ => {}
+        } else if trimmed == "#endif" {
+            kept.pop();
+        } else if !trimmed.starts_with("#define_import_path") && kept.iter().all(|k| *k) {
+            out += &line.replace("#{MATERIAL_BIND_GROUP}", "3");
+            out.push('\n');
         }
     }
     out

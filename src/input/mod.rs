@@ -28,6 +28,8 @@ pub enum GlobalAction {
     ToggleSpecularModel,
     /// The three shading modes side by side ↔ one view.
     ToggleCompare,
+    /// The student's formula (`--formula FILE`) ↔ the course's.
+    ToggleFormula,
     /// The control panel (window only).
     TogglePanel,
     /// Save the window as a PNG (window only).
@@ -67,6 +69,11 @@ pub const GLOBAL_KEYS: &[Binding<GlobalAction>] = &[
         KeyName::F(5),
         GlobalAction::ToggleCompare,
         text_id!("key.compare"),
+    ),
+    Binding::once(
+        KeyName::F(6),
+        GlobalAction::ToggleFormula,
+        text_id!("key.formula"),
     ),
     Binding::once(
         KeyName::F(12),

@@ -12,7 +12,10 @@ use crate::{
         Attenuation, LightKind, LightingOptions, SpecularModel,
         limits::{self, clamp_to},
     },
-    material::{LightingSettings, PhongLight, PhongMaterial, SceneObject, ShadingMode},
+    material::{
+        LightingSettings, PhongLight, PhongMaterial, SceneObject, ShadingMode,
+        student::LoadedSceneFormula,
+    },
     scenes::Scene,
     texture::TextureFilter,
 };
@@ -88,6 +91,8 @@ pub enum Edit {
     ToggleSpecularModel,
     /// The three shading modes side by side ↔ one view (`F5`).
     ToggleCompare,
+    /// The student's formula ↔ the course's (`F6`), where a student's formula is loaded.
+    ToggleFormula,
     /// Back to how the scene started: materials and light, and the settings the app started
     /// with (a `--shading` given on the command line included).
     Reset,
@@ -136,6 +141,9 @@ fn lab_keys(mut triggered: MessageReader<Triggered<GlobalAction>>, mut edits: Me
             }
             GlobalAction::ToggleCompare => {
                 edits.write(Edit::ToggleCompare);
+            }
+            GlobalAction::ToggleFormula => {
+                edits.write(Edit::ToggleFormula);
             }
             _ => {}
         }
@@ -265,7 +273,7 @@ fn apply_edits(
     mut objects: LitObjects,
     mut lights: Query<(Entity, &mut PhongLight)>,
     mut materials: ResMut<Assets<PhongMaterial>>,
-    mut settings: ResMut<LightingSettings>,
+    (mut settings, loaded): (ResMut<LightingSettings>, Res<LoadedSceneFormula>),
     startup: Option<Res<StartupSettings>>,
     mut originals: ResMut<Originals>,
     (mut images, mut library, mut store): (
@@ -307,6 +315,10 @@ fn apply_edits(
             Edit::NextShadingMode => settings.shading = settings.shading.next(),
             Edit::Options(options) => settings.options = options,
             Edit::ToggleCompare => settings.compare = !settings.compare,
+            Edit::ToggleFormula if loaded.formula.is_some() => {
+                settings.student_formula = !settings.student_formula;
+            }
+            Edit::ToggleFormula => {}
             Edit::ToggleSpecularModel => {
                 settings.options.specular_model = match settings.options.specular_model {
                     SpecularModel::Phong => SpecularModel::BlinnPhong,

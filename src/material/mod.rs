@@ -51,6 +51,7 @@ pub(crate) fn plugin(app: &mut App) {
     marker::plugin(app);
     shader_guard::plugin(app);
     app.init_resource::<LightingSettings>()
+        .init_resource::<student::LoadedSceneFormula>()
         // Before the asset events go out: the new pipelines are asked for this frame.
         .add_systems(
             PostUpdate,

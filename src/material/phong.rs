@@ -11,7 +11,7 @@ use bevy::{
     shader::ShaderRef,
 };
 
-use super::student::StudentFormula;
+use super::student::{LoadedSceneFormula, SceneFormula, StudentFormula};
 use super::{
     LightingSettings, PHONG_LIGHTS_BUFFER, ShadingMode,
     shaders::{PHONG, add_shader_defs, no_prepass_and_no_shadows},
@@ -68,6 +68,9 @@ pub struct PhongMaterial {
     /// [`install_student_formula`](super::student::install_student_formula)); `None`: the
     /// course's.
     pub student: Option<StudentFormula>,
+    /// The scenes' student formula (`--formula`) this material draws with; the app keeps it at
+    /// [`LoadedSceneFormula`] while [`LightingSettings::student_formula`] is on, `None` otherwise.
+    pub(crate) scene_formula: Option<SceneFormula>,
 }
 
 /// What selects one of the material's pipelines.
@@ -88,6 +91,8 @@ pub struct PhongMaterialKey {
     pub compare: bool,
     /// The material's [`PhongMaterial::student`] formula.
     pub student: Option<StudentFormula>,
+    /// The scenes' student formula the material draws with (`--formula`).
+    pub scene_formula: Option<SceneFormula>,
 }
 
 impl From<&PhongMaterial> for PhongMaterialKey {
@@ -100,29 +105,34 @@ impl From<&PhongMaterial> for PhongMaterialKey {
             shading: material.shading,
             compare: material.compare,
             student: material.student,
+            scene_formula: material.scene_formula,
         }
     }
 }
 
-/// Keeps every material at the app's shading mode (or the three side by side): switching
-/// touches each material once, and the pipeline of each mode is compiled once and cached.
+/// Keeps every material at the app's shading mode (or the three side by side) and formula (the
+/// course's or the student's): switching touches each material once, and the pipeline of each
+/// mode is compiled once and cached. Exercise mode's materials keep their own formula.
 pub(super) fn apply_shading_mode(
     settings: Res<LightingSettings>,
+    loaded: Res<LoadedSceneFormula>,
     warmup: Option<Res<super::warmup::WarmupMaterials>>,
     mut materials: ResMut<Assets<PhongMaterial>>,
 ) {
+    let formula = loaded.formula.filter(|_| settings.student_formula);
+    let wanted = |material: &PhongMaterial| {
+        let formula = formula.filter(|_| material.student.is_none());
+        (settings.shading, settings.compare, formula)
+    };
     let stale: Vec<AssetId<PhongMaterial>> = materials
         .iter()
-        .filter(|(_, material)| {
-            (material.shading, material.compare) != (settings.shading, settings.compare)
-        })
+        .filter(|(_, m)| (m.shading, m.compare, m.scene_formula) != wanted(m))
         .filter(|(id, _)| !warmup.as_ref().is_some_and(|w| w.contains(*id)))
         .map(|(id, _)| id)
         .collect();
     for id in stale {
         if let Some(mut material) = materials.get_mut(id) {
-            material.shading = settings.shading;
-            material.compare = settings.compare;
+            (material.shading, material.compare, material.scene_formula) = wanted(&material);
         }
     }
 }
@@ -149,6 +159,7 @@ impl From<SurfaceCoefficients> for PhongMaterial {
             shading: ShadingMode::Phong,
             compare: false,
             student: None,
+            scene_formula: None,
         }
     }
 }
@@ -235,6 +246,27 @@ impl Material for PhongMaterial {
             attributes.push(Mesh::ATTRIBUTE_UV_0.at_shader_location(2));
         }
         descriptor.vertex.buffers = vec![layout.0.get_layout(&attributes)?];
+        if let Some(formula) = key.bind_group_data.scene_formula {
+            let shader = super::student::scene_pipeline_shader();
+            descriptor.vertex.shader = shader.clone();
+            if let Some(fragment) = descriptor.fragment.as_mut() {
+                fragment.shader = shader;
+            }
+            let flags = [
+                (true, "STUDENT_FORMULA"),
+                (formula.point, "COVERS_POINT"),
+                (formula.spot, "COVERS_SPOT"),
+                (formula.reads_texel, "STUDENT_READS_TEXEL"),
+            ];
+            defs.extend(
+                flags
+                    .iter()
+                    .filter(|(on, _)| *on)
+                    .map(|(_, def)| (*def).into()),
+            );
+            // The contract's `texel` reads the largest image where no mip level can be picked.
+            descriptor.vertex.shader_defs.push("VERTEX_STAGE".into());
+        }
         if let Some(student) = key.bind_group_data.student {
             let shader = super::student::pipeline_shader(student);
             descriptor.vertex.shader = shader.clone();

@@ -54,4 +54,7 @@ pub struct LightingSettings {
     /// The three modes side by side (`F5`, `render --compare`): flat | Gouraud | Phong, each in
     /// a third of the view, `shading` aside.
     pub compare: bool,
+    /// Draw the scenes with the student's formula (`--formula FILE`, `F6`) where one is loaded
+    /// ([`LoadedSceneFormula`](super::student::LoadedSceneFormula)); off: the course's.
+    pub student_formula: bool,
 }

@@ -16,6 +16,10 @@ pub(super) const TEXTS: &[(&str, &str)] = &[
         "key.compare",
         "flat, Gouraud and Phong side by side ↔ one view",
     ),
+    (
+        "key.formula",
+        "your formula (--formula FILE) ↔ the course's",
+    ),
     ("key.screenshot", "save a screenshot (window)"),
     // The help overlay and `phong-lab keys`.
     ("help.title", "Keys (F1)"),

@@ -11,6 +11,7 @@ pub(super) const TEXTS: &[(&str, &str)] = &[
     ("key.shading", "셰이딩: 플랫 / 고라우드 / 퐁 (차례로)"),
     ("key.specular_model", "거울반사: 퐁 (V·R) ↔ 블린-퐁 (N·H)"),
     ("key.compare", "플랫, 고라우드, 퐁 셰이딩 나란히 ↔ 하나만"),
+    ("key.formula", "내 공식 (--formula 파일) ↔ 강의의 공식"),
     ("key.screenshot", "스크린샷 저장 (창)"),
     // 도움말과 `phong-lab keys`.
     ("help.title", "키 (F1)"),
