@@ -362,3 +362,123 @@ fn the_exercise_window_regrades_on_save_and_the_difference_goes_black() {
     app.assert_running("the save");
     assert!(!app.stderr().contains("ERROR"), "{}", app.stderr());
 }
+
+/// The processes of `phong-lab check` (a grader and its worker) alive now, as (pid, process
+/// group); a zombie, ended and waiting to be reaped, is not alive.
+fn graders_alive() -> Vec<(u32, u32)> {
+    let binary = std::fs::canonicalize(env!("CARGO_BIN_EXE_phong-lab")).unwrap();
+    let mut found = Vec::new();
+    for entry in std::fs::read_dir("/proc").unwrap().flatten() {
+        let Ok(pid) = entry.file_name().to_string_lossy().parse::<u32>() else {
+            continue;
+        };
+        let Ok(exe) = std::fs::read_link(entry.path().join("exe")) else {
+            continue;
+        };
+        let cmdline = std::fs::read(entry.path().join("cmdline")).unwrap_or_default();
+        let is_check = cmdline.split(|b| *b == 0).nth(1) == Some(b"check".as_slice());
+        // `stat`: pid (name) state ppid pgrp …
+        let stat = std::fs::read_to_string(entry.path().join("stat")).unwrap_or_default();
+        let fields: Vec<&str> = stat
+            .rsplit_once(')')
+            .map_or(vec![], |(_, rest)| rest.split_whitespace().collect());
+        let alive = fields.first().is_some_and(|state| *state != "Z");
+        if exe == binary && is_check && alive {
+            found.push((pid, fields[3].parse().unwrap_or(0)));
+        }
+    }
+    found
+}
+
+/// An editor's saves: 20 in 10 s, through a temporary file and a rename (as vim and VS Code
+/// save) or in place, one of them briefly empty. At every moment at most one grader (with its
+/// worker) runs, and the verdict that comes is the last save's. The file deleted, the window
+/// carries on; Tab leaves exercise mode for the scenes, lit by the student's formula.
+#[test]
+fn the_exercise_window_keeps_one_grader_through_an_editors_saves() {
+    let display = VirtualDisplay::start();
+    let folder = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("exercise-editor");
+    let _ = std::fs::remove_dir_all(&folder);
+    std::fs::create_dir_all(&folder).unwrap();
+    let exercises = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/exercises");
+    let file = folder.join("04-distance.wgsl");
+    let wrong = ["mistakes/04-light-reversed.wgsl", "mistakes/04-blinn.wgsl"]
+        .map(|name| std::fs::read_to_string(exercises.join(name)).unwrap());
+    let right = std::fs::read_to_string(exercises.join("04-distance.wgsl")).unwrap();
+    std::fs::write(&file, &wrong[0]).unwrap();
+    let file_arg = file.display().to_string();
+    let mut app = WindowedApp::start_with(
+        &display,
+        &["exercise", "4", &file_arg, "--lang", "en"],
+        "exercise-editor-app",
+    );
+    let mut most = 0;
+    let watch = |most: &mut usize| {
+        let groups: std::collections::BTreeSet<u32> =
+            graders_alive().iter().map(|(_, group)| *group).collect();
+        *most = (*most).max(groups.len());
+    };
+    for save in 0..20 {
+        let text = if save == 19 { &right } else { &wrong[save % 2] };
+        if save % 2 == 0 {
+            let temporary = folder.join(".04-distance.wgsl.swp");
+            std::fs::write(&temporary, text).unwrap();
+            std::fs::rename(&temporary, &file).unwrap();
+        } else {
+            // In place, caught empty for a moment.
+            std::fs::write(&file, "").unwrap();
+            sleep(Duration::from_millis(20));
+            std::fs::write(&file, text).unwrap();
+        }
+        for _ in 0..5 {
+            watch(&mut most);
+            sleep(Duration::from_millis(100));
+        }
+    }
+    // Verdicts of saves whose grader ended before the next save may come first.
+    loop {
+        let line = app.wait_for_line("check: ");
+        watch(&mut most);
+        if line.contains("passes (11 of 11 cases)") {
+            break;
+        }
+    }
+    assert!(most <= 1, "{most} graders ran at once");
+    app.assert_running("the saves");
+
+    std::fs::remove_file(&file).unwrap();
+    sleep(Duration::from_millis(1500));
+    app.assert_running("the file was deleted");
+    let exercise_mode = app.screenshot(&display, STEP_TIMEOUT);
+    display.xdotool(&["key", "Tab"]);
+    // The solar scene, lit by the student's formula: most of the window changes (the three
+    // views and the panel go), and the formula's note says whose formula draws.
+    let started = Instant::now();
+    loop {
+        let scene = app.screenshot(&display, STEP_TIMEOUT);
+        if differing_pixels(&exercise_mode, &scene) > (1280 * 720) / 5 {
+            break;
+        }
+        assert!(
+            started.elapsed() < STEP_TIMEOUT,
+            "Tab left exercise mode on screen"
+        );
+    }
+    display.xdotool(&["key", "Escape"]);
+    let started = Instant::now();
+    let status = loop {
+        if let Some(status) = app.app.try_wait().unwrap() {
+            break status;
+        }
+        assert!(started.elapsed() < STEP_TIMEOUT, "Esc did not quit");
+        sleep(Duration::from_millis(200));
+    };
+    let log = app.stderr();
+    assert!(status.success(), "exit status {status}:\n{log}");
+    assert!(!log.contains("ERROR") && !log.contains("panicked"), "{log}");
+    // No verdict after the last save's.
+    let rest = std::io::read_to_string(&mut app.stdout).unwrap();
+    assert!(!rest.contains("check: "), "a later verdict:\n{rest}");
+    sleep(Duration::from_millis(500));
+    assert_eq!(graders_alive(), [], "a grader outlived the window");
+}

@@ -16,9 +16,8 @@ use super::{
 };
 use crate::{
     AppSet,
-    lighting::LightKindName,
     material::{
-        LightingSettings, PhongLight, ShadingMode,
+        LightingSettings, ShadingMode,
         student::{LoadedSceneFormula, SceneFormula, install_scene_formula},
     },
 };
@@ -123,20 +122,4 @@ fn watch_formula(
         Some(FileChange::Gone) => file.gone = true,
         None => {}
     }
-}
-
-/// The kinds of the scene's lights that `formula` does not cover, which the course's formula
-/// lights, in the order point, directional, spot.
-pub fn course_lit_kinds<'a>(
-    formula: &SceneFormula,
-    lights: impl IntoIterator<Item = &'a PhongLight>,
-) -> Vec<LightKindName> {
-    let mut kinds: Vec<LightKindName> = lights
-        .into_iter()
-        .map(|light| light.kind.name())
-        .filter(|kind| !formula.covers(*kind))
-        .collect();
-    kinds.sort_by_key(|kind| *kind as u8);
-    kinds.dedup();
-    kinds
 }

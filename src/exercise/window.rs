@@ -1,20 +1,30 @@
 //! Exercise mode in the window (`phong-lab exercise N FILE`): the probe split in three —
 //! **yours | expected | difference** (|yours − the course's formula| × 32, so one step of
-//! 1/255 shows) — the file watched (a save reloads it; a file that does not compile is shown
-//! with its line and column, and the last good version keeps drawing), and the grader run in
-//! the background on every good save, its verdict in the panel and on stdout. The light keys,
-//! the camera orbit and `g` (fine / coarse sphere) work as in the other scenes.
+//! 1/255 shows) — the file watched as editors save it ([`FileWatch`]: a save reloads it; a file
+//! that does not compile is shown with its line and column, and the last good version keeps
+//! drawing, as it does while the file is gone), and the grader run in the background on every
+//! good save, its verdict in the panel and on stdout. One grader runs at a time: a save while
+//! one runs stops it (its process and its worker) before the next starts, so the verdict shown
+//! is the newest save's. The light keys, the camera orbit and `g` (fine / coarse sphere) work
+//! as in the other scenes. `Tab` leaves exercise mode for the labs' scenes, lit by the student's
+//! formula ([`scene_formula`](super::scene_formula)).
 
 use std::{
     path::PathBuf,
-    process::{Command, Stdio},
+    process::{Child, Command, Stdio},
     sync::{Mutex, mpsc},
-    time::{Duration, SystemTime},
+    time::SystemTime,
 };
 
 use bevy::{camera::visibility::RenderLayers, prelude::*};
 
-use super::{Exercise, cases::SPOT_CONE_DEG, report::FileResult, student_file::read_student_file};
+use super::{
+    Exercise,
+    cases::SPOT_CONE_DEG,
+    report::FileResult,
+    student_file::read_student_file,
+    watch::{FileChange, FileWatch},
+};
 use crate::{
     AppSet,
     input::{keymap::Binding, keymap::Triggered, keys::KeyName},
@@ -60,14 +70,43 @@ pub struct ExerciseStatus {
     pub verdict: Option<(String, bool)>,
     /// The grader is checking the last good save.
     pub checking: bool,
+    /// The file is not there (the last good version is drawn meanwhile).
+    pub gone: bool,
     /// The fine sphere is shown (`g`: the coarse 16 × 8 one).
     pub fine: bool,
-    modified: Option<SystemTime>,
-    since_poll: Duration,
-    /// When the last good save was made (the file's time), and the frames drawn since it was
-    /// installed.
+    watch: FileWatch,
+    /// When the last good save was installed, and the frames drawn since.
     installed: Option<(SystemTime, u32)>,
-    grader: Option<Mutex<mpsc::Receiver<String>>>,
+    grader: Option<Grader>,
+}
+
+/// The grader of one save: `phong-lab check` in a process group of its own with its worker.
+/// Dropping it stops both, if they still run, and reaps the check.
+#[derive(Debug)]
+struct Grader {
+    child: Mutex<Child>,
+    answer: Mutex<mpsc::Receiver<String>>,
+}
+
+impl Drop for Grader {
+    fn drop(&mut self) {
+        let Ok(child) = self.child.get_mut() else {
+            return;
+        };
+        if matches!(child.try_wait(), Ok(None)) {
+            #[cfg(unix)]
+            // SAFETY: `kill` has no memory effects; the group is the check's own (its id is
+            // the check's pid, not yet reaped, so not reused).
+            unsafe {
+                libc::kill(-(child.id() as libc::pid_t), libc::SIGKILL);
+            }
+            #[cfg(not(unix))]
+            let _ = child.kill();
+        }
+        let _ = child.wait();
+        // Its copy of the file goes with it (the next grader writes its own).
+        let _ = std::fs::remove_dir_all(snapshot_folder());
+    }
 }
 
 /// The window's own keys.
@@ -126,21 +165,51 @@ pub fn plugin(window: ExerciseWindow) -> impl Fn(&mut App) {
                 ..default()
             })
             .add_systems(OnEnter(SCENE), spawn)
+            .add_systems(OnExit(SCENE), leave_for_the_scenes)
             .add_systems(
                 Update,
                 (
-                    (watch_file, apply_keys).in_set(AppSet::Control),
+                    (watch_file, apply_keys, keep_the_course_formula).in_set(AppSet::Control),
                     (arrange_views, read_verdict, report_redraw).in_set(AppSet::Presentation),
                 )
                     .run_if(in_state(SCENE)),
             );
         let exercise = window.exercise;
+        app.add_plugins(super::scene_formula::plugin(
+            exercise,
+            window.file.clone(),
+            false,
+        ));
         let mut settings = app.world_mut().resource_mut::<LightingSettings>();
         settings.options = exercise.terms;
         settings.shading = match exercise.stage {
             StudentStage::Vertex => ShadingMode::Gouraud,
             StudentStage::Fragment => ShadingMode::Phong,
         };
+    }
+}
+
+/// The expected view is the course's formula: `F6` has nothing to switch here.
+fn keep_the_course_formula(mut settings: ResMut<LightingSettings>) {
+    if settings.student_formula {
+        settings.student_formula = false;
+    }
+}
+
+/// `Tab` leaves exercise mode for the labs' scenes, lit by the student's formula with every
+/// term (the exercise's views and panel go with the scene, and its grader is stopped); `R`
+/// there comes back to this, not to the exercise's settings.
+fn leave_for_the_scenes(
+    mut status: ResMut<ExerciseStatus>,
+    mut settings: ResMut<LightingSettings>,
+    startup: Option<ResMut<crate::lab::edits::StartupSettings>>,
+) {
+    status.grader = None;
+    status.checking = false;
+    settings.student_formula = true;
+    settings.options = default();
+    if let Some(mut startup) = startup {
+        startup.0 = *settings;
     }
 }
 
@@ -229,7 +298,8 @@ fn spawn(
     commands.spawn((LightStart::new(light, position).spawn(), scope));
 }
 
-/// Polls the file twice a second; a new good version is drawn and graded, a bad one reported.
+/// Follows the file: a new good version is drawn and graded (the grader of the one before
+/// stopped), a bad one reported; a file that is gone keeps the last good version.
 fn watch_file(
     time: Res<Time<Real>>,
     window: Res<ExerciseWindow>,
@@ -238,18 +308,15 @@ fn watch_file(
     cameras: Query<&GlobalTransform, With<CameraOrbit>>,
     lights: Query<(&PhongLight, &GlobalTransform), With<LightStart>>,
 ) {
-    status.since_poll += time.delta();
-    if status.since_poll < Duration::from_millis(500) && status.modified.is_some() {
-        return;
+    let status = &mut *status;
+    match status.watch.poll(time.delta(), &window.file) {
+        Some(FileChange::Saved) => status.gone = false,
+        Some(FileChange::Gone) => {
+            status.gone = true;
+            return;
+        }
+        None => return,
     }
-    status.since_poll = Duration::ZERO;
-    let modified = std::fs::metadata(&window.file)
-        .and_then(|m| m.modified())
-        .ok();
-    if modified.is_none() || modified == status.modified {
-        return;
-    }
-    status.modified = modified;
     let exercise = window.exercise;
     match read_student_file(&window.file, exercise.stage) {
         Ok(file) => {
@@ -268,11 +335,14 @@ fn watch_file(
                 );
             }
             status.error = None;
-            status.installed = modified.map(|saved| (saved, 0));
+            let saved = std::fs::metadata(&window.file).and_then(|m| m.modified());
+            status.installed = Some((saved.unwrap_or_else(|_| SystemTime::now()), 0));
             status.verdict = None;
             status.checking = true;
+            // The last save's grader, if it still runs, is stopped before this one starts.
+            status.grader = None;
             let view = current_view(&cameras, &lights, status.fine);
-            status.grader = start_grader(&window, &view).map(Mutex::new);
+            status.grader = start_grader(&window, &file.source, &view);
         }
         Err(line) => {
             println!("{line}");
@@ -323,17 +393,38 @@ fn current_view(
     })
 }
 
-/// `phong-lab check FILE --exercise N --json` in a process of its own, with the window's
-/// `view` graded beside the cases; its line comes back on the channel.
-fn start_grader(
-    window: &ExerciseWindow,
-    view: &serde_json::Value,
-) -> Option<mpsc::Receiver<String>> {
+/// Where the grader reads the version the window drew: a copy, since the editor may be
+/// writing the file again by the time the grader starts. It has the file's name, which the
+/// exercise is read from.
+fn snapshot_path(window: &ExerciseWindow) -> PathBuf {
+    snapshot_folder().join(window.file.file_name().unwrap_or_default())
+}
+
+fn snapshot_folder() -> PathBuf {
+    std::env::temp_dir().join(format!("phong-lab-exercise-{}", std::process::id()))
+}
+
+/// `phong-lab check` of `source` (the version on screen) with `--exercise N --json`, in a
+/// process group of its own, with the window's `view` graded beside the cases; its line comes
+/// back on the channel, naming the student's file.
+fn start_grader(window: &ExerciseWindow, source: &str, view: &serde_json::Value) -> Option<Grader> {
+    let snapshot = snapshot_path(window);
+    std::fs::create_dir_all(snapshot.parent()?).ok()?;
+    std::fs::write(&snapshot, source).ok()?;
+    // The two paths as they appear inside the JSON line's strings.
+    let quoted = |path: &std::path::Path| {
+        let text = serde_json::to_string(&path.display().to_string()).unwrap_or_default();
+        text.trim_matches('"').to_string()
+    };
+    let (copy, original) = (quoted(&snapshot), quoted(&window.file));
     let exe = std::env::current_exe().ok()?;
     let lang = crate::text::value_name(window.lang);
-    let mut child = Command::new(exe)
+    let mut command = Command::new(exe);
+    #[cfg(unix)]
+    std::os::unix::process::CommandExt::process_group(&mut command, 0);
+    let mut child = command
         .arg("check")
-        .arg(&window.file)
+        .arg(&snapshot)
         .args([
             "--exercise",
             &window.exercise.number.to_string(),
@@ -350,12 +441,15 @@ fn start_grader(
         .ok()?;
     let stdout = child.stdout.take()?;
     let (send, receive) = mpsc::channel();
+    // Ends when the check ends or is stopped (its stdout closes).
     std::thread::spawn(move || {
         let text = std::io::read_to_string(stdout).unwrap_or_default();
-        let _ = child.wait();
-        let _ = send.send(text);
+        let _ = send.send(text.replace(&copy, &original));
     });
-    Some(receive)
+    Some(Grader {
+        child: Mutex::new(child),
+        answer: Mutex::new(receive),
+    })
 }
 
 /// The grader's answer (its `--json` line): the verdict and the diagnosis, also printed for
@@ -364,10 +458,11 @@ fn read_verdict(mut status: ResMut<ExerciseStatus>, texts: Res<crate::text::Text
     let Some(text) = status
         .grader
         .as_ref()
-        .and_then(|grader| grader.lock().ok()?.try_recv().ok())
+        .and_then(|grader| grader.answer.lock().ok()?.try_recv().ok())
     else {
         return;
     };
+    // Reaps the check, which has ended.
     status.grader = None;
     status.checking = false;
     let Some(result) = text

@@ -431,6 +431,7 @@ mod tests {
                 ..LightingOptions::default()
             },
             compare: false,
+            student_formula: false,
         };
         let mut app = HeadlessApp::simulation(|app| {
             app.add_plugins(PhongLabPlugin)

@@ -118,6 +118,22 @@ impl SceneFormula {
             LightKindName::Directional => false,
         }
     }
+
+    /// The kinds among `lights` it does not cover, which the course's formula lights, in the
+    /// order point, directional, spot.
+    pub fn course_lit<'a>(
+        &self,
+        lights: impl IntoIterator<Item = &'a super::PhongLight>,
+    ) -> Vec<crate::lighting::LightKindName> {
+        let mut kinds: Vec<_> = lights
+            .into_iter()
+            .map(|light| light.kind.name())
+            .filter(|kind| !self.covers(*kind))
+            .collect();
+        kinds.sort_by_key(|kind| *kind as u8);
+        kinds.dedup();
+        kinds
+    }
 }
 
 /// The student's formula the scenes can draw with ([`install_scene_formula`] sets it).

@@ -664,4 +664,23 @@ as the handout's Gouraud shader computes the light in the vertex shader. Compare
         "exercise.panel.view_fails",
         "This view (as it was at the save): not right ({0} % within 2/255).",
     ),
+    // A student's formula in the scenes (`--formula FILE`).
+    ("formula.title", "Your formula (F6)"),
+    (
+        "formula.yours",
+        "Lit by your formula: {0} (F6: the course's)",
+    ),
+    ("formula.course", "Lit by the course's formula (F6: yours)"),
+    (
+        "formula.course_lit",
+        "{0} lights: the course's formula (exercise {1} does not cover them)",
+    ),
+    (
+        "formula.error_kept",
+        "Your file does not compile; the last good version is drawn:",
+    ),
+    (
+        "formula.gone",
+        "{0} is not there; the last good version is drawn.",
+    ),
 ];

@@ -644,4 +644,20 @@ V는 표면에서 카메라를 향합니다: normalize(fragment.view_position �
         "exercise.panel.view_fails",
         "지금 보이는 화면 (저장할 때): 틀림 (2/255 이내 {0} %).",
     ),
+    // 장면을 밝히는 내 공식 (`--formula 파일`).
+    ("formula.title", "내 공식 (F6)"),
+    ("formula.yours", "내 공식으로 조명: {0} (F6: 강의의 공식)"),
+    ("formula.course", "강의의 공식으로 조명 (F6: 내 공식)"),
+    (
+        "formula.course_lit",
+        "{0}: 강의의 공식으로 조명 (실습 {1}은 이 조명을 다루지 않음)",
+    ),
+    (
+        "formula.error_kept",
+        "파일이 컴파일되지 않아 마지막으로 성공한 버전을 그립니다:",
+    ),
+    (
+        "formula.gone",
+        "{0} 파일이 없어 마지막으로 성공한 버전을 그립니다.",
+    ),
 ];

@@ -16,11 +16,16 @@ pub(super) fn exercise_panel(
     mut contexts: EguiContexts,
     window: Option<Res<ExerciseWindow>>,
     status: Option<Res<ExerciseStatus>>,
+    scene: Res<State<crate::scenes::Scene>>,
     texts: Res<Texts>,
 ) -> Result {
     let (Some(window), Some(status)) = (window, status) else {
         return Ok(());
     };
+    // After `Tab`, the scenes are shown, with the formula's note instead.
+    if *scene.get() != crate::exercise::window::SCENE {
+        return Ok(());
+    }
     let ctx = contexts.ctx_mut()?;
     let width = ctx.content_rect().width();
     let views = [
@@ -58,6 +63,10 @@ pub(super) fn exercise_panel(
         if let Some(error) = &status.error {
             ui.colored_label(red, texts.get(text_id!("exercise.panel.compile_error")));
             ui.label(egui::RichText::new(error).monospace().color(red));
+        }
+        if status.gone {
+            let name = window.file.display().to_string();
+            ui.colored_label(red, texts.fill(text_id!("formula.gone"), &[&name]));
         }
         match &status.verdict {
             _ if status.checking => {

@@ -5,6 +5,7 @@
 mod curves;
 mod exercise;
 mod fonts;
+mod formula;
 mod inspector;
 mod panel;
 mod redraw;
@@ -18,7 +19,6 @@ use bevy::{
 };
 use bevy_egui::{
     EguiContexts, EguiGlobalSettings, EguiPlugin, EguiPrimaryContextPass, PrimaryEguiContext, egui,
-    input::EguiWantsInput,
 };
 
 use crate::{
@@ -58,6 +58,7 @@ pub(crate) fn plugin(app: &mut App) {
                 help_overlay,
                 compare_labels,
                 exercise::exercise_panel,
+                formula::formula_note,
                 shader_error_banner,
                 panel::control_panel,
                 inspector::inspector_window,
@@ -71,9 +72,14 @@ pub(crate) fn plugin(app: &mut App) {
         .auto_create_primary_context = false;
 }
 
-/// While a text field of the interface has focus, the keymaps leave the keys to it.
-fn keyboard_to_text_fields(egui: Option<Res<EguiWantsInput>>, mut taken: ResMut<KeyboardTaken>) {
-    let wants = egui.is_some_and(|egui| egui.wants_keyboard_input());
+/// While a text field of the interface has focus, the keymaps leave the keys to it. Another
+/// widget with focus (a collapsing header, a button that `Tab` moved to) leaves them to the
+/// keymaps: `q`, `Esc` and `Tab` keep working.
+fn keyboard_to_text_fields(mut contexts: EguiContexts, mut taken: ResMut<KeyboardTaken>) {
+    let wants = contexts.ctx_mut().is_ok_and(|ctx| {
+        let focused = ctx.memory(|memory| memory.focused());
+        focused.is_some_and(|id| egui::TextEdit::load_state(ctx, id).is_some())
+    });
     if taken.0 != wants {
         taken.0 = wants;
     }

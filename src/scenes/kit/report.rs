@@ -5,7 +5,7 @@ use bevy::prelude::*;
 use serde_json::{Value, json};
 
 use super::light::{LightRig, main_light_first};
-use crate::material::PhongLight;
+use crate::material::{LightingSettings, PhongLight, student::LoadedSceneFormula};
 use crate::scenes::{Scene, SceneRegistry};
 
 /// A vector as a JSON array `[x, y, z]`.
@@ -57,6 +57,7 @@ pub fn scene_report(world: &mut World, frame: u32) -> Value {
             })
         });
     report.insert("camera".into(), camera.unwrap_or(Value::Null));
+    report.insert("formula".into(), formula_json(world));
 
     let scene_report = world
         .get_resource::<SceneRegistry>()
@@ -66,6 +67,25 @@ pub fn scene_report(world: &mut World, frame: u32) -> Value {
         report.extend(scene_report(world));
     }
     Value::Object(report)
+}
+
+/// The formula the scene is drawn with: `course`, or `student` with the file and the kinds of
+/// light its exercise does not cover (lit by the course's formula).
+fn formula_json(world: &mut World) -> Value {
+    let loaded = world.get_resource::<LoadedSceneFormula>().cloned();
+    let loaded = loaded.unwrap_or_default();
+    let on = world
+        .get_resource::<LightingSettings>()
+        .is_some_and(|settings| settings.student_formula);
+    let Some(formula) = loaded.formula.filter(|_| on) else {
+        return json!({ "in_use": "course", "file": loaded.formula.map(|_| loaded.file) });
+    };
+    let lights: Vec<PhongLight> = world.query::<&PhongLight>().iter(world).cloned().collect();
+    json!({
+        "in_use": "student",
+        "file": loaded.file,
+        "course_lit": formula.course_lit(&lights),
+    })
 }
 
 /// A body `--state` lists as `{ name, position }` under `bodies` (see [`bodies_json`]).
