@@ -2391,3 +2391,133 @@ fn hostile_files_get_one_line_and_no_gpu_errors() {
     let seconds = started.elapsed().as_secs_f64();
     assert!(seconds < 10.0 * files.len() as f64, "{seconds} s");
 }
+
+/// The share of pixels within 2/255 of each other in every channel, and the largest difference.
+fn image_closeness(a: &image::RgbImage, b: &image::RgbImage) -> (f64, u8) {
+    assert_eq!(a.dimensions(), b.dimensions());
+    let differences: Vec<u8> = a
+        .pixels()
+        .zip(b.pixels())
+        .map(|(p, q)| (0..3).map(|c| p[c].abs_diff(q[c])).max().unwrap())
+        .collect();
+    let within = differences.iter().filter(|d| **d <= 2).count();
+    let worst = differences.iter().copied().max().unwrap_or(0);
+    (within as f64 / differences.len() as f64, worst)
+}
+
+fn exercise_file(name: &str) -> String {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/exercises");
+    path.join(name).display().to_string()
+}
+
+/// `--formula FILE` (labs 20–22): the reference solution of exercise 4 draws the probe in the
+/// course's bytes and the labs' scenes within the parity bar; exercise 5's draws the crane side
+/// by side as the course's Gouraud does, exercise 6's the texture lab; a wrong file differs.
+#[test]
+fn a_students_formula_lights_the_scenes_as_the_courses_does() {
+    let formula = |file: &str| vec!["--formula".to_string(), exercise_file(file)];
+    let right = formula("04-distance.wgsl");
+    let wrong = formula("mistakes/04-diffuse-twice.wgsl");
+    let course = render("formula-probe-course", &[], SIZE, SIZE);
+    let yours = render("formula-probe-yours", &right, SIZE, SIZE);
+    assert!(course == yours, "the probe differs from the course's bytes");
+    let cases: [(&str, Vec<String>, Vec<String>); 5] = [
+        ("solar", right.clone(), vec![]),
+        ("crane", right.clone(), vec![]),
+        ("snow", right.clone(), vec![]),
+        (
+            "crane",
+            formula("05-gouraud.wgsl"),
+            vec!["--compare".into()],
+        ),
+        ("texture", formula("06-texture.wgsl"), vec![]),
+    ];
+    for (index, (scene, file, extra)) in cases.iter().enumerate() {
+        let width = 240;
+        let name = format!("formula-{scene}-{index}");
+        let course = render_scene(scene, &format!("{name}-course"), extra, width, 135);
+        let args: Vec<String> = file.iter().chain(extra).cloned().collect();
+        let yours = render_scene(scene, &format!("{name}-yours"), &args, width, 135);
+        let (within, worst) = image_closeness(&course, &yours);
+        assert!(
+            within >= 0.995 && worst <= 16,
+            "{name}: {within:.4} within 2/255, worst {worst}"
+        );
+        if index < 3 {
+            let args: Vec<String> = wrong.iter().chain(extra).cloned().collect();
+            let mistaken = render_scene(scene, &format!("{name}-wrong"), &args, width, 135);
+            let (within, _) = image_closeness(&course, &mistaken);
+            assert!(
+                within < 0.99,
+                "{name}: a wrong formula drew the course's image"
+            );
+        }
+    }
+}
+
+/// `--state` says which formula draws and which lights the course's formula lights (the
+/// crane's headlamp is a spot, which exercise 4 does not cover); `F6` switches to the course's.
+#[test]
+fn the_state_reports_the_formula_in_use() {
+    let state_of = |keys: &str| {
+        let state = out_path("formula-state").with_extension("json");
+        let args = [
+            "--formula".to_string(),
+            exercise_file("04-distance.wgsl"),
+            "--keys".into(),
+            keys.into(),
+            "--state".into(),
+            state.display().to_string(),
+        ];
+        render_scene("crane", "formula-state", &args, 64, 36);
+        let text = std::fs::read_to_string(&state).unwrap();
+        serde_json::from_str::<serde_json::Value>(&text).unwrap()["formula"].clone()
+    };
+    let yours = state_of("wait=1");
+    assert_eq!(yours["in_use"], "student", "{yours}");
+    assert!(
+        yours["file"]
+            .as_str()
+            .unwrap()
+            .ends_with("04-distance.wgsl")
+    );
+    assert_eq!(yours["course_lit"], serde_json::json!(["spot"]), "{yours}");
+    let course = state_of("F6");
+    assert_eq!(course["in_use"], "course", "{course}");
+}
+
+/// A `--formula` file that is not there, is not named for an exercise or does not compile is
+/// one line and exit status 2, and nothing is written.
+#[test]
+fn a_bad_formula_file_is_one_line_and_exit_2() {
+    let folder = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("bad-formulas");
+    std::fs::create_dir_all(&folder).unwrap();
+    let broken = folder.join("04-broken.wgsl");
+    let text = "fn shade(fragment: Fragment, light: Light, material: Material) -> vec3<f32> {\n  return vec3(1.0)\n}\n";
+    std::fs::write(&broken, text).unwrap();
+    let unnamed = folder.join("my-formula.wgsl");
+    std::fs::copy(exercise_file("04-distance.wgsl"), &unnamed).unwrap();
+    let missing = folder.join("04-missing.wgsl");
+    for (file, says) in [
+        (&broken, "04-broken.wgsl:3:"),
+        (&unnamed, "NN-name.wgsl"),
+        (&missing, "no such file"),
+    ] {
+        let out = folder.join("never.png");
+        let output = Command::new(env!("CARGO_BIN_EXE_phong-lab"))
+            .args([
+                "render", "--scene", "solar", "--width", "64", "--height", "36",
+            ])
+            .arg("--out")
+            .arg(&out)
+            .arg("--formula")
+            .arg(file)
+            .output()
+            .unwrap();
+        let stderr = String::from_utf8_lossy(&output.stderr);
+        assert_eq!(output.status.code(), Some(2), "{stderr}");
+        assert_eq!(stderr.lines().count(), 1, "{stderr}");
+        assert!(stderr.contains(says), "{stderr}");
+        assert!(!out.exists(), "{} was written", out.display());
+    }
+}
