@@ -6,6 +6,8 @@
 #
 #     benches/window_memory.sh winter F5           (side by side, 10 minutes)
 #     MINUTES=2 benches/window_memory.sh snow F3 F3   (Gouraud shading: Phong → flat → Gouraud)
+#     ARGS="--formula tests/exercises/04-distance.wgsl" benches/window_memory.sh solar space r
+#                                   (lit by a student's file, the planets and the light going round)
 #
 # Needs Xvfb and xdotool (Debian: apt-get install xvfb xdotool) besides a Vulkan driver.
 set -euo pipefail
@@ -22,7 +24,8 @@ Xvfb -displayfd 3 -screen 0 1280x800x24 3>"$runtime/display" >/dev/null 2>&1 &
 server=$!
 while [ ! -s "$runtime/display" ]; do sleep 0.1; done
 export DISPLAY=":$(cat "$runtime/display")"
-"$bin" --scene "$scene" >/dev/null 2>&1 &
+# shellcheck disable=SC2086 # ARGS is words for the command line.
+"$bin" --scene "$scene" ${ARGS:-} >/dev/null 2>&1 &
 app=$!
 trap 'kill $app $server 2>/dev/null; rm -rf "$runtime"' EXIT
 window=""
@@ -44,4 +47,4 @@ for minute in $(seq 1 "$minutes"); do
   [ -n "$first" ] || first=$now
   echo "minute $minute: $now MB"
 done
-echo "$scene $*: $first MB after 1 minute, $now MB after $minutes minutes ($((now - first)) MB)"
+echo "$scene ${ARGS:-} $*: $first MB after 1 minute, $now MB after $minutes minutes ($((now - first)) MB)"

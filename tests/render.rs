@@ -1476,6 +1476,24 @@ fn an_outside_scene_gets_render_keys_and_state_through_main_with() {
             "{mode} and Phong shading differ on {apart} pixels only"
         );
     }
+    // The student's formula lights the outside scene as it lights the built-in ones.
+    let lit = out_path("my_scene-formula");
+    let formula_state = lit.with_extension("json");
+    let output = run(&[
+        "render",
+        "--scene=my_scene",
+        "--width=160",
+        "--height=120",
+        "--formula=tests/exercises/04-distance.wgsl",
+        "--out",
+        &lit.display().to_string(),
+        "--state",
+        &formula_state.display().to_string(),
+    ]);
+    assert!(output.status.success() && output.stderr.is_empty());
+    let state: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&formula_state).unwrap()).unwrap();
+    assert_eq!(state["formula"]["in_use"], "student", "{state}");
     // `keys` lists the example's scene in Korean too (its own table of texts).
     let keys = run(&["keys", "--scene", "my_scene", "--lang", "ko"]);
     let tables = String::from_utf8_lossy(&keys.stdout);
@@ -2520,4 +2538,90 @@ fn a_bad_formula_file_is_one_line_and_exit_2() {
         assert!(stderr.contains(says), "{stderr}");
         assert!(!out.exists(), "{} was written", out.display());
     }
+}
+
+/// Gradescope's `run_autograder` on a submission of a right file, a wrong one, one that does
+/// not compile and one that never ends: `results.json` has a test per exercise of the points
+/// file, with Gradescope's fields; the failing ones score 0 and say why; `score` is the sum.
+#[test]
+fn run_autograder_writes_gradescopes_results_for_a_submission() {
+    let root = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("gradescope-root");
+    let _ = std::fs::remove_dir_all(&root);
+    let submission = root.join("submission/exercises");
+    std::fs::create_dir_all(&submission).unwrap();
+    std::fs::create_dir_all(root.join("source")).unwrap();
+    std::fs::write(
+        root.join("source/points.txt"),
+        "1=10\n2=10\n3=15\n4=20\n5=5\n",
+    )
+    .unwrap();
+    let exercises = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/exercises");
+    std::fs::copy(
+        exercises.join("01-ambient.wgsl"),
+        submission.join("01-ambient.wgsl"),
+    )
+    .unwrap();
+    let not_compiling = "fn shade(fragment: Fragment, light: Light, material: Material) -> vec3<f32> {\n    return light.colour;\n}\n";
+    std::fs::write(submission.join("02-diffuse.wgsl"), not_compiling).unwrap();
+    let endless = std::fs::read_to_string(exercises.join("03-specular.wgsl"))
+        .unwrap()
+        .replacen(
+            "    return ",
+            "    var x = 0.0;\n    for (var i = 0u; i < 1000000000u; i++) { x += sin(f32(i)); }\n    return vec3(x * 1e-30) + ",
+            1,
+        );
+    std::fs::write(submission.join("03-specular.wgsl"), endless).unwrap();
+    let wrong = exercises.join("mistakes/04-light-reversed.wgsl");
+    std::fs::copy(wrong, submission.join("04-distance.wgsl")).unwrap();
+    let script =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("grading/gradescope/run_autograder");
+    let output = Command::new("bash")
+        .arg(script)
+        .env("AUTOGRADER_ROOT", &root)
+        .env("PHONG_LAB", env!("CARGO_BIN_EXE_phong-lab"))
+        .env("PHONG_LAB_TIMEOUT", "8")
+        .output()
+        .unwrap();
+    assert!(
+        output.status.success(),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    let text = std::fs::read_to_string(root.join("results/results.json")).unwrap();
+    let results: serde_json::Value = serde_json::from_str(&text).unwrap();
+    let tests = results["tests"].as_array().unwrap();
+    assert_eq!(tests.len(), 5, "{results}");
+    let field = |index: usize, name: &str| tests[index][name].clone();
+    let scores: Vec<f64> = tests.iter().map(|t| t["score"].as_f64().unwrap()).collect();
+    assert_eq!(scores, [10.0, 0.0, 0.0, 0.0, 0.0], "{results}");
+    assert_eq!(
+        results["score"].as_f64(),
+        Some(scores.iter().sum()),
+        "{results}"
+    );
+    assert!(results["execution_time"].is_u64() && results["output"].is_string());
+    for test in tests {
+        assert!(
+            test["name"].is_string() && test["output"].is_string(),
+            "{test}"
+        );
+        assert!(
+            test["max_score"].is_number() && test["visibility"].is_string(),
+            "{test}"
+        );
+        let status = test["status"].as_str().unwrap();
+        assert!(status == "passed" || status == "failed", "{test}");
+    }
+    assert_eq!(field(0, "status"), "passed");
+    let says = |index: usize, words: &str| {
+        let output = field(index, "output");
+        assert!(
+            output.as_str().unwrap().contains(words),
+            "test {index}: {output}"
+        );
+    };
+    says(1, "02-diffuse.wgsl:2:");
+    says(2, "timed out after 8 s");
+    says(3, "L points from the light");
+    says(4, "05-gouraud.wgsl");
 }

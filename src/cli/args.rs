@@ -194,9 +194,18 @@ pub struct CheckArgs {
     /// Write each case's yours / expected / difference PNGs under DIR/<file name>/.
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
-    /// One JSON object a file (exercise, pass, cases, diagnosis), for an autograder.
+    /// One JSON object a file (exercise, pass, cases, diagnosis), for an autograder; the same
+    /// as `--format json`.
     #[arg(long)]
     pub json: bool,
+    /// What to print: the tables (`text`), a JSON line a file (`json`), or Gradescope's
+    /// `results.json` (`gradescope`: one test per exercise, exit status 0 once it is written).
+    #[arg(long, value_enum, default_value_t = CheckFormat::Text)]
+    pub format: CheckFormat,
+    /// With `--format gradescope`: each exercise's points, `N=POINTS` comma-separated or a file
+    /// of such lines; only the exercises named are graded (default: 1…7, one point each).
+    #[arg(long, value_name = "FILE|N=POINTS,…")]
+    pub points: Option<String>,
     /// The language of the verdicts (default: the locale's).
     #[arg(long, value_enum)]
     pub lang: Option<Lang>,
@@ -212,6 +221,17 @@ pub struct CheckArgs {
     /// The exercise window's view, graded beside the cases (its JSON; see `exercise::cases`).
     #[arg(long, hide = true, value_name = "JSON")]
     pub view: Option<String>,
+}
+
+/// `check`'s output.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum CheckFormat {
+    /// The cases' table, the verdict and the diagnosis of each file.
+    Text,
+    /// One JSON object a file (as `--json`).
+    Json,
+    /// Gradescope's `results.json`.
+    Gradescope,
 }
 
 /// `phong-lab exercise`.
@@ -280,6 +300,10 @@ pub struct BenchArgs {
     /// The three shading modes side by side (F5's split), each view a third of the image.
     #[arg(long)]
     pub compare: bool,
+    /// PhongMaterial drawn with a student's exercise file (NN-name.wgsl), as `--formula` draws
+    /// the scenes: what the student's formula costs beside the course's.
+    #[arg(long, value_name = "FILE")]
+    pub formula: Option<PathBuf>,
     /// How many frames to time (after the warm-up), 1..=10000.
     #[arg(long, value_name = "F", default_value_t = 60, value_parser = clap::value_parser!(u32).range(1..=10_000))]
     pub frames: u32,

@@ -38,12 +38,16 @@ pub fn run(args: &BenchArgs, extend: &dyn Fn(&mut App)) -> Result<serde_json::Va
         compare: args.compare,
         ..default()
     };
+    let mut formula = super::formula_plugin(args.formula.as_deref())?;
     let start = Instant::now();
     let mut harness = HeadlessApp::new(args.width, args.height, |app| {
         app.add_plugins(PhongLabPlugin);
         extend(app);
         app.insert_resource(settings)
             .add_plugins(stress::plugin(stress));
+        if let Some(formula) = formula.take() {
+            app.add_plugins(formula);
+        }
     });
     let failed = |e: crate::headless::HeadlessError| CliError::failed(format!("error: {e}"));
     harness.run_until_ready().map_err(failed)?;
@@ -72,6 +76,7 @@ pub fn run(args: &BenchArgs, extend: &dyn Fn(&mut App)) -> Result<serde_json::Va
         "texture": stress_texture.as_ref().map(|(name, filter)| format!("{name} ({})", value_name(*filter))),
         "shading": value_name(settings.shading),
         "compare": args.compare,
+        "formula": args.formula.as_ref().map(|file| file.display().to_string()),
         "bodies": args.bodies,
         "lights": args.lights,
         "light_kind": value_name(args.light_kind),

@@ -15,7 +15,12 @@ use std::{
 use bevy::app::App;
 use serde_json::{Value, json};
 
-use super::{CliError, args::CheckArgs, args::lang_or_locale, check_worker::CheckBench};
+use super::{
+    CliError,
+    args::{CheckArgs, CheckFormat, lang_or_locale},
+    check_worker::CheckBench,
+    gradescope::{Points, results_json},
+};
 use crate::{
     exercise::{
         Exercise,
@@ -58,7 +63,8 @@ fn jobs(args: &CheckArgs) -> Result<Vec<Job>, CliError> {
                 .filter_map(|entry| entry.ok().map(|e| e.path()))
                 .filter(|p| p.is_file() && Exercise::of_file(p).is_some())
                 .collect();
-            if inside.is_empty() {
+            // An empty submission is graded (every exercise 0) where Gradescope reads it.
+            if inside.is_empty() && args.format != CheckFormat::Gradescope {
                 return Err(CliError::bad_argument(format!(
                     "error: {}: no exercise files in it (NN-name.wgsl, like 04-distance.wgsl)",
                     path.display()
@@ -112,15 +118,17 @@ pub fn run(args: &CheckArgs, extend: &dyn Fn(&mut App)) -> Result<(), CliError> 
         work(&jobs, args, extend, &texts);
         return Ok(());
     }
+    if args.format == CheckFormat::Gradescope {
+        return gradescope(jobs, args, &texts);
+    }
+    let as_json = args.json || args.format == CheckFormat::Json;
     let mut refused = 0;
     let mut ready = Vec::new();
     for job in jobs {
         match stage_of(&job) {
             Ok(_) => ready.push(job),
             Err(line) => {
-                let result =
-                    FileResult::error(&job.path.display().to_string(), job.exercise.number, line);
-                print_result(&result, args.json, &texts);
+                print_result(&job_error(&job, line), as_json, &texts);
                 refused += 1;
             }
         }
@@ -130,7 +138,7 @@ pub fn run(args: &CheckArgs, extend: &dyn Fn(&mut App)) -> Result<(), CliError> 
         crate::app::check_gpu().map_err(CliError::no_gpu)?;
         // Each file's result as soon as it is known: a class's grading shows as it goes.
         results = supervise(&ready, args, &mut |result| {
-            print_result(result, args.json, &texts);
+            print_result(result, as_json, &texts);
         })?;
     }
     remember_results(&results);
@@ -141,6 +149,42 @@ pub fn run(args: &CheckArgs, extend: &dyn Fn(&mut App)) -> Result<(), CliError> 
         (0, true) => Err(CliError::failed("")),
         _ => Err(CliError::bad_argument("")),
     }
+}
+
+/// `--format gradescope`: every file graded (one that does not compile, or a machine without
+/// a GPU, is a score of 0 with its line), then `results.json` on stdout, exit status 0.
+fn gradescope(jobs: Vec<Job>, args: &CheckArgs, texts: &Texts) -> Result<(), CliError> {
+    let points = match &args.points {
+        Some(spec) => Points::parse(spec).map_err(CliError::bad_argument)?,
+        None => Points::default(),
+    };
+    let started = Instant::now();
+    let jobs: Vec<Job> = jobs
+        .into_iter()
+        .filter(|job| points.0.contains_key(&job.exercise.number))
+        .collect();
+    let mut results = Vec::new();
+    let mut ready = Vec::new();
+    for job in jobs {
+        match stage_of(&job) {
+            Ok(_) => ready.push(job),
+            Err(line) => results.push(job_error(&job, line)),
+        }
+    }
+    match crate::app::check_gpu() {
+        Ok(_) if !ready.is_empty() => results.extend(supervise(&ready, args, &mut |_| {})?),
+        Ok(_) => {}
+        Err(line) => results.extend(ready.iter().map(|job| job_error(job, line.clone()))),
+    }
+    let seconds = started.elapsed().as_secs_f64();
+    let verdict = |result: &FileResult| result_text(result, texts);
+    let json = results_json(&results, &points, seconds, texts, &verdict);
+    println!("{json}");
+    Ok(())
+}
+
+fn job_error(job: &Job, line: String) -> FileResult {
+    FileResult::error(&job.path.display().to_string(), job.exercise.number, line)
 }
 
 /// The worker: every job in this process, a [`Started`] line and a result line each on
@@ -341,23 +385,25 @@ fn print_result(result: &FileResult, as_json: bool, texts: &Texts) {
     }
     if as_json {
         println!("{}", result.to_line());
-        return;
+    } else if result.error.is_none() {
+        println!("{}", result_text(result, texts));
     }
+}
+
+/// What `check` says of one file, in the interface language: the cases' table, the verdict
+/// and the diagnosis; a time-out's line, or the line of a file that could not be checked.
+fn result_text(result: &FileResult, texts: &Texts) -> String {
     let file = result.file.as_str();
     if result.timed_out {
         let limit = result.timeout_s.unwrap_or_default();
-        println!(
-            "{}",
-            texts.fill(text_id!("check.timed_out"), &[&file, &limit])
-        );
-        return;
+        return texts.fill(text_id!("check.timed_out"), &[&file, &limit]);
     }
-    if result.error.is_some() {
-        return;
+    if let Some(error) = &result.error {
+        return error.clone();
     }
     let t = |id| texts.get(id);
-    println!(
-        "| {} | {} | {} | {} |\n| --- | ---: | ---: | --- |",
+    let mut out = format!(
+        "| {} | {} | {} | {} |\n| --- | ---: | ---: | --- |\n",
         t(text_id!("check.case")),
         t(text_id!("check.within")),
         t(text_id!("check.worst")),
@@ -369,8 +415,8 @@ fn print_result(result: &FileResult, as_json: bool, texts: &Texts) {
         } else {
             text_id!("check.no")
         };
-        println!(
-            "| {} | {:.1} % | {}/255 | {} |",
+        out += &format!(
+            "| {} | {:.1} % | {}/255 | {} |\n",
             case.case,
             case.within * 100.0,
             case.worst,
@@ -379,23 +425,20 @@ fn print_result(result: &FileResult, as_json: bool, texts: &Texts) {
     }
     let (passed, exercise) = (result.passed_cases, result.exercise);
     if result.pass {
-        println!(
-            "{}",
-            fill(t(text_id!("check.passed")), &[&file, &exercise, &passed])
-        );
+        out += &fill(t(text_id!("check.passed")), &[&file, &exercise, &passed]);
+        out.push('\n');
     } else {
-        println!(
-            "{}",
-            fill(
-                t(text_id!("check.failed")),
-                &[&file, &exercise, &passed, &result.cases.len()]
-            )
+        let cases = result.cases.len();
+        out += &fill(
+            t(text_id!("check.failed")),
+            &[&file, &exercise, &passed, &cases],
         );
+        out.push('\n');
         if let Some(diagnosis) = &result.diagnosis {
-            println!("→ {}", diagnosis.message);
+            out += &format!("→ {}\n", diagnosis.message);
         }
     }
-    println!();
+    out
 }
 
 /// Where `exercise list` finds each file's last result: `.phong-lab-check.json` in its folder.

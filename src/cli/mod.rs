@@ -9,6 +9,7 @@ mod bench;
 mod check;
 mod check_worker;
 mod exercise;
+mod gradescope;
 mod keys;
 mod parse;
 mod probe_options;

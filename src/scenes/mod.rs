@@ -23,6 +23,38 @@ pub use registry::{
     Scene, SceneAppExt, SceneInfo, SceneRegistry, SceneReport, UnknownScene, open_scene,
 };
 
+/// Moved to [`kit::formula_camera`], which [`prelude`](crate::prelude) has too.
+#[deprecated(
+    since = "0.1.0",
+    note = "moved to phong_lab::scenes::kit::formula_camera (and phong_lab::prelude)"
+)]
+pub fn formula_camera() -> impl Bundle {
+    kit::formula_camera()
+}
+
+/// Moved to [`kit::light`] (and `Sign` to [`kit::motion`]); the prelude has them.
+#[deprecated(
+    since = "0.1.0",
+    note = "moved to phong_lab::scenes::kit::light (Sign: kit::motion); phong_lab::prelude has them"
+)]
+pub mod light_controls {
+    pub use super::kit::light::*;
+    pub use super::kit::motion::{Sign, motion_text};
+}
+
+/// Moved to [`kit::report`].
+#[deprecated(since = "0.1.0", note = "moved to phong_lab::scenes::kit::report")]
+pub mod report {
+    pub use super::kit::motion::motion_json;
+    pub use super::kit::report::*;
+}
+
+/// Moved to [`kit::status`].
+#[deprecated(since = "0.1.0", note = "moved to phong_lab::scenes::kit::status")]
+pub mod status {
+    pub use super::kit::status::*;
+}
+
 /// The scene the app opens on unless told otherwise (`--scene`, `open_scene`): the first of
 /// the `Tab` order.
 pub const OPENING_SCENE: Scene = solar::SCENE;

@@ -683,4 +683,10 @@ as the handout's Gouraud shader computes the light in the vertex shader. Compare
         "formula.gone",
         "{0} is not there; the last good version is drawn.",
     ),
+    // Gradescope's results.json (`check --format gradescope`).
+    (
+        "gradescope.missing",
+        "No file for this exercise in the submission ({0}).",
+    ),
+    ("gradescope.summary", "{0} of {1} exercises pass."),
 ];

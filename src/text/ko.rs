@@ -660,4 +660,10 @@ V는 표면에서 카메라를 향합니다: normalize(fragment.view_position �
         "formula.gone",
         "{0} 파일이 없어 마지막으로 성공한 버전을 그립니다.",
     ),
+    // Gradescope의 results.json (`check --format gradescope`).
+    (
+        "gradescope.missing",
+        "제출물에 이 실습의 파일이 없습니다 ({0}).",
+    ),
+    ("gradescope.summary", "실습 {1}개 중 {0}개 통과."),
 ];
