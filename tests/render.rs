@@ -2502,6 +2502,14 @@ fn the_state_reports_the_formula_in_use() {
     assert_eq!(yours["course_lit"], serde_json::json!(["spot"]), "{yours}");
     let course = state_of("F6");
     assert_eq!(course["in_use"], "course", "{course}");
+    // Tab keeps it through the scenes: the snow scene has point lights only.
+    let after_tab = state_of("Tab");
+    assert_eq!(after_tab["in_use"], "student", "{after_tab}");
+    assert_eq!(
+        after_tab["course_lit"],
+        serde_json::json!([]),
+        "{after_tab}"
+    );
 }
 
 /// A `--formula` file that is not there, is not named for an exercise or does not compile is

@@ -182,6 +182,24 @@ impl WindowedApp {
         }
     }
 
+    /// Presses Esc (on whatever has the focus) and waits for a clean exit: status 0, no panic,
+    /// no ERROR line.
+    fn quit_with_escape(&mut self, display: &VirtualDisplay) {
+        display.xdotool(&["key", "Escape"]);
+        let started = Instant::now();
+        let status = loop {
+            if let Some(status) = self.app.try_wait().unwrap() {
+                break status;
+            }
+            assert!(started.elapsed() < STEP_TIMEOUT, "Esc did not quit");
+            sleep(Duration::from_millis(200));
+        };
+        let log = self.stderr();
+        assert!(status.success(), "exit status {status}:\n{log}");
+        assert!(!log.contains("panicked"), "a panic:\n{log}");
+        assert!(!log.contains("ERROR"), "an error:\n{log}");
+    }
+
     fn assert_running(&mut self, after: &str) {
         assert!(
             self.app.try_wait().unwrap().is_none(),
@@ -286,19 +304,15 @@ fn the_window_carries_on_through_resizes_minimising_focus_loss_and_a_deleted_sha
     );
 
     app.focus(&display);
-    display.xdotool(&["key", "Escape"]);
-    let started = Instant::now();
-    let status = loop {
-        if let Some(status) = app.app.try_wait().unwrap() {
-            break status;
-        }
-        assert!(started.elapsed() < STEP_TIMEOUT, "Esc did not quit");
-        sleep(Duration::from_millis(200));
-    };
-    let log = app.stderr();
-    assert!(status.success(), "exit status {status}:\n{log}");
-    assert!(!log.contains("panicked"), "a panic:\n{log}");
-    assert!(!log.contains("ERROR"), "an error:\n{log}");
+    app.quit_with_escape(&display);
+}
+
+/// An empty folder `name` under the tests' temporary folder.
+fn fresh_folder(name: &str) -> PathBuf {
+    let folder = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(name);
+    let _ = std::fs::remove_dir_all(&folder);
+    std::fs::create_dir_all(&folder).unwrap();
+    folder
 }
 
 /// The brightest channel in the middle of the window's right third (the difference view's
@@ -320,9 +334,7 @@ fn brightest_in_the_difference_view(image: &image::RgbImage) -> u8 {
 #[test]
 fn the_exercise_window_regrades_on_save_and_the_difference_goes_black() {
     let display = VirtualDisplay::start();
-    let folder = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("exercise-window");
-    let _ = std::fs::remove_dir_all(&folder);
-    std::fs::create_dir_all(&folder).unwrap();
+    let folder = fresh_folder("exercise-window");
     let project = Path::new(env!("CARGO_MANIFEST_DIR"));
     let file = folder.join("04-distance.wgsl");
     let wrong = project.join("tests/exercises/mistakes/04-light-reversed.wgsl");
@@ -397,9 +409,7 @@ fn graders_alive() -> Vec<(u32, u32)> {
 #[test]
 fn the_exercise_window_keeps_one_grader_through_an_editors_saves() {
     let display = VirtualDisplay::start();
-    let folder = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("exercise-editor");
-    let _ = std::fs::remove_dir_all(&folder);
-    std::fs::create_dir_all(&folder).unwrap();
+    let folder = fresh_folder("exercise-editor");
     let exercises = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/exercises");
     let file = folder.join("04-distance.wgsl");
     let wrong = ["mistakes/04-light-reversed.wgsl", "mistakes/04-blinn.wgsl"]
@@ -464,18 +474,7 @@ fn the_exercise_window_keeps_one_grader_through_an_editors_saves() {
             "Tab left exercise mode on screen"
         );
     }
-    display.xdotool(&["key", "Escape"]);
-    let started = Instant::now();
-    let status = loop {
-        if let Some(status) = app.app.try_wait().unwrap() {
-            break status;
-        }
-        assert!(started.elapsed() < STEP_TIMEOUT, "Esc did not quit");
-        sleep(Duration::from_millis(200));
-    };
-    let log = app.stderr();
-    assert!(status.success(), "exit status {status}:\n{log}");
-    assert!(!log.contains("ERROR") && !log.contains("panicked"), "{log}");
+    app.quit_with_escape(&display);
     // No verdict after the last save's.
     let rest = std::io::read_to_string(&mut app.stdout).unwrap();
     assert!(!rest.contains("check: "), "a later verdict:\n{rest}");

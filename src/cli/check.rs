@@ -6,14 +6,13 @@
 
 use std::{
     io::{BufRead, BufReader},
-    path::{Path, PathBuf},
+    path::PathBuf,
     process::{Child, Command, Stdio},
     sync::{Arc, Mutex, mpsc},
     time::{Duration, Instant},
 };
 
 use bevy::app::App;
-use serde_json::{Value, json};
 
 use super::{
     CliError,
@@ -24,7 +23,7 @@ use super::{
 use crate::{
     exercise::{
         Exercise,
-        report::{FileResult, Started},
+        report::{FileResult, Started, remember_result},
         student_file::read_student_file,
     },
     material::student::StudentStage,
@@ -141,7 +140,9 @@ pub fn run(args: &CheckArgs, extend: &dyn Fn(&mut App)) -> Result<(), CliError> 
             print_result(result, as_json, &texts);
         })?;
     }
-    remember_results(&results);
+    for result in &results {
+        remember_result(result);
+    }
     refused += results.iter().filter(|r| r.error.is_some()).count();
     let failed = results.iter().any(|r| !r.pass);
     match (refused, failed) {
@@ -439,31 +440,4 @@ fn result_text(result: &FileResult, texts: &Texts) -> String {
         }
     }
     out
-}
-
-/// Where `exercise list` finds each file's last result: `.phong-lab-check.json` in its folder.
-pub(crate) fn results_file(folder: &Path) -> PathBuf {
-    folder.join(".phong-lab-check.json")
-}
-
-/// Records each result beside its file (for `exercise list`), by file name: passed or not.
-fn remember_results(results: &[FileResult]) {
-    for result in results {
-        let path = Path::new(&result.file);
-        let folder = path
-            .parent()
-            .filter(|p| !p.as_os_str().is_empty())
-            .unwrap_or(Path::new("."));
-        let record = results_file(folder);
-        let mut all: serde_json::Map<String, Value> = std::fs::read_to_string(&record)
-            .ok()
-            .and_then(|text| serde_json::from_str(&text).ok())
-            .unwrap_or_default();
-        let name = path
-            .file_name()
-            .map(|n| n.to_string_lossy().to_string())
-            .unwrap_or_default();
-        all.insert(name, json!({"pass": result.pass}));
-        let _ = std::fs::write(&record, Value::Object(all).to_string() + "\n");
-    }
 }

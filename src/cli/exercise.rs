@@ -9,10 +9,9 @@ use bevy::app::App;
 use super::{
     CliError,
     args::{ExerciseArgs, lang_or_locale},
-    check::results_file,
 };
 use crate::{
-    exercise::{EXERCISES, Exercise},
+    exercise::{EXERCISES, Exercise, report::results_file},
     text::Texts,
     text_id,
 };

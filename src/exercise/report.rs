@@ -99,3 +99,29 @@ pub struct Started {
     /// The file the worker starts on.
     pub started: String,
 }
+
+/// Where `exercise list` finds each file's last result: `.phong-lab-check.json` in its folder.
+pub fn results_file(folder: &std::path::Path) -> std::path::PathBuf {
+    folder.join(".phong-lab-check.json")
+}
+
+/// Records `result` beside its file (for `exercise list`), by file name: passed or not.
+pub fn remember_result(result: &FileResult) {
+    use serde_json::{Map, Value, json};
+    let path = std::path::Path::new(&result.file);
+    let folder = path
+        .parent()
+        .filter(|p| !p.as_os_str().is_empty())
+        .unwrap_or(std::path::Path::new("."));
+    let record = results_file(folder);
+    let mut all: Map<String, Value> = std::fs::read_to_string(&record)
+        .ok()
+        .and_then(|text| serde_json::from_str(&text).ok())
+        .unwrap_or_default();
+    let name = path
+        .file_name()
+        .map(|n| n.to_string_lossy().to_string())
+        .unwrap_or_default();
+    all.insert(name, json!({"pass": result.pass}));
+    let _ = std::fs::write(&record, Value::Object(all).to_string() + "\n");
+}

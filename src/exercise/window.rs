@@ -501,6 +501,10 @@ fn read_verdict(mut status: ResMut<ExerciseStatus>, texts: Res<crate::text::Text
         None => verdict,
     };
     let passed = result.pass;
+    // `exercise list` says how the window's last check went, as after `check`.
+    if result.error.is_none() && !result.timed_out {
+        super::report::remember_result(&result);
+    }
     println!("check: {}", verdict.replace('\n', " "));
     status.verdict = Some((verdict, passed));
 }
