@@ -97,13 +97,17 @@ pub(crate) fn check_gpu() -> Result<wgpu::AdapterInfo, String> {
 }
 
 /// The one line the window prints on a software renderer (Mesa's lavapipe), where a person
-/// would wonder why it is slow; `None` on a real GPU. (Bevy's own warning is kept out of the
-/// log: this line says it once, plainly.)
-pub(crate) fn software_adapter_notice(adapter: &wgpu::AdapterInfo) -> Option<String> {
+/// would wonder why it is slow, with the render `scale` it draws at; `None` on a real GPU.
+/// (Bevy's own warning is kept out of the log: this line says it once, plainly.)
+pub(crate) fn software_adapter_notice(
+    adapter: &wgpu::AdapterInfo,
+    scale: material::RenderScale,
+) -> Option<String> {
     (adapter.device_type == wgpu::DeviceType::Cpu).then(|| {
         format!(
-            "note: rendering on {}, a software renderer on the CPU: expect a few frames a second",
-            adapter.name
+            "note: rendering on {}, a software renderer on the CPU: the 3D views are drawn at \
+             {} of the window's width and height and scaled up (F7, --render-scale 1 for full)",
+            adapter.name, scale.0
         )
     })
 }

@@ -35,6 +35,10 @@ pub struct Cli {
     /// The window's language (default: the locale's, from LC_ALL, LC_MESSAGES or LANG).
     #[arg(long, value_enum)]
     pub lang: Option<Lang>,
+    /// Draw the 3D views at this share of the window's width and height, 0.25…1, scaled up
+    /// nearest (F7 changes it); `auto`: 1 on a GPU, 0.375 on a software renderer.
+    #[arg(long, value_name = "S|auto", default_value = "auto", value_parser = parse_window_render_scale)]
+    pub render_scale: WindowRenderScale,
     #[command(flatten)]
     pub lighting: LightingArgs,
 }
@@ -265,12 +269,20 @@ pub struct KeysArgs {
 
 #[derive(Args, Debug, Clone, PartialEq)]
 pub struct BenchArgs {
+    /// A lab scene to time as the window draws it (`exercise`: the exercise window), instead
+    /// of the stress scene.
+    #[arg(long, value_name = "NAME", conflicts_with_all = ["bodies", "material"])]
+    pub scene: Option<String>,
     /// How many spheres (16×8 UV spheres sharing one mesh and one material), 1..=100000.
-    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..=100_000))]
-    pub bodies: u32,
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..=100_000), required_unless_present = "scene")]
+    pub bodies: Option<u32>,
     /// Which material lights them.
-    #[arg(long, value_enum)]
-    pub material: StressMaterial,
+    #[arg(long, value_enum, required_unless_present = "scene")]
+    pub material: Option<StressMaterial>,
+    /// Draw the 3D views at this share of the width and height, 0.25…1 (`--render-scale` of
+    /// the window).
+    #[arg(long, value_name = "S", default_value_t = 1.0, value_parser = parse_render_scale)]
+    pub render_scale: f32,
     /// Where PhongMaterial evaluates the formula (StandardMaterial ignores it).
     #[arg(long, value_enum, default_value_t = ShadingMode::default())]
     pub shading: ShadingMode,
@@ -329,6 +341,10 @@ pub struct RenderArgs {
     /// Write the scene's state after the last frame as JSON.
     #[arg(long, value_name = "FILE.json")]
     pub state: Option<PathBuf>,
+    /// Draw the 3D views at this share of the image's width and height, 0.25…1, and scale
+    /// them up, nearest (as the window does on a software renderer).
+    #[arg(long, value_name = "S", default_value_t = 1.0, value_parser = parse_render_scale)]
+    pub render_scale: f32,
     #[command(flatten)]
     pub lighting: LightingArgs,
     #[command(flatten)]

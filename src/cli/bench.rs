@@ -12,7 +12,7 @@ use super::{CliError, args::BenchArgs};
 use crate::{
     PhongLabPlugin,
     headless::HeadlessApp,
-    material::LightingSettings,
+    material::{LightingSettings, RenderScale},
     scenes::stress::{self, StressMaterial, StressScene},
     text::value_name,
 };
@@ -20,14 +20,60 @@ use crate::{
 /// Frames run after the first complete one and before the timed ones.
 pub const WARMUP_FRAMES: u32 = 5;
 
-/// `phong-lab bench`: builds the stress scene, times its frames and returns the JSON line
-/// (`{"material", "shading", "bodies", …}`); `extend` adds an outside crate's plugins, so
-/// the app timed is the one it runs.
+/// The frames timed: the time to the first complete frame, and each timed frame's, sorted.
+struct Timed {
+    first_frame: Duration,
+    times: Vec<Duration>,
+}
+
+impl Timed {
+    /// The frame time at `fraction` of the frames, in milliseconds (nearest rank: the
+    /// smallest time at or above that fraction).
+    fn rank_ms(&self, fraction: f64) -> f64 {
+        let count = self.times.len();
+        let index = ((fraction * count as f64).ceil() as usize).clamp(1, count) - 1;
+        self.times[index].as_secs_f64() * 1e3
+    }
+}
+
+/// Runs the app until it shows the whole scene, a few frames more, then `frames` timed frames,
+/// each waited for on the GPU.
+fn time_frames(harness: &mut HeadlessApp, start: Instant, frames: u32) -> Result<Timed, CliError> {
+    let failed = |e: crate::headless::HeadlessError| CliError::failed(format!("error: {e}"));
+    harness.run_until_ready().map_err(failed)?;
+    harness.wait_for_gpu().map_err(failed)?;
+    let first_frame = start.elapsed();
+    for _ in 0..WARMUP_FRAMES {
+        harness.step();
+        harness.wait_for_gpu().map_err(failed)?;
+    }
+    let mut times: Vec<Duration> = Vec::with_capacity(frames as usize);
+    for _ in 0..frames {
+        let frame = Instant::now();
+        harness.step();
+        harness.wait_for_gpu().map_err(failed)?;
+        times.push(frame.elapsed());
+    }
+    times.sort();
+    Ok(Timed { first_frame, times })
+}
+
+/// `phong-lab bench`: builds the stress scene (or `--scene`'s), times its frames and returns
+/// the JSON line (`{"material", "shading", "bodies", …}`); `extend` adds an outside crate's
+/// plugins, so the app timed is the one it runs.
 pub fn run(args: &BenchArgs, extend: &dyn Fn(&mut App)) -> Result<serde_json::Value, CliError> {
+    if let Some(scene) = &args.scene {
+        return run_scene(scene, args, extend);
+    }
+    let (Some(bodies), Some(material)) = (args.bodies, args.material) else {
+        return Err(CliError::bad_argument(
+            "error: bench needs --bodies N and --material M, or --scene NAME",
+        ));
+    };
     let stress = StressScene {
-        bodies: args.bodies,
+        bodies,
         lights: args.lights,
-        material: args.material,
+        material,
         texture: args.texture.clone().map(|name| (name, args.filter)),
         light_kind: args.light_kind,
         no_lighting: args.no_lighting,
@@ -44,49 +90,106 @@ pub fn run(args: &BenchArgs, extend: &dyn Fn(&mut App)) -> Result<serde_json::Va
         app.add_plugins(PhongLabPlugin);
         extend(app);
         app.insert_resource(settings)
+            .insert_resource(RenderScale(args.render_scale))
             .add_plugins(stress::plugin(stress));
         if let Some(formula) = formula.take() {
             app.add_plugins(formula);
         }
     });
-    let failed = |e: crate::headless::HeadlessError| CliError::failed(format!("error: {e}"));
-    harness.run_until_ready().map_err(failed)?;
-    harness.wait_for_gpu().map_err(failed)?;
-    let first_frame = start.elapsed();
-    for _ in 0..WARMUP_FRAMES {
-        harness.step();
-        harness.wait_for_gpu().map_err(failed)?;
-    }
-    let mut times: Vec<Duration> = Vec::with_capacity(args.frames as usize);
-    for _ in 0..args.frames {
-        let frame = Instant::now();
-        harness.step();
-        harness.wait_for_gpu().map_err(failed)?;
-        times.push(frame.elapsed());
-    }
-    times.sort();
-    let ms = |d: Duration| d.as_secs_f64() * 1e3;
-    // Nearest rank: the smallest time at or above that fraction of the frames.
-    let rank = |fraction: f64| {
-        let index = ((fraction * times.len() as f64).ceil() as usize).clamp(1, times.len()) - 1;
-        ms(times[index])
-    };
+    let timed = time_frames(&mut harness, start, args.frames)?;
     Ok(json!({
-        "material": value_name(args.material),
+        "material": value_name(material),
         "texture": stress_texture.as_ref().map(|(name, filter)| format!("{name} ({})", value_name(*filter))),
         "shading": value_name(settings.shading),
         "compare": args.compare,
         "formula": args.formula.as_ref().map(|file| file.display().to_string()),
-        "bodies": args.bodies,
+        "render_scale": args.render_scale,
+        "bodies": bodies,
         "lights": args.lights,
         "light_kind": value_name(args.light_kind),
-        "lighting": !(args.no_lighting && args.material == StressMaterial::Phong),
+        "lighting": !(args.no_lighting && material == StressMaterial::Phong),
         "width": args.width,
         "height": args.height,
         "frames": args.frames,
         "adapter": harness.adapter_name(),
-        "first_frame_ms": ms(first_frame),
-        "median_frame_ms": rank(0.5),
-        "p95_frame_ms": rank(0.95),
+        "first_frame_ms": timed.first_frame.as_secs_f64() * 1e3,
+        "median_frame_ms": timed.rank_ms(0.5),
+        "p95_frame_ms": timed.rank_ms(0.95),
+    }))
+}
+
+/// `bench --scene NAME`: a lab scene as the window draws it (its cameras, its views, at the
+/// render scale), `exercise` for the exercise window on exercise 4's reference-like starter.
+fn run_scene(
+    scene: &str,
+    args: &BenchArgs,
+    extend: &dyn Fn(&mut App),
+) -> Result<serde_json::Value, CliError> {
+    if scene != crate::exercise::window::SCENE.name() {
+        super::check_scene(scene, extend)?;
+    }
+    let settings = LightingSettings {
+        shading: args.shading,
+        compare: args.compare,
+        ..default()
+    };
+    let mut formula = super::formula_plugin(args.formula.as_deref())?;
+    let exercise = exercise_window(scene, args)?;
+    let start = Instant::now();
+    let mut harness = HeadlessApp::new(args.width, args.height, |app| {
+        app.add_plugins(PhongLabPlugin);
+        extend(app);
+        app.insert_resource(settings)
+            .insert_resource(RenderScale(args.render_scale));
+        if let Some(formula) = formula.take() {
+            app.add_plugins(formula);
+        }
+        match exercise.clone() {
+            Some(window) => {
+                app.add_plugins(crate::exercise::window::plugin(window))
+                    .insert_state(crate::exercise::window::SCENE);
+            }
+            None => {
+                let _ = crate::scenes::open_scene(app, scene);
+            }
+        }
+    });
+    let timed = time_frames(&mut harness, start, args.frames)?;
+    Ok(json!({
+        "scene": scene,
+        "shading": value_name(settings.shading),
+        "compare": args.compare,
+        "formula": args.formula.as_ref().map(|file| file.display().to_string()),
+        "render_scale": args.render_scale,
+        "width": args.width,
+        "height": args.height,
+        "frames": args.frames,
+        "adapter": harness.adapter_name(),
+        "first_frame_ms": timed.first_frame.as_secs_f64() * 1e3,
+        "median_frame_ms": timed.rank_ms(0.5),
+        "p95_frame_ms": timed.rank_ms(0.95),
+    }))
+}
+
+/// For `--scene exercise`: the exercise window on `--formula` (default: exercise 4's
+/// reference-like file in the tests), not graded.
+fn exercise_window(
+    scene: &str,
+    args: &BenchArgs,
+) -> Result<Option<crate::exercise::window::ExerciseWindow>, CliError> {
+    if scene != crate::exercise::window::SCENE.name() {
+        return Ok(None);
+    }
+    let file = args
+        .formula
+        .clone()
+        .unwrap_or_else(|| "tests/exercises/04-distance.wgsl".into());
+    let exercise = crate::exercise::scene_formula::check_formula_file(&file)
+        .map_err(CliError::bad_argument)?;
+    Ok(Some(crate::exercise::window::ExerciseWindow {
+        exercise,
+        file,
+        lang: crate::text::Lang::En,
+        graded: false,
     }))
 }

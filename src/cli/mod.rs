@@ -25,6 +25,7 @@ use bevy::{app::Plugins, prelude::*};
 
 use crate::{
     app::{check_gpu, window_app},
+    material::RenderScale,
     scenes::{SceneRegistry, open_scene},
     text::Texts,
 };
@@ -148,11 +149,16 @@ fn open_window(cli: Cli, extend: &dyn Fn(&mut App)) -> Result<(), CliError> {
     check_scene(&cli.scene, extend)?;
     let adapter = gpu()?;
     check_display()?;
-    if let Some(notice) = crate::app::software_adapter_notice(&adapter) {
+    let scale = cli
+        .render_scale
+        .0
+        .map_or_else(|| RenderScale::automatic(adapter.device_type), RenderScale);
+    if let Some(notice) = crate::app::software_adapter_notice(&adapter, scale) {
         eprintln!("{notice}");
     }
     let formula = formula_plugin(cli.lighting.formula.as_deref())?;
     let mut app = window_app(cli.lighting.settings());
+    app.insert_resource(scale);
     extend(&mut app);
     if let Some(formula) = formula {
         app.add_plugins(formula);
@@ -176,16 +182,19 @@ fn open_exercise_window(
         .map_err(CliError::bad_argument)?;
     let adapter = gpu()?;
     check_display()?;
-    if let Some(notice) = crate::app::software_adapter_notice(&adapter) {
+    let scale = RenderScale::automatic(adapter.device_type);
+    if let Some(notice) = crate::app::software_adapter_notice(&adapter, scale) {
         eprintln!("{notice}");
     }
     let mut app = window_app(crate::material::LightingSettings::default());
+    app.insert_resource(scale);
     extend(&mut app);
     app.world_mut().resource_mut::<Texts>().set_lang(lang);
     let window = crate::exercise::window::ExerciseWindow {
         exercise,
         file,
         lang,
+        graded: true,
     };
     app.add_plugins(crate::exercise::window::plugin(window))
         .insert_state(crate::exercise::window::SCENE);

@@ -231,3 +231,28 @@ pub(super) fn parse_quadratic(s: &str) -> Result<Vec3, String> {
         Ok(k)
     }
 }
+
+/// A render scale, 0.25…1.
+pub fn parse_render_scale(text: &str) -> Result<f32, String> {
+    let range = crate::material::RenderScale::RANGE;
+    match text.parse::<f32>() {
+        Ok(scale) if range.contains(&scale) => Ok(scale),
+        _ => Err(format!(
+            "a scale from {} to {} (0.5: half the width and half the height)",
+            range.start(),
+            range.end()
+        )),
+    }
+}
+
+/// The window's `--render-scale`: a scale, or `None` for `auto` (from the adapter).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct WindowRenderScale(pub Option<f32>);
+
+/// The window's render scale: `auto` or a scale, 0.25…1.
+pub fn parse_window_render_scale(text: &str) -> Result<WindowRenderScale, String> {
+    match text {
+        "auto" => Ok(WindowRenderScale(None)),
+        _ => parse_render_scale(text).map(|scale| WindowRenderScale(Some(scale))),
+    }
+}

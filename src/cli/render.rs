@@ -77,7 +77,8 @@ pub fn run(args: &RenderArgs, extend: &dyn Fn(&mut App)) -> Result<u32, CliError
     let mut harness = HeadlessApp::new(args.width, args.height, |app| {
         app.add_plugins(PhongLabPlugin)
             .insert_resource(probe)
-            .insert_resource(args.lighting.settings());
+            .insert_resource(args.lighting.settings())
+            .insert_resource(crate::material::RenderScale(args.render_scale));
         if let Some(formula) = formula.take() {
             app.add_plugins(formula);
         }

@@ -59,6 +59,8 @@ pub struct ExerciseWindow {
     pub file: PathBuf,
     /// The language of the grader's verdicts.
     pub lang: crate::text::Lang,
+    /// Each good save is graded (`false`: drawn only, as `bench --scene exercise` draws it).
+    pub graded: bool,
 }
 
 /// Where the student's file stands, for the panel.
@@ -338,11 +340,13 @@ fn watch_file(
             let saved = std::fs::metadata(&window.file).and_then(|m| m.modified());
             status.installed = Some((saved.unwrap_or_else(|_| SystemTime::now()), 0));
             status.verdict = None;
-            status.checking = true;
+            status.checking = window.graded;
             // The last save's grader, if it still runs, is stopped before this one starts.
             status.grader = None;
             let view = current_view(&cameras, &lights, status.fine);
-            status.grader = start_grader(&window, &file.source, &view);
+            if window.graded {
+                status.grader = start_grader(&window, &file.source, &view);
+            }
         }
         Err(line) => {
             println!("{line}");
@@ -354,10 +358,11 @@ fn watch_file(
 /// Says, on stdout, how long after a save the new version was on screen: the first frame after
 /// which no pipeline is left compiling (the render world reports a frame or two late).
 fn report_redraw(
+    window: Res<ExerciseWindow>,
     mut status: ResMut<ExerciseStatus>,
     report: Res<crate::material::shader_guard::SharedPipelineReport>,
 ) {
-    let Some((saved, frames)) = status.installed else {
+    let Some((saved, frames)) = status.installed.filter(|_| window.graded) else {
         return;
     };
     let report = report.get();

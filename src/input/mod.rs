@@ -34,6 +34,8 @@ pub enum GlobalAction {
     TogglePanel,
     /// Save the window as a PNG (window only).
     Screenshot,
+    /// The 3D views' render scale: the next step (window only).
+    NextRenderScale,
 }
 
 /// The keys every scene shares.
@@ -74,6 +76,11 @@ pub const GLOBAL_KEYS: &[Binding<GlobalAction>] = &[
         KeyName::F(6),
         GlobalAction::ToggleFormula,
         text_id!("key.formula"),
+    ),
+    Binding::once(
+        KeyName::F(7),
+        GlobalAction::NextRenderScale,
+        text_id!("key.render_scale"),
     ),
     Binding::once(
         KeyName::F(12),

@@ -8,6 +8,7 @@ mod lights;
 mod marker;
 mod phong;
 mod pipelines;
+pub mod render_scale;
 mod settings;
 pub mod shader_guard;
 pub mod shaders;
@@ -26,6 +27,7 @@ pub(crate) use lights::{LightSlot, PHONG_LIGHTS_BUFFER};
 pub(crate) use marker::MarkerEntity;
 pub use marker::{LIGHT_OFF_MARKER_COLOR, LightMarker, LightMarkerMaterial};
 pub use phong::{PhongMaterial, PhongMaterialKey};
+pub use render_scale::RenderScale;
 pub(crate) use pipelines::pipeline_errors;
 pub use settings::{LightingSettings, ShadingMode};
 pub use shaders::PhongShaders;
@@ -49,6 +51,7 @@ pub(crate) fn plugin(app: &mut App) {
     ));
     lights::plugin(app);
     marker::plugin(app);
+    render_scale::plugin(app);
     shader_guard::plugin(app);
     app.init_resource::<LightingSettings>()
         .init_resource::<student::LoadedSceneFormula>()

@@ -53,9 +53,11 @@ pub const MARKER: ShaderFile = shader_file!("light_marker.wgsl");
 pub const EXERCISE: ShaderFile = shader_file!("exercise.wgsl");
 /// The bench's floor: a material that does no work.
 pub const UNLIT: ShaderFile = shader_file!("unlit.wgsl");
+/// The render scale's pass: a view's smaller picture spread over its viewport, nearest.
+pub const UPSCALE: ShaderFile = shader_file!("upscale.wgsl");
 
 /// Every shader of the project.
-pub const ALL: [ShaderFile; 6] = [LIGHTING, MATERIAL, PHONG, MARKER, EXERCISE, UNLIT];
+pub const ALL: [ShaderFile; 7] = [LIGHTING, MATERIAL, PHONG, MARKER, EXERCISE, UNLIT, UPSCALE];
 
 /// The project's shaders, loaded for the app's lifetime, in [`ALL`]'s order.
 #[derive(Resource)]

@@ -20,6 +20,10 @@ pub(super) const TEXTS: &[(&str, &str)] = &[
         "key.formula",
         "your formula (--formula FILE) ↔ the course's",
     ),
+    (
+        "key.render_scale",
+        "render scale: 1 / 0.75 / 0.5 / 0.375 / 0.25 (window, cycles)",
+    ),
     ("key.screenshot", "save a screenshot (window)"),
     // The help overlay and `phong-lab keys`.
     ("help.title", "Keys (F1)"),
@@ -689,4 +693,10 @@ as the handout's Gouraud shader computes the light in the vertex shader. Compare
         "No file for this exercise in the submission ({0}).",
     ),
     ("gradescope.summary", "{0} of {1} exercises pass."),
+    // The render scale (`--render-scale`, F7).
+    ("render_scale.status", "render scale"),
+    (
+        "inspector.scaled",
+        "Drawn at render scale {0}: the pixel under the cursor is one of the smaller picture's (F7 to 1 for every pixel).",
+    ),
 ];

@@ -12,6 +12,10 @@ pub(super) const TEXTS: &[(&str, &str)] = &[
     ("key.specular_model", "거울반사: 퐁 (V·R) ↔ 블린-퐁 (N·H)"),
     ("key.compare", "플랫, 고라우드, 퐁 셰이딩 나란히 ↔ 하나만"),
     ("key.formula", "내 공식 (--formula 파일) ↔ 강의의 공식"),
+    (
+        "key.render_scale",
+        "렌더 배율: 1 / 0.75 / 0.5 / 0.375 / 0.25 (창, 차례로)",
+    ),
     ("key.screenshot", "스크린샷 저장 (창)"),
     // 도움말과 `phong-lab keys`.
     ("help.title", "키 (F1)"),
@@ -666,4 +670,10 @@ V는 표면에서 카메라를 향합니다: normalize(fragment.view_position �
         "제출물에 이 실습의 파일이 없습니다 ({0}).",
     ),
     ("gradescope.summary", "실습 {1}개 중 {0}개 통과."),
+    // 렌더 배율 (`--render-scale`, F7).
+    ("render_scale.status", "렌더 배율"),
+    (
+        "inspector.scaled",
+        "렌더 배율 {0}로 그림: 커서 아래 픽셀은 작게 그린 그림의 픽셀입니다 (모든 픽셀은 F7로 1).",
+    ),
 ];

@@ -107,6 +107,7 @@ pub(super) fn inspector_window(
     inspection: Res<Inspection>,
     texts: Res<Texts>,
     help: Res<super::HelpOverlayEdge>,
+    scale: Res<crate::material::RenderScale>,
 ) -> Result {
     let Some(point) = &inspection.0 else {
         return Ok(());
@@ -131,6 +132,9 @@ pub(super) fn inspector_window(
             if point.shading != ShadingMode::Phong {
                 let mode = texts.get(point.shading.label());
                 ui.label(texts.fill(text_id!("inspector.not_phong"), &[&mode]));
+            }
+            if scale.is_scaled() {
+                ui.label(texts.fill(text_id!("inspector.scaled"), &[&scale.0]));
             }
         });
     Ok(())

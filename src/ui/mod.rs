@@ -28,7 +28,9 @@ use crate::{
         keymap::{KeyboardTaken, Triggered, help_lines},
     },
     lab::compare::CompareArea,
-    material::{LightingSettings, shader_guard::ShaderStatus},
+    material::{
+        LightingSettings, RenderScale, render_scale::FullScaleFrame, shader_guard::ShaderStatus,
+    },
     scenes::{Scene, SceneRegistry, kit::status::StatusLines},
     text::Texts,
     text_id,
@@ -115,12 +117,18 @@ fn ui_keys(
     mut triggered: MessageReader<Triggered<GlobalAction>>,
     mut panel: ResMut<panel::PanelState>,
     mut last: ResMut<screenshot::LastScreenshot>,
+    (mut scale, mut full): (ResMut<RenderScale>, ResMut<FullScaleFrame>),
     mut commands: Commands,
 ) {
     for Triggered(action) in triggered.read() {
         match action {
             GlobalAction::TogglePanel => panel.open = !panel.open,
-            GlobalAction::Screenshot => screenshot::take_screenshot(&mut commands, &mut last),
+            GlobalAction::Screenshot => {
+                // The screenshot's frame is drawn at full resolution, whatever the scale.
+                full.0 = true;
+                screenshot::take_screenshot(&mut commands, &mut last);
+            }
+            GlobalAction::NextRenderScale => *scale = scale.next(),
             _ => {}
         }
     }
@@ -263,6 +271,7 @@ fn help_overlay(
     mut contexts: EguiContexts,
     mut edge: ResMut<HelpOverlayEdge>,
     (visible, settings, area): (Res<HelpVisible>, Res<LightingSettings>, Res<CompareArea>),
+    scale: Res<RenderScale>,
     scene: Res<State<Scene>>,
     registry: Res<SceneRegistry>,
     status: Res<StatusLines>,
@@ -293,16 +302,17 @@ fn help_overlay(
                     ui.end_row();
                 }
             });
-            if !status.0.is_empty() {
-                ui.separator();
-                egui::Grid::new("status").show(ui, |ui| {
-                    for (label, value) in &status.0 {
-                        ui.label(label);
-                        ui.monospace(value);
-                        ui.end_row();
-                    }
-                });
-            }
+            ui.separator();
+            egui::Grid::new("status").show(ui, |ui| {
+                for (label, value) in &status.0 {
+                    ui.label(label);
+                    ui.monospace(value);
+                    ui.end_row();
+                }
+                ui.label(texts.get(text_id!("render_scale.status")));
+                ui.monospace(format!("{} (F7)", scale.0));
+                ui.end_row();
+            });
         });
     edge.0 = shown.map_or(0.0, |shown| shown.response.rect.right());
     Ok(())

@@ -1,0 +1,280 @@
+//! A render scale for the 3D views (labs on a software renderer, where every pixel costs): each
+//! 3D camera's main pass draws its viewport at [`RenderScale`] of its size (Bevy's
+//! `MainPassResolutionOverride`), and a pass after it spreads that smaller picture back over
+//! the viewport, nearest: every pixel on screen is one of the smaller picture's, byte for
+//! byte, and each of those is the formula's value at its own centre. The interface (egui) has
+//! a 2D camera of its own and stays at full resolution.
+
+use bevy::{
+    camera::MainPassResolutionOverride,
+    core_pipeline::{Core3dSystems, FullscreenShader, schedule::Core3d},
+    prelude::*,
+    render::{
+        RenderApp, RenderStartup,
+        extract_component::{
+            ComponentUniforms, DynamicUniformIndex, ExtractComponent, ExtractComponentPlugin,
+            UniformComponentPlugin,
+        },
+        render_resource::{
+            binding_types::{texture_2d, uniform_buffer},
+            *,
+        },
+        renderer::{RenderContext, ViewQuery},
+        sync_component::SyncComponent,
+        view::ViewTarget,
+    },
+};
+
+use super::shaders::{PhongShaders, UPSCALE};
+
+/// The share of each 3D view's width and height its main pass draws, 0.25…1 (1: every pixel).
+/// Insert it, or change it while the app runs; the window picks it at start from the adapter
+/// ([`RenderScale::automatic`]) unless `--render-scale` says.
+#[derive(Resource, Clone, Copy, Debug, PartialEq)]
+pub struct RenderScale(pub f32);
+
+impl Default for RenderScale {
+    fn default() -> Self {
+        Self(1.0)
+    }
+}
+
+impl RenderScale {
+    /// The scales `--render-scale` accepts.
+    pub const RANGE: std::ops::RangeInclusive<f32> = 0.25..=1.0;
+    /// The steps the window's key goes through, largest first.
+    pub const STEPS: [f32; 5] = [1.0, 0.75, 0.5, 0.375, 0.25];
+    /// The scale on a software renderer (lavapipe, llvmpipe, SwiftShader): the largest step at
+    /// which the lab scenes draw 1280 × 720 at about 24 frames a second there (BENCHMARKS.md).
+    pub const SOFTWARE: f32 = 0.375;
+
+    /// 1 on a GPU, [`RenderScale::SOFTWARE`] on a CPU adapter.
+    pub fn automatic(device_type: wgpu::DeviceType) -> Self {
+        match device_type {
+            wgpu::DeviceType::Cpu => Self(Self::SOFTWARE),
+            _ => Self(1.0),
+        }
+    }
+
+    /// The next smaller step, after the smallest the largest.
+    pub fn next(self) -> Self {
+        let next = Self::STEPS.iter().find(|step| **step < self.0 - 1e-3);
+        Self(next.copied().unwrap_or(Self::STEPS[0]))
+    }
+
+    /// Whether the views are drawn smaller than they are shown.
+    pub fn is_scaled(self) -> bool {
+        self.0 < 1.0
+    }
+
+    /// The size a main pass draws for a viewport of `size` pixels: rounded up, at least 1.
+    pub fn of(self, size: UVec2) -> UVec2 {
+        let scaled = (size.as_vec2() * self.0).ceil().as_uvec2();
+        scaled.max(UVec2::ONE).min(size.max(UVec2::ONE))
+    }
+}
+
+/// Set, the next frame is drawn at scale 1 whatever [`RenderScale`] says (a screenshot's
+/// frame, which is the window's every pixel); it clears itself.
+#[derive(Resource, Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct FullScaleFrame(pub bool);
+
+/// A scaled view: where its viewport is in its target and how the smaller picture maps onto
+/// it (the upscaling pass's uniform; see `shaders/upscale.wgsl`).
+#[derive(Component, Clone, Copy, Debug, PartialEq, ShaderType)]
+pub struct ScaledView {
+    origin: Vec2,
+    size: Vec2,
+    /// The smaller picture's size over the viewport's, per axis.
+    ratio: Vec2,
+    drawn: Vec2,
+}
+
+impl SyncComponent for ScaledView {
+    type Target = (ScaledView, MainPassResolutionOverride);
+}
+
+impl ExtractComponent for ScaledView {
+    type QueryData = &'static ScaledView;
+    type QueryFilter = ();
+    type Out = (ScaledView, MainPassResolutionOverride);
+
+    fn extract_component(view: &ScaledView) -> Option<Self::Out> {
+        let drawn = MainPassResolutionOverride(view.drawn.as_uvec2());
+        Some((*view, drawn))
+    }
+}
+
+pub(super) fn plugin(app: &mut App) {
+    app.init_resource::<RenderScale>()
+        .init_resource::<FullScaleFrame>()
+        .add_plugins((
+            ExtractComponentPlugin::<ScaledView>::default(),
+            UniformComponentPlugin::<ScaledView>::default(),
+        ))
+        .add_systems(
+            PostUpdate,
+            scale_views.after(bevy::camera::CameraUpdateSystems),
+        );
+    let shader = app.world().resource::<PhongShaders>().get(UPSCALE);
+    let Some(render_app) = app.get_sub_app_mut(RenderApp) else {
+        return;
+    };
+    render_app
+        .insert_resource(UpscaleShader(shader))
+        .add_systems(RenderStartup, init_upscale_layout)
+        .add_systems(Core3d, upscale.in_set(Core3dSystems::PostProcess));
+}
+
+/// Keeps a [`ScaledView`] on each 3D camera while the scale is below 1, none otherwise.
+fn scale_views(
+    scale: Res<RenderScale>,
+    mut full: ResMut<FullScaleFrame>,
+    cameras: Query<(Entity, &Camera, Option<&ScaledView>), With<Camera3d>>,
+    mut commands: Commands,
+) {
+    let scale = if full.0 { RenderScale(1.0) } else { *scale };
+    if full.0 {
+        full.0 = false;
+    }
+    for (entity, camera, current) in &cameras {
+        let wanted = camera
+            .physical_viewport_rect()
+            .filter(|_| scale.is_scaled())
+            .map(|rect| {
+                let size = rect.size().max(UVec2::ONE);
+                let drawn = scale.of(size);
+                ScaledView {
+                    origin: rect.min.as_vec2(),
+                    size: size.as_vec2(),
+                    ratio: drawn.as_vec2() / size.as_vec2(),
+                    drawn: drawn.as_vec2(),
+                }
+            });
+        match (wanted, current) {
+            (Some(wanted), current) if current != Some(&wanted) => {
+                commands.entity(entity).insert(wanted);
+            }
+            (None, Some(_)) => {
+                commands.entity(entity).remove::<ScaledView>();
+            }
+            _ => {}
+        }
+    }
+}
+
+#[derive(Resource)]
+struct UpscaleShader(Handle<Shader>);
+
+#[derive(Resource)]
+struct UpscaleLayout(BindGroupLayoutDescriptor);
+
+fn init_upscale_layout(mut commands: Commands) {
+    let layout = BindGroupLayoutDescriptor::new(
+        "phong_lab_upscale_layout",
+        &BindGroupLayoutEntries::sequential(
+            ShaderStages::FRAGMENT,
+            (
+                texture_2d(TextureSampleType::Float { filterable: false }),
+                uniform_buffer::<ScaledView>(true),
+            ),
+        ),
+    );
+    commands.insert_resource(UpscaleLayout(layout));
+}
+
+/// The upscaling pipeline for a target format, queued the first time a view of it needs one.
+#[derive(Default)]
+struct UpscalePipelines(Vec<(TextureFormat, CachedRenderPipelineId)>);
+
+/// Spreads the view's smaller picture over its viewport; the rest of the target is copied as it
+/// is (views that share a target share its textures).
+#[allow(clippy::too_many_arguments)]
+fn upscale(
+    // `ScaledView` itself, not only its uniform's index: the index outlives the component on
+    // a view that went back to scale 1.
+    view: ViewQuery<(&ViewTarget, &ScaledView, &DynamicUniformIndex<ScaledView>)>,
+    layout: Option<Res<UpscaleLayout>>,
+    shader: Res<UpscaleShader>,
+    fullscreen: Res<FullscreenShader>,
+    pipeline_cache: Res<PipelineCache>,
+    uniforms: Res<ComponentUniforms<ScaledView>>,
+    mut pipelines: Local<UpscalePipelines>,
+    mut ctx: RenderContext,
+) {
+    let (Some(layout), Some(binding)) = (layout, uniforms.uniforms().binding()) else {
+        return;
+    };
+    let (target, _, index) = view.into_inner();
+    let format = target.main_texture_format();
+    let id = match pipelines.0.iter().find(|(f, _)| *f == format) {
+        Some((_, id)) => *id,
+        None => {
+            let id = pipeline_cache.queue_render_pipeline(RenderPipelineDescriptor {
+                label: Some("phong_lab_upscale".into()),
+                layout: vec![layout.0.clone()],
+                vertex: fullscreen.to_vertex_state(),
+                fragment: Some(FragmentState {
+                    shader: shader.0.clone(),
+                    targets: vec![Some(ColorTargetState {
+                        format,
+                        blend: None,
+                        write_mask: ColorWrites::ALL,
+                    })],
+                    ..default()
+                }),
+                ..default()
+            });
+            pipelines.0.push((format, id));
+            id
+        }
+    };
+    let Some(pipeline) = pipeline_cache.get_render_pipeline(id) else {
+        return;
+    };
+    let post_process = target.post_process_write();
+    let bind_group = ctx.render_device().create_bind_group(
+        "phong_lab_upscale",
+        &pipeline_cache.get_bind_group_layout(&layout.0),
+        &BindGroupEntries::sequential((post_process.source, binding.clone())),
+    );
+    let mut pass = ctx
+        .command_encoder()
+        .begin_render_pass(&RenderPassDescriptor {
+            label: Some("phong_lab_upscale"),
+            color_attachments: &[Some(RenderPassColorAttachment {
+                view: post_process.destination,
+                depth_slice: None,
+                resolve_target: None,
+                ops: Operations::default(),
+            })],
+            depth_stencil_attachment: None,
+            timestamp_writes: None,
+            occlusion_query_set: None,
+            multiview_mask: None,
+        });
+    pass.set_pipeline(pipeline);
+    pass.set_bind_group(0, &bind_group, &[index.index()]);
+    pass.draw(0..3, 0..1);
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_steps_cycle_and_a_scaled_size_rounds_up() {
+        let mut scale = RenderScale(1.0);
+        let mut seen = Vec::new();
+        for _ in 0..5 {
+            scale = scale.next();
+            seen.push(scale.0);
+        }
+        assert_eq!(seen, [0.75, 0.5, 0.375, 0.25, 1.0]);
+        assert_eq!(RenderScale(0.5).of(UVec2::new(1280, 720)), UVec2::new(640, 360));
+        assert_eq!(RenderScale(0.5).of(UVec2::new(427, 1)), UVec2::new(214, 1));
+        assert_eq!(RenderScale(0.25).of(UVec2::new(1, 1)), UVec2::ONE);
+        assert_eq!(RenderScale::automatic(wgpu::DeviceType::Cpu).0, 0.375);
+        assert_eq!(RenderScale::automatic(wgpu::DeviceType::DiscreteGpu).0, 1.0);
+    }
+}
