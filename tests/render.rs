@@ -2633,3 +2633,33 @@ fn run_autograder_writes_gradescopes_results_for_a_submission() {
     says(3, "L points from the light");
     says(4, "05-gouraud.wgsl");
 }
+
+/// At render scale 0.5 each pixel is the formula's value at a pixel of the half-size picture:
+/// the scaled render is the half-size render at scale 1, each pixel spread over 2 × 2 (nearest,
+/// byte for byte), for the probe and for a lab scene side by side.
+#[test]
+fn a_scaled_render_is_the_smaller_render_spread_nearest() {
+    let scaled = vec!["--render-scale".to_string(), "0.5".into()];
+    for (scene, extra, (width, height)) in [
+        ("probe", vec![], (160, 160)),
+        ("crane", vec!["--compare".to_string()], (480, 180)),
+    ] {
+        let small = render_scene(
+            scene,
+            &format!("scale-{scene}-small"),
+            &extra,
+            width / 2,
+            height / 2,
+        );
+        let args: Vec<String> = extra.iter().chain(&scaled).cloned().collect();
+        let large = render_scene(scene, &format!("scale-{scene}-large"), &args, width, height);
+        let differing = large
+            .enumerate_pixels()
+            .filter(|(x, y, pixel)| **pixel != *small.get_pixel(x / 2, y / 2))
+            .count();
+        assert_eq!(
+            differing, 0,
+            "{scene}: pixels unlike the half-size render's"
+        );
+    }
+}

@@ -271,7 +271,10 @@ mod tests {
             seen.push(scale.0);
         }
         assert_eq!(seen, [0.75, 0.5, 0.375, 0.25, 1.0]);
-        assert_eq!(RenderScale(0.5).of(UVec2::new(1280, 720)), UVec2::new(640, 360));
+        assert_eq!(
+            RenderScale(0.5).of(UVec2::new(1280, 720)),
+            UVec2::new(640, 360)
+        );
         assert_eq!(RenderScale(0.5).of(UVec2::new(427, 1)), UVec2::new(214, 1));
         assert_eq!(RenderScale(0.25).of(UVec2::new(1, 1)), UVec2::ONE);
         assert_eq!(RenderScale::automatic(wgpu::DeviceType::Cpu).0, 0.375);

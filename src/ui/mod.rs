@@ -270,8 +270,12 @@ struct HelpOverlayEdge(f32);
 fn help_overlay(
     mut contexts: EguiContexts,
     mut edge: ResMut<HelpOverlayEdge>,
-    (visible, settings, area): (Res<HelpVisible>, Res<LightingSettings>, Res<CompareArea>),
-    scale: Res<RenderScale>,
+    (visible, settings, area, scale): (
+        Res<HelpVisible>,
+        Res<LightingSettings>,
+        Res<CompareArea>,
+        Res<RenderScale>,
+    ),
     scene: Res<State<Scene>>,
     registry: Res<SceneRegistry>,
     status: Res<StatusLines>,
