@@ -1,7 +1,7 @@
 //! A render scale for the 3D views (labs on a software renderer, where every pixel costs): each
 //! 3D camera's main pass draws its viewport at [`RenderScale`] of its size (Bevy's
-//! `MainPassResolutionOverride`), and a pass after it spreads that smaller picture back over
-//! the viewport, nearest: every pixel on screen is one of the smaller picture's, byte for
+//! `MainPassResolutionOverride`, in the viewport's corner), and a pass after it copies that
+//! smaller picture out and spreads it back over the viewport, nearest: every pixel on screen is one of the smaller picture's, byte for
 //! byte, and each of those is the formula's value at its own centre. The interface (egui) has
 //! a 2D camera of its own and stays at full resolution.
 
@@ -10,7 +10,7 @@ use bevy::{
     core_pipeline::{Core3dSystems, FullscreenShader, schedule::Core3d},
     prelude::*,
     render::{
-        RenderApp, RenderStartup,
+        Render, RenderApp, RenderStartup, RenderSystems,
         extract_component::{
             ComponentUniforms, DynamicUniformIndex, ExtractComponent, ExtractComponentPlugin,
             UniformComponentPlugin,
@@ -19,8 +19,9 @@ use bevy::{
             binding_types::{texture_2d, uniform_buffer},
             *,
         },
-        renderer::{RenderContext, ViewQuery},
+        renderer::{RenderContext, RenderDevice, ViewQuery},
         sync_component::SyncComponent,
+        texture::{CachedTexture, TextureCache},
         view::ViewTarget,
     },
 };
@@ -123,6 +124,10 @@ pub(super) fn plugin(app: &mut App) {
     render_app
         .insert_resource(UpscaleShader(shader))
         .add_systems(RenderStartup, init_upscale_layout)
+        .add_systems(
+            Render,
+            prepare_scaled_pictures.in_set(RenderSystems::PrepareResources),
+        )
         .add_systems(Core3d, upscale.in_set(Core3dSystems::PostProcess));
 }
 
@@ -187,16 +192,89 @@ fn init_upscale_layout(mut commands: Commands) {
 #[derive(Default)]
 struct UpscalePipelines(Vec<(TextureFormat, CachedRenderPipelineId)>);
 
-/// Spreads the view's smaller picture over its viewport; the rest of the target is copied as it
-/// is (views that share a target share its textures).
+/// A scaled view's smaller picture, copied out of the target so that the spread can write the
+/// target in place, within the viewport only (views that share the target keep theirs).
+#[derive(Component)]
+struct ScaledPicture(CachedTexture);
+
+/// A texture the size of each scaled view's smaller picture, from Bevy's cache (reused frame to
+/// frame, so memory stays flat); none on a view back at scale 1.
+fn prepare_scaled_pictures(
+    views: Query<(Entity, &ViewTarget, &ScaledView)>,
+    unscaled: Query<Entity, (With<ScaledPicture>, Without<ScaledView>)>,
+    mut cache: ResMut<TextureCache>,
+    device: Res<RenderDevice>,
+    mut commands: Commands,
+) {
+    for (entity, target, scaled) in &views {
+        let drawn = scaled.drawn.as_uvec2();
+        let texture = cache.get(
+            &device,
+            TextureDescriptor {
+                label: Some("phong_lab_scaled_picture"),
+                size: Extent3d {
+                    width: drawn.x,
+                    height: drawn.y,
+                    depth_or_array_layers: 1,
+                },
+                mip_level_count: 1,
+                sample_count: 1,
+                dimension: TextureDimension::D2,
+                format: target.main_texture_format(),
+                usage: TextureUsages::COPY_DST | TextureUsages::TEXTURE_BINDING,
+                view_formats: &[],
+            },
+        );
+        commands.entity(entity).insert(ScaledPicture(texture));
+    }
+    for entity in &unscaled {
+        commands.entity(entity).remove::<ScaledPicture>();
+    }
+}
+
+/// The pipeline for `format`, queued the first time.
+fn upscale_pipeline(
+    pipelines: &mut UpscalePipelines,
+    cache: &PipelineCache,
+    (layout, shader, fullscreen): (&UpscaleLayout, &UpscaleShader, &FullscreenShader),
+    format: TextureFormat,
+) -> CachedRenderPipelineId {
+    if let Some((_, id)) = pipelines.0.iter().find(|(f, _)| *f == format) {
+        return *id;
+    }
+    let id = cache.queue_render_pipeline(RenderPipelineDescriptor {
+        label: Some("phong_lab_upscale".into()),
+        layout: vec![layout.0.clone()],
+        vertex: fullscreen.to_vertex_state(),
+        fragment: Some(FragmentState {
+            shader: shader.0.clone(),
+            targets: vec![Some(ColorTargetState {
+                format,
+                blend: None,
+                write_mask: ColorWrites::ALL,
+            })],
+            ..default()
+        }),
+        ..default()
+    });
+    pipelines.0.push((format, id));
+    id
+}
+
+/// Spreads the view's smaller picture over its viewport: the picture is copied out of the
+/// viewport's corner, then drawn back over the viewport, nearest.
 #[allow(clippy::too_many_arguments)]
 fn upscale(
     // `ScaledView` itself, not only its uniform's index: the index outlives the component on
     // a view that went back to scale 1.
-    view: ViewQuery<(&ViewTarget, &ScaledView, &DynamicUniformIndex<ScaledView>)>,
+    view: ViewQuery<(
+        &ViewTarget,
+        &ScaledView,
+        &ScaledPicture,
+        &DynamicUniformIndex<ScaledView>,
+    )>,
     layout: Option<Res<UpscaleLayout>>,
-    shader: Res<UpscaleShader>,
-    fullscreen: Res<FullscreenShader>,
+    (shader, fullscreen): (Res<UpscaleShader>, Res<FullscreenShader>),
     pipeline_cache: Res<PipelineCache>,
     uniforms: Res<ComponentUniforms<ScaledView>>,
     mut pipelines: Local<UpscalePipelines>,
@@ -205,54 +283,76 @@ fn upscale(
     let (Some(layout), Some(binding)) = (layout, uniforms.uniforms().binding()) else {
         return;
     };
-    let (target, _, index) = view.into_inner();
-    let format = target.main_texture_format();
-    let id = match pipelines.0.iter().find(|(f, _)| *f == format) {
-        Some((_, id)) => *id,
-        None => {
-            let id = pipeline_cache.queue_render_pipeline(RenderPipelineDescriptor {
-                label: Some("phong_lab_upscale".into()),
-                layout: vec![layout.0.clone()],
-                vertex: fullscreen.to_vertex_state(),
-                fragment: Some(FragmentState {
-                    shader: shader.0.clone(),
-                    targets: vec![Some(ColorTargetState {
-                        format,
-                        blend: None,
-                        write_mask: ColorWrites::ALL,
-                    })],
-                    ..default()
-                }),
-                ..default()
-            });
-            pipelines.0.push((format, id));
-            id
-        }
-    };
+    let (target, scaled, picture, index) = view.into_inner();
+    let shaders = (&*layout, &*shader, &*fullscreen);
+    let id = upscale_pipeline(
+        &mut pipelines,
+        &pipeline_cache,
+        shaders,
+        target.main_texture_format(),
+    );
     let Some(pipeline) = pipeline_cache.get_render_pipeline(id) else {
         return;
     };
-    let post_process = target.post_process_write();
+    let (origin, size, drawn) = (
+        scaled.origin.as_uvec2(),
+        scaled.size.as_uvec2(),
+        scaled.drawn.as_uvec2(),
+    );
+    ctx.command_encoder().copy_texture_to_texture(
+        TexelCopyTextureInfo {
+            texture: target.main_texture(),
+            mip_level: 0,
+            origin: Origin3d {
+                x: origin.x,
+                y: origin.y,
+                z: 0,
+            },
+            aspect: TextureAspect::All,
+        },
+        TexelCopyTextureInfo {
+            texture: &picture.0.texture,
+            mip_level: 0,
+            origin: Origin3d::ZERO,
+            aspect: TextureAspect::All,
+        },
+        Extent3d {
+            width: drawn.x,
+            height: drawn.y,
+            depth_or_array_layers: 1,
+        },
+    );
     let bind_group = ctx.render_device().create_bind_group(
         "phong_lab_upscale",
         &pipeline_cache.get_bind_group_layout(&layout.0),
-        &BindGroupEntries::sequential((post_process.source, binding.clone())),
+        &BindGroupEntries::sequential((&picture.0.default_view, binding.clone())),
     );
     let mut pass = ctx
         .command_encoder()
         .begin_render_pass(&RenderPassDescriptor {
             label: Some("phong_lab_upscale"),
             color_attachments: &[Some(RenderPassColorAttachment {
-                view: post_process.destination,
+                view: target.main_texture_view(),
                 depth_slice: None,
                 resolve_target: None,
-                ops: Operations::default(),
+                ops: Operations {
+                    load: LoadOp::Load,
+                    store: StoreOp::Store,
+                },
             })],
             depth_stencil_attachment: None,
             timestamp_writes: None,
             occlusion_query_set: None,
             multiview_mask: None,
         });
+    pass.set_viewport(
+        origin.x as f32,
+        origin.y as f32,
+        size.x as f32,
+        size.y as f32,
+        0.0,
+        1.0,
+    );
     pass.set_pipeline(pipeline);
     pass.set_bind_group(0, &bind_group, &[index.index()]);
     pass.draw(0..3, 0..1);
