@@ -1196,8 +1196,32 @@ fn the_bench_command_prints_one_json_line_with_every_field() {
             (&"point".into(), &true.into())
         );
         assert_eq!(line["compare"], false);
-        assert_eq!(line.as_object().unwrap().len(), 15, "{line}");
+        assert_eq!(
+            (&line["formula"], &line["render_scale"]),
+            (&serde_json::Value::Null, &1.0.into())
+        );
+        assert_eq!(line.as_object().unwrap().len(), 17, "{line}");
     }
+    // A lab scene as the window draws it, at a render scale.
+    let output = Command::new(env!("CARGO_BIN_EXE_phong-lab"))
+        .args([
+            "bench", "--scene", "crane", "--frames", "3", "--width", "64", "--height", "36",
+        ])
+        .args(["--render-scale", "0.5"])
+        .output()
+        .expect("the phong-lab binary runs");
+    assert!(output.status.success() && output.stderr.is_empty());
+    let stdout = String::from_utf8(output.stdout).unwrap();
+    assert_eq!(stdout.lines().count(), 1, "{stdout}");
+    let line: serde_json::Value = serde_json::from_str(stdout.trim()).expect("JSON");
+    assert_eq!(
+        (&line["scene"], &line["render_scale"]),
+        (&"crane".into(), &0.5.into())
+    );
+    assert!(
+        line["median_frame_ms"].as_f64().unwrap_or(-1.0) > 0.0,
+        "{line}"
+    );
 }
 
 /// The largest values the command line accepts, with the light on the sphere (d → 0 there):
