@@ -147,6 +147,7 @@ fn gpu() -> Result<wgpu::AdapterInfo, CliError> {
 /// The window on `--scene`, in `--lang`, with the lighting switches of the command line.
 fn open_window(cli: Cli, extend: &dyn Fn(&mut App)) -> Result<(), CliError> {
     check_scene(&cli.scene, extend)?;
+    let formula = formula_plugin(cli.lighting.formula.as_deref())?;
     let adapter = gpu()?;
     check_display()?;
     let scale = cli
@@ -156,7 +157,6 @@ fn open_window(cli: Cli, extend: &dyn Fn(&mut App)) -> Result<(), CliError> {
     if let Some(notice) = crate::app::software_adapter_notice(&adapter, scale) {
         eprintln!("{notice}");
     }
-    let formula = formula_plugin(cli.lighting.formula.as_deref())?;
     let mut app = window_app(cli.lighting.settings());
     app.insert_resource(scale);
     extend(&mut app);
