@@ -10,12 +10,10 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 rounds="${ROUNDS:-3}"
 frames="${FRAMES:-60}"
-export CARGO_TARGET_DIR="${CARGO_TARGET_DIR:-target}"
-cargo build --release --quiet --bin phong-lab
-bin="$CARGO_TARGET_DIR/release/phong-lab"
+# shellcheck source=benches/frame_time_common.sh
+. benches/frame_time_common.sh
 formula=tests/exercises/04-distance.wgsl
-median() { sort -n | awk '{a[NR]=$1} END {print a[int((NR+1)/2)]}'; }
-bench() { "$bin" bench --material phong --frames "$frames" "$@" | sed 's/.*"median_frame_ms":\([0-9.]*\).*/\1/'; }
+bench() { median_ms --material phong "$@"; }
 echo "| bodies | lights | shading | course's formula (ms) | student's formula (ms) | student ÷ course |"
 echo "| --- | --- | --- | --- | --- | --- |"
 for setup in "100 1 phong" "100 4 phong" "2500 1 phong" "100 4 gouraud"; do
@@ -28,5 +26,5 @@ for setup in "100 1 phong" "100 4 phong" "2500 1 phong" "100 4 gouraud"; do
   done
   c=$(printf '%s\n' "${course[@]}" | median)
   s=$(printf '%s\n' "${student[@]}" | median)
-  echo "| $bodies | $lights | $shading | $(printf %.1f "$c") | $(printf %.1f "$s") | $(awk "BEGIN {printf \"%.2f\", $s / $c}") |"
+  echo "| $bodies | $lights | $shading | $(printf %.1f "$c") | $(printf %.1f "$s") | $(ratio "$c" "$s") |"
 done

@@ -13,22 +13,19 @@ frames="${FRAMES:-30}"
 scale="${SCALE:-0.375}"
 width="${WIDTH:-1280}"
 height="${HEIGHT:-720}"
-export CARGO_TARGET_DIR="${CARGO_TARGET_DIR:-target}"
-cargo build --release --quiet --bin phong-lab
-bin="$CARGO_TARGET_DIR/release/phong-lab"
-median() { sort -n | awk '{a[NR]=$1} END {print a[int((NR+1)/2)]}'; }
-bench() { "$bin" bench --frames "$frames" "$@" | sed 's/.*"median_frame_ms":\([0-9.]*\).*/\1/'; }
+# shellcheck source=benches/frame_time_common.sh
+. benches/frame_time_common.sh
 echo "| scene | scale 1 (ms) | scale $scale (ms) | ratio | floor, 16 × 9 (ms) |"
 echo "| --- | --- | --- | --- | --- |"
 for scene in solar crane snow texture winter exercise; do
   full=()
   scaled=()
   for _ in $(seq 1 "$rounds"); do
-    full+=("$(bench --scene "$scene" --width "$width" --height "$height")")
-    scaled+=("$(bench --scene "$scene" --width "$width" --height "$height" --render-scale "$scale")")
+    full+=("$(median_ms --scene "$scene" --width "$width" --height "$height")")
+    scaled+=("$(median_ms --scene "$scene" --width "$width" --height "$height" --render-scale "$scale")")
   done
-  floor=$(bench --scene "$scene" --width 16 --height 9)
+  floor=$(median_ms --scene "$scene" --width 16 --height 9)
   f=$(printf '%s\n' "${full[@]}" | median)
   s=$(printf '%s\n' "${scaled[@]}" | median)
-  echo "| $scene | $(printf %.1f "$f") | $(printf %.1f "$s") | $(awk "BEGIN {printf \"%.2f\", $s / $f}") | $(printf %.1f "$floor") |"
+  echo "| $scene | $(printf %.1f "$f") | $(printf %.1f "$s") | $(ratio "$f" "$s") | $(printf %.1f "$floor") |"
 done

@@ -78,36 +78,89 @@ pub fn run(args: &BenchArgs, extend: &dyn Fn(&mut App)) -> Result<serde_json::Va
         light_kind: args.light_kind,
         no_lighting: args.no_lighting,
     };
-    let stress_texture = stress.texture.clone();
+    let texture = stress
+        .texture
+        .as_ref()
+        .map(|(name, filter)| format!("{name} ({})", value_name(*filter)));
+    let mut formula = super::formula_plugin(args.formula.as_deref())?;
+    let line = time_app(args, extend, |app| {
+        app.add_plugins(stress::plugin(stress));
+        if let Some(formula) = formula.take() {
+            app.add_plugins(formula);
+        }
+    })?;
+    Ok(with_fields(
+        line,
+        json!({
+            "material": value_name(material),
+            "texture": texture,
+            "bodies": bodies,
+            "lights": args.lights,
+            "light_kind": value_name(args.light_kind),
+            "lighting": !(args.no_lighting && material == StressMaterial::Phong),
+        }),
+    ))
+}
+
+/// `bench --scene NAME`: a lab scene as the window draws it (its cameras, its views, at the
+/// render scale), `exercise` for the exercise window on `--formula` (or exercise 4's reference).
+fn run_scene(
+    scene: &str,
+    args: &BenchArgs,
+    extend: &dyn Fn(&mut App),
+) -> Result<serde_json::Value, CliError> {
+    let exercise = exercise_window(scene, args)?;
+    // The exercise window lights its views with its own file; a scene with `--formula`'s.
+    let mut formula = match exercise {
+        Some(_) => None,
+        None => {
+            super::check_scene(scene, extend)?;
+            super::formula_plugin(args.formula.as_deref())?
+        }
+    };
+    let line = time_app(args, extend, |app| {
+        if let Some(formula) = formula.take() {
+            app.add_plugins(formula);
+        }
+        match exercise {
+            Some(window) => {
+                app.add_plugins(crate::exercise::window::plugin(window))
+                    .insert_state(crate::exercise::window::SCENE);
+            }
+            None => {
+                let _ = crate::scenes::open_scene(app, scene);
+            }
+        }
+    })?;
+    Ok(with_fields(line, json!({ "scene": scene })))
+}
+
+/// Builds the app of `args` (the lighting switches, the render scale, then `scene`'s plugins),
+/// times its frames and returns the fields every bench line has.
+fn time_app(
+    args: &BenchArgs,
+    extend: &dyn Fn(&mut App),
+    scene: impl FnOnce(&mut App),
+) -> Result<serde_json::Value, CliError> {
     let settings = LightingSettings {
         shading: args.shading,
         compare: args.compare,
         ..default()
     };
-    let mut formula = super::formula_plugin(args.formula.as_deref())?;
     let start = Instant::now();
     let mut harness = HeadlessApp::new(args.width, args.height, |app| {
         app.add_plugins(PhongLabPlugin);
         extend(app);
         app.insert_resource(settings)
-            .insert_resource(RenderScale(args.render_scale))
-            .add_plugins(stress::plugin(stress));
-        if let Some(formula) = formula.take() {
-            app.add_plugins(formula);
-        }
+            .insert_resource(RenderScale(args.render_scale));
+        scene(app);
     });
     let timed = time_frames(&mut harness, start, args.frames)?;
     Ok(json!({
-        "material": value_name(material),
-        "texture": stress_texture.as_ref().map(|(name, filter)| format!("{name} ({})", value_name(*filter))),
         "shading": value_name(settings.shading),
         "compare": args.compare,
         "formula": args.formula.as_ref().map(|file| file.display().to_string()),
         "render_scale": args.render_scale,
-        "bodies": bodies,
-        "lights": args.lights,
-        "light_kind": value_name(args.light_kind),
-        "lighting": !(args.no_lighting && material == StressMaterial::Phong),
         "width": args.width,
         "height": args.height,
         "frames": args.frames,
@@ -118,57 +171,12 @@ pub fn run(args: &BenchArgs, extend: &dyn Fn(&mut App)) -> Result<serde_json::Va
     }))
 }
 
-/// `bench --scene NAME`: a lab scene as the window draws it (its cameras, its views, at the
-/// render scale), `exercise` for the exercise window on exercise 4's reference-like starter.
-fn run_scene(
-    scene: &str,
-    args: &BenchArgs,
-    extend: &dyn Fn(&mut App),
-) -> Result<serde_json::Value, CliError> {
-    if scene != crate::exercise::window::SCENE.name() {
-        super::check_scene(scene, extend)?;
+/// `line` with `more`'s fields added (both JSON objects).
+fn with_fields(mut line: serde_json::Value, more: serde_json::Value) -> serde_json::Value {
+    if let (Some(line), serde_json::Value::Object(more)) = (line.as_object_mut(), more) {
+        line.extend(more);
     }
-    let settings = LightingSettings {
-        shading: args.shading,
-        compare: args.compare,
-        ..default()
-    };
-    let mut formula = super::formula_plugin(args.formula.as_deref())?;
-    let exercise = exercise_window(scene, args)?;
-    let start = Instant::now();
-    let mut harness = HeadlessApp::new(args.width, args.height, |app| {
-        app.add_plugins(PhongLabPlugin);
-        extend(app);
-        app.insert_resource(settings)
-            .insert_resource(RenderScale(args.render_scale));
-        if let Some(formula) = formula.take() {
-            app.add_plugins(formula);
-        }
-        match exercise.clone() {
-            Some(window) => {
-                app.add_plugins(crate::exercise::window::plugin(window))
-                    .insert_state(crate::exercise::window::SCENE);
-            }
-            None => {
-                let _ = crate::scenes::open_scene(app, scene);
-            }
-        }
-    });
-    let timed = time_frames(&mut harness, start, args.frames)?;
-    Ok(json!({
-        "scene": scene,
-        "shading": value_name(settings.shading),
-        "compare": args.compare,
-        "formula": args.formula.as_ref().map(|file| file.display().to_string()),
-        "render_scale": args.render_scale,
-        "width": args.width,
-        "height": args.height,
-        "frames": args.frames,
-        "adapter": harness.adapter_name(),
-        "first_frame_ms": timed.first_frame.as_secs_f64() * 1e3,
-        "median_frame_ms": timed.rank_ms(0.5),
-        "p95_frame_ms": timed.rank_ms(0.95),
-    }))
+    line
 }
 
 /// For `--scene exercise`: the exercise window on `--formula` (default: exercise 4's

@@ -8,7 +8,11 @@ use std::collections::BTreeMap;
 
 use serde_json::{Value, json};
 
-use crate::{exercise::Exercise, exercise::report::FileResult, text::Texts, text_id};
+use crate::{
+    exercise::{EXERCISES, Exercise, report::FileResult},
+    text::Texts,
+    text_id,
+};
 
 /// Points per exercise: `N=POINTS`, comma-separated or one a line (`#` starts a comment); the
 /// exercises it names are the ones graded. `None`: every exercise, one point each.
@@ -17,7 +21,7 @@ pub struct Points(pub BTreeMap<u32, f64>);
 
 impl Default for Points {
     fn default() -> Self {
-        Self((1..=7).map(|n| (n, 1.0)).collect())
+        Self(EXERCISES.iter().map(|e| (e.number, 1.0)).collect())
     }
 }
 
