@@ -30,6 +30,15 @@ struct PhongLight {
 const DIRECTIONAL_LIGHT: f32 = 1.0;
 const SPOT_LIGHT: f32 = 2.0;
 
+// How many slots the light loops run over: the pipeline's LIGHT_COUNT (PhongMaterial keeps it at
+// the scene's light count), so that the loop has a constant trip count and unrolls; a slot past
+// the buffer's `count` is skipped. Without the def, every slot.
+#ifdef LIGHT_COUNT
+const LOOP_LIGHTS: u32 = #{LIGHT_COUNT}u;
+#else
+const LOOP_LIGHTS: u32 = #{MAX_PHONG_LIGHTS}u;
+#endif
+
 struct PhongLights {
     count: u32,
     // x: the terms switched on (1 ambient, 2 diffuse, 4 specular); y: the specular model
@@ -145,9 +154,12 @@ fn total_intensity(
     let n = direction_or(normal, vec3(0.0, 0.0, 1.0));
     let v = direction_or(view_direction, n);
     let options = phong_lights.options;
-    let count = min(phong_lights.count, #{MAX_PHONG_LIGHTS}u);
+    let count = phong_lights.count;
     var intensity = vec3(0.0);
-    for (var i = 0u; i < count; i += 1u) {
+    for (var i = 0u; i < LOOP_LIGHTS; i += 1u) {
+        if i >= count {
+            break;
+        }
         intensity += light_intensity(surface, i, options, position, n, v);
     }
     return intensity;

@@ -9,7 +9,9 @@
 #define_import_path phong_lab::student_lights
 
 #import bevy_pbr::mesh_view_bindings::view
-#import phong_lab::lighting::{SurfaceCoefficients, phong_lights, light_intensity, direction_or}
+#import phong_lab::lighting::{
+    SurfaceCoefficients, LOOP_LIGHTS, phong_lights, light_intensity, direction_or
+}
 #import phong_lab::lighting
 #import phong_lab::exercise::{Fragment, Light, Material, texel}
 STUDENT_IMPORT
@@ -49,9 +51,12 @@ fn sum(
 #else
     let course_color = surface.color;
 #endif
-    let count = min(phong_lights.count, #{MAX_PHONG_LIGHTS}u);
+    let count = phong_lights.count;
     var total = vec3(0.0);
-    for (var i = 0u; i < count; i += 1u) {
+    for (var i = 0u; i < LOOP_LIGHTS; i += 1u) {
+        if i >= count {
+            break;
+        }
         let light = phong_lights.lights[i];
         if covers(light.direction.w) {
             let ip = light.color.rgb * light.color.w * light.position.w;

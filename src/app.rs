@@ -36,6 +36,9 @@ impl Plugin for PhongLabPlugin {
     }
 }
 
+/// The window's size when it opens, in pixels.
+pub const WINDOW_SIZE: UVec2 = UVec2::new(1280, 720);
+
 /// The windowed app: Bevy's default plugins with a 1280×720 window, [`PhongLabPlugin`] and the
 /// window's interface (help overlay, control panel, inspector, screenshots), starting with
 /// `settings`, in the locale's language ([`text::Lang::from_locale`]; `Texts::set_lang`
@@ -49,7 +52,7 @@ pub fn window_app(settings: material::LightingSettings) -> App {
             .set(WindowPlugin {
                 primary_window: Some(Window {
                     title: "phong-lab".into(),
-                    resolution: WindowResolution::new(1280, 720),
+                    resolution: WindowResolution::new(WINDOW_SIZE.x, WINDOW_SIZE.y),
                     ..default()
                 }),
                 exit_condition: ExitCondition::OnPrimaryClosed,

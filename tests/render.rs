@@ -1222,6 +1222,26 @@ fn the_bench_command_prints_one_json_line_with_every_field() {
         line["median_frame_ms"].as_f64().unwrap_or(-1.0) > 0.0,
         "{line}"
     );
+    // `auto`: the window's scale for the size, below 1 for a full-HD frame on a CPU adapter
+    // (more pixels than it draws on any count of threads), 1 on a GPU.
+    let output = Command::new(env!("CARGO_BIN_EXE_phong-lab"))
+        .args(["bench", "--scene", "solar", "--frames", "1"])
+        .args(["--width", "1920", "--height", "1080", "--render-scale", "auto"])
+        .output()
+        .expect("the phong-lab binary runs");
+    assert!(output.status.success() && output.stderr.is_empty());
+    let line: serde_json::Value =
+        serde_json::from_slice(&output.stdout).expect("one JSON line");
+    let adapter = line["adapter"].as_str().unwrap_or_default();
+    let software = ["llvmpipe", "lavapipe", "SwiftShader"]
+        .iter()
+        .any(|name| adapter.contains(name));
+    let scale = line["render_scale"].as_f64().unwrap_or(-1.0);
+    if software {
+        assert!((0.25..=0.5).contains(&scale), "{adapter}: {scale}");
+    } else {
+        assert_eq!(scale, 1.0, "{adapter}");
+    }
 }
 
 /// The largest values the command line accepts, with the light on the sphere (d → 0 there):

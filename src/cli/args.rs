@@ -279,10 +279,10 @@ pub struct BenchArgs {
     /// Which material lights them.
     #[arg(long, value_enum, required_unless_present = "scene")]
     pub material: Option<StressMaterial>,
-    /// Draw the 3D views at this share of the width and height, 0.25…1 (`--render-scale` of
-    /// the window).
-    #[arg(long, value_name = "S", default_value_t = 1.0, value_parser = parse_render_scale)]
-    pub render_scale: f32,
+    /// Draw the 3D views at this share of the width and height, 0.25…1, or `auto`: the scale
+    /// the window picks for this size on this adapter (`--render-scale` of the window).
+    #[arg(long, value_name = "S|auto", default_value = "1", value_parser = parse_window_render_scale)]
+    pub render_scale: WindowRenderScale,
     /// Where PhongMaterial evaluates the formula (StandardMaterial ignores it).
     #[arg(long, value_enum, default_value_t = ShadingMode::default())]
     pub shading: ShadingMode,
@@ -319,6 +319,19 @@ pub struct BenchArgs {
     /// How many frames to time (after the warm-up), 1..=10000.
     #[arg(long, value_name = "F", default_value_t = 60, value_parser = clap::value_parser!(u32).range(1..=10_000))]
     pub frames: u32,
+}
+
+impl BenchArgs {
+    /// The render scale to draw at: `--render-scale`'s, or for `auto` the window's automatic
+    /// scale at `--width` × `--height` on an adapter of `device_type`.
+    pub fn render_scale(&self, device_type: wgpu::DeviceType) -> f32 {
+        let size = bevy::math::UVec2::new(self.width, self.height);
+        self.render_scale.0.unwrap_or_else(|| {
+            crate::material::AutoRenderScale::new(true, device_type)
+                .scale(size)
+                .0
+        })
+    }
 }
 
 #[derive(Args, Debug, Clone, PartialEq)]

@@ -60,10 +60,16 @@ fn time_frames(harness: &mut HeadlessApp, start: Instant, frames: u32) -> Result
 
 /// `phong-lab bench`: builds the stress scene (or `--scene`'s), times its frames and returns
 /// the JSON line (`{"material", "shading", "bodies", …}`); `extend` adds an outside crate's
-/// plugins, so the app timed is the one it runs.
-pub fn run(args: &BenchArgs, extend: &dyn Fn(&mut App)) -> Result<serde_json::Value, CliError> {
+/// plugins, so the app timed is the one it runs. `auto` render scale is the window's on an
+/// adapter of `device_type`.
+pub fn run(
+    args: &BenchArgs,
+    device_type: wgpu::DeviceType,
+    extend: &dyn Fn(&mut App),
+) -> Result<serde_json::Value, CliError> {
+    let scale = args.render_scale(device_type);
     if let Some(scene) = &args.scene {
-        return run_scene(scene, args, extend);
+        return run_scene(scene, args, scale, extend);
     }
     let (Some(bodies), Some(material)) = (args.bodies, args.material) else {
         return Err(CliError::bad_argument(
@@ -83,7 +89,7 @@ pub fn run(args: &BenchArgs, extend: &dyn Fn(&mut App)) -> Result<serde_json::Va
         .as_ref()
         .map(|(name, filter)| format!("{name} ({})", value_name(*filter)));
     let mut formula = super::formula_plugin(args.formula.as_deref())?;
-    let line = time_app(args, extend, |app| {
+    let line = time_app(args, scale, extend, |app| {
         app.add_plugins(stress::plugin(stress));
         if let Some(formula) = formula.take() {
             app.add_plugins(formula);
@@ -107,6 +113,7 @@ pub fn run(args: &BenchArgs, extend: &dyn Fn(&mut App)) -> Result<serde_json::Va
 fn run_scene(
     scene: &str,
     args: &BenchArgs,
+    scale: f32,
     extend: &dyn Fn(&mut App),
 ) -> Result<serde_json::Value, CliError> {
     let exercise = exercise_window(scene, args)?;
@@ -118,7 +125,7 @@ fn run_scene(
             super::formula_plugin(args.formula.as_deref())?
         }
     };
-    let line = time_app(args, extend, |app| {
+    let line = time_app(args, scale, extend, |app| {
         if let Some(formula) = formula.take() {
             app.add_plugins(formula);
         }
@@ -135,10 +142,11 @@ fn run_scene(
     Ok(with_fields(line, json!({ "scene": scene })))
 }
 
-/// Builds the app of `args` (the lighting switches, the render scale, then `scene`'s plugins),
-/// times its frames and returns the fields every bench line has.
+/// Builds the app of `args` (the lighting switches, render scale `scale`, then `scene`'s
+/// plugins), times its frames and returns the fields every bench line has.
 fn time_app(
     args: &BenchArgs,
+    scale: f32,
     extend: &dyn Fn(&mut App),
     scene: impl FnOnce(&mut App),
 ) -> Result<serde_json::Value, CliError> {
@@ -152,7 +160,7 @@ fn time_app(
         app.add_plugins(PhongLabPlugin);
         extend(app);
         app.insert_resource(settings)
-            .insert_resource(RenderScale(args.render_scale));
+            .insert_resource(RenderScale(scale));
         scene(app);
     });
     let timed = time_frames(&mut harness, start, args.frames)?;
@@ -160,7 +168,7 @@ fn time_app(
         "shading": value_name(settings.shading),
         "compare": args.compare,
         "formula": args.formula.as_ref().map(|file| file.display().to_string()),
-        "render_scale": args.render_scale,
+        "render_scale": scale,
         "width": args.width,
         "height": args.height,
         "frames": args.frames,

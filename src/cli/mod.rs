@@ -25,7 +25,7 @@ use bevy::{app::Plugins, prelude::*};
 
 use crate::{
     app::{check_gpu, window_app},
-    material::RenderScale,
+    material::{AutoRenderScale, RenderScale},
     scenes::{SceneRegistry, open_scene},
     text::Texts,
 };
@@ -120,7 +120,8 @@ pub fn main_with<M>(plugins: impl Plugins<M> + Clone) -> ExitCode {
         Some(Command::Keys(args)) => keys::run(&args, &extend).map(|tables| print!("{tables}")),
         Some(Command::Render(args)) => render::run(&args, &extend).map(|_| ()),
         Some(Command::Bench(args)) => {
-            gpu().and_then(|_| bench::run(&args, &extend).map(|line| println!("{line}")))
+            let line = gpu().and_then(|adapter| bench::run(&args, adapter.device_type, &extend));
+            line.map(|line| println!("{line}"))
         }
         Some(Command::Check(args)) => check::run(&args, &extend),
         Some(Command::Exercise(args)) => exercise::run(&args, &extend),
@@ -150,15 +151,9 @@ fn open_window(cli: Cli, extend: &dyn Fn(&mut App)) -> Result<(), CliError> {
     let formula = formula_plugin(cli.lighting.formula.as_deref())?;
     let adapter = gpu()?;
     check_display()?;
-    let scale = cli
-        .render_scale
-        .0
-        .map_or_else(|| RenderScale::automatic(adapter.device_type), RenderScale);
-    if let Some(notice) = crate::app::software_adapter_notice(&adapter, scale) {
-        eprintln!("{notice}");
-    }
+    let chosen = cli.render_scale.0.map(RenderScale);
     let mut app = window_app(cli.lighting.settings());
-    app.insert_resource(scale);
+    start_render_scale(&mut app, &adapter, chosen);
     extend(&mut app);
     if let Some(formula) = formula {
         app.add_plugins(formula);
@@ -169,6 +164,17 @@ fn open_window(cli: Cli, extend: &dyn Fn(&mut App)) -> Result<(), CliError> {
     open_scene(&mut app, &cli.scene).map_err(scene_error)?;
     app.run();
     Ok(())
+}
+
+/// The window's render scale at start: `chosen`, or the automatic one for the adapter (which
+/// then follows the window's size); on a software renderer, a line that says which.
+fn start_render_scale(app: &mut App, adapter: &wgpu::AdapterInfo, chosen: Option<RenderScale>) {
+    let auto = AutoRenderScale::new(chosen.is_none(), adapter.device_type);
+    let scale = chosen.unwrap_or_else(|| auto.scale(crate::app::WINDOW_SIZE));
+    if let Some(notice) = crate::app::software_adapter_notice(adapter, scale) {
+        eprintln!("{notice}");
+    }
+    app.insert_resource(scale).insert_resource(auto);
 }
 
 /// The window in exercise mode on `file`, for `exercise`.
@@ -182,12 +188,8 @@ fn open_exercise_window(
         .map_err(CliError::bad_argument)?;
     let adapter = gpu()?;
     check_display()?;
-    let scale = RenderScale::automatic(adapter.device_type);
-    if let Some(notice) = crate::app::software_adapter_notice(&adapter, scale) {
-        eprintln!("{notice}");
-    }
     let mut app = window_app(crate::material::LightingSettings::default());
-    app.insert_resource(scale);
+    start_render_scale(&mut app, &adapter, None);
     extend(&mut app);
     app.world_mut().resource_mut::<Texts>().set_lang(lang);
     let window = crate::exercise::window::ExerciseWindow {

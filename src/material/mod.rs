@@ -28,7 +28,7 @@ pub(crate) use marker::MarkerEntity;
 pub use marker::{LIGHT_OFF_MARKER_COLOR, LightMarker, LightMarkerMaterial};
 pub use phong::{PhongMaterial, PhongMaterialKey};
 pub(crate) use pipelines::pipeline_errors;
-pub use render_scale::RenderScale;
+pub use render_scale::{AutoRenderScale, RenderScale};
 pub use settings::{LightingSettings, ShadingMode};
 pub use shaders::PhongShaders;
 pub(crate) use unlit::UnlitMaterial;

@@ -8,12 +8,12 @@ use bevy::{
         },
         storage::ShaderBuffer,
     },
-    shader::ShaderRef,
+    shader::{ShaderDefVal, ShaderRef},
 };
 
 use super::student::{LoadedSceneFormula, SceneFormula, StudentFormula};
 use super::{
-    LightingSettings, PHONG_LIGHTS_BUFFER, ShadingMode,
+    LightSlot, LightingSettings, MAX_PHONG_LIGHTS, PHONG_LIGHTS_BUFFER, ShadingMode,
     shaders::{PHONG, add_shader_defs, no_prepass_and_no_shadows},
 };
 use crate::lighting::SurfaceCoefficients;
@@ -71,6 +71,10 @@ pub struct PhongMaterial {
     /// The scenes' student formula (`--formula`) this material draws with; the app keeps it at
     /// [`LoadedSceneFormula`] while [`LightingSettings::student_formula`] is on, `None` otherwise.
     pub(crate) scene_formula: Option<SceneFormula>,
+    /// How many light slots the pipeline's light loop runs over; the app keeps it at the lights'
+    /// count, so a one-light scene's loop is one unrolled step (on a CPU renderer every pixel
+    /// pays for the loop). More than the lights in use is exact too: unused slots add nothing.
+    pub(crate) light_count: u32,
 }
 
 /// What selects one of the material's pipelines.
@@ -93,6 +97,9 @@ pub struct PhongMaterialKey {
     pub student: Option<StudentFormula>,
     /// The scenes' student formula the material draws with (`--formula`).
     pub scene_formula: Option<SceneFormula>,
+    /// How many light slots the light loop runs over (the app keeps it at the lights' count,
+    /// at most [`MAX_PHONG_LIGHTS`](super::MAX_PHONG_LIGHTS)).
+    pub light_count: u32,
 }
 
 impl From<&PhongMaterial> for PhongMaterialKey {
@@ -106,33 +113,43 @@ impl From<&PhongMaterial> for PhongMaterialKey {
             compare: material.compare,
             student: material.student,
             scene_formula: material.scene_formula,
+            light_count: material.light_count,
         }
     }
 }
 
-/// Keeps every material at the app's shading mode (or the three side by side) and formula (the
-/// course's or the student's): switching touches each material once, and the pipeline of each
-/// mode is compiled once and cached. Exercise mode's materials keep their own formula.
+/// Keeps every material at the app's shading mode (or the three side by side), formula (the
+/// course's or the student's) and light count: switching touches each material once, and the
+/// pipeline of each mode is compiled once and cached. Exercise mode's materials keep their own
+/// formula; the warm-up's keep their mode and follow the light count, so that the pipelines they
+/// compile are the ones the scene will ask for.
 pub(super) fn apply_shading_mode(
     settings: Res<LightingSettings>,
     loaded: Res<LoadedSceneFormula>,
     warmup: Option<Res<super::warmup::WarmupMaterials>>,
+    slots: Query<&LightSlot>,
     mut materials: ResMut<Assets<PhongMaterial>>,
 ) {
     let formula = loaded.formula.filter(|_| settings.student_formula);
-    let wanted = |material: &PhongMaterial| {
+    let light_count = slots.iter().map(|slot| slot.0 + 1).max().unwrap_or(0);
+    let is_warmup = |id: AssetId<PhongMaterial>| warmup.as_ref().is_some_and(|w| w.contains(id));
+    let wanted = |id, material: &PhongMaterial| {
+        if is_warmup(id) {
+            let m = material;
+            return (m.shading, m.compare, m.scene_formula, light_count);
+        }
         let formula = formula.filter(|_| material.student.is_none());
-        (settings.shading, settings.compare, formula)
+        (settings.shading, settings.compare, formula, light_count)
     };
+    let current = |m: &PhongMaterial| (m.shading, m.compare, m.scene_formula, m.light_count);
     let stale: Vec<AssetId<PhongMaterial>> = materials
         .iter()
-        .filter(|(_, m)| (m.shading, m.compare, m.scene_formula) != wanted(m))
-        .filter(|(id, _)| !warmup.as_ref().is_some_and(|w| w.contains(*id)))
+        .filter(|(id, m)| current(m) != wanted(*id, m))
         .map(|(id, _)| id)
         .collect();
     for id in stale {
-        if let Some(mut material) = materials.get_mut(id) {
-            (material.shading, material.compare, material.scene_formula) = wanted(&material);
+        if let Some(mut m) = materials.get_mut(id) {
+            (m.shading, m.compare, m.scene_formula, m.light_count) = wanted(id, &m);
         }
     }
 }
@@ -160,6 +177,7 @@ impl From<SurfaceCoefficients> for PhongMaterial {
             compare: false,
             student: None,
             scene_formula: None,
+            light_count: MAX_PHONG_LIGHTS,
         }
     }
 }
@@ -223,7 +241,7 @@ impl Material for PhongMaterial {
         layout: &MeshVertexBufferLayoutRef,
         key: MaterialPipelineKey<Self>,
     ) -> Result<(), SpecializedMeshPipelineError> {
-        let mut defs: Vec<bevy::shader::ShaderDefVal> = Vec::new();
+        let mut defs: Vec<ShaderDefVal> = Vec::new();
         let modes: &[&str] = match (key.bind_group_data.compare, key.bind_group_data.shading) {
             (true, _) => &["COMPARE_VIEWS", "FLAT_OUTPUT", "GOURAUD_OUTPUT"],
             (false, ShadingMode::Flat) => &["SHADING_FLAT", "FLAT_OUTPUT"],
@@ -235,6 +253,10 @@ impl Material for PhongMaterial {
             Mesh::ATTRIBUTE_POSITION.at_shader_location(0),
             Mesh::ATTRIBUTE_NORMAL.at_shader_location(1),
         ];
+        defs.push(ShaderDefVal::UInt(
+            "LIGHT_COUNT".into(),
+            key.bind_group_data.light_count.min(MAX_PHONG_LIGHTS),
+        ));
         if key.bind_group_data.unlit {
             defs.push("UNLIT".into());
         }

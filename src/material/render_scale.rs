@@ -29,8 +29,8 @@ use bevy::{
 use super::shaders::{PhongShaders, UPSCALE};
 
 /// The share of each 3D view's width and height its main pass draws, 0.25…1 (1: every pixel).
-/// Insert it, or change it while the app runs; the window picks it at start from the adapter
-/// ([`RenderScale::automatic`]) unless `--render-scale` says.
+/// Insert it, or change it while the app runs; the window keeps it at
+/// [`RenderScale::automatic`] for its size while [`AutoRenderScale`] is on.
 #[derive(Resource, Clone, Copy, Debug, PartialEq)]
 pub struct RenderScale(pub f32);
 
@@ -45,16 +45,28 @@ impl RenderScale {
     pub const RANGE: std::ops::RangeInclusive<f32> = 0.25..=1.0;
     /// The steps the window's key goes through, largest first.
     pub const STEPS: [f32; 5] = [1.0, 0.75, 0.5, 0.375, 0.25];
-    /// The scale on a software renderer (lavapipe, llvmpipe, SwiftShader): the largest step at
-    /// which the lab scenes draw 1280 × 720 at about 24 frames a second there (BENCHMARKS.md).
-    pub const SOFTWARE: f32 = 0.375;
+    /// How many pixels a frame's 3D views draw per CPU thread on a software renderer (lavapipe,
+    /// llvmpipe, SwiftShader), whose cost is per pixel: 1280 × 720 at 0.375 on two threads, at
+    /// which every lab scene draws at 28 frames a second or more there (BENCHMARKS.md).
+    pub const SOFTWARE_PIXELS_PER_THREAD: f32 = 1280.0 * 720.0 * 0.375 * 0.375 / 2.0;
+    /// The most threads [`RenderScale::automatic`] counts on: past them, a software renderer's
+    /// time goes into work that more threads do not split (the floor in BENCHMARKS.md).
+    pub const MAX_SOFTWARE_THREADS: usize = 8;
 
-    /// 1 on a GPU, [`RenderScale::SOFTWARE`] on a CPU adapter.
-    pub fn automatic(device_type: wgpu::DeviceType) -> Self {
-        match device_type {
-            wgpu::DeviceType::Cpu => Self(Self::SOFTWARE),
-            _ => Self(1.0),
+    /// The scale the window picks for itself (`--render-scale auto`): 1 on a GPU; on a CPU
+    /// adapter, the largest step whose views draw at most
+    /// [`SOFTWARE_PIXELS_PER_THREAD`](Self::SOFTWARE_PIXELS_PER_THREAD) × `threads` pixels of a
+    /// `window`-sized frame (estimated, not measured: `F7` and the panel choose another), the
+    /// smallest step when none does.
+    pub fn automatic(device_type: wgpu::DeviceType, window: UVec2, threads: usize) -> Self {
+        if device_type != wgpu::DeviceType::Cpu {
+            return Self(1.0);
         }
+        let threads = threads.clamp(1, Self::MAX_SOFTWARE_THREADS) as f32;
+        let budget = Self::SOFTWARE_PIXELS_PER_THREAD * threads;
+        let pixels = window.max(UVec2::ONE).as_vec2().element_product();
+        let fits = |step: &&f32| *step * *step * pixels <= budget * (1.0 + 1e-4);
+        Self(Self::STEPS.iter().find(fits).copied().unwrap_or(0.25))
     }
 
     /// The next smaller step, after the smallest the largest.
@@ -72,6 +84,37 @@ impl RenderScale {
     pub fn of(self, size: UVec2) -> UVec2 {
         let scaled = (size.as_vec2() * self.0).ceil().as_uvec2();
         scaled.max(UVec2::ONE).min(size.max(UVec2::ONE))
+    }
+}
+
+/// The window's automatic render scale (`--render-scale auto`, the default): while `on`, the
+/// window keeps [`RenderScale`] at [`RenderScale::automatic`] for its size, so a bigger window
+/// keeps its frame rate. `F7` goes through the steps and back to automatic; the panel picks
+/// either.
+#[derive(Resource, Clone, Copy, Debug, PartialEq)]
+pub struct AutoRenderScale {
+    /// Whether the window picks its scale itself.
+    pub on: bool,
+    /// The adapter's kind: on a GPU the automatic scale is 1.
+    pub device_type: wgpu::DeviceType,
+    /// The CPU's threads, which a software renderer draws with.
+    pub threads: usize,
+}
+
+impl AutoRenderScale {
+    /// On (or not) for this adapter and this machine's threads.
+    pub fn new(on: bool, device_type: wgpu::DeviceType) -> Self {
+        let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
+        Self {
+            on,
+            device_type,
+            threads,
+        }
+    }
+
+    /// The automatic scale for a window of `size` physical pixels.
+    pub fn scale(&self, size: UVec2) -> RenderScale {
+        RenderScale::automatic(self.device_type, size, self.threads)
     }
 }
 
@@ -377,7 +420,25 @@ mod tests {
         );
         assert_eq!(RenderScale(0.5).of(UVec2::new(427, 1)), UVec2::new(214, 1));
         assert_eq!(RenderScale(0.25).of(UVec2::new(1, 1)), UVec2::ONE);
-        assert_eq!(RenderScale::automatic(wgpu::DeviceType::Cpu).0, 0.375);
-        assert_eq!(RenderScale::automatic(wgpu::DeviceType::DiscreteGpu).0, 1.0);
+    }
+
+    /// On a CPU adapter the scale keeps the pixels drawn per thread: a bigger window or fewer
+    /// threads draw smaller, more threads larger; a GPU draws every pixel.
+    #[test]
+    fn the_automatic_scale_follows_the_window_and_the_threads() {
+        use wgpu::DeviceType::{Cpu, DiscreteGpu, IntegratedGpu};
+        let auto =
+            |device, (w, h), threads| RenderScale::automatic(device, UVec2::new(w, h), threads).0;
+        assert_eq!(auto(Cpu, (1280, 720), 2), 0.375);
+        assert_eq!(auto(Cpu, (1920, 1080), 2), 0.25);
+        assert_eq!(auto(Cpu, (640, 360), 2), 0.75);
+        assert_eq!(auto(Cpu, (1280, 720), 1), 0.25);
+        assert_eq!(auto(Cpu, (1280, 720), 4), 0.5);
+        assert_eq!(auto(Cpu, (1280, 720), 64), auto(Cpu, (1280, 720), 8));
+        assert_eq!(auto(Cpu, (3840, 2160), 2), 0.25, "none fits: the smallest");
+        assert_eq!(auto(Cpu, (0, 0), 2), 1.0, "a minimized window");
+        for device in [DiscreteGpu, IntegratedGpu] {
+            assert_eq!(auto(device, (3840, 2160), 1), 1.0);
+        }
     }
 }

@@ -22,7 +22,7 @@ pub(super) const TEXTS: &[(&str, &str)] = &[
     ),
     (
         "key.render_scale",
-        "render scale: 1 / 0.75 / 0.5 / 0.375 / 0.25 (window, cycles)",
+        "render scale: auto / 1 / 0.75 / 0.5 / 0.375 / 0.25 (window, cycles)",
     ),
     ("key.screenshot", "save a screenshot (window)"),
     // The help overlay and `phong-lab keys`.
@@ -695,6 +695,7 @@ as the handout's Gouraud shader computes the light in the vertex shader. Compare
     ("gradescope.summary", "{0} of {1} exercises pass."),
     // The render scale (`--render-scale`, F7).
     ("render_scale.status", "render scale"),
+    ("render_scale.auto", "{0} (auto)"),
     (
         "inspector.scaled",
         "Drawn at render scale {0}: the pixel under the cursor is one of the smaller picture's (F7 to 1 for every pixel).",

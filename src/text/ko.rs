@@ -14,7 +14,7 @@ pub(super) const TEXTS: &[(&str, &str)] = &[
     ("key.formula", "내 공식 (--formula 파일) ↔ 강의의 공식"),
     (
         "key.render_scale",
-        "렌더 배율: 1 / 0.75 / 0.5 / 0.375 / 0.25 (창, 차례로)",
+        "렌더 배율: 자동 / 1 / 0.75 / 0.5 / 0.375 / 0.25 (창, 차례로)",
     ),
     ("key.screenshot", "스크린샷 저장 (창)"),
     // 도움말과 `phong-lab keys`.
@@ -672,6 +672,7 @@ V는 표면에서 카메라를 향합니다: normalize(fragment.view_position �
     ("gradescope.summary", "실습 {1}개 중 {0}개 통과."),
     // 렌더 배율 (`--render-scale`, F7).
     ("render_scale.status", "렌더 배율"),
+    ("render_scale.auto", "{0} (자동)"),
     (
         "inspector.scaled",
         "렌더 배율 {0}로 그림: 커서 아래 픽셀은 작게 그린 그림의 픽셀입니다 (모든 픽셀은 F7로 1).",

@@ -29,7 +29,8 @@ use crate::{
     },
     lab::compare::CompareArea,
     material::{
-        LightingSettings, RenderScale, render_scale::FullScaleFrame, shader_guard::ShaderStatus,
+        AutoRenderScale, LightingSettings, RenderScale, render_scale::FullScaleFrame,
+        shader_guard::ShaderStatus,
     },
     scenes::{Scene, SceneRegistry, kit::status::StatusLines},
     text::Texts,
@@ -49,6 +50,7 @@ pub(crate) fn plugin(app: &mut App) {
             (
                 keyboard_to_text_fields.before(AppSet::Input),
                 (ui_keys, inspector::click_to_inspect).in_set(AppSet::Control),
+                follow_window_size.after(ui_keys).in_set(AppSet::Control),
                 make_room_for_the_interface.in_set(AppSet::Simulation),
             ),
         )
@@ -118,6 +120,7 @@ fn ui_keys(
     mut panel: ResMut<panel::PanelState>,
     mut last: ResMut<screenshot::LastScreenshot>,
     (mut scale, mut full): (ResMut<RenderScale>, ResMut<FullScaleFrame>),
+    mut auto: Option<ResMut<AutoRenderScale>>,
     mut commands: Commands,
 ) {
     for Triggered(action) in triggered.read() {
@@ -128,9 +131,50 @@ fn ui_keys(
                 full.0 = true;
                 screenshot::take_screenshot(&mut commands, &mut last);
             }
-            GlobalAction::NextRenderScale => *scale = scale.next(),
+            GlobalAction::NextRenderScale => next_render_scale(&mut scale, auto.as_deref_mut()),
             _ => {}
         }
+    }
+}
+
+/// `F7`: automatic, then each step from 1 down, then automatic again (without automatic, the
+/// steps alone).
+fn next_render_scale(scale: &mut RenderScale, auto: Option<&mut AutoRenderScale>) {
+    match auto {
+        Some(auto) if auto.on => {
+            auto.on = false;
+            *scale = RenderScale(RenderScale::STEPS[0]);
+        }
+        Some(auto) if scale.next().0 > scale.0 => auto.on = true,
+        _ => *scale = scale.next(),
+    }
+}
+
+/// While the render scale is automatic, keeps it at the one for the window's size (a resized or
+/// moved-to-another-screen window draws as many pixels as before).
+fn follow_window_size(
+    auto: Option<Res<AutoRenderScale>>,
+    windows: Query<&Window, With<bevy::window::PrimaryWindow>>,
+    mut scale: ResMut<RenderScale>,
+) {
+    let (Some(auto), Ok(window)) = (auto.filter(|auto| auto.on), windows.single()) else {
+        return;
+    };
+    let size = window.physical_size();
+    if size.cmpgt(UVec2::ZERO).all() {
+        scale.set_if_neq(auto.scale(size));
+    }
+}
+
+/// The render scale as the window says it: "0.375 (auto)", or the chosen "0.5".
+pub(crate) fn render_scale_text(
+    scale: RenderScale,
+    auto: Option<&AutoRenderScale>,
+    texts: &Texts,
+) -> String {
+    match auto {
+        Some(auto) if auto.on => texts.fill(text_id!("render_scale.auto"), &[&scale.0]),
+        _ => scale.0.to_string(),
     }
 }
 
@@ -270,14 +314,9 @@ struct HelpOverlayEdge(f32);
 fn help_overlay(
     mut contexts: EguiContexts,
     mut edge: ResMut<HelpOverlayEdge>,
-    (visible, settings, area, scale): (
-        Res<HelpVisible>,
-        Res<LightingSettings>,
-        Res<CompareArea>,
-        Res<RenderScale>,
-    ),
-    scene: Res<State<Scene>>,
-    registry: Res<SceneRegistry>,
+    (visible, settings, area): (Res<HelpVisible>, Res<LightingSettings>, Res<CompareArea>),
+    (scale, auto): (Res<RenderScale>, Option<Res<AutoRenderScale>>),
+    (scene, registry): (Res<State<Scene>>, Res<SceneRegistry>),
     status: Res<StatusLines>,
     texts: Res<Texts>,
 ) -> Result {
@@ -314,7 +353,8 @@ fn help_overlay(
                     ui.end_row();
                 }
                 ui.label(texts.get(text_id!("render_scale.status")));
-                ui.monospace(format!("{} (F7)", scale.0));
+                let scale = render_scale_text(*scale, auto.as_deref(), &texts);
+                ui.monospace(format!("{scale} (F7)"));
                 ui.end_row();
             });
         });
@@ -326,6 +366,24 @@ fn help_overlay(
 mod tests {
     use super::*;
     use crate::{lab::compare::COMPARED_MODES, text::Lang};
+
+    /// `F7` goes from automatic through every step, largest first, and back to automatic.
+    #[test]
+    fn f7_cycles_auto_then_the_steps() {
+        let mut auto = AutoRenderScale::new(true, wgpu::DeviceType::Cpu);
+        let mut scale = auto.scale(crate::app::WINDOW_SIZE);
+        let mut seen = Vec::new();
+        for _ in 0..6 {
+            next_render_scale(&mut scale, Some(&mut auto));
+            seen.push(if auto.on { None } else { Some(scale.0) });
+        }
+        let steps = RenderScale::STEPS.map(Some);
+        assert_eq!(seen[..5], steps);
+        assert_eq!(seen[5], None, "after the smallest step: automatic");
+        let mut scale = RenderScale(0.25);
+        next_render_scale(&mut scale, None);
+        assert_eq!(scale.0, 1.0, "without automatic, the steps alone");
+    }
 
     /// The split's views say, left to right, the modes they show, in English and in the
     /// lecture's Korean terms.

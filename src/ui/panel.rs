@@ -1,5 +1,6 @@
 //! The control panel (F2): every symbol of the formula, live. It only reads the world and
-//! sends [`Edit`]s; the lab applies them on the next frame, as it does for tests.
+//! sends [`Edit`]s; the lab applies them on the next frame, as it does for tests. The render
+//! scale, a setting of the window rather than of the lab, it sets itself.
 
 use std::ops::RangeInclusive;
 
@@ -19,7 +20,10 @@ use crate::{
         Attenuation, AttenuationMode, DEFAULT_SPOT_DEG, LightKind, LightKindName, LightingOptions,
         SpecularModel, limits,
     },
-    material::{LightingSettings, PhongLight, PhongMaterial, SceneObject, ShadingMode},
+    material::{
+        AutoRenderScale, LightingSettings, PhongLight, PhongMaterial, RenderScale, SceneObject,
+        ShadingMode,
+    },
     scenes::kit::light::{LightRig, main_light_first},
     text::Texts,
     text_id,
@@ -56,7 +60,11 @@ pub(super) fn control_panel(
     lights: Query<(Entity, &PhongLight, Option<&Name>, Has<LightRig>)>,
     (settings, area): (Res<LightingSettings>, Res<crate::lab::compare::CompareArea>),
     screenshot: Res<super::screenshot::LastScreenshot>,
-    diagnostics: Res<DiagnosticsStore>,
+    (diagnostics, mut scale, mut auto): (
+        Res<DiagnosticsStore>,
+        ResMut<RenderScale>,
+        Option<ResMut<AutoRenderScale>>,
+    ),
     (images, library): (Res<Assets<Image>>, Res<TextureLibrary>),
     texts: Res<Texts>,
     mut edits: MessageWriter<Edit>,
@@ -136,6 +144,7 @@ pub(super) fn control_panel(
                 ui.label(texts.fill(text_id!("panel.screenshot"), &[&path.display()]));
             }
             ui.separator();
+            render_scale_choice(ui, &mut scale, auto.as_deref_mut(), texts);
             ui.monospace(frame_time_text(&diagnostics, texts));
         });
     Ok(())
@@ -452,6 +461,54 @@ fn formula_section(
     if ui.button(t(text_id!("panel.reset"))).clicked() {
         edits.write(Edit::Reset);
     }
+}
+
+/// The render scale: automatic (where the window has it) or one of the steps.
+fn render_scale_choice(
+    ui: &mut egui::Ui,
+    scale: &mut RenderScale,
+    auto: Option<&mut AutoRenderScale>,
+    texts: &Texts,
+) {
+    let auto_on = auto.as_ref().is_some_and(|auto| auto.on);
+    let mut chosen = None;
+    ui.horizontal(|ui| {
+        ui.label(texts.get(text_id!("render_scale.status")));
+        let shown = super::render_scale_text(*scale, auto.as_deref(), texts);
+        egui::ComboBox::from_id_salt("render scale")
+            .selected_text(shown)
+            .show_ui(ui, |ui| {
+                if let Some(auto) = &auto {
+                    let text =
+                        super::render_scale_text(auto.scale(window_size(ui)), Some(auto), texts);
+                    if ui.selectable_label(auto_on, text).clicked() {
+                        chosen = Some(None);
+                    }
+                }
+                for step in RenderScale::STEPS {
+                    let on = !auto_on && scale.0 == step;
+                    if ui.selectable_label(on, step.to_string()).clicked() {
+                        chosen = Some(Some(step));
+                    }
+                }
+            });
+    });
+    match (chosen, auto) {
+        (Some(None), Some(auto)) => auto.on = true,
+        (Some(Some(step)), auto) => {
+            if let Some(auto) = auto {
+                auto.on = false;
+            }
+            *scale = RenderScale(step);
+        }
+        _ => {}
+    }
+}
+
+/// The window's size in physical pixels, as egui sees it.
+fn window_size(ui: &egui::Ui) -> UVec2 {
+    let size = ui.ctx().content_rect().size() * ui.ctx().pixels_per_point();
+    UVec2::new(size.x.round() as u32, size.y.round() as u32)
 }
 
 /// A slider over the whole range the command line accepts ([`limits`]); logarithmic, so the
