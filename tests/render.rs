@@ -1226,12 +1226,18 @@ fn the_bench_command_prints_one_json_line_with_every_field() {
     // (more pixels than it draws on any count of threads), 1 on a GPU.
     let output = Command::new(env!("CARGO_BIN_EXE_phong-lab"))
         .args(["bench", "--scene", "solar", "--frames", "1"])
-        .args(["--width", "1920", "--height", "1080", "--render-scale", "auto"])
+        .args([
+            "--width",
+            "1920",
+            "--height",
+            "1080",
+            "--render-scale",
+            "auto",
+        ])
         .output()
         .expect("the phong-lab binary runs");
     assert!(output.status.success() && output.stderr.is_empty());
-    let line: serde_json::Value =
-        serde_json::from_slice(&output.stdout).expect("one JSON line");
+    let line: serde_json::Value = serde_json::from_slice(&output.stdout).expect("one JSON line");
     let adapter = line["adapter"].as_str().unwrap_or_default();
     let software = ["llvmpipe", "lavapipe", "SwiftShader"]
         .iter()

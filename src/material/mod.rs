@@ -117,6 +117,33 @@ mod tests {
             .count();
     }
 
+    /// Every material's light loop runs over the scene's lights, whatever the scene and however
+    /// many lights come and go: one light, one step.
+    #[test]
+    fn the_light_loop_follows_the_scenes_light_count() {
+        let counts = |app: &mut HeadlessApp| -> Vec<u32> {
+            let materials = app.world().resource::<Assets<PhongMaterial>>();
+            let mut counts: Vec<u32> = materials.iter().map(|(_, m)| m.light_count).collect();
+            counts.sort_unstable();
+            counts.dedup();
+            counts
+        };
+        for (name, lights) in [("solar", 1), ("crane", 2), ("winter", 1)] {
+            let mut app = HeadlessApp::simulation(|app| {
+                app.add_plugins(PhongLabPlugin);
+                crate::scenes::open_scene(app, name).unwrap();
+            });
+            app.step_frames(2);
+            assert_eq!(counts(&mut app), [lights], "{name}");
+            let extra = app.world_mut().spawn(super::PhongLight::default()).id();
+            app.step();
+            assert_eq!(counts(&mut app), [lights + 1], "{name} with one more light");
+            app.world_mut().despawn(extra);
+            app.step();
+            assert_eq!(counts(&mut app), [lights], "{name} with it gone");
+        }
+    }
+
     /// Once a scene stands still, a frame touches no Phong material and not the light buffer:
     /// nothing is re-prepared or re-uploaded while nothing changes.
     #[test]

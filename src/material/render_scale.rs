@@ -1,16 +1,18 @@
 //! A render scale for the 3D views (labs on a software renderer, where every pixel costs): each
 //! 3D camera's main pass draws its viewport at [`RenderScale`] of its size (Bevy's
-//! `MainPassResolutionOverride`, in the viewport's corner), and a pass after it copies that
-//! smaller picture out and spreads it back over the viewport, nearest: every pixel on screen is one of the smaller picture's, byte for
-//! byte, and each of those is the formula's value at its own centre. The interface (egui) has
-//! a 2D camera of its own and stays at full resolution.
+//! `MainPassResolutionOverride`, in the viewport's corner), and in place of Bevy's upscaling
+//! pass one pass spreads that smaller picture over the viewport of the output, nearest: every
+//! pixel on screen is one of the smaller picture's, byte for byte, and each of those is the
+//! formula's value at its own centre. The interface (egui) has a 2D camera of its own and stays
+//! at full resolution.
 
 use bevy::{
-    camera::MainPassResolutionOverride,
+    camera::{CameraOutputMode, ClearColorConfig, CompositingSpace, MainPassResolutionOverride},
     core_pipeline::{Core3dSystems, FullscreenShader, schedule::Core3d},
     prelude::*,
     render::{
         Render, RenderApp, RenderStartup, RenderSystems,
+        camera::ExtractedCamera,
         extract_component::{
             ComponentUniforms, DynamicUniformIndex, ExtractComponent, ExtractComponentPlugin,
             UniformComponentPlugin,
@@ -19,9 +21,8 @@ use bevy::{
             binding_types::{texture_2d, uniform_buffer},
             *,
         },
-        renderer::{RenderContext, RenderDevice, ViewQuery},
+        renderer::{RenderContext, ViewQuery},
         sync_component::SyncComponent,
-        texture::{CachedTexture, TextureCache},
         view::ViewTarget,
     },
 };
@@ -167,11 +168,11 @@ pub(super) fn plugin(app: &mut App) {
     render_app
         .insert_resource(UpscaleShader(shader))
         .add_systems(RenderStartup, init_upscale_layout)
-        .add_systems(
-            Render,
-            prepare_scaled_pictures.in_set(RenderSystems::PrepareResources),
-        )
-        .add_systems(Core3d, upscale.in_set(Core3dSystems::PostProcess));
+        .init_resource::<UpscalePipelines>()
+        // After the views' targets are made (a skipping camera gets none), before Bevy's
+        // upscaling pass reads the camera's output mode.
+        .add_systems(Render, take_over_output.in_set(RenderSystems::Prepare))
+        .add_systems(Core3d, upscale.after(Core3dSystems::PostProcess));
 }
 
 /// Keeps a [`ScaledView`] on each 3D camera while the scale is below 1, none otherwise.
@@ -231,171 +232,169 @@ fn init_upscale_layout(mut commands: Commands) {
     commands.insert_resource(UpscaleLayout(layout));
 }
 
-/// The upscaling pipeline for a target format, queued the first time a view of it needs one.
-#[derive(Default)]
-struct UpscalePipelines(Vec<(TextureFormat, CachedRenderPipelineId)>);
-
-/// A scaled view's smaller picture, copied out of the target so that the spread can write the
-/// target in place, within the viewport only (views that share the target keep theirs).
+/// What a scaled view's spread writes in place of Bevy's upscaling pass, which it skips: the
+/// same output, clear colour and blend as that pass (see `bevy_core_pipeline::upscaling`), so
+/// the spread and the copy to the output are one full-size pass instead of two.
 #[derive(Component)]
-struct ScaledPicture(CachedTexture);
+struct ScaledOutput {
+    clear_color: Option<LinearRgba>,
+    pipeline: CachedRenderPipelineId,
+}
 
-/// A texture the size of each scaled view's smaller picture, from Bevy's cache (reused frame to
-/// frame, so memory stays flat); none on a view back at scale 1.
-fn prepare_scaled_pictures(
-    views: Query<(Entity, &ViewTarget, &ScaledView)>,
-    unscaled: Query<Entity, (With<ScaledPicture>, Without<ScaledView>)>,
-    mut cache: ResMut<TextureCache>,
-    device: Res<RenderDevice>,
+/// What selects an upscaling pipeline: the output's format, the blend, and whether the view's
+/// bytes are sRGB-encoded (decoded before they are written, as Bevy's blit does).
+#[derive(Clone, Copy, PartialEq)]
+struct UpscaleKey {
+    format: TextureFormat,
+    blend: Option<BlendState>,
+    srgb_source: bool,
+}
+
+/// The pipelines queued so far, one per key.
+#[derive(Resource, Default)]
+struct UpscalePipelines(Vec<(UpscaleKey, CachedRenderPipelineId)>);
+
+/// Takes each scaled view's output over from Bevy's upscaling pass (its camera is set to skip
+/// it this frame); a view back at scale 1 keeps Bevy's.
+#[allow(clippy::type_complexity)]
+fn take_over_output(
+    mut views: Query<(Entity, &ViewTarget, &mut ExtractedCamera), With<ScaledView>>,
+    unscaled: Query<Entity, (With<ScaledOutput>, Without<ScaledView>)>,
+    (layout, shader, fullscreen): (
+        Option<Res<UpscaleLayout>>,
+        Res<UpscaleShader>,
+        Res<FullscreenShader>,
+    ),
+    clear_color: Res<ClearColor>,
+    mut pipelines: ResMut<UpscalePipelines>,
+    mut cache: ResMut<PipelineCache>,
     mut commands: Commands,
 ) {
-    for (entity, target, scaled) in &views {
-        let drawn = scaled.drawn.as_uvec2();
-        let texture = cache.get(
-            &device,
-            TextureDescriptor {
-                label: Some("phong_lab_scaled_picture"),
-                size: Extent3d {
-                    width: drawn.x,
-                    height: drawn.y,
-                    depth_or_array_layers: 1,
-                },
-                mip_level_count: 1,
-                sample_count: 1,
-                dimension: TextureDimension::D2,
-                format: target.main_texture_format(),
-                usage: TextureUsages::COPY_DST | TextureUsages::TEXTURE_BINDING,
-                view_formats: &[],
-            },
-        );
-        commands.entity(entity).insert(ScaledPicture(texture));
-    }
     for entity in &unscaled {
-        commands.entity(entity).remove::<ScaledPicture>();
+        commands.entity(entity).remove::<ScaledOutput>();
+    }
+    let Some(layout) = layout else {
+        return;
+    };
+    for (entity, target, mut camera) in &mut views {
+        let (
+            CameraOutputMode::Write {
+                blend_state,
+                clear_color: clear,
+            },
+            Some(format),
+        ) = (camera.output_mode, target.out_texture_view_format())
+        else {
+            continue;
+        };
+        // Bevy's own choices: a later camera on the same target blends over the earlier ones.
+        let blend = blend_state.or_else(|| {
+            (camera.sorted_camera_index_for_target > 0).then_some(BlendState::ALPHA_BLENDING)
+        });
+        let key = UpscaleKey {
+            format,
+            blend,
+            srgb_source: target.compositing_space == Some(CompositingSpace::Srgb),
+        };
+        let pipeline = upscale_pipeline(
+            &mut pipelines,
+            &mut cache,
+            (&layout, &shader, &fullscreen),
+            key,
+        );
+        // A frame whose pipeline is not compiled yet would show nothing: wait, as Bevy's does.
+        cache.block_on_render_pipeline(pipeline);
+        let clear_color = match clear {
+            ClearColorConfig::Default => Some(clear_color.0.into()),
+            ClearColorConfig::Custom(color) => Some(color.into()),
+            ClearColorConfig::None => None,
+        };
+        camera.output_mode = CameraOutputMode::Skip;
+        commands.entity(entity).insert(ScaledOutput {
+            clear_color,
+            pipeline,
+        });
     }
 }
 
-/// The pipeline for `format`, queued the first time.
+/// The pipeline for `key`, queued the first time.
 fn upscale_pipeline(
     pipelines: &mut UpscalePipelines,
-    cache: &PipelineCache,
+    cache: &mut PipelineCache,
     (layout, shader, fullscreen): (&UpscaleLayout, &UpscaleShader, &FullscreenShader),
-    format: TextureFormat,
+    key: UpscaleKey,
 ) -> CachedRenderPipelineId {
-    if let Some((_, id)) = pipelines.0.iter().find(|(f, _)| *f == format) {
+    if let Some((_, id)) = pipelines.0.iter().find(|(k, _)| *k == key) {
         return *id;
     }
+    let shader_defs = if key.srgb_source {
+        vec!["SRGB_TO_LINEAR".into()]
+    } else {
+        Vec::new()
+    };
     let id = cache.queue_render_pipeline(RenderPipelineDescriptor {
         label: Some("phong_lab_upscale".into()),
         layout: vec![layout.0.clone()],
         vertex: fullscreen.to_vertex_state(),
         fragment: Some(FragmentState {
             shader: shader.0.clone(),
+            shader_defs,
             targets: vec![Some(ColorTargetState {
-                format,
-                blend: None,
+                format: key.format,
+                blend: key.blend,
                 write_mask: ColorWrites::ALL,
             })],
             ..default()
         }),
         ..default()
     });
-    pipelines.0.push((format, id));
+    pipelines.0.push((key, id));
     id
 }
 
-/// Spreads the view's smaller picture over its viewport: the picture is copied out of the
-/// viewport's corner, then drawn back over the viewport, nearest.
-#[allow(clippy::too_many_arguments)]
+/// Spreads the view's smaller picture, in its viewport's corner of the main texture, over the
+/// viewport of the output, nearest.
 fn upscale(
     // `ScaledView` itself, not only its uniform's index: the index outlives the component on
     // a view that went back to scale 1.
     view: ViewQuery<(
         &ViewTarget,
         &ScaledView,
-        &ScaledPicture,
+        &ScaledOutput,
         &DynamicUniformIndex<ScaledView>,
     )>,
     layout: Option<Res<UpscaleLayout>>,
-    (shader, fullscreen): (Res<UpscaleShader>, Res<FullscreenShader>),
     pipeline_cache: Res<PipelineCache>,
     uniforms: Res<ComponentUniforms<ScaledView>>,
-    mut pipelines: Local<UpscalePipelines>,
     mut ctx: RenderContext,
 ) {
     let (Some(layout), Some(binding)) = (layout, uniforms.uniforms().binding()) else {
         return;
     };
-    let (target, scaled, picture, index) = view.into_inner();
-    let shaders = (&*layout, &*shader, &*fullscreen);
-    let id = upscale_pipeline(
-        &mut pipelines,
-        &pipeline_cache,
-        shaders,
-        target.main_texture_format(),
-    );
-    let Some(pipeline) = pipeline_cache.get_render_pipeline(id) else {
+    let (target, scaled, output, index) = view.into_inner();
+    let Some(pipeline) = pipeline_cache.get_render_pipeline(output.pipeline) else {
         return;
     };
-    let (origin, size, drawn) = (
-        scaled.origin.as_uvec2(),
-        scaled.size.as_uvec2(),
-        scaled.drawn.as_uvec2(),
-    );
-    ctx.command_encoder().copy_texture_to_texture(
-        TexelCopyTextureInfo {
-            texture: target.main_texture(),
-            mip_level: 0,
-            origin: Origin3d {
-                x: origin.x,
-                y: origin.y,
-                z: 0,
-            },
-            aspect: TextureAspect::All,
-        },
-        TexelCopyTextureInfo {
-            texture: &picture.0.texture,
-            mip_level: 0,
-            origin: Origin3d::ZERO,
-            aspect: TextureAspect::All,
-        },
-        Extent3d {
-            width: drawn.x,
-            height: drawn.y,
-            depth_or_array_layers: 1,
-        },
-    );
     let bind_group = ctx.render_device().create_bind_group(
         "phong_lab_upscale",
         &pipeline_cache.get_bind_group_layout(&layout.0),
-        &BindGroupEntries::sequential((&picture.0.default_view, binding.clone())),
+        &BindGroupEntries::sequential((target.main_texture_view(), binding.clone())),
     );
+    let Some(attachment) = target.out_texture_color_attachment(output.clear_color) else {
+        return;
+    };
     let mut pass = ctx
         .command_encoder()
         .begin_render_pass(&RenderPassDescriptor {
             label: Some("phong_lab_upscale"),
-            color_attachments: &[Some(RenderPassColorAttachment {
-                view: target.main_texture_view(),
-                depth_slice: None,
-                resolve_target: None,
-                ops: Operations {
-                    load: LoadOp::Load,
-                    store: StoreOp::Store,
-                },
-            })],
+            color_attachments: &[Some(attachment)],
             depth_stencil_attachment: None,
             timestamp_writes: None,
             occlusion_query_set: None,
             multiview_mask: None,
         });
-    pass.set_viewport(
-        origin.x as f32,
-        origin.y as f32,
-        size.x as f32,
-        size.y as f32,
-        0.0,
-        1.0,
-    );
+    let (origin, size) = (scaled.origin, scaled.size);
+    pass.set_viewport(origin.x, origin.y, size.x, size.y, 0.0, 1.0);
     pass.set_pipeline(pipeline);
     pass.set_bind_group(0, &bind_group, &[index.index()]);
     pass.draw(0..3, 0..1);

@@ -101,6 +101,7 @@ pub(super) fn control_panel(
     };
     let ctx = contexts.ctx_mut()?;
     let texts = &*texts;
+    let mut picked_scale = None;
     let window = egui::Window::new(texts.get(text_id!("panel.title")));
     let compare = settings.compare.then_some(&*area);
     let height = super::band_below_views(ctx, &area)
@@ -144,9 +145,18 @@ pub(super) fn control_panel(
                 ui.label(texts.fill(text_id!("panel.screenshot"), &[&path.display()]));
             }
             ui.separator();
-            render_scale_choice(ui, &mut scale, auto.as_deref_mut(), texts);
+            picked_scale = render_scale_choice(ui, *scale, auto.as_deref(), texts);
             ui.monospace(frame_time_text(&diagnostics, texts));
         });
+    // Written only when picked: a frame of the open panel changes nothing.
+    if let Some(picked) = picked_scale {
+        if let Some(auto) = auto.as_mut() {
+            auto.on = picked.is_none();
+        }
+        if let Some(step) = picked {
+            *scale = step;
+        }
+    }
     Ok(())
 }
 
@@ -463,46 +473,37 @@ fn formula_section(
     }
 }
 
-/// The render scale: automatic (where the window has it) or one of the steps.
+/// The render scale: automatic (where the window has it) or one of the steps. Returns what was
+/// picked: `Some(None)` automatic, `Some(Some(scale))` a step.
 fn render_scale_choice(
     ui: &mut egui::Ui,
-    scale: &mut RenderScale,
-    auto: Option<&mut AutoRenderScale>,
+    scale: RenderScale,
+    auto: Option<&AutoRenderScale>,
     texts: &Texts,
-) {
-    let auto_on = auto.as_ref().is_some_and(|auto| auto.on);
-    let mut chosen = None;
+) -> Option<Option<RenderScale>> {
+    let auto_on = auto.is_some_and(|auto| auto.on);
+    let mut picked = None;
     ui.horizontal(|ui| {
         ui.label(texts.get(text_id!("render_scale.status")));
-        let shown = super::render_scale_text(*scale, auto.as_deref(), texts);
         egui::ComboBox::from_id_salt("render scale")
-            .selected_text(shown)
+            .selected_text(super::render_scale_text(scale, auto, texts))
             .show_ui(ui, |ui| {
-                if let Some(auto) = &auto {
-                    let text =
-                        super::render_scale_text(auto.scale(window_size(ui)), Some(auto), texts);
+                if let Some(auto) = auto {
+                    let at = auto.scale(window_size(ui));
+                    let text = texts.fill(text_id!("render_scale.auto"), &[&at.0]);
                     if ui.selectable_label(auto_on, text).clicked() {
-                        chosen = Some(None);
+                        picked = Some(None);
                     }
                 }
                 for step in RenderScale::STEPS {
                     let on = !auto_on && scale.0 == step;
                     if ui.selectable_label(on, step.to_string()).clicked() {
-                        chosen = Some(Some(step));
+                        picked = Some(Some(RenderScale(step)));
                     }
                 }
             });
     });
-    match (chosen, auto) {
-        (Some(None), Some(auto)) => auto.on = true,
-        (Some(Some(step)), auto) => {
-            if let Some(auto) = auto {
-                auto.on = false;
-            }
-            *scale = RenderScale(step);
-        }
-        _ => {}
-    }
+    picked
 }
 
 /// The window's size in physical pixels, as egui sees it.
