@@ -73,7 +73,8 @@ pub struct PhongMaterial {
     pub(crate) scene_formula: Option<SceneFormula>,
     /// How many light slots the pipeline's light loop runs over; the app keeps it at the lights'
     /// count, so a one-light scene's loop is one unrolled step (on a CPU renderer every pixel
-    /// pays for the loop). More than the lights in use is exact too: unused slots add nothing.
+    /// pays for the loop). More than the lights in use is exact too: the loop stops at the
+    /// buffer's count.
     pub(crate) light_count: u32,
 }
 
