@@ -121,17 +121,11 @@ pub fn run(args: &CheckArgs, extend: &dyn Fn(&mut App)) -> Result<(), CliError> 
         return gradescope(jobs, args, &texts);
     }
     let as_json = args.json || args.format == CheckFormat::Json;
-    let mut refused = 0;
-    let mut ready = Vec::new();
-    for job in jobs {
-        match stage_of(&job) {
-            Ok(_) => ready.push(job),
-            Err(line) => {
-                print_result(&job_error(&job, line), as_json, &texts);
-                refused += 1;
-            }
-        }
+    let (ready, refusals) = split_refused(jobs);
+    for refusal in &refusals {
+        print_result(refusal, as_json, &texts);
     }
+    let mut refused = refusals.len();
     let mut results = Vec::new();
     if !ready.is_empty() {
         crate::app::check_gpu().map_err(CliError::no_gpu)?;
@@ -164,14 +158,7 @@ fn gradescope(jobs: Vec<Job>, args: &CheckArgs, texts: &Texts) -> Result<(), Cli
         .into_iter()
         .filter(|job| points.0.contains_key(&job.exercise.number))
         .collect();
-    let mut results = Vec::new();
-    let mut ready = Vec::new();
-    for job in jobs {
-        match stage_of(&job) {
-            Ok(_) => ready.push(job),
-            Err(line) => results.push(job_error(&job, line)),
-        }
-    }
+    let (ready, mut results) = split_refused(jobs);
     match crate::app::check_gpu() {
         Ok(_) if !ready.is_empty() => results.extend(supervise(&ready, args, &mut |_| {})?),
         Ok(_) => {}
@@ -182,6 +169,20 @@ fn gradescope(jobs: Vec<Job>, args: &CheckArgs, texts: &Texts) -> Result<(), Cli
     let json = results_json(&results, &points, seconds, texts, &verdict);
     println!("{json}");
     Ok(())
+}
+
+/// The jobs whose file compiles for its stage, and the results of those that do not (their
+/// line), before any GPU work.
+fn split_refused(jobs: Vec<Job>) -> (Vec<Job>, Vec<FileResult>) {
+    let mut ready = Vec::new();
+    let mut refused = Vec::new();
+    for job in jobs {
+        match stage_of(&job) {
+            Ok(_) => ready.push(job),
+            Err(line) => refused.push(job_error(&job, line)),
+        }
+    }
+    (ready, refused)
 }
 
 fn job_error(job: &Job, line: String) -> FileResult {
