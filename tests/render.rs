@@ -2068,9 +2068,10 @@ fn expectation(path: &std::path::Path) -> Option<String> {
 }
 
 /// Checks every file of `folder` and holds each to its expectation: a right file passes, a
-/// wrong one fails and its diagnosis's first finding is about its mistake's part of the
-/// formula (its tags, from the probes). Returns (right, wrong) counts.
-fn graded_as_expected(folder: &str) -> (usize, usize) {
+/// wrong one fails. A wrong file's diagnosis names a cause only with a repair that was run
+/// again on the GPU (`repair.verified`, its edits on the file's own lines); otherwise it says
+/// what the probes measured (labs.md §13). Returns the (right, wrong, repaired) counts.
+fn graded_as_expected(folder: &str) -> (usize, usize, usize) {
     let (code, stdout, stderr) = check(&[folder, "--json", "--lang", "en"]);
     assert!(code == 0 || code == 1, "{code}: {stderr}");
     assert!(stderr.is_empty(), "{stderr}");
@@ -2083,13 +2084,14 @@ fn graded_as_expected(folder: &str) -> (usize, usize) {
             .is_some_and(|x| x == "wgsl")
     });
     assert_eq!(results.len(), files.count(), "{stdout}");
-    let (mut right, mut wrong) = (0, 0);
-    let mut misnamed = Vec::new();
+    let (mut right, mut wrong, mut repaired) = (0, 0, 0);
     for (name, result) in &results {
-        match expectation(&std::path::Path::new(folder).join(name)) {
+        let path = std::path::Path::new(folder).join(name);
+        match expectation(&path) {
             None => {
                 right += 1;
                 assert_eq!(result["pass"], true, "{name} is right: {result}");
+                assert!(result.get("repair").is_none(), "{name}: {result}");
             }
             Some(category) => {
                 wrong += 1;
@@ -2097,48 +2099,106 @@ fn graded_as_expected(folder: &str) -> (usize, usize) {
                     result["pass"], false,
                     "{name} is wrong ({category}): {result}"
                 );
-                let tags = result["diagnosis"]["tags"].as_array().unwrap();
-                if !tags.iter().any(|t| t == category.as_str()) {
-                    misnamed.push(format!(
-                        "{name} ({category}): {}",
-                        result["diagnosis"]["message"]
-                    ));
+                let diagnosis = &result["diagnosis"];
+                let id = diagnosis["id"].as_str().unwrap();
+                if id == "repair" {
+                    repaired += 1;
+                    let repair = &result["repair"];
+                    assert_eq!(repair["verified"], true, "{name}: {result}");
+                    let lines = std::fs::read_to_string(&path).unwrap();
+                    for edit in repair["edits"].as_array().unwrap() {
+                        let line = edit["line"].as_u64().unwrap() as usize;
+                        let text = lines.lines().nth(line - 1).unwrap();
+                        let from = edit["from"].as_str().unwrap();
+                        assert!(
+                            text.contains(from.lines().next().unwrap()),
+                            "{name}: {edit}"
+                        );
+                        let said = format!("Line {line}: ");
+                        assert!(diagnosis["message"].as_str().unwrap().contains(&said));
+                    }
+                } else {
+                    assert!(result.get("repair").is_none(), "{name}: {result}");
+                    let measured = ["measured.", "black", "not_finite", "images", "term"];
+                    assert!(
+                        measured.iter().any(|m| id.starts_with(m)),
+                        "{name}: {result}"
+                    );
                 }
             }
         }
     }
-    assert!(misnamed.is_empty(), "{}", misnamed.join("\n"));
-    (right, wrong)
+    (right, wrong, repaired)
 }
 
 /// Students' files the grader was not written for (`tests/exercises/students/`, written by
 /// people who never read it, every exercise, one mistake each in many styles): every right
-/// file passes, every wrong one fails and is told its mistake.
+/// file passes, every wrong one fails, and most are told the repair of their own line.
 #[test]
 fn student_files_are_told_what_the_probes_find() {
-    assert_eq!(graded_as_expected("tests/exercises/students"), (17, 55));
+    let (right, wrong, repaired) = graded_as_expected("tests/exercises/students");
+    assert_eq!((right, wrong), (17, 55));
+    println!("students: {repaired} of {wrong} repaired");
+    assert!(repaired >= STUDENTS_REPAIRED, "{repaired}");
 }
+
+/// The wrong files of each class the grader repairs, at the least (BENCHMARKS.md).
+const STUDENTS_REPAIRED: usize = 30;
+const HELDOUT_1_REPAIRED: usize = 30;
+const HELDOUT_2_REPAIRED: usize = 30;
 
 /// Two more classes, written by people who never read the grader, after it was designed
 /// (`tests/exercises/heldout-1/` and `-2/`; their first runs are in BENCHMARKS.md).
 #[test]
 fn held_out_classes_are_told_what_the_probes_find() {
-    assert_eq!(graded_as_expected("tests/exercises/heldout-1"), (17, 57));
-    assert_eq!(graded_as_expected("tests/exercises/heldout-2"), (20, 54));
+    let (right, wrong, repaired) = graded_as_expected("tests/exercises/heldout-1");
+    assert_eq!((right, wrong), (17, 57));
+    println!("heldout-1: {repaired} of {wrong} repaired");
+    assert!(repaired >= HELDOUT_1_REPAIRED, "{repaired}");
+    let (right, wrong, repaired) = graded_as_expected("tests/exercises/heldout-2");
+    assert_eq!((right, wrong), (20, 54));
+    println!("heldout-2: {repaired} of {wrong} repaired");
+    assert!(repaired >= HELDOUT_2_REPAIRED, "{repaired}");
 }
 
-/// The usual mistakes, each the reference with one change, are told theirs too; in Korean as
-/// in English.
+/// The usual mistakes, each the reference with one change, are told the repair of that line;
+/// in Korean as in English, at each `--hint` level.
 #[test]
 fn the_usual_mistakes_are_named() {
-    assert_eq!(graded_as_expected("tests/exercises/mistakes"), (0, 28));
-    let (_, stdout, _) = check(&[
-        "tests/exercises/mistakes/04-light-reversed.wgsl",
-        "--lang",
-        "ko",
-    ]);
-    assert!(stdout.contains("L이 조명에서 표면을 향합니다"), "{stdout}");
+    let (_, wrong, repaired) = graded_as_expected("tests/exercises/mistakes");
+    // 05-per-pixel is said as such, 04-blinn's half vector is measured: no edit of a line
+    // mends either.
+    assert_eq!((wrong, repaired), (28, 26));
+    let file = "tests/exercises/mistakes/04-light-reversed.wgsl";
+    let (_, stdout, _) = check(&[file, "--lang", "ko"]);
+    assert!(
+        stdout.contains("번째 줄: `fragment.position - light.position`의 방향이 반대입니다"),
+        "{stdout}"
+    );
     assert!(stdout.contains("| 경우 |"), "{stdout}");
+    let told = |hint: &str| {
+        let (code, stdout, _) = check(&[file, "--json", "--lang", "en", "--hint", hint]);
+        assert_eq!(code, 1);
+        check_results(&stdout).remove(0).1
+    };
+    let (term, line, fix) = (told("term"), told("line"), told("fix"));
+    let message = |r: &serde_json::Value| r["diagnosis"]["message"].as_str().unwrap().to_string();
+    assert!(message(&term).starts_with("In the diffuse term"), "{term}");
+    assert!(!message(&term).contains("Line "), "{term}");
+    assert!(term["repair"]["edits"].as_array().unwrap().is_empty());
+    assert!(
+        message(&line).contains("Line 7: `fragment.position - light.position`"),
+        "{line}"
+    );
+    assert!(!message(&line).contains("becomes") && line["repair"]["edits"][0].get("to").is_none());
+    assert!(
+        message(&fix).contains("`let toLight = light.position - fragment.position;`"),
+        "{fix}"
+    );
+    assert_eq!(
+        fix["repair"]["edits"][0]["to"],
+        "light.position - fragment.position"
+    );
 }
 
 /// A person's mistakes with the files get one line each and exit status 2, before any GPU
@@ -2455,7 +2515,9 @@ fn hostile_files_get_one_line_and_no_gpu_errors() {
     assert!(stderr.is_empty(), "{stderr}");
     let result = &check_results(&stdout)[0].1;
     let message = result["diagnosis"]["message"].as_str().unwrap();
-    assert!(message.contains("not a number"), "{message}");
+    // Said as a measurement, or as the verified repair of the line that divides by 0.
+    let repaired = result["repair"]["edits"][0]["from"] == "zero / zero";
+    assert!(message.contains("not a number") || repaired, "{message}");
     let seconds = started.elapsed().as_secs_f64();
     assert!(seconds < 10.0 * files.len() as f64, "{seconds} s");
 }

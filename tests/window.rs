@@ -347,7 +347,7 @@ fn the_exercise_window_regrades_on_save_and_the_difference_goes_black() {
     );
     let verdict = app.wait_for_line("check: ");
     assert!(
-        verdict.contains("does not pass") && verdict.contains("L points from the light"),
+        verdict.contains("does not pass") && verdict.contains("points the wrong way round"),
         "{verdict}"
     );
     let before = app.screenshot(&display, STEP_TIMEOUT);

@@ -10,6 +10,7 @@ use clap::{Args, CommandFactory, FromArgMatches, Parser, Subcommand};
 use super::parse::*;
 pub(crate) use super::parse::{KeyScript, Terms};
 use crate::{
+    exercise::repair::Hint,
     input::keys::script_key_names,
     lighting::{
         Attenuation, AttenuationMode, LightKindName, LightingOptions, SpecularModel, limits,
@@ -213,6 +214,10 @@ pub struct CheckArgs {
     /// The language of the verdicts (default: the locale's).
     #[arg(long, value_enum)]
     pub lang: Option<Lang>,
+    /// How much a diagnosis tells: the part of the formula and what was measured (`term`), and
+    /// the line and what is wrong there (`line`), and the replacement text (`fix`).
+    #[arg(long, value_enum, default_value_t = Hint::Line)]
+    pub hint: Hint,
     /// Seconds each file may take; a shader that does not finish in time fails its file.
     #[arg(long, value_name = "SECONDS", default_value_t = 60, value_parser = clap::value_parser!(u64).range(1..=3600))]
     pub timeout: u64,
@@ -255,6 +260,9 @@ pub struct ExerciseArgs {
     /// The language of the lesson and the window (default: the locale's).
     #[arg(long, value_enum)]
     pub lang: Option<Lang>,
+    /// How much the window's verdicts tell, as `check --hint`.
+    #[arg(long, value_enum, default_value_t = Hint::Line)]
+    pub hint: Hint,
 }
 
 #[derive(Args, Debug, Clone, PartialEq)]

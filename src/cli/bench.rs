@@ -207,5 +207,6 @@ fn exercise_window(
         file,
         lang: crate::text::Lang::En,
         graded: false,
+        hint: crate::exercise::repair::Hint::default(),
     }))
 }

@@ -194,6 +194,7 @@ fn job_error(job: &Job, line: String) -> FileResult {
 /// app, and the parent goes on with the next file in a new worker.
 fn work(jobs: &[Job], args: &CheckArgs, extend: &dyn Fn(&mut App), texts: &Texts) {
     let mut bench = CheckBench::new(extend);
+    bench.set_hint(args.hint);
     let view: Option<serde_json::Value> = args
         .view
         .as_deref()
@@ -250,6 +251,8 @@ fn start_worker(jobs: &[Job], args: &CheckArgs) -> Result<Worker, CliError> {
     if let Some(out) = &args.out {
         command.arg("--out").arg(out);
     }
+    let hint = clap::ValueEnum::to_possible_value(&args.hint).expect("every hint is named");
+    command.arg("--hint").arg(hint.get_name());
     if let Some(lang) = args.lang {
         command.arg("--lang").arg(crate::text::value_name(lang));
     }

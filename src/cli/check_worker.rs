@@ -41,6 +41,11 @@ impl CheckBench {
         }
     }
 
+    /// How much the diagnoses tell.
+    pub fn set_hint(&mut self, hint: crate::exercise::repair::Hint) {
+        self.grader.set_hint(hint);
+    }
+
     /// Checks `file` for `exercise`, its PNGs in `out`: the result (an `error` in it when the
     /// file could not be checked).
     pub fn check(

@@ -75,7 +75,13 @@ pub fn run(args: &ExerciseArgs, extend: &dyn Fn(&mut App)) -> Result<(), CliErro
                     exercise.number
                 )));
             }
-            super::open_exercise_window(exercise, file, lang_or_locale(args.lang), extend)
+            super::open_exercise_window(
+                exercise,
+                file,
+                lang_or_locale(args.lang),
+                args.hint,
+                extend,
+            )
         }
     }
 }

@@ -182,6 +182,7 @@ fn open_exercise_window(
     exercise: &'static crate::exercise::Exercise,
     file: std::path::PathBuf,
     lang: crate::text::Lang,
+    hint: crate::exercise::repair::Hint,
     extend: &dyn Fn(&mut App),
 ) -> Result<(), CliError> {
     crate::exercise::student_file::read_student_file(&file, exercise.stage)
@@ -197,6 +198,7 @@ fn open_exercise_window(
         file,
         lang,
         graded: true,
+        hint,
     };
     app.add_plugins(crate::exercise::window::plugin(window))
         .insert_state(crate::exercise::window::SCENE);

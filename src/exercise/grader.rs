@@ -21,6 +21,7 @@ use super::{
     gpu_probe::run_probes,
     grade::{CaseImages, closeness, difference_image, fit_terms},
     probe::{Answers, Property, probe_table, properties},
+    repair::{Hint, Probes, Repair, find_repairs},
     report::{CaseResult, FileResult},
     student_file::{StudentFile, probe_source},
 };
@@ -136,6 +137,7 @@ fn slot(number: u32, index: usize) -> StudentFormula {
 /// The grader over one app, for any number of files.
 pub struct Grader<A: GraderApp> {
     app: A,
+    hint: Hint,
     installed: Vec<u32>,
     meshes: Vec<((UVec2, bool), Handle<Mesh>)>,
     textures: Vec<(TextureFilter, Handle<Image>)>,
@@ -154,10 +156,16 @@ impl<A: GraderApp> Grader<A> {
     pub fn new(app: A) -> Self {
         Self {
             app,
+            hint: Hint::default(),
             installed: Vec::new(),
             meshes: Vec::new(),
             textures: Vec::new(),
         }
+    }
+
+    /// How much the diagnoses tell from now on.
+    pub fn set_hint(&mut self, hint: Hint) {
+        self.hint = hint;
     }
 
     /// Grades `file` for `exercise`, its function in `stage`; `window_view` is graded apart
@@ -213,8 +221,19 @@ impl<A: GraderApp> Grader<A> {
             result.diagnosis = Some(if stage != exercise.stage {
                 let message = texts.get(text_id!("probe.per_pixel")).to_string();
                 Diagnosis::single("per_pixel", &["per-vertex"], message)
+            } else if let Some(probed) = probed {
+                match self.verified_repair(exercise, file, stage) {
+                    Some(repair) => {
+                        let (source, hint) = (&file.source, self.hint);
+                        let said =
+                            Diagnosis::repaired(&repair, source, &measured, exercise, hint, texts);
+                        result.repair = Some(repair.for_hint(hint));
+                        said
+                    }
+                    None => probed,
+                }
             } else {
-                probed.unwrap_or_else(|| from_images(&result, &drawn, texts))
+                from_images(&result, &drawn, texts)
             });
         }
         result.properties = measured;
@@ -243,6 +262,45 @@ impl<A: GraderApp> Grader<A> {
         let mut measured = properties(exercise, &answers);
         let probed = diagnose(exercise, &answers, &mut measured, texts);
         Ok((measured, probed))
+    }
+
+    /// The smallest repair of `file` found on the CPU that holds again on the GPU (labs.md
+    /// §13): the repaired function's probes agree with the formula there, and every image case
+    /// passes. The next candidate is tried when one does not.
+    fn verified_repair(
+        &mut self,
+        exercise: &Exercise,
+        file: &StudentFile,
+        stage: StudentStage,
+    ) -> Option<Repair> {
+        const TRIES: usize = 3;
+        let table = probe_table(exercise);
+        let probes = Probes::new(exercise, &table, stage);
+        let (device, queue) = self.app.gpu()?;
+        for mut repair in find_repairs(&file.source, &probes).into_iter().take(TRIES) {
+            let repaired = StudentFile {
+                path: file.path.clone(),
+                source: repair.apply(&file.source),
+            };
+            let Ok(source) = probe_source(&repaired.source, stage) else {
+                continue;
+            };
+            let agrees = run_probes(&device, &queue, &source, &table.inputs())
+                .is_ok_and(|answers| probes.agreeing(&answers) == table.entries.len());
+            if !agrees {
+                continue;
+            }
+            self.install(exercise, &repaired, stage);
+            let passes = cases(exercise).iter().all(|case| {
+                self.draw(exercise, case)
+                    .is_ok_and(|images| case_result(case, &images).pass)
+            });
+            if passes {
+                repair.verified = true;
+                return Some(repair);
+            }
+        }
+        None
     }
 
     /// Puts the views' formulas in place: the term images once per exercise, the student's

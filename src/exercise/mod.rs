@@ -14,12 +14,17 @@ pub mod diagnosis;
 pub mod gpu_probe;
 pub mod grade;
 pub mod grader;
+pub mod interpret;
 pub mod probe;
 #[cfg(test)]
 mod probe_tests;
+pub mod repair;
+#[cfg(test)]
+mod repair_tests;
 pub mod report;
 pub mod scene_formula;
 pub mod student_file;
+pub mod syntax;
 pub mod watch;
 pub mod window;
 

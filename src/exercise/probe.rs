@@ -14,7 +14,8 @@ use serde::{Deserialize, Serialize};
 
 use super::Exercise;
 use crate::lighting::{
-    LightKind, LightSample, LightingOptions, SpecularModel, SurfaceCoefficients, phong_terms_with,
+    LightKind, LightSample, LightingOptions, PhongTerms, SpecularModel, SurfaceCoefficients,
+    phong_terms_with,
 };
 
 /// `Fragment` of the contract.
@@ -165,6 +166,22 @@ pub fn expected_with(
     specular_model: SpecularModel,
     textured: bool,
 ) -> Vec3 {
+    let options = LightingOptions {
+        specular_model,
+        ..exercise.terms
+    };
+    let (terms, color) = formula_terms(exercise, input, specular_model, textured);
+    terms.intensity_with(&options) * color
+}
+
+/// The course's formula's parts for `exercise` on `input` (N, L, V, R, d, each term, …) and
+/// the colour C they are multiplied by.
+pub fn formula_terms(
+    exercise: &Exercise,
+    input: &ProbeInput,
+    specular_model: SpecularModel,
+    textured: bool,
+) -> (PhongTerms, Vec3) {
     let (f, l, m) = (&input.fragment, &input.light, &input.material);
     let color = if textured {
         probe_texel(f.uv) * m.color
@@ -206,7 +223,7 @@ pub fn expected_with(
         f.normal,
         f.view_position - f.position,
     );
-    terms.intensity_with(&options) * color
+    (terms, color)
 }
 
 /// The frame the probes are built in: a surface point off the origin, its unit normal and two
@@ -497,6 +514,11 @@ pub fn probe_table(exercise: &Exercise) -> ProbeTable {
             moved(-alone.fragment.view_position),
         );
         table.add(format!("{t}.near"), light_at_distance(&alone, 0.5));
+        // The light closer than 1 (d = 0.5), dimmer so that the answer stays below 1: where
+        // a `min(1/d, 1)` differs from 1/d.
+        let mut close = light_at_distance(&alone, 0.25);
+        close.light.color *= 0.25;
+        table.add(format!("{t}.close"), close);
         if !exercise.spot {
             let mut other = alone;
             other.light.direction = Vec3::new(0.6, -0.64, 0.48);
@@ -525,6 +547,22 @@ pub fn probe_table(exercise: &Exercise) -> ProbeTable {
     let mut behind = view_along(&specular, Frame::new().towards_t(115.0 - LIGHT_DEG));
     behind.material.shininess = 1.0;
     table.add("specular.behind", behind);
+    // The light behind the surface and the camera on its mirror direction (below the surface:
+    // the probe's inputs need not be a scene's): V·R = 1 where N·L < 0, and the formula's
+    // specular term does not ask for N·L > 0.
+    let light_behind = light_at_angle(&specular, 127.0);
+    let to_light = (light_behind.light.position - light_behind.fragment.position).normalize();
+    let r = 2.0 * Frame::new().n.dot(to_light) * Frame::new().n - to_light;
+    table.add("specular.light_behind", view_along(&light_behind, r));
+    // A blunt highlight, n = 2, 30° off R: where a shininess held at 4 or more differs.
+    let mut low = specular;
+    low.material.shininess = 2.0;
+    table.add("specular.low_shininess", view_off_mirror(&low, 30.0));
+    // Light enough for I > 1 (the answer is compared after the app's clamp): where a clamp of
+    // I before × C differs from the clamp of I ⊙ C.
+    let mut bright = base;
+    bright.light.color *= 3.0;
+    table.add("bright", bright);
     // Every coefficient 0: nothing is left.
     let mut none = base;
     (none.material.ka, none.material.kd, none.material.ks) = (0.0, 0.0, 0.0);
@@ -608,6 +646,24 @@ fn close3(a: Vec3, b: Vec3) -> bool {
     close(a.x, b.x) && close(a.y, b.y) && close(a.z, b.z)
 }
 
+/// Whether the student's answer `yours` to a probe is the formula's `expected`: to rounding,
+/// and where the formula's answer is beyond 0…1, after the app's clamp (a file may clamp its
+/// own result, as the pixel is clamped anyway).
+pub fn agrees(yours: Vec3, expected: Vec3) -> bool {
+    if !finite3(yours) {
+        return false;
+    }
+    let in_range = expected.min_element() >= 0.0 && expected.max_element() <= 1.0;
+    if in_range {
+        close3(yours, expected)
+    } else {
+        close3(
+            yours.clamp(Vec3::ZERO, Vec3::ONE),
+            expected.clamp(Vec3::ZERO, Vec3::ONE),
+        )
+    }
+}
+
 fn finite3(v: Vec3) -> bool {
     v.is_finite()
 }
@@ -647,6 +703,14 @@ impl<'a> Answers<'a> {
     /// The input of probe `name`.
     pub fn input(&self, name: &str) -> Option<ProbeInput> {
         self.table.index(name).map(|i| self.table.entries[i].1)
+    }
+
+    /// The student's and the course's answer to every probe, in the table's order.
+    pub fn pairs(&self) -> impl Iterator<Item = (Vec3, Vec3)> + '_ {
+        self.yours
+            .iter()
+            .copied()
+            .zip(self.expected.iter().copied())
     }
 
     /// The probes whose answer is not a number.
@@ -694,6 +758,47 @@ pub fn properties(exercise: &Exercise, answers: &Answers) -> Vec<Property> {
     }
     if exercise.spot {
         cone_properties(answers, &mut out);
+    }
+    for (id, term, probe) in [
+        ("specular.light_behind", "specular", "specular.light_behind"),
+        (
+            "specular.low_shininess",
+            "specular",
+            "specular.low_shininess",
+        ),
+        ("formula.bright", "formula", "bright"),
+    ] {
+        let asked = exercise.terms.specular || term == "formula";
+        if asked && let Some((y, e)) = answers.get(probe) {
+            // As the pixel has them: the bright probe is compared after the clamp.
+            let shown = |v: Vec3| arr(v.clamp(Vec3::ZERO, Vec3::ONE));
+            let (ys, es) = if term == "formula" {
+                (shown(y), shown(e))
+            } else {
+                (arr(y), arr(e))
+            };
+            out.push(property(id.into(), term, agrees(y, e), ys, es));
+        }
+    }
+    // A probe that disagrees where every property holds is said as it is.
+    if out.iter().all(|p| p.pass) {
+        for ((name, _), (y, e)) in answers.table.entries.iter().zip(answers.pairs()) {
+            if !agrees(y, e) {
+                let term = name.split('.').next().unwrap_or("formula");
+                let term = if Term::ALL.iter().any(|t| t.name() == term) {
+                    term
+                } else {
+                    "formula"
+                };
+                out.push(property(
+                    format!("probe.{name}"),
+                    term,
+                    false,
+                    arr(y),
+                    arr(e),
+                ));
+            }
+        }
     }
     if let Some((y, e)) = answers.get("none") {
         out.insert(
@@ -758,9 +863,7 @@ fn term_properties(exercise: &Exercise, answers: &Answers, term: Term, out: &mut
             out.push(p);
         }
     }
-    if term != Term::Ambient
-        && let Some(p) = distance_property(answers, t)
-    {
+    if let Some(p) = distance_property(answers, t) {
         out.push(p);
     }
     let invariant = |name: &str| format!("{t}.{name}");
@@ -769,6 +872,8 @@ fn term_properties(exercise: &Exercise, answers: &Answers, term: Term, out: &mut
         ("camera_distance", "camera_back"),
         ("moved", "moved"),
         ("spot_inputs", "spot_inputs"),
+        ("nearer", "near"),
+        ("near_light", "close"),
     ] {
         if let Some(p) = ratio_property(answers, t, &invariant(id), &invariant(probe)) {
             out.push(p);

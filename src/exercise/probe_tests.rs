@@ -7,7 +7,7 @@ use bevy::math::{Vec2, Vec3};
 use super::{
     Exercise,
     diagnosis::{Status, diagnose, term_status},
-    probe::{Answers, ProbeInput, probe_table, probe_texel, properties},
+    probe::{Answers, ProbeInput, Property, probe_table, probe_texel, properties},
 };
 use crate::text::Texts;
 
@@ -167,8 +167,9 @@ fn student(exercise: &Exercise, slip: Slip, input: &ProbeInput) -> Vec3 {
     }
 }
 
-/// The properties that fail and the diagnosis's first tags, for `slip` in exercise `number`.
-fn probed(number: u32, slip: Slip) -> (Vec<String>, Vec<String>, String) {
+/// The properties that fail, the diagnosis's findings (what each explains) and its message, for
+/// `slip` in exercise `number`.
+fn probed(number: u32, slip: Slip) -> (Vec<Property>, Vec<Vec<String>>, String) {
     let exercise = Exercise::get(number).unwrap();
     let table = probe_table(exercise);
     let yours: Vec<Vec3> = table
@@ -179,78 +180,78 @@ fn probed(number: u32, slip: Slip) -> (Vec<String>, Vec<String>, String) {
     let answers = Answers::new(exercise, &table, &yours);
     let mut measured = properties(exercise, &answers);
     let diagnosis = diagnose(exercise, &answers, &mut measured, &Texts::default());
-    let failing = measured
-        .iter()
-        .filter(|p| !p.pass)
-        .map(|p| p.id.clone())
-        .collect();
-    let (tags, message) = diagnosis.map_or((Vec::new(), String::new()), |d| (d.tags, d.message));
-    (failing, tags, message)
+    let failing = measured.into_iter().filter(|p| !p.pass).collect();
+    let (explains, message) = diagnosis.map_or((Vec::new(), String::new()), |d| {
+        (
+            d.findings.into_iter().map(|f| f.explains).collect(),
+            d.message,
+        )
+    });
+    (failing, explains, message)
 }
 
 #[test]
 fn a_right_formula_has_every_property_in_every_exercise() {
     for exercise in &super::EXERCISES {
-        let (failing, tags, message) = probed(exercise.number, Slip::None);
+        let (failing, explains, message) = probed(exercise.number, Slip::None);
         assert!(failing.is_empty(), "{}: {failing:?}", exercise.number);
-        assert!(tags.is_empty() && message.is_empty(), "{message}");
+        assert!(explains.is_empty() && message.is_empty(), "{message}");
     }
 }
 
-/// Each slip, the exercise it is made in, the property it breaks and the tag its diagnosis
-/// leads with.
-const SLIPS: &[(Slip, u32, &str, &str)] = &[
-    (Slip::RawNormal, 4, "diffuse.normal_length", "normal"),
-    (Slip::LightReversed, 4, "diffuse.behind", "light"),
-    (Slip::LightNotNormalized, 4, "diffuse.distance", "light"),
-    (Slip::LightNotNormalized, 2, "diffuse.distance", "light"),
-    (Slip::NoMaxDiffuse, 4, "diffuse.behind", "max"),
-    (Slip::NoMaxSpecular, 3, "specular.behind", "max"),
-    (Slip::ReflectL, 3, "specular.behind", "reflect"),
-    (
-        Slip::ViewNotNormalized,
-        4,
-        "specular.camera_distance",
-        "view",
-    ),
-    (Slip::ViewFromOrigin, 4, "specular.moved", "view"),
-    (Slip::Blinn, 4, "specular.exponent", "blinn"),
-    (Slip::SquareDistance, 4, "diffuse.distance", "distance"),
-    (Slip::NoDistance, 4, "specular.distance", "distance"),
-    (Slip::AmbientUsesIp, 1, "ambient.follows.ip", "ambient"),
-    (Slip::NoKa, 4, "ambient.follows.ka", "ambient"),
-    (Slip::NoIp, 4, "diffuse.follows.ip", "ip"),
-    (Slip::NoColor, 2, "diffuse.follows.color", "color"),
-    (Slip::HalfExponent, 3, "specular.exponent", "shininess"),
-    (Slip::FixedExponent, 7, "specular.exponent", "shininess"),
-    (Slip::DiffuseTwice, 4, "diffuse.value", "diffuse"),
-    (Slip::SpecularInExercise2, 2, "specular.absent", "specular"),
-    (Slip::NoCone, 7, "cone.outside", "cone"),
-    (Slip::UnclampedCone, 7, "cone.inside", "cone"),
-    (Slip::ConeOnAmbient, 7, "ambient.cone", "ambient"),
-    (Slip::ConeOnPointLight, 4, "diffuse.spot_inputs", "cone"),
-    (Slip::TexelFlippedU, 6, "texture.diffuse", "texture"),
-    (Slip::TexelOnDiffuseOnly, 6, "texture.ambient", "texture"),
-    (Slip::Black, 4, "diffuse.present", ""),
+/// Each slip, the exercise it is made in and the property it breaks.
+const SLIPS: &[(Slip, u32, &str)] = &[
+    (Slip::RawNormal, 4, "diffuse.normal_length"),
+    (Slip::LightReversed, 4, "diffuse.behind"),
+    (Slip::LightNotNormalized, 4, "diffuse.distance"),
+    (Slip::LightNotNormalized, 2, "diffuse.distance"),
+    (Slip::NoMaxDiffuse, 4, "diffuse.behind"),
+    (Slip::NoMaxSpecular, 3, "specular.behind"),
+    (Slip::ReflectL, 3, "specular.behind"),
+    (Slip::ViewNotNormalized, 4, "specular.camera_distance"),
+    (Slip::ViewFromOrigin, 4, "specular.moved"),
+    (Slip::Blinn, 4, "specular.exponent"),
+    (Slip::SquareDistance, 4, "diffuse.distance"),
+    (Slip::NoDistance, 4, "specular.distance"),
+    (Slip::AmbientUsesIp, 1, "ambient.follows.ip"),
+    (Slip::NoKa, 4, "ambient.follows.ka"),
+    (Slip::NoIp, 4, "diffuse.follows.ip"),
+    (Slip::NoColor, 2, "diffuse.follows.color"),
+    (Slip::HalfExponent, 3, "specular.exponent"),
+    (Slip::FixedExponent, 7, "specular.exponent"),
+    (Slip::DiffuseTwice, 4, "diffuse.value"),
+    (Slip::SpecularInExercise2, 2, "specular.absent"),
+    (Slip::NoCone, 7, "cone.outside"),
+    (Slip::UnclampedCone, 7, "cone.inside"),
+    (Slip::ConeOnAmbient, 7, "ambient.cone"),
+    (Slip::ConeOnPointLight, 4, "diffuse.spot_inputs"),
+    (Slip::TexelFlippedU, 6, "texture.diffuse"),
+    (Slip::TexelOnDiffuseOnly, 6, "texture.ambient"),
 ];
 
+/// Each slip breaks its property, and the diagnosis says what that property measured (its
+/// sentence is the measurement, the values in it), naming no cause: no repair was run here.
 #[test]
-fn each_slip_breaks_its_property_and_is_named() {
+fn each_slip_breaks_its_property_and_is_measured() {
     let mut wrong = Vec::new();
-    for (slip, number, property, tag) in SLIPS {
-        let (failing, tags, message) = probed(*number, *slip);
-        if !failing.iter().any(|f| f == property) {
+    for (slip, number, id) in SLIPS {
+        let (failing, explains, message) = probed(*number, *slip);
+        let Some(property) = failing.iter().find(|p| p.id == *id) else {
+            let ids: Vec<&str> = failing.iter().map(|p| p.id.as_str()).collect();
             wrong.push(format!(
-                "{slip:?} in {number}: {property} holds; failing: {failing:?}"
+                "{slip:?} in {number}: {id} holds; failing: {ids:?}"
             ));
-        }
-        let named = if tag.is_empty() {
-            tags.is_empty()
-        } else {
-            tags.iter().any(|t| t == tag)
+            continue;
         };
-        if !named {
-            wrong.push(format!("{slip:?} in {number}: {tags:?}: {message}"));
+        if !explains.iter().flatten().any(|e| e == id) {
+            wrong.push(format!("{slip:?} in {number}: {id} is not said: {message}"));
+        }
+        let shows_a_value = property.message.chars().any(|c| c.is_ascii_digit());
+        if property.message.is_empty() || !shows_a_value {
+            wrong.push(format!(
+                "{slip:?} in {number}: {id}: '{}'",
+                property.message
+            ));
         }
     }
     assert!(wrong.is_empty(), "{}", wrong.join("\n"));

@@ -329,6 +329,17 @@ fn {PROBE_ENTRY}(@builtin(global_invocation_id) id: vec3<u32>) {{
     Ok(composed)
 }
 
+/// The student's source after the probes' contract (their `texel` included), parsed and
+/// validated: the module the repair search runs on the CPU ([`super::interpret`]).
+pub fn probe_module(source: &str) -> Result<naga::Module, SourceError> {
+    check_imports(source)?;
+    let prelude = probe_prelude();
+    let offset = prelude.lines().count() as u32;
+    let composed = prelude + &without_imports(source);
+    let capabilities = naga::valid::Capabilities::default();
+    parse_and_validate(&composed, offset, capabilities, &|e| e.to_string())
+}
+
 /// `composed` parsed and validated by naga, an error in the student's lines (those after the
 /// first `offset`), a validation error said by `say`.
 fn parse_and_validate(

@@ -61,6 +61,8 @@ pub struct ExerciseWindow {
     pub lang: crate::text::Lang,
     /// Each good save is graded (`false`: drawn only, as `bench --scene exercise` draws it).
     pub graded: bool,
+    /// How much the verdicts tell (`--hint`).
+    pub hint: super::repair::Hint,
 }
 
 /// Where the student's file stands, for the panel.
@@ -424,6 +426,7 @@ fn start_grader(window: &ExerciseWindow, source: &str, view: &serde_json::Value)
     let (copy, original) = (quoted(&snapshot), quoted(&window.file));
     let exe = std::env::current_exe().ok()?;
     let lang = crate::text::value_name(window.lang);
+    let hint = clap::ValueEnum::to_possible_value(&window.hint).expect("every hint is named");
     let mut command = Command::new(exe);
     #[cfg(unix)]
     std::os::unix::process::CommandExt::process_group(&mut command, 0);
@@ -435,6 +438,8 @@ fn start_grader(window: &ExerciseWindow, source: &str, view: &serde_json::Value)
             &window.exercise.number.to_string(),
             "--lang",
             &lang,
+            "--hint",
+            hint.get_name(),
             "--json",
             "--view",
             &view.to_string(),

@@ -700,4 +700,177 @@ as the handout's Gouraud shader computes the light in the vertex shader. Compare
         "inspector.scaled",
         "Drawn at render scale {0}: the pixel under the cursor is one of the smaller picture's (F7 to 1 for every pixel).",
     ),
+    ("part.ambient", "In the ambient term Ka·Ia:"),
+    ("part.diffuse", "In the diffuse term Kd·max(N·L, 0)·Ip:"),
+    ("part.specular", "In the specular term Ks·max(V·R, 0)^n·Ip:"),
+    ("part.distance", "In the distance factor:"),
+    ("part.cone", "In the spot's cone factor:"),
+    ("part.texture", "In the texel (C = texel(uv) ⊙ colour):"),
+    ("part.formula", "In the formula:"),
+    ("repair.part", "{0}"),
+    ("repair.line", "Line {0}: {1}."),
+    ("repair.becomes", "With the repair, line {0} reads {1}."),
+    ("repair.field", "{0} is read where {1} is due"),
+    ("repair.local", "{0} is used where {1} is due"),
+    (
+        "repair.sign_needed",
+        "{0} needs a minus sign: it points the other way",
+    ),
+    (
+        "repair.sign_extra",
+        "the minus sign of {0} does not belong: it points the other way",
+    ),
+    ("repair.reversed", "{0} points the wrong way round"),
+    ("repair.normalize_added", "{0} is not normalized"),
+    (
+        "repair.normalize_removed",
+        "the normalize() of {0} does not belong: its length is needed",
+    ),
+    (
+        "repair.max_added",
+        "{0} is not kept at 0 or above: the formula has max(…, 0.0)",
+    ),
+    ("repair.call_removed", "the {1}(…) of {0} does not belong"),
+    (
+        "repair.factor_removed",
+        "{0} has a factor that does not belong: {1}",
+    ),
+    ("repair.factor_added", "{0} lacks the factor {1}"),
+    ("repair.divisor_added", "{0} is not divided by {1}"),
+    (
+        "repair.squared",
+        "{0} divides once where the formula divides by the square: {1}",
+    ),
+    (
+        "repair.unsquared",
+        "{0} is a square where the formula has {1}",
+    ),
+    (
+        "repair.arguments",
+        "the arguments of {1} in {0} are the wrong way round",
+    ),
+    (
+        "repair.number",
+        "{0} is a fixed number where the formula has {1}",
+    ),
+    (
+        "repair.point",
+        "{0} is a point where a direction is due: {1}",
+    ),
+    ("repair.term_added", "{0} leaves out {1}"),
+    (
+        "measure.zero",
+        "With Ka = Kd = Ks = 0 your function gives {0}; the formula gives {1}.",
+    ),
+    (
+        "measure.texture",
+        "With the texture, the {0} term at uv = {1} is {2}; the formula's is {3}.",
+    ),
+    ("measure.cone.inside", "Inside the inner angle"),
+    ("measure.cone.outside", "Outside the outer angle"),
+    (
+        "measure.cone.away",
+        "With the spot turned away from the point",
+    ),
+    (
+        "measure.cone.between",
+        "Between the inner and the outer angle",
+    ),
+    (
+        "measure.cone",
+        "{0}, the diffuse term is ×{1} of its value on the spot's axis; the formula's is ×{2}.",
+    ),
+    (
+        "measure.cone_specular",
+        "Outside the spot's cone the specular term is {0}; the formula's is {1}.",
+    ),
+    (
+        "measure.present",
+        "The {0} term alone is black; the formula's is {1} ({2}).",
+    ),
+    (
+        "measure.absent",
+        "Your function has a {0} term, {1}, where exercise {2} has none.",
+    ),
+    (
+        "measure.value",
+        "The {0} term alone is {1}; the formula's is {2} ({3}).",
+    ),
+    (
+        "measure.follows",
+        "With {1} halved, the {0} term becomes ×{2}; the formula's becomes ×{3}.",
+    ),
+    (
+        "measure.distance",
+        "With the light moved twice as far along the same ray, the {0} term goes as d^{1}; the formula's as d^{2}.",
+    ),
+    (
+        "measure.normal_length",
+        "With Fragment.normal 2.5 times as long, the {0} term becomes ×{1}; the formula's ×{2}.",
+    ),
+    (
+        "measure.camera_distance",
+        "With the camera twice as far along the same ray, the {0} term becomes ×{1}; the formula's ×{2}.",
+    ),
+    (
+        "measure.moved",
+        "With the point, the light and the camera all moved by (4, −3, 5), the {0} term becomes ×{1}; the formula's ×{2}.",
+    ),
+    (
+        "measure.spot_inputs",
+        "With light.direction and the cone changed for this point light, the {0} term becomes ×{1}; the formula's ×{2}.",
+    ),
+    (
+        "measure.ambient_cone",
+        "Outside the spot's cone the ambient term becomes ×{0}; the formula's ×{1}.",
+    ),
+    (
+        "measure.cosine",
+        "With the light moved round the point from 35° to 60° off the normal, the diffuse term becomes ×{0}; the formula's ×{1}.",
+    ),
+    (
+        "measure.diffuse_behind",
+        "With the light behind the surface (127° off the normal), the diffuse term is {0}; the formula's is {1}.",
+    ),
+    (
+        "measure.specular_peak",
+        "With the camera on the mirror direction R, the specular term is {0}; the formula's is {1}.",
+    ),
+    (
+        "measure.specular_behind",
+        "With the camera 115° away from R (V·R < 0) and n = 1, the specular term is {0}; the formula's is {1}.",
+    ),
+    (
+        "measure.specular_direction",
+        "With the camera swept through the plane of N and L, the highlight is brightest {0}° from the normal; the formula's at {1}°.",
+    ),
+    (
+        "measure.specular_exponent",
+        "With the camera {0}° off R, the specular term falls as cos^{2} at n = {1} and cos^{5} at n = {4}; the formula's as cos^{3} and cos^{6}.",
+    ),
+    ("measure.other", "Probe {0}: yours {1}, the formula's {2}."),
+    (
+        "measure.not_finite",
+        "Your function returns a value that is not a number (NaN or ∞) on the probes {0}.",
+    ),
+    (
+        "measure.bright",
+        "With Ip three times as bright (I above 1), your answer after the app's clamp is {0}; the formula's is {1}.",
+    ),
+    (
+        "measure.light_behind",
+        "With the light behind the surface (N·L < 0) and the camera on R, the specular term is {0}; the formula's is {1}.",
+    ),
+    (
+        "measure.low_shininess",
+        "With n = 2 and the camera 30° off R, the specular term is {0}; the formula's is {1}.",
+    ),
+    (
+        "measure.nearer",
+        "With the light moved to half its distance along the same ray, the {0} term becomes ×{1}; the formula's ×{2}.",
+    ),
+    (
+        "measure.near_light",
+        "With the light at d = 0.5 (closer than 1) and Ip a quarter, the {0} term becomes ×{1}; the formula's ×{2}.",
+    ),
 ];

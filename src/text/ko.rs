@@ -677,4 +677,168 @@ V는 표면에서 카메라를 향합니다: normalize(fragment.view_position �
         "inspector.scaled",
         "렌더 배율 {0}로 그림: 커서 아래 픽셀은 작게 그린 그림의 픽셀입니다 (모든 픽셀은 F7로 1).",
     ),
+    ("part.ambient", "주변 조명 항 Ka·Ia에서:"),
+    ("part.diffuse", "산란반사 항 Kd·max(N·L, 0)·Ip에서:"),
+    ("part.specular", "거울반사 항 Ks·max(V·R, 0)^n·Ip에서:"),
+    ("part.distance", "거리 감쇠(1/d)에서:"),
+    ("part.cone", "스포트라이트의 원뿔 계수에서:"),
+    ("part.texture", "텍셀(C = texel(uv) ⊙ 색)에서:"),
+    ("part.formula", "공식에서:"),
+    ("repair.part", "{0}"),
+    ("repair.line", "{0}번째 줄: {1}."),
+    ("repair.becomes", "고치면 {0}번째 줄은 {1}입니다."),
+    ("repair.field", "{1}이(가) 와야 할 곳에 {0}을(를) 읽습니다"),
+    ("repair.local", "{1}이(가) 와야 할 곳에 {0}을(를) 씁니다"),
+    (
+        "repair.sign_needed",
+        "{0}에 빼기 부호가 필요합니다: 방향이 반대입니다",
+    ),
+    (
+        "repair.sign_extra",
+        "{0}의 빼기 부호는 필요 없습니다: 방향이 반대입니다",
+    ),
+    ("repair.reversed", "{0}의 방향이 반대입니다"),
+    ("repair.normalize_added", "{0}이(가) 정규화되지 않았습니다"),
+    (
+        "repair.normalize_removed",
+        "{0}의 normalize()는 필요 없습니다: 그 길이가 쓰입니다",
+    ),
+    (
+        "repair.max_added",
+        "{0}이(가) 0 이상으로 제한되지 않았습니다: 공식에는 max(…, 0.0)이 있습니다",
+    ),
+    ("repair.call_removed", "{0}의 {1}(…)은(는) 필요 없습니다"),
+    (
+        "repair.factor_removed",
+        "{0}에 필요 없는 인자 {1}이(가) 곱해져 있습니다",
+    ),
+    ("repair.factor_added", "{0}에 인자 {1}이(가) 빠졌습니다"),
+    (
+        "repair.divisor_added",
+        "{0}을(를) {1}(으)로 나누지 않았습니다",
+    ),
+    (
+        "repair.squared",
+        "{0}은(는) 한 번 나누지만 공식은 제곱으로 나눕니다: {1}",
+    ),
+    (
+        "repair.unsquared",
+        "{0}은(는) 제곱이지만 공식에는 {1}입니다",
+    ),
+    ("repair.arguments", "{0}에서 {1}의 인자 순서가 바뀌었습니다"),
+    (
+        "repair.number",
+        "{0}은(는) 고정된 수이지만 공식에는 {1}입니다",
+    ),
+    ("repair.point", "{0}은(는) 점인데 방향이 와야 합니다: {1}"),
+    ("repair.term_added", "{0}에 {1}이(가) 빠졌습니다"),
+    (
+        "measure.zero",
+        "Ka = Kd = Ks = 0일 때 함수는 {0}, 공식은 {1}입니다.",
+    ),
+    (
+        "measure.texture",
+        "텍스처가 있을 때 uv = {1}에서 {0} 항은 {2}, 공식은 {3}입니다.",
+    ),
+    ("measure.cone.inside", "안쪽 각도 안에서"),
+    ("measure.cone.outside", "바깥쪽 각도 밖에서"),
+    ("measure.cone.away", "스포트라이트가 점의 반대쪽을 향할 때"),
+    ("measure.cone.between", "안쪽과 바깥쪽 각도 사이에서"),
+    (
+        "measure.cone",
+        "{0} 산란반사 항은 스포트라이트 축 위 값의 ×{1}, 공식은 ×{2}입니다.",
+    ),
+    (
+        "measure.cone_specular",
+        "원뿔 밖에서 거울반사 항은 {0}, 공식은 {1}입니다.",
+    ),
+    (
+        "measure.present",
+        "{0} 항만 남기면 검은색입니다. 공식은 {1}입니다 ({2}).",
+    ),
+    (
+        "measure.absent",
+        "함수에 {0} 항 {1}이(가) 있지만 실습 {2}에는 없습니다.",
+    ),
+    (
+        "measure.value",
+        "{0} 항만 남기면 {1}, 공식은 {2}입니다 ({3}).",
+    ),
+    (
+        "measure.follows",
+        "{1}을(를) 절반으로 하면 {0} 항은 ×{2}, 공식은 ×{3}이 됩니다.",
+    ),
+    (
+        "measure.distance",
+        "조명을 같은 방향으로 두 배 멀리 옮기면 {0} 항은 d^{1}, 공식은 d^{2}처럼 변합니다.",
+    ),
+    (
+        "measure.normal_length",
+        "Fragment.normal을 2.5배 길게 하면 {0} 항은 ×{1}, 공식은 ×{2}입니다.",
+    ),
+    (
+        "measure.camera_distance",
+        "카메라를 같은 방향으로 두 배 멀리 옮기면 {0} 항은 ×{1}, 공식은 ×{2}입니다.",
+    ),
+    (
+        "measure.moved",
+        "점, 조명, 카메라를 모두 (4, −3, 5)만큼 옮기면 {0} 항은 ×{1}, 공식은 ×{2}입니다.",
+    ),
+    (
+        "measure.spot_inputs",
+        "점 조명의 light.direction과 원뿔을 바꾸면 {0} 항은 ×{1}, 공식은 ×{2}입니다.",
+    ),
+    (
+        "measure.ambient_cone",
+        "원뿔 밖에서 주변 조명 항은 ×{0}, 공식은 ×{1}입니다.",
+    ),
+    (
+        "measure.cosine",
+        "조명을 법선에서 35°에서 60°로 점 둘레로 옮기면 산란반사 항은 ×{0}, 공식은 ×{1}입니다.",
+    ),
+    (
+        "measure.diffuse_behind",
+        "조명이 표면 뒤(법선에서 127°)에 있을 때 산란반사 항은 {0}, 공식은 {1}입니다.",
+    ),
+    (
+        "measure.specular_peak",
+        "카메라가 반사 방향 R 위에 있을 때 거울반사 항은 {0}, 공식은 {1}입니다.",
+    ),
+    (
+        "measure.specular_behind",
+        "카메라가 R에서 115°(V·R < 0), n = 1일 때 거울반사 항은 {0}, 공식은 {1}입니다.",
+    ),
+    (
+        "measure.specular_direction",
+        "카메라를 N과 L의 평면에서 돌리면 하이라이트가 법선에서 {0}°에서 가장 밝습니다. 공식은 {1}°입니다.",
+    ),
+    (
+        "measure.specular_exponent",
+        "카메라가 R에서 {0}° 벗어나면 거울반사 항은 n = {1}에서 cos^{2}, n = {4}에서 cos^{5}처럼 줄어듭니다. 공식은 cos^{3}과 cos^{6}입니다.",
+    ),
+    ("measure.other", "탐침 {0}: 함수 {1}, 공식 {2}."),
+    (
+        "measure.not_finite",
+        "함수가 탐침 {0}에서 수가 아닌 값(NaN 또는 ∞)을 돌려줍니다.",
+    ),
+    (
+        "measure.bright",
+        "Ip를 세 배 밝게 하면(I가 1을 넘음) 앱이 자른 뒤 함수의 답은 {0}, 공식은 {1}입니다.",
+    ),
+    (
+        "measure.light_behind",
+        "조명이 표면 뒤(N·L < 0)에 있고 카메라가 R 위에 있을 때 거울반사 항은 {0}, 공식은 {1}입니다.",
+    ),
+    (
+        "measure.low_shininess",
+        "n = 2이고 카메라가 R에서 30° 벗어날 때 거울반사 항은 {0}, 공식은 {1}입니다.",
+    ),
+    (
+        "measure.nearer",
+        "조명을 같은 방향으로 절반 거리로 옮기면 {0} 항은 ×{1}, 공식은 ×{2}입니다.",
+    ),
+    (
+        "measure.near_light",
+        "조명이 d = 0.5(1보다 가까움)에 있고 Ip가 4분의 1일 때 {0} 항은 ×{1}, 공식은 ×{2}입니다.",
+    ),
 ];

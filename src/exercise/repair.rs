@@ -1,0 +1,726 @@
+//! Repairs (labs.md §13): small edits of the student's own lines, of the kinds a person makes
+//! when fixing a lighting shader, each run on the probe table; an edit (or two) after which the
+//! function agrees with the course's formula on every probe is a repair. The grader draws the
+//! smallest one through the image cases on the GPU before it says anything of it, so a cause
+//! is named only when a repair that was run again proves it.
+//!
+//! The candidates are run on the CPU ([`super::interpret`]): hundreds of files are parsed by
+//! naga and walked in well under a second, where a GPU pipeline each would take minutes.
+
+use bevy::math::Vec3;
+use serde::{Deserialize, Serialize};
+
+use super::{
+    Exercise,
+    interpret::Interpreter,
+    probe::{
+        Answers, ProbeInput, ProbeTable, Property, agrees, close, expected, formula_terms,
+        properties,
+    },
+    student_file::probe_module,
+    syntax::{FunctionSyntax, Node, NodeKind, functions},
+};
+use crate::material::student::StudentStage;
+
+/// How much a diagnosis tells (`--hint`): the part of the formula and what was measured, then
+/// the line and what is wrong there, then the replacement text.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize, clap::ValueEnum)]
+#[serde(rename_all = "lowercase")]
+pub enum Hint {
+    /// The part of the formula and the property measured.
+    Term,
+    /// And the line, and what is wrong there.
+    #[default]
+    Line,
+    /// And the replacement text.
+    Fix,
+}
+
+/// The kinds of edit a repair is made of.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum EditKind {
+    /// A contract field read where another of its type is due (`material.kd` → `material.ks`).
+    Field,
+    /// A local used where another is due (`dot(n, r)` → `dot(v, r)`).
+    Local,
+    /// A sign: `-x` ↔ `x`, or `a - b` → `b - a`.
+    Sign,
+    /// `normalize()` added.
+    NormalizeAdded,
+    /// `normalize()` removed.
+    NormalizeRemoved,
+    /// `max(…, 0.0)` added.
+    MaxAdded,
+    /// A call that does not belong (`clamp`, `min`, `max`, `saturate`, `abs`, `pow`) removed.
+    CallRemoved,
+    /// A factor or divisor removed.
+    FactorRemoved,
+    /// A factor or divisor added.
+    FactorAdded,
+    /// A divisor squared (`/ d` → `/ (d * d)`).
+    Squared,
+    /// A square undone (`d * d` → `d`).
+    Unsquared,
+    /// A call's first two arguments swapped.
+    ArgumentsSwapped,
+    /// A number replaced by the contract input it stands for.
+    Number,
+    /// A point taken for a direction: the point's position subtracted.
+    PointToDirection,
+    /// A term of the sum left out, added (`ambient + specular` → `ambient + specular +
+    /// diffuse`).
+    TermAdded,
+}
+
+/// One edit of the student's source.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Edit {
+    /// The student's line (1 on).
+    pub line: u32,
+    /// The column of the edit's first character (1 on).
+    pub column: u32,
+    /// The text replaced.
+    pub from: String,
+    /// The text put in its place (empty where `--hint` does not tell it).
+    #[serde(default, skip_serializing_if = "String::is_empty")]
+    pub to: String,
+    /// What kind of edit it is.
+    pub kind: EditKind,
+    /// The edit's bytes in the source.
+    #[serde(skip)]
+    pub bytes: (usize, usize),
+}
+
+/// A repair of the student's file: its edits in the student's line order.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Repair {
+    /// The edits.
+    pub edits: Vec<Edit>,
+    /// Whether the repaired file was run again on the GPU (the probes and every image case)
+    /// and agreed with the formula; a repair that is not verified names no cause.
+    pub verified: bool,
+    /// The parts of the formula each edit mends (`diffuse`, `specular`, `distance`, …), one
+    /// list per edit: the failing properties it alone makes hold.
+    pub mends: Vec<Vec<String>>,
+}
+
+impl Repair {
+    /// As much of the repair as `hint` tells: the parts it mends (`term`), and the lines with
+    /// what is there (`line`), and the replacement text (`fix`).
+    pub fn for_hint(mut self, hint: Hint) -> Self {
+        match hint {
+            Hint::Term => self.edits.clear(),
+            Hint::Line => self.edits.iter_mut().for_each(|e| e.to.clear()),
+            Hint::Fix => {}
+        }
+        self
+    }
+
+    /// The repaired source.
+    pub fn apply(&self, source: &str) -> String {
+        apply(source, &self.edits)
+    }
+}
+
+fn apply(source: &str, edits: &[Edit]) -> String {
+    let mut out = source.to_string();
+    let mut sorted: Vec<&Edit> = edits.iter().collect();
+    sorted.sort_by_key(|e| std::cmp::Reverse(e.bytes.0));
+    for edit in sorted {
+        out.replace_range(edit.bytes.0..edit.bytes.1, &edit.to);
+    }
+    out
+}
+
+/// The contract's fields: `(struct, field, type)`.
+const FIELDS: [(&str, &str, &str); 15] = [
+    ("Fragment", "position", "vec3"),
+    ("Fragment", "normal", "vec3"),
+    ("Fragment", "view_position", "vec3"),
+    ("Fragment", "uv", "vec2"),
+    ("Light", "position", "vec3"),
+    ("Light", "color", "vec3"),
+    ("Light", "ambient", "vec3"),
+    ("Light", "direction", "vec3"),
+    ("Light", "cos_inner", "f32"),
+    ("Light", "cos_outer", "f32"),
+    ("Material", "color", "vec3"),
+    ("Material", "ka", "f32"),
+    ("Material", "kd", "f32"),
+    ("Material", "ks", "f32"),
+    ("Material", "shininess", "f32"),
+];
+
+/// The factors a term may lack: the inputs the formula multiplies a term by.
+const FACTORS: [(&str, &str); 6] = [
+    ("Light", "color"),
+    ("Light", "ambient"),
+    ("Material", "color"),
+    ("Material", "ka"),
+    ("Material", "kd"),
+    ("Material", "ks"),
+];
+
+/// The calls whose first two arguments are swapped by mistake.
+const SWAPPABLE: [&str; 8] = [
+    "reflect",
+    "dot",
+    "pow",
+    "clamp",
+    "distance",
+    "step",
+    "mix",
+    "smoothstep",
+];
+
+/// The calls a repair may take away, leaving their first argument.
+const REMOVABLE: [&str; 6] = ["max", "min", "clamp", "saturate", "abs", "pow"];
+
+/// The edits a person would try on one function.
+struct EditMaker<'s> {
+    source: &'s str,
+    function: &'s FunctionSyntax,
+    out: Vec<Edit>,
+}
+
+impl EditMaker<'_> {
+    fn text(&self, node: &Node) -> &str {
+        &self.source[node.start..node.end]
+    }
+
+    fn push(&mut self, node: &Node, to: String, kind: EditKind) {
+        self.push_bytes((node.start, node.end), to, kind);
+    }
+
+    fn push_bytes(&mut self, bytes: (usize, usize), to: String, kind: EditKind) {
+        let from = &self.source[bytes.0..bytes.1];
+        if from == to || self.out.iter().any(|e| e.bytes == bytes && e.to == to) {
+            return;
+        }
+        let (line, column) = line_column(self.source, bytes.0);
+        self.out.push(Edit {
+            line,
+            column,
+            from: from.to_string(),
+            to,
+            kind,
+            bytes,
+        });
+    }
+
+    /// The parameter of contract struct `ty`, by its name in this function.
+    fn param_of(&self, ty: &str) -> Option<&str> {
+        self.function
+            .declared
+            .iter()
+            .find(|d| d.ty == ty)
+            .map(|d| d.name.as_str())
+    }
+
+    fn struct_of(&self, name: &str) -> Option<&'static str> {
+        let declared = self.function.declared.iter().find(|d| d.name == name)?;
+        ["Fragment", "Light", "Material"]
+            .into_iter()
+            .find(|s| declared.ty == *s)
+    }
+
+    /// Every contract field of type `ty` this function can read, as `param.field`.
+    fn fields_of_type(&self, ty: &str) -> Vec<String> {
+        FIELDS
+            .iter()
+            .filter(|(_, _, t)| *t == ty)
+            .filter_map(|(s, f, _)| self.param_of(s).map(|p| format!("{p}.{f}")))
+            .collect()
+    }
+
+    /// The locals (and non-contract parameters) declared before byte `at`.
+    fn locals_before(&self, at: usize) -> Vec<String> {
+        self.function
+            .declared
+            .iter()
+            .filter(|d| d.at < at && self.struct_of(&d.name).is_none())
+            .map(|d| d.name.clone())
+            .collect()
+    }
+
+    fn node(&mut self, node: &Node, term: bool) {
+        let text = self.text(node).to_string();
+        match &node.kind {
+            NodeKind::Member(base, field) => self.member(node, base, field),
+            NodeKind::Name(name) => {
+                if self.struct_of(name).is_none() {
+                    for other in self.locals_before(node.start) {
+                        if &other != name {
+                            self.push(node, other, EditKind::Local);
+                        }
+                    }
+                }
+            }
+            NodeKind::Number => {
+                for field in self.fields_of_type("f32") {
+                    self.push(node, field, EditKind::Number);
+                }
+            }
+            NodeKind::Call(name, args) => self.call(node, name, args),
+            NodeKind::Unary(op, operand) if op == "-" => {
+                let inner = self.text(operand).to_string();
+                self.push(node, inner, EditKind::Sign);
+            }
+            NodeKind::Binary(op, left, right) => self.binary(node, op, left, right),
+            NodeKind::Paren(_) | NodeKind::Unary(..) | NodeKind::Index(..) => {}
+        }
+        let atom = matches!(
+            node.kind,
+            NodeKind::Name(_) | NodeKind::Member(..) | NodeKind::Call(..) | NodeKind::Paren(_)
+        );
+        if atom {
+            self.push(node, format!("-{text}"), EditKind::Sign);
+            self.push(node, format!("max({text}, 0.0)"), EditKind::MaxAdded);
+        }
+        let normalizable = atom || matches!(&node.kind, NodeKind::Binary(op, ..) if op == "-");
+        if normalizable && !matches!(&node.kind, NodeKind::Call(n, _) if n == "normalize") {
+            self.push(node, format!("normalize({text})"), EditKind::NormalizeAdded);
+        }
+        if term {
+            self.factors(node, &text);
+        }
+    }
+
+    fn member(&mut self, node: &Node, base: &Node, field: &str) {
+        let NodeKind::Name(param) = &base.kind else {
+            return;
+        };
+        let Some(ty) = self.struct_of(param) else {
+            return;
+        };
+        let Some((_, _, field_type)) = FIELDS.iter().find(|(s, f, _)| *s == ty && *f == field)
+        else {
+            return;
+        };
+        for other in self.fields_of_type(field_type) {
+            self.push(node, other, EditKind::Field);
+        }
+        let is_point = matches!(
+            (ty, field),
+            ("Light", "position") | ("Fragment", "view_position")
+        );
+        if let (true, Some(fragment)) = (is_point, self.param_of("Fragment")) {
+            let text = self.text(node).to_string();
+            let to = format!("({text} - {fragment}.position)");
+            self.push(node, to, EditKind::PointToDirection);
+        }
+    }
+
+    fn call(&mut self, node: &Node, name: &str, args: &[Node]) {
+        let arg = |i: usize| args.get(i).map(|a| self.source[a.start..a.end].to_string());
+        if name == "normalize"
+            && let Some(inner) = arg(0)
+        {
+            self.push(node, inner, EditKind::NormalizeRemoved);
+        }
+        if REMOVABLE.contains(&name)
+            && let Some(inner) = arg(0)
+        {
+            self.push(node, inner, EditKind::CallRemoved);
+        }
+        if SWAPPABLE.contains(&name) && args.len() >= 2 {
+            let (a, b) = (&args[0], &args[1]);
+            let head = &self.source[node.start..a.start];
+            let middle = &self.source[a.end..b.start];
+            let tail = &self.source[b.end..node.end];
+            let to = format!("{head}{}{middle}{}{tail}", self.text(b), self.text(a));
+            self.push(node, to, EditKind::ArgumentsSwapped);
+        }
+        if name == "dot"
+            && let [a, b] = args
+            && matches!((&a.kind, &b.kind), (NodeKind::Name(_), NodeKind::Name(_)))
+        {
+            // Both vectors of a dot product replaced (Blinn's `dot(n, h)` for `dot(v, r)`).
+            let locals = self.locals_before(node.start);
+            let (head, tail) = (
+                &self.source[node.start..a.start],
+                &self.source[b.end..node.end],
+            );
+            let middle = &self.source[a.end..b.start];
+            let mut tried = Vec::new();
+            for x in locals.iter().filter(|x| **x != self.text(a)) {
+                for y in locals.iter().filter(|y| **y != self.text(b) && *y != x) {
+                    tried.push(format!("{head}{x}{middle}{y}{tail}"));
+                }
+            }
+            for to in tried {
+                self.push(node, to, EditKind::Local);
+            }
+        }
+        if name == "texel"
+            && let (Some(uv), Some(fragment)) = (args.first(), self.param_of("Fragment"))
+        {
+            self.push(uv, format!("{fragment}.uv"), EditKind::Field);
+        }
+        let constant = !args.is_empty() && args.iter().all(|a| a.kind == NodeKind::Number);
+        if name.starts_with("vec3") && constant {
+            for field in self.fields_of_type("vec3") {
+                self.push(node, field, EditKind::Number);
+            }
+        }
+    }
+
+    fn binary(&mut self, node: &Node, op: &str, left: &Node, right: &Node) {
+        let (l, r) = (self.text(left).to_string(), self.text(right).to_string());
+        if op == "+" {
+            let used = self.text(node).to_string();
+            for local in self.locals_before(node.start) {
+                let uses = |t: &str| {
+                    t.split(|c: char| !(c.is_alphanumeric() || c == '_'))
+                        .any(|w| w == local)
+                };
+                if !uses(&used) {
+                    self.push(node, format!("{used} + {local}"), EditKind::TermAdded);
+                }
+            }
+        }
+        match op {
+            "-" => self.push(node, format!("{r} - {l}"), EditKind::Sign),
+            "*" | "/" => {
+                if op == "*" && l == r {
+                    self.push(node, l.clone(), EditKind::Unsquared);
+                }
+                self.push(node, l.clone(), EditKind::FactorRemoved);
+                if op == "*" {
+                    self.push(node, r.clone(), EditKind::FactorRemoved);
+                }
+                if op == "/" {
+                    self.push(node, format!("{l} / ({r} * {r})"), EditKind::Squared);
+                }
+            }
+            _ => {}
+        }
+    }
+
+    /// A term lacking a factor of the formula (an input, the texel, or a local: `d`, `cone`).
+    fn factors(&mut self, node: &Node, text: &str) {
+        let wrapped = match &node.kind {
+            NodeKind::Binary(op, ..) if op == "+" || op == "-" => format!("({text})"),
+            _ => text.to_string(),
+        };
+        for (ty, field) in FACTORS {
+            if let Some(p) = self.param_of(ty) {
+                self.push(
+                    node,
+                    format!("{wrapped} * {p}.{field}"),
+                    EditKind::FactorAdded,
+                );
+            }
+        }
+        if let Some(fragment) = self.param_of("Fragment") {
+            let texel = format!("texel({fragment}.uv)");
+            self.push(node, format!("{texel} * {wrapped}"), EditKind::FactorAdded);
+        }
+        for local in self.locals_before(node.start) {
+            self.push(node, format!("{wrapped} / {local}"), EditKind::FactorAdded);
+            self.push(node, format!("{wrapped} * {local}"), EditKind::FactorAdded);
+        }
+    }
+}
+
+/// The 1-based line and column of byte `at`.
+fn line_column(source: &str, at: usize) -> (u32, u32) {
+    let before = &source[..at];
+    let line = before.matches('\n').count() as u32 + 1;
+    let column = before[before.rfind('\n').map_or(0, |i| i + 1)..]
+        .chars()
+        .count() as u32
+        + 1;
+    (line, column)
+}
+
+/// Every single edit tried on `source`.
+pub fn candidate_edits(source: &str) -> Vec<Edit> {
+    let mut out = Vec::new();
+    for function in functions(source) {
+        let mut maker = EditMaker {
+            source,
+            function: &function,
+            out: Vec::new(),
+        };
+        for root in &function.expressions {
+            let mut terms = vec![root];
+            collect_terms(root, &mut terms);
+            let mut nodes = Vec::new();
+            root.walk(&mut nodes);
+            for node in nodes {
+                let term = terms.iter().any(|t| std::ptr::eq(*t, node));
+                maker.node(node, term);
+            }
+        }
+        out.extend(maker.out);
+    }
+    out
+}
+
+/// The operands of a sum (its terms), inside parentheses too.
+fn collect_terms<'a>(node: &'a Node, out: &mut Vec<&'a Node>) {
+    match &node.kind {
+        NodeKind::Binary(op, left, right) if op == "+" || op == "-" => {
+            out.push(left);
+            out.push(right);
+            collect_terms(left, out);
+            collect_terms(right, out);
+        }
+        NodeKind::Paren(inner) => collect_terms(inner, out),
+        NodeKind::Binary(op, left, right) if op == "*" || op == "/" => {
+            collect_terms(left, out);
+            collect_terms(right, out);
+        }
+        _ => {}
+    }
+}
+
+/// The probe table with the formula's answers.
+pub struct Probes<'t> {
+    exercise: &'t Exercise,
+    table: &'t ProbeTable,
+    expected: Vec<Vec3>,
+    function: &'static str,
+}
+
+impl<'t> Probes<'t> {
+    /// The probes of `table` for `exercise`, the student's function in `stage`.
+    pub fn new(exercise: &'t Exercise, table: &'t ProbeTable, stage: StudentStage) -> Self {
+        let expected = table
+            .entries
+            .iter()
+            .map(|(_, input)| expected(exercise, input))
+            .collect();
+        Self {
+            exercise,
+            table,
+            expected,
+            function: stage.function(),
+        }
+    }
+
+    /// `source`'s answers on every probe (run on the CPU), or `None` when it does not compile
+    /// or cannot run here.
+    pub fn answers(&self, source: &str) -> Option<Vec<Vec3>> {
+        let module = probe_module(source).ok()?;
+        let interpreter = Interpreter::new(&module);
+        self.table
+            .entries
+            .iter()
+            .map(|(_, input)| interpreter.shade(self.function, input).ok())
+            .collect()
+    }
+
+    /// How many probes `answers` agree with the formula on.
+    pub fn agreeing(&self, answers: &[Vec3]) -> usize {
+        answers
+            .iter()
+            .zip(&self.expected)
+            .filter(|(y, e)| agrees(**y, **e))
+            .count()
+    }
+
+    /// The properties `answers` have.
+    pub fn properties(&self, answers: &[Vec3]) -> Vec<Property> {
+        properties(
+            self.exercise,
+            &Answers::new(self.exercise, self.table, answers),
+        )
+    }
+}
+
+/// The quantities of the formula on `input`, each as its numbers: N, L and its unnormalized
+/// vector, d, V and its vector, R, the clamped dot products, each term (with and without C),
+/// I, and C. A `let` that holds one of them on every probe is right.
+fn known_quantities(exercise: &Exercise, input: &ProbeInput) -> Vec<Vec<f32>> {
+    let (t, color) = formula_terms(exercise, input, Default::default(), exercise.textured);
+    let (f, l) = (&input.fragment, &input.light);
+    let to_light = l.position - f.position;
+    let lit = l.color * t.attenuation * t.cone.unwrap_or(1.0);
+    let shine = t.v_dot_r.max(0.0).powf(input.material.shininess);
+    let terms = [t.ambient, t.diffuse, t.specular];
+    let intensity = t.intensity_with(&exercise.terms);
+    let mut vectors = vec![
+        t.n,
+        to_light,
+        t.l,
+        f.view_position - f.position,
+        t.v,
+        t.r,
+        lit,
+        intensity,
+        intensity * color,
+        color,
+    ];
+    vectors.extend(terms);
+    vectors.extend(terms.map(|term| term * color));
+    let mut out: Vec<Vec<f32>> = vectors.iter().map(|v| v.to_array().to_vec()).collect();
+    let scalars = [
+        to_light.length(),
+        t.attenuation,
+        t.n_dot_l.max(0.0),
+        t.v_dot_r.max(0.0),
+        shine,
+        input.material.kd * t.n_dot_l.max(0.0),
+        input.material.ks * shine,
+        t.cone.unwrap_or(1.0),
+    ];
+    out.extend(scalars.iter().map(|s| vec![*s]));
+    out
+}
+
+/// The lines of `source`'s `let`s (in the student's function) that hold one of the formula's
+/// quantities on every probe: lines that are right, which a repair should not be on.
+fn right_lines(source: &str, probes: &Probes) -> Vec<u32> {
+    let Ok(module) = probe_module(source) else {
+        return Vec::new();
+    };
+    let interpreter = Interpreter::new(&module);
+    let Some(function) = functions(source)
+        .into_iter()
+        .find(|f| f.name == probes.function)
+    else {
+        return Vec::new();
+    };
+    let mut right: Option<Vec<String>> = None;
+    for (_, input) in &probes.table.entries {
+        let Ok((_, lets)) = interpreter.shade_with_lets(probes.function, input) else {
+            return Vec::new();
+        };
+        let known = known_quantities(probes.exercise, input);
+        let holds = |numbers: &[f32]| {
+            known.iter().any(|k| {
+                k.len() == numbers.len()
+                    && k.iter()
+                        .zip(numbers)
+                        .all(|(a, b)| b.is_finite() && close(*a, *b))
+            })
+        };
+        let here: Vec<String> = lets
+            .into_iter()
+            .filter(|(_, numbers)| holds(numbers))
+            .map(|(name, _)| name)
+            .collect();
+        right = Some(match right {
+            None => here,
+            Some(before) => before.into_iter().filter(|n| here.contains(n)).collect(),
+        });
+    }
+    let right = right.unwrap_or_default();
+    function
+        .declared
+        .iter()
+        .filter(|d| d.ty.is_empty() && right.contains(&d.name))
+        .map(|d| line_column(source, d.at).0)
+        .collect()
+}
+
+/// The most single edits whose pairs are tried when no single edit repairs the file.
+const PAIRED: usize = 40;
+
+/// The repairs of `source` on `probes`, best first (fewest edits, then the smallest change):
+/// each makes the function agree with the formula on every probe, run on the CPU. Not yet
+/// verified on the GPU.
+pub fn find_repairs(source: &str, probes: &Probes) -> Vec<Repair> {
+    let Some(original) = probes.answers(source) else {
+        return Vec::new();
+    };
+    let all = probes.table.entries.len();
+    let before = probes.agreeing(&original);
+    if before == all {
+        return Vec::new();
+    }
+    let edits = candidate_edits(source);
+    let mut scored: Vec<(usize, Edit)> = Vec::new();
+    let mut repairs: Vec<Vec<Edit>> = Vec::new();
+    for edit in edits {
+        let Some(answers) = probes.answers(&apply(source, std::slice::from_ref(&edit))) else {
+            continue;
+        };
+        let agreeing = probes.agreeing(&answers);
+        if agreeing == all {
+            repairs.push(vec![edit]);
+        } else if agreeing > before {
+            scored.push((agreeing, edit));
+        }
+    }
+    if repairs.is_empty() {
+        scored.sort_by_key(|(agreeing, edit)| (std::cmp::Reverse(*agreeing), size(edit)));
+        scored.truncate(PAIRED);
+        for (i, (_, a)) in scored.iter().enumerate() {
+            for (_, b) in &scored[i + 1..] {
+                let overlap = a.bytes.0 < b.bytes.1 && b.bytes.0 < a.bytes.1;
+                if overlap {
+                    continue;
+                }
+                let pair = vec![a.clone(), b.clone()];
+                let fixed = probes.answers(&apply(source, &pair));
+                if fixed.is_some_and(|answers| probes.agreeing(&answers) == all) {
+                    repairs.push(pair);
+                }
+            }
+        }
+    }
+    // Several repairs can mend a file (`reflect(L, N)` where `-L` is due, or V negated): the
+    // one that leaves the lines holding the formula's own quantities alone, then the earliest
+    // (a mistake is carried forward from where it is made), then the smallest.
+    let right = right_lines(source, probes);
+    repairs.sort_by_key(|edits| {
+        let on_right_lines = edits.iter().filter(|e| right.contains(&e.line)).count();
+        let first_line = edits.iter().map(|e| e.line).min().unwrap_or(0);
+        let size: usize = edits.iter().map(size).sum();
+        (edits.len(), on_right_lines, first_line, size)
+    });
+    repairs
+        .into_iter()
+        .map(|mut edits| {
+            edits.sort_by_key(|e| e.bytes.0);
+            let mends = edits
+                .iter()
+                .map(|edit| mended(source, edit, &original, probes))
+                .collect();
+            Repair {
+                edits,
+                verified: false,
+                mends,
+            }
+        })
+        .collect()
+}
+
+/// How big a change is: the characters that differ between its two texts.
+fn size(edit: &Edit) -> usize {
+    let (a, b): (Vec<char>, Vec<char>) = (edit.from.chars().collect(), edit.to.chars().collect());
+    let prefix = a.iter().zip(&b).take_while(|(x, y)| x == y).count();
+    let suffix = a[prefix..]
+        .iter()
+        .rev()
+        .zip(b[prefix..].iter().rev())
+        .take_while(|(x, y)| x == y)
+        .count();
+    (a.len() - prefix - suffix).max(b.len() - prefix - suffix)
+}
+
+/// The parts of the formula `edit` alone mends: those of the properties that fail before it
+/// and hold after it.
+fn mended(source: &str, edit: &Edit, original: &[Vec3], probes: &Probes) -> Vec<String> {
+    let failing_before: Vec<Property> = probes
+        .properties(original)
+        .into_iter()
+        .filter(|p| !p.pass)
+        .collect();
+    let after = probes
+        .answers(&apply(source, std::slice::from_ref(edit)))
+        .map(|answers| probes.properties(&answers))
+        .unwrap_or_default();
+    let mut parts: Vec<String> = Vec::new();
+    for property in &failing_before {
+        let holds = after.iter().any(|p| p.id == property.id && p.pass);
+        if holds && !parts.contains(&property.term) {
+            parts.push(property.term.clone());
+        }
+    }
+    parts
+}

@@ -1,0 +1,161 @@
+//! The repair search on the CPU (labs.md §13), on the project's files of students: every right
+//! file runs as the formula in the interpreter, each usual mistake is repaired at the line
+//! that differs from the reference solution, and no right file is "repaired".
+
+use std::path::{Path, PathBuf};
+
+use super::{
+    EXERCISES, Exercise,
+    probe::probe_table,
+    repair::{EditKind, Probes, Repair, candidate_edits, find_repairs},
+};
+
+fn folder(name: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/exercises")
+        .join(name)
+}
+
+/// The `.wgsl` files of `folder`, by name.
+fn files(folder: &Path) -> Vec<PathBuf> {
+    let mut out: Vec<PathBuf> = std::fs::read_dir(folder)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|x| x == "wgsl"))
+        .collect();
+    out.sort();
+    out
+}
+
+/// Whether the file's first line says it passes (`// expect: pass`).
+fn expected_to_pass(source: &str) -> bool {
+    source.lines().next().unwrap_or_default().trim() == "// expect: pass"
+}
+
+fn repairs_of(exercise: &Exercise, source: &str) -> Vec<Repair> {
+    let table = probe_table(exercise);
+    find_repairs(source, &Probes::new(exercise, &table, exercise.stage))
+}
+
+fn all_agree(exercise: &Exercise, source: &str) -> bool {
+    let table = probe_table(exercise);
+    let probes = Probes::new(exercise, &table, exercise.stage);
+    probes
+        .answers(source)
+        .is_some_and(|answers| probes.agreeing(&answers) == table.entries.len())
+}
+
+#[test]
+fn every_reference_solution_runs_on_the_cpu_as_the_formula() {
+    for exercise in &EXERCISES {
+        let path = folder("").join(exercise.file_name());
+        let source = std::fs::read_to_string(&path).unwrap();
+        assert!(all_agree(exercise, &source), "{}", path.display());
+        assert!(repairs_of(exercise, &source).is_empty());
+    }
+}
+
+/// Each usual mistake is the reference solution with a line or two changed: its repair is on
+/// those lines, and the repaired file agrees with the formula.
+#[test]
+fn the_usual_mistakes_are_repaired_on_their_own_lines() {
+    let mut unrepaired = Vec::new();
+    let mut elsewhere = Vec::new();
+    for path in files(&folder("mistakes")) {
+        let exercise = Exercise::of_file(&path).unwrap();
+        let source = std::fs::read_to_string(&path).unwrap();
+        if source.contains("fn shade(") && exercise.number == 5 {
+            continue; // per pixel where exercise 5 is per vertex: no edit of a line mends it
+        }
+        let reference = std::fs::read_to_string(folder("").join(exercise.file_name())).unwrap();
+        let changed: Vec<u32> = source
+            .lines()
+            .enumerate()
+            .filter(|(_, l)| !l.trim_start().starts_with("//") && !reference.contains(*l))
+            .map(|(i, _)| i as u32 + 1)
+            .collect();
+        let Some(repair) = repairs_of(exercise, &source).into_iter().next() else {
+            unrepaired.push(path.display().to_string());
+            continue;
+        };
+        for edit in &repair.edits {
+            if !changed.contains(&edit.line) {
+                elsewhere.push(format!(
+                    "{}: {edit:?} is not on the changed lines {changed:?}",
+                    path.display()
+                ));
+            }
+        }
+        assert!(all_agree(exercise, &repair.apply(&source)));
+        assert!(!repair.mends.iter().all(Vec::is_empty), "{repair:?}");
+    }
+    assert!(elsewhere.is_empty(), "{}", elsewhere.join("\n"));
+    assert!(unrepaired.is_empty(), "{unrepaired:?}");
+}
+
+/// On the classes written by people who never saw the grader: no right file is repaired, and
+/// at least as many wrong ones as when the search was written are (BENCHMARKS.md).
+#[test]
+fn the_classes_files_are_repaired_where_an_edit_mends_them() {
+    let mut repaired = 0;
+    let mut wrong = 0;
+    for name in ["students", "heldout-1", "heldout-2"] {
+        for path in files(&folder(name)) {
+            let exercise = Exercise::of_file(&path).unwrap();
+            let source = std::fs::read_to_string(&path).unwrap();
+            let repairs = repairs_of(exercise, &source);
+            if expected_to_pass(&source) {
+                assert!(repairs.is_empty(), "{}: {repairs:?}", path.display());
+                continue;
+            }
+            wrong += 1;
+            if let Some(repair) = repairs.first() {
+                repaired += 1;
+                assert!(all_agree(exercise, &repair.apply(&source)));
+                assert!(repair.edits.len() <= 2);
+            }
+        }
+    }
+    assert_eq!(wrong, 166);
+    assert!(repaired >= REPAIRED_AT_LEAST, "{repaired} of {wrong}");
+}
+
+/// The wrong files of the three classes the CPU search repairs (measured: BENCHMARKS.md).
+const REPAIRED_AT_LEAST: usize = 100;
+
+#[test]
+fn the_edits_are_the_kinds_a_person_makes() {
+    let source = "fn shade(fragment: Fragment, light: Light, material: Material) -> vec3<f32> {\n\
+        let n = normalize(fragment.normal);\n\
+        let l = fragment.position - light.position;\n\
+        let d = length(l);\n\
+        return material.kd * max(dot(n, l), 0.0) * light.color / (d * d);\n\
+        }\n";
+    let edits = candidate_edits(source);
+    let has = |kind: EditKind, from: &str, to: &str| {
+        edits
+            .iter()
+            .any(|e| e.kind == kind && e.from == from && e.to == to)
+    };
+    assert!(has(EditKind::Field, "material.kd", "material.ks"));
+    assert!(has(EditKind::Local, "n", "l"));
+    assert!(has(
+        EditKind::Sign,
+        "fragment.position - light.position",
+        "light.position - fragment.position"
+    ));
+    assert!(has(
+        EditKind::NormalizeRemoved,
+        "normalize(fragment.normal)",
+        "fragment.normal"
+    ));
+    assert!(has(EditKind::Unsquared, "d * d", "d"));
+    assert!(has(EditKind::ArgumentsSwapped, "dot(n, l)", "dot(l, n)"));
+    assert!(has(
+        EditKind::CallRemoved,
+        "max(dot(n, l), 0.0)",
+        "dot(n, l)"
+    ));
+    let line = edits.iter().find(|e| e.from == "d * d").unwrap();
+    assert_eq!((line.line, line.column), (5, 59));
+}
