@@ -2142,10 +2142,11 @@ fn student_files_are_told_what_the_probes_find() {
     assert!(repaired >= STUDENTS_REPAIRED, "{repaired}");
 }
 
-/// The wrong files of each class the grader repairs, at the least (BENCHMARKS.md).
-const STUDENTS_REPAIRED: usize = 30;
-const HELDOUT_1_REPAIRED: usize = 30;
-const HELDOUT_2_REPAIRED: usize = 30;
+/// The wrong files of each class the grader repairs, at the least: 40, 41 and 38 on lavapipe
+/// when the search was written (BENCHMARKS.md), less two for another GPU's rounding.
+const STUDENTS_REPAIRED: usize = 38;
+const HELDOUT_1_REPAIRED: usize = 39;
+const HELDOUT_2_REPAIRED: usize = 36;
 
 /// Two more classes, written by people who never read the grader, after it was designed
 /// (`tests/exercises/heldout-1/` and `-2/`; their first runs are in BENCHMARKS.md).
@@ -2166,9 +2167,8 @@ fn held_out_classes_are_told_what_the_probes_find() {
 #[test]
 fn the_usual_mistakes_are_named() {
     let (_, wrong, repaired) = graded_as_expected("tests/exercises/mistakes");
-    // 05-per-pixel is said as such, 04-blinn's half vector is measured: no edit of a line
-    // mends either.
-    assert_eq!((wrong, repaired), (28, 26));
+    // 05-per-pixel is said as such: no edit of a line mends it.
+    assert_eq!((wrong, repaired), (28, 27));
     let file = "tests/exercises/mistakes/04-light-reversed.wgsl";
     let (_, stdout, _) = check(&[file, "--lang", "ko"]);
     assert!(

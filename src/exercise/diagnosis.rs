@@ -469,7 +469,12 @@ fn edit_tag(kind: EditKind) -> &'static str {
 fn edit_sentence(texts: &Texts, edit: &Edit) -> String {
     let (from, to) = (code(&edit.from), code(&edit.to));
     // What the edit adds or takes away, when it is one piece of `to` or of `from`.
-    let added = edit.to.strip_prefix(&edit.from).map(str::trim);
+    let wrapped = format!("({})", edit.from);
+    let added = edit
+        .to
+        .strip_prefix(&edit.from)
+        .or_else(|| edit.to.strip_prefix(&wrapped))
+        .map(str::trim);
     let removed = edit
         .from
         .strip_prefix(&edit.to)
@@ -498,7 +503,16 @@ fn edit_sentence(texts: &Texts, edit: &Edit) -> String {
         }
         EditKind::FactorRemoved => {
             let factor = removed.map_or(to.clone(), code);
-            texts.fill(text_id!("repair.factor_removed"), &[&from, &factor])
+            let divides = edit
+                .from
+                .strip_prefix(&edit.to)
+                .is_some_and(|r| r.trim().starts_with('/'));
+            let id = if divides {
+                text_id!("repair.divisor_removed")
+            } else {
+                text_id!("repair.factor_removed")
+            };
+            texts.fill(id, &[&from, &factor])
         }
         EditKind::FactorAdded => {
             let prefix = edit

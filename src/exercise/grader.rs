@@ -277,7 +277,7 @@ impl<A: GraderApp> Grader<A> {
         let table = probe_table(exercise);
         let probes = Probes::new(exercise, &table, stage);
         let (device, queue) = self.app.gpu()?;
-        for mut repair in find_repairs(&file.source, &probes).into_iter().take(TRIES) {
+        for mut repair in find_repairs(&file.source, &probes, TRIES) {
             let repaired = StudentFile {
                 path: file.path.clone(),
                 source: repair.apply(&file.source),

@@ -101,7 +101,7 @@ pub struct Repair {
     /// and agreed with the formula; a repair that is not verified names no cause.
     pub verified: bool,
     /// The parts of the formula each edit mends (`diffuse`, `specular`, `distance`, …), one
-    /// list per edit: the failing properties it alone makes hold.
+    /// list per edit, the part with the most failing properties it alone makes hold first.
     pub mends: Vec<Vec<String>>,
 }
 
@@ -288,6 +288,14 @@ impl EditMaker<'_> {
     }
 
     fn member(&mut self, node: &Node, base: &Node, field: &str) {
+        // A swizzle that reorders or picks channels (`color.bgr`, `uv.yx`) taken away.
+        let swizzle = field.len() > 1
+            && (field.chars().all(|c| "xyzw".contains(c))
+                || field.chars().all(|c| "rgba".contains(c)));
+        if swizzle {
+            let base = self.text(base).to_string();
+            self.push(node, base, EditKind::Field);
+        }
         let NodeKind::Name(param) = &base.kind else {
             return;
         };
@@ -417,9 +425,33 @@ impl EditMaker<'_> {
             let texel = format!("texel({fragment}.uv)");
             self.push(node, format!("{texel} * {wrapped}"), EditKind::FactorAdded);
         }
+        // Not by a local the function divides by elsewhere, nor divided by one it multiplies
+        // by: `* d` in a sum later divided by `d` would make up for the division instead of
+        // mending it.
+        let body = &self.source[self.function.body.0..self.function.body.1];
+        let uses = |op: char, local: &str| {
+            let mut rest = body;
+            while let Some(at) = rest.find(op) {
+                rest = &rest[at + 1..];
+                let word: String = rest
+                    .trim_start()
+                    .trim_start_matches('(')
+                    .chars()
+                    .take_while(|c| c.is_alphanumeric() || *c == '_')
+                    .collect();
+                if word == local {
+                    return true;
+                }
+            }
+            false
+        };
         for local in self.locals_before(node.start) {
-            self.push(node, format!("{wrapped} / {local}"), EditKind::FactorAdded);
-            self.push(node, format!("{wrapped} * {local}"), EditKind::FactorAdded);
+            if !uses('*', &local) {
+                self.push(node, format!("{wrapped} / {local}"), EditKind::FactorAdded);
+            }
+            if !uses('/', &local) {
+                self.push(node, format!("{wrapped} * {local}"), EditKind::FactorAdded);
+            }
         }
     }
 }
@@ -531,49 +563,56 @@ impl<'t> Probes<'t> {
     }
 }
 
-/// The quantities of the formula on `input`, each as its numbers: N, L and its unnormalized
-/// vector, d, V and its vector, R, the clamped dot products, each term (with and without C),
-/// I, and C. A `let` that holds one of them on every probe is right.
-fn known_quantities(exercise: &Exercise, input: &ProbeInput) -> Vec<Vec<f32>> {
+/// The quantities of the formula on `input`, each with the part of the formula it belongs to
+/// and its numbers: N, L and its unnormalized vector, d, V and its vector, R, the clamped dot
+/// products, each term (with and without C), I, and C. A `let` that holds one of them on every
+/// probe is right.
+fn known_quantities(exercise: &Exercise, input: &ProbeInput) -> Vec<(&'static str, Vec<f32>)> {
     let (t, color) = formula_terms(exercise, input, Default::default(), exercise.textured);
     let (f, l) = (&input.fragment, &input.light);
     let to_light = l.position - f.position;
     let lit = l.color * t.attenuation * t.cone.unwrap_or(1.0);
     let shine = t.v_dot_r.max(0.0).powf(input.material.shininess);
-    let terms = [t.ambient, t.diffuse, t.specular];
     let intensity = t.intensity_with(&exercise.terms);
-    let mut vectors = vec![
-        t.n,
-        to_light,
-        t.l,
-        f.view_position - f.position,
-        t.v,
-        t.r,
-        lit,
-        intensity,
-        intensity * color,
-        color,
+    let vectors = [
+        ("diffuse", t.n),
+        ("diffuse", to_light),
+        ("diffuse", t.l),
+        ("specular", f.view_position - f.position),
+        ("specular", t.v),
+        ("specular", t.r),
+        ("distance", lit),
+        ("formula", intensity),
+        ("formula", intensity * color),
+        ("texture", color),
+        ("ambient", t.ambient),
+        ("diffuse", t.diffuse),
+        ("specular", t.specular),
+        ("ambient", t.ambient * color),
+        ("diffuse", t.diffuse * color),
+        ("specular", t.specular * color),
     ];
-    vectors.extend(terms);
-    vectors.extend(terms.map(|term| term * color));
-    let mut out: Vec<Vec<f32>> = vectors.iter().map(|v| v.to_array().to_vec()).collect();
     let scalars = [
-        to_light.length(),
-        t.attenuation,
-        t.n_dot_l.max(0.0),
-        t.v_dot_r.max(0.0),
-        shine,
-        input.material.kd * t.n_dot_l.max(0.0),
-        input.material.ks * shine,
-        t.cone.unwrap_or(1.0),
+        ("distance", to_light.length()),
+        ("distance", t.attenuation),
+        ("diffuse", t.n_dot_l.max(0.0)),
+        ("specular", t.v_dot_r.max(0.0)),
+        ("specular", shine),
+        ("diffuse", input.material.kd * t.n_dot_l.max(0.0)),
+        ("specular", input.material.ks * shine),
+        ("cone", t.cone.unwrap_or(1.0)),
     ];
-    out.extend(scalars.iter().map(|s| vec![*s]));
+    let mut out: Vec<(&str, Vec<f32>)> = vectors
+        .iter()
+        .map(|(part, v)| (*part, v.to_array().to_vec()))
+        .collect();
+    out.extend(scalars.iter().map(|(part, s)| (*part, vec![*s])));
     out
 }
 
-/// The lines of `source`'s `let`s (in the student's function) that hold one of the formula's
-/// quantities on every probe: lines that are right, which a repair should not be on.
-fn right_lines(source: &str, probes: &Probes) -> Vec<u32> {
+/// For each `let` of the student's function in `source` that holds one of the formula's
+/// quantities on every probe: its line and the quantity's part of the formula.
+fn known_lets(source: &str, probes: &Probes) -> Vec<(u32, &'static str)> {
     let Ok(module) = probe_module(source) else {
         return Vec::new();
     };
@@ -584,46 +623,58 @@ fn right_lines(source: &str, probes: &Probes) -> Vec<u32> {
     else {
         return Vec::new();
     };
-    let mut right: Option<Vec<String>> = None;
+    // Each let's candidates (quantity index), kept while every probe agrees.
+    let mut held: Option<Vec<(String, usize)>> = None;
     for (_, input) in &probes.table.entries {
         let Ok((_, lets)) = interpreter.shade_with_lets(probes.function, input) else {
             return Vec::new();
         };
         let known = known_quantities(probes.exercise, input);
-        let holds = |numbers: &[f32]| {
-            known.iter().any(|k| {
-                k.len() == numbers.len()
-                    && k.iter()
-                        .zip(numbers)
-                        .all(|(a, b)| b.is_finite() && close(*a, *b))
-            })
+        let matches = |numbers: &[f32], k: &[f32]| {
+            k.len() == numbers.len()
+                && k.iter()
+                    .zip(numbers)
+                    .all(|(a, b)| b.is_finite() && close(*a, *b))
         };
-        let here: Vec<String> = lets
-            .into_iter()
-            .filter(|(_, numbers)| holds(numbers))
-            .map(|(name, _)| name)
+        let here: Vec<(String, usize)> = lets
+            .iter()
+            .flat_map(|(name, numbers)| {
+                let known = &known;
+                (0..known.len())
+                    .filter(move |i| matches(numbers, &known[*i].1))
+                    .map(move |i| (name.clone(), i))
+            })
             .collect();
-        right = Some(match right {
+        held = Some(match held {
             None => here,
-            Some(before) => before.into_iter().filter(|n| here.contains(n)).collect(),
+            Some(before) => before.into_iter().filter(|h| here.contains(h)).collect(),
         });
     }
-    let right = right.unwrap_or_default();
+    let held = held.unwrap_or_default();
+    let parts = probes
+        .table
+        .entries
+        .first()
+        .map(|(_, input)| known_quantities(probes.exercise, input))
+        .unwrap_or_default();
     function
         .declared
         .iter()
-        .filter(|d| d.ty.is_empty() && right.contains(&d.name))
-        .map(|d| line_column(source, d.at).0)
+        .filter(|d| d.ty.is_empty())
+        .filter_map(|d| {
+            let (_, i) = held.iter().find(|(name, _)| *name == d.name)?;
+            Some((line_column(source, d.at).0, parts[*i].0))
+        })
         .collect()
 }
 
 /// The most single edits whose pairs are tried when no single edit repairs the file.
 const PAIRED: usize = 40;
 
-/// The repairs of `source` on `probes`, best first (fewest edits, then the smallest change):
-/// each makes the function agree with the formula on every probe, run on the CPU. Not yet
-/// verified on the GPU.
-pub fn find_repairs(source: &str, probes: &Probes) -> Vec<Repair> {
+/// The best `most` repairs of `source` on `probes`, best first (fewest edits, then as
+/// `kind_rank` and the comments below say): each makes the function agree with the formula on
+/// every probe, run on the CPU. Not yet verified on the GPU.
+pub fn find_repairs(source: &str, probes: &Probes, most: usize) -> Vec<Repair> {
     let Some(original) = probes.answers(source) else {
         return Vec::new();
     };
@@ -664,22 +715,57 @@ pub fn find_repairs(source: &str, probes: &Probes) -> Vec<Repair> {
         }
     }
     // Several repairs can mend a file (`reflect(L, N)` where `-L` is due, or V negated): the
-    // one that leaves the lines holding the formula's own quantities alone, then the earliest
-    // (a mistake is carried forward from where it is made), then the smallest.
-    let right = right_lines(source, probes);
-    repairs.sort_by_key(|edits| {
-        let on_right_lines = edits.iter().filter(|e| right.contains(&e.line)).count();
-        let first_line = edits.iter().map(|e| e.line).min().unwrap_or(0);
-        let size: usize = edits.iter().map(size).sum();
-        (edits.len(), on_right_lines, first_line, size)
-    });
+    // one that leaves the lines holding the formula's own quantities alone, then the one after
+    // which the most `let`s hold them (the factor put where the term is made, not where it is
+    // used), then the earliest (a mistake is carried forward from where it is made), then by
+    // kind (`kind_rank`), then the most local, then the smallest.
+    let right: Vec<u32> = known_lets(source, probes)
+        .iter()
+        .map(|(line, _)| *line)
+        .collect();
+    let mut ranked: Vec<(_, Vec<Edit>)> = repairs
+        .into_iter()
+        .map(|edits| {
+            let on_right_lines = edits.iter().filter(|e| right.contains(&e.line)).count();
+            let known_after = known_lets(&apply(source, &edits), probes).len();
+            let first_line = edits.iter().map(|e| e.line).min().unwrap_or(0);
+            let kinds: usize = edits.iter().map(|e| kind_rank(e.kind)).sum();
+            let from: usize = edits.iter().map(|e| e.from.len()).sum();
+            let size: usize = edits.iter().map(size).sum();
+            let key = (
+                edits.len(),
+                on_right_lines,
+                std::cmp::Reverse(known_after),
+                first_line,
+                kinds,
+                from,
+                size,
+            );
+            (key, edits)
+        })
+        .collect();
+    ranked.sort_by_key(|(key, _)| *key);
+    let mut repairs: Vec<Vec<Edit>> = ranked.into_iter().map(|(_, edits)| edits).collect();
+    repairs.truncate(most);
     repairs
         .into_iter()
         .map(|mut edits| {
             edits.sort_by_key(|e| e.bytes.0);
+            let repaired_lets = known_lets(&apply(source, &edits), probes);
             let mends = edits
                 .iter()
-                .map(|edit| mended(source, edit, &original, probes))
+                .map(|edit| {
+                    let mut parts = mended(source, edit, &original, probes);
+                    // The part the edited line holds once repaired, when it is one it mends.
+                    let line_part = repaired_lets.iter().find(|(line, _)| *line == edit.line);
+                    if let Some((_, part)) = line_part
+                        && let Some(at) = parts.iter().position(|p| p == part)
+                    {
+                        let part = parts.remove(at);
+                        parts.insert(0, part);
+                    }
+                    parts
+                })
                 .collect();
             Repair {
                 edits,
@@ -688,6 +774,18 @@ pub fn find_repairs(source: &str, probes: &Probes) -> Vec<Repair> {
             }
         })
         .collect()
+}
+
+/// Edits that mend what the student wrote come before a local swapped or a normalize taken
+/// away, and those before a factor added: the later kinds can make up for a mistake elsewhere
+/// on the line instead of mending it.
+fn kind_rank(kind: EditKind) -> usize {
+    match kind {
+        EditKind::FactorAdded => 2,
+        // A local for another can make up for a factor elsewhere (`dot(n, to_light) / d`).
+        EditKind::Local | EditKind::NormalizeRemoved => 1,
+        _ => 0,
+    }
 }
 
 /// How big a change is: the characters that differ between its two texts.
@@ -715,12 +813,17 @@ fn mended(source: &str, edit: &Edit, original: &[Vec3], probes: &Probes) -> Vec<
         .answers(&apply(source, std::slice::from_ref(edit)))
         .map(|answers| probes.properties(&answers))
         .unwrap_or_default();
-    let mut parts: Vec<String> = Vec::new();
+    // The parts with how many of their properties the edit mends, the most first.
+    let mut parts: Vec<(String, usize)> = Vec::new();
     for property in &failing_before {
-        let holds = after.iter().any(|p| p.id == property.id && p.pass);
-        if holds && !parts.contains(&property.term) {
-            parts.push(property.term.clone());
+        if !after.iter().any(|p| p.id == property.id && p.pass) {
+            continue;
+        }
+        match parts.iter_mut().find(|(part, _)| *part == property.term) {
+            Some((_, count)) => *count += 1,
+            None => parts.push((property.term.clone(), 1)),
         }
     }
-    parts
+    parts.sort_by_key(|(_, count)| std::cmp::Reverse(*count));
+    parts.into_iter().map(|(part, _)| part).collect()
 }

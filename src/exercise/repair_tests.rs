@@ -34,7 +34,7 @@ fn expected_to_pass(source: &str) -> bool {
 
 fn repairs_of(exercise: &Exercise, source: &str) -> Vec<Repair> {
     let table = probe_table(exercise);
-    find_repairs(source, &Probes::new(exercise, &table, exercise.stage))
+    find_repairs(source, &Probes::new(exercise, &table, exercise.stage), 3)
 }
 
 fn all_agree(exercise: &Exercise, source: &str) -> bool {
@@ -117,11 +117,12 @@ fn the_classes_files_are_repaired_where_an_edit_mends_them() {
         }
     }
     assert_eq!(wrong, 166);
+    println!("{repaired} of {wrong} repaired on the CPU");
     assert!(repaired >= REPAIRED_AT_LEAST, "{repaired} of {wrong}");
 }
 
 /// The wrong files of the three classes the CPU search repairs (measured: BENCHMARKS.md).
-const REPAIRED_AT_LEAST: usize = 100;
+const REPAIRED_AT_LEAST: usize = 122;
 
 #[test]
 fn the_edits_are_the_kinds_a_person_makes() {
