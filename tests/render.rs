@@ -2119,7 +2119,14 @@ fn graded_as_expected(folder: &str) -> (usize, usize, usize) {
                     }
                 } else {
                     assert!(result.get("repair").is_none(), "{name}: {result}");
-                    let measured = ["measured.", "black", "not_finite", "images", "term"];
+                    let measured = [
+                        "measured.",
+                        "black",
+                        "not_finite",
+                        "images",
+                        "term",
+                        "per_pixel",
+                    ];
                     assert!(
                         measured.iter().any(|m| id.starts_with(m)),
                         "{name}: {result}"
@@ -2742,7 +2749,7 @@ fn run_autograder_writes_gradescopes_results_for_a_submission() {
     };
     says(1, "02-diffuse.wgsl:2:");
     says(2, "timed out after 8 s");
-    says(3, "L points from the light");
+    says(3, "points the wrong way round");
     says(4, "05-gouraud.wgsl");
 }
 

@@ -160,3 +160,39 @@ fn the_edits_are_the_kinds_a_person_makes() {
     let line = edits.iter().find(|e| e.from == "d * d").unwrap();
     assert_eq!((line.line, line.column), (5, 59));
 }
+
+/// The interpreter runs what a student's function may hold: helpers, a struct of its own, a
+/// `var` assigned in a loop, `if`/`else`, `select`, `switch`, a vector's component stored.
+#[test]
+fn the_interpreter_runs_a_function_written_its_own_way() {
+    let source = "#import phong_lab::exercise::{Fragment, Light, Material, texel}\n\
+        struct Dots { nl: f32, vr: f32 }\n\
+        fn dots(n: vec3<f32>, l: vec3<f32>, v: vec3<f32>) -> Dots {\n\
+            let r = 2.0 * dot(n, l) * n - l;\n\
+            return Dots(max(dot(n, l), 0.0), select(0.0, dot(v, r), dot(v, r) > 0.0));\n\
+        }\n\
+        fn shade(fragment: Fragment, light: Light, material: Material) -> vec3<f32> {\n\
+            let n = normalize(fragment.normal);\n\
+            let to_light = light.position - fragment.position;\n\
+            let d = length(to_light);\n\
+            let k = dots(n, to_light * inverseSqrt(dot(to_light, to_light)),\n\
+                normalize(fragment.view_position - fragment.position));\n\
+            var highlight = 1.0;\n\
+            for (var i = 0; i < i32(material.shininess); i++) { highlight *= k.vr; }\n\
+            var s = material.shininess - floor(material.shininess);\n\
+            if s > 0.0 { highlight = pow(k.vr, material.shininess); } else { s = 0.0; }\n\
+            var lit = vec3(0.0);\n\
+            switch 1u { case 1u: { lit = light.color / d; } default: {} }\n\
+            var c = material.color;\n\
+            c.x = material.color.x;\n\
+            let i = material.ka * light.ambient + lit * (material.kd * k.nl + material.ks * highlight);\n\
+            return i * c;\n\
+        }\n";
+    assert!(all_agree(Exercise::get(4).unwrap(), source));
+    // The same file with the loop one step short is not the formula.
+    let short = source.replace(
+        "i < i32(material.shininess)",
+        "i < i32(material.shininess) - 1",
+    );
+    assert!(!all_agree(Exercise::get(4).unwrap(), &short));
+}

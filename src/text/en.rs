@@ -508,7 +508,10 @@ as the handout's Gouraud shader computes the light in the vertex shader. Compare
     ("part.specular", "In the specular term Ks·max(V·R, 0)^n·Ip:"),
     ("part.distance", "In the distance factor:"),
     ("part.cone", "In the spot's cone factor:"),
-    ("part.texture", "In the texel (C = texel(uv) ⊙ colour):"),
+    (
+        "part.texture",
+        "In the texel (C = texel(fragment.uv) * material.color):",
+    ),
     ("part.formula", "In the formula:"),
     ("repair.part", "{0}"),
     ("repair.line", "Line {0}: {1}."),

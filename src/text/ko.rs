@@ -485,7 +485,10 @@ V는 표면에서 카메라를 향합니다: normalize(fragment.view_position �
     ("part.specular", "거울반사 항 Ks·max(V·R, 0)^n·Ip에서:"),
     ("part.distance", "거리 감쇠(1/d)에서:"),
     ("part.cone", "스포트라이트의 원뿔 계수에서:"),
-    ("part.texture", "텍셀(C = texel(uv) ⊙ 색)에서:"),
+    (
+        "part.texture",
+        "텍셀(C = texel(fragment.uv) * material.color)에서:",
+    ),
     ("part.formula", "공식에서:"),
     ("repair.part", "{0}"),
     ("repair.line", "{0}번째 줄: {1}."),
