@@ -462,6 +462,7 @@ fn edit_tag(kind: EditKind) -> &'static str {
         EditKind::Number => "number",
         EditKind::PointToDirection => "point",
         EditKind::TermAdded => "term",
+        EditKind::ConditionRemoved => "condition",
     }
 }
 
@@ -499,7 +500,10 @@ fn edit_sentence(texts: &Texts, edit: &Edit) -> String {
         EditKind::MaxAdded => texts.fill(text_id!("repair.max_added"), &[&from]),
         EditKind::CallRemoved => {
             let call = edit.from.split('(').next().unwrap_or_default().trim();
-            texts.fill(text_id!("repair.call_removed"), &[&from, &code(call)])
+            texts.fill(
+                text_id!("repair.call_removed"),
+                &[&from, &code(&format!("{call}(…)"))],
+            )
         }
         EditKind::FactorRemoved => {
             let factor = removed.map_or(to.clone(), code);
@@ -539,6 +543,7 @@ fn edit_sentence(texts: &Texts, edit: &Edit) -> String {
         }
         EditKind::Number => texts.fill(text_id!("repair.number"), &[&from, &to]),
         EditKind::PointToDirection => texts.fill(text_id!("repair.point"), &[&from, &to]),
+        EditKind::ConditionRemoved => texts.fill(text_id!("repair.condition"), &[&from]),
         EditKind::TermAdded => {
             let term = added.map_or(to.clone(), |a| code(a.trim_start_matches('+').trim()));
             texts.fill(text_id!("repair.term_added"), &[&from, &term])

@@ -145,6 +145,10 @@ struct Frame<'f> {
     locals: Vec<Value>,
 }
 
+/// Each `let` of a function by name, with the numbers it held (a scalar's one, a vector's
+/// components).
+pub type Lets = Vec<(String, Vec<f32>)>;
+
 /// Runs functions of one validated module.
 pub struct Interpreter<'m> {
     module: &'m Module,
@@ -168,11 +172,7 @@ impl<'m> Interpreter<'m> {
 
     /// [`Self::shade`], and the value each `let` of the function named `name` held (its
     /// numbers: a scalar's one, a vector's components), by name.
-    pub fn shade_with_lets(
-        &self,
-        name: &str,
-        input: &ProbeInput,
-    ) -> Run<(Vec3, Vec<(String, Vec<f32>)>)> {
+    pub fn shade_with_lets(&self, name: &str, input: &ProbeInput) -> Run<(Vec3, Lets)> {
         let (handle, function) = self
             .module
             .functions
@@ -249,7 +249,7 @@ impl<'m> Interpreter<'m> {
         &self,
         handle: Handle<naga::Function>,
         arguments: Vec<Value>,
-        lets: Option<&mut Vec<(String, Vec<f32>)>>,
+        lets: Option<&mut Lets>,
     ) -> Run<Option<Value>> {
         let function = &self.module.functions[handle];
         let mut frame = Frame {

@@ -71,6 +71,8 @@ pub enum EditKind {
     /// A term of the sum left out, added (`ambient + specular` → `ambient + specular +
     /// diffuse`).
     TermAdded,
+    /// A test the formula does not make taken away (`if n_dot_l > 0.0` → `if true`).
+    ConditionRemoved,
 }
 
 /// One edit of the student's source.
@@ -258,8 +260,11 @@ impl EditMaker<'_> {
                 }
             }
             NodeKind::Number => {
+                let value: Option<f32> = text.trim_end_matches(['f', 'h']).parse().ok();
                 for field in self.fields_of_type("f32") {
-                    self.push(node, field, EditKind::Number);
+                    if value.is_some_and(|v| stands_for(v, &field)) {
+                        self.push(node, field, EditKind::Number);
+                    }
                 }
             }
             NodeKind::Call(name, args) => self.call(node, name, args),
@@ -321,7 +326,21 @@ impl EditMaker<'_> {
     }
 
     fn call(&mut self, node: &Node, name: &str, args: &[Node]) {
-        let arg = |i: usize| args.get(i).map(|a| self.source[a.start..a.end].to_string());
+        // An argument put in the call's place keeps its precedence: `(a + b)`.
+        let arg = |i: usize| {
+            args.get(i).map(|a| {
+                let text = &self.source[a.start..a.end];
+                match a.kind {
+                    NodeKind::Binary(..) => format!("({text})"),
+                    _ => text.to_string(),
+                }
+            })
+        };
+        if name == "select"
+            && let Some(accept) = arg(1)
+        {
+            self.push(node, accept, EditKind::ConditionRemoved);
+        }
         if name == "normalize"
             && let Some(inner) = arg(0)
         {
@@ -456,6 +475,18 @@ impl EditMaker<'_> {
     }
 }
 
+/// Whether the number `value` could stand for the contract input `field`: a shininess is 1 or
+/// more, a coefficient between 0 and 1, a cosine between −1 and 1.
+fn stands_for(value: f32, field: &str) -> bool {
+    if field.ends_with(".shininess") {
+        value >= 1.0
+    } else if field.ends_with(".cos_inner") || field.ends_with(".cos_outer") {
+        (-1.0..=1.0).contains(&value)
+    } else {
+        (0.0..=1.0).contains(&value)
+    }
+}
+
 /// The 1-based line and column of byte `at`.
 fn line_column(source: &str, at: usize) -> (u32, u32) {
     let before = &source[..at];
@@ -476,7 +507,18 @@ pub fn candidate_edits(source: &str) -> Vec<Edit> {
             function: &function,
             out: Vec::new(),
         };
-        for root in &function.expressions {
+        for (root, condition) in function.expressions.iter().zip(&function.conditions) {
+            if *condition {
+                // Only the test itself goes: a name swapped inside it could make it always
+                // hold without saying that the formula has no such test.
+                let to = if matches!(root.kind, NodeKind::Paren(_)) {
+                    "(true)"
+                } else {
+                    "true"
+                };
+                maker.push(root, to.into(), EditKind::ConditionRemoved);
+                continue;
+            }
             let mut terms = vec![root];
             collect_terms(root, &mut terms);
             let mut nodes = Vec::new();
@@ -782,8 +824,9 @@ pub fn find_repairs(source: &str, probes: &Probes, most: usize) -> Vec<Repair> {
 fn kind_rank(kind: EditKind) -> usize {
     match kind {
         EditKind::FactorAdded => 2,
-        // A local for another can make up for a factor elsewhere (`dot(n, to_light) / d`).
-        EditKind::Local | EditKind::NormalizeRemoved => 1,
+        // A local for another, or a number for an input, can make up for a factor elsewhere
+        // (`dot(n, to_light) / d`, `max(n, 4.0)` → `max(n, material.ka)`).
+        EditKind::Local | EditKind::Number | EditKind::NormalizeRemoved => 1,
         _ => 0,
     }
 }

@@ -209,6 +209,8 @@ pub struct FunctionSyntax {
     /// Each expression of its body that a statement computes (a `let`'s value, a `return`'s,
     /// an assignment's right side, an `if`'s condition).
     pub expressions: Vec<Node>,
+    /// Which of `expressions` are an `if`'s or a `while`'s condition.
+    pub conditions: Vec<bool>,
 }
 
 /// The functions of `source`.
@@ -280,6 +282,7 @@ fn function_at(tokens: &[Token], i: usize) -> Option<(FunctionSyntax, usize)> {
         body: (tokens[open].start, tokens[end].end),
         declared,
         expressions: Vec::new(),
+        conditions: Vec::new(),
     };
     read_body(tokens, open + 1, end, &mut function);
     Some((function, end + 1))
@@ -350,6 +353,9 @@ fn read_body(tokens: &[Token], from: usize, to: usize, function: &mut FunctionSy
             };
             if let Some(node) = parser.expression(0) {
                 function.expressions.push(node);
+                function
+                    .conditions
+                    .push(matches!(word, Some("if" | "while")));
                 k = parser.at;
                 continue;
             }

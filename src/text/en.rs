@@ -536,7 +536,7 @@ as the handout's Gouraud shader computes the light in the vertex shader. Compare
         "repair.max_added",
         "{0} is not kept at 0 or above: the formula has max(…, 0.0)",
     ),
-    ("repair.call_removed", "the {1}(…) of {0} does not belong"),
+    ("repair.call_removed", "the {1} in {0} does not belong"),
     (
         "repair.factor_removed",
         "{0} has a factor that does not belong: {1}",
@@ -682,5 +682,9 @@ as the handout's Gouraud shader computes the light in the vertex shader. Compare
     (
         "repair.divisor_removed",
         "{0} is divided by {1}, which does not belong",
+    ),
+    (
+        "repair.condition",
+        "the test in {0} does not belong: the formula has no such condition",
     ),
 ];

@@ -513,7 +513,7 @@ V는 표면에서 카메라를 향합니다: normalize(fragment.view_position �
         "repair.max_added",
         "{0}이(가) 0 이상으로 제한되지 않았습니다: 공식에는 max(…, 0.0)이 있습니다",
     ),
-    ("repair.call_removed", "{0}의 {1}(…)은(는) 필요 없습니다"),
+    ("repair.call_removed", "{0}의 {1}은(는) 필요 없습니다"),
     (
         "repair.factor_removed",
         "{0}에 필요 없는 인자 {1}이(가) 곱해져 있습니다",
@@ -650,5 +650,9 @@ V는 표면에서 카메라를 향합니다: normalize(fragment.view_position �
     (
         "repair.divisor_removed",
         "{0}을(를) {1}(으)로 나누지만 그 나누기는 필요 없습니다",
+    ),
+    (
+        "repair.condition",
+        "{0}의 조건은 필요 없습니다: 공식에는 그런 조건이 없습니다",
     ),
 ];
