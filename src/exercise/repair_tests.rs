@@ -118,6 +118,30 @@ fn the_classes_files_are_repaired_where_an_edit_mends_them() {
     }
     assert_eq!(wrong, 166);
     println!("{repaired} of {wrong} repaired on the CPU");
+    // What one candidate costs (printed for BENCHMARKS.md, not held to a time): every single
+    // edit of the students' files parsed, validated and run on the probe table.
+    let started = std::time::Instant::now();
+    let mut tried = 0;
+    for path in files(&folder("students")) {
+        let exercise = Exercise::of_file(&path).unwrap();
+        let source = std::fs::read_to_string(&path).unwrap();
+        let table = probe_table(exercise);
+        let probes = Probes::new(exercise, &table, exercise.stage);
+        for edit in candidate_edits(&source) {
+            let edited = Repair {
+                edits: vec![edit],
+                verified: false,
+                mends: Vec::new(),
+            };
+            let _ = probes.answers(&edited.apply(&source));
+            tried += 1;
+        }
+    }
+    let seconds = started.elapsed().as_secs_f64();
+    println!(
+        "{tried} single edits of 72 files run on the probe table in {seconds:.1} s: {:.0} a second",
+        tried as f64 / seconds
+    );
     assert!(repaired >= REPAIRED_AT_LEAST, "{repaired} of {wrong}");
 }
 
