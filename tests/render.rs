@@ -2091,7 +2091,7 @@ fn graded_as_expected(folder: &str) -> (usize, usize, usize) {
             None => {
                 right += 1;
                 assert_eq!(result["pass"], true, "{name} is right: {result}");
-                assert!(result.get("repair").is_none(), "{name}: {result}");
+                assert!(result["repair"].is_null(), "{name}: {result}");
             }
             Some(category) => {
                 wrong += 1;
@@ -2118,7 +2118,7 @@ fn graded_as_expected(folder: &str) -> (usize, usize, usize) {
                         assert!(diagnosis["message"].as_str().unwrap().contains(&said));
                     }
                 } else {
-                    assert!(result.get("repair").is_none(), "{name}: {result}");
+                    assert!(result["repair"].is_null(), "{name}: {result}");
                     let measured = [
                         "measured.",
                         "black",
@@ -2206,6 +2206,27 @@ fn the_usual_mistakes_are_named() {
         fix["repair"]["edits"][0]["to"],
         "light.position - fragment.position"
     );
+    // The repair as `--json` gives it, applied to the file: the file passes.
+    let mut source = std::fs::read_to_string(file).unwrap();
+    let edit = &fix["repair"]["edits"][0];
+    let line = edit["line"].as_u64().unwrap() as usize;
+    let start: usize = source.lines().take(line - 1).map(|l| l.len() + 1).sum();
+    let column = edit["column"].as_u64().unwrap() as usize;
+    let at = start
+        + source[start..]
+            .chars()
+            .take(column - 1)
+            .map(char::len_utf8)
+            .sum::<usize>();
+    let from = edit["from"].as_str().unwrap();
+    assert!(source[at..].starts_with(from), "{edit}");
+    source.replace_range(at..at + from.len(), edit["to"].as_str().unwrap());
+    let dir = out_path("repaired");
+    std::fs::create_dir_all(&dir).unwrap();
+    let repaired = dir.join("04-distance.wgsl");
+    std::fs::write(&repaired, source).unwrap();
+    let (code, stdout, stderr) = check(&[repaired.to_str().unwrap()]);
+    assert_eq!(code, 0, "{stdout}{stderr}");
 }
 
 /// A person's mistakes with the files get one line each and exit status 2, before any GPU

@@ -14,14 +14,17 @@ use super::{
 };
 use crate::{lighting::Attenuation, text::Texts, text_id};
 
-/// One cause, and the failing properties it explains.
+/// One thing said: a repair's edit, or a part of the formula's measurements; and the failing
+/// properties it is about.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Finding {
-    /// Its name: `normal`, `follows.ip.missing`, `blinn`, …
+    /// Its name: `repair`, `measured.PROPERTY`, `black`, `not_finite`, `per_pixel`, `term`,
+    /// `images`.
     pub id: String,
-    /// The parts of the formula it is about, in the course's vocabulary: `ambient`, `diffuse`,
-    /// `specular`, `ip`, `color`, `normal`, `light`, `view`, `reflect`, `max`, `shininess`,
-    /// `blinn`, `distance`, `cone`, `texture`.
+    /// The parts of the formula it is about (`ambient`, `diffuse`, `specular`, `distance`,
+    /// `cone`, `texture`, `formula`) and, for a repair, its kind of edit (`field`, `local`,
+    /// `sign`, `normalize`, `max`, `call`, `factor`, `square`, `arguments`, `number`, `point`,
+    /// `term`, `condition`).
     pub tags: Vec<String>,
     /// The sentence for the student.
     pub message: String,
@@ -108,13 +111,14 @@ pub fn term_status(exercise: &Exercise, properties: &[Property]) -> TermStatus {
     }
 }
 
-/// The diagnosis of a file: the findings, the one that explains most first.
+/// The diagnosis of a file: its findings, in order (a repair's edits in the student's line
+/// order; measurements in the order of the properties, the most basic first).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Diagnosis {
     /// The first finding's id: `repair` when a verified repair names the cause,
     /// `measured.PROPERTY` when only measurements are said.
     pub id: String,
-    /// The first finding's tags.
+    /// The first finding's tags (for a repair, every edit's).
     pub tags: Vec<String>,
     /// The first finding's sentence, then the others'.
     pub message: String,
@@ -297,6 +301,10 @@ pub fn measurement(texts: &Texts, exercise: &Exercise, property: &Property) -> S
         ("specular", "behind") => {
             texts.fill(text_id!("measure.specular_behind"), &[&show(y), &show(e)])
         }
+        ("specular", "camera_blind") => texts.fill(
+            text_id!("measure.camera_blind"),
+            &[&show(y), &format!("{:.0}", e[0])],
+        ),
         ("specular", "direction") => texts.fill(
             text_id!("measure.specular_direction"),
             &[&format!("{:.0}", y[0]), &format!("{:.0}", e[0])],

@@ -1017,7 +1017,24 @@ fn specular_properties(answers: &Answers, out: &mut Vec<Property>) {
     };
     let yours = brightest(&|name| answers.get(name).map(|(y, _)| y.x));
     let expected = brightest(&|name| answers.get(name).map(|(_, e)| e.x));
-    if let (Some(y), Some(e)) = (yours, expected) {
+    // A highlight that does not change with the camera has no brightest angle: said as such,
+    // not as its first sample.
+    let swept: Vec<f32> = SCAN_DEG
+        .iter()
+        .filter_map(|d| answers.get(&format!("specular.scan.{d}")).map(|(y, _)| y.x))
+        .collect();
+    let (low, high) = swept
+        .iter()
+        .fold((f32::MAX, f32::MIN), |(l, h), v| (l.min(*v), h.max(*v)));
+    if let (Some(e), true) = (expected, high > TINY && high - low <= 1e-3 * high) {
+        out.push(property(
+            "specular.camera_blind".into(),
+            "specular",
+            false,
+            vec![high],
+            vec![e],
+        ));
+    } else if let (Some(y), Some(e)) = (yours, expected) {
         out.push(property(
             "specular.direction".into(),
             "specular",

@@ -359,26 +359,8 @@ impl EditMaker<'_> {
             let to = format!("{head}{}{middle}{}{tail}", self.text(b), self.text(a));
             self.push(node, to, EditKind::ArgumentsSwapped);
         }
-        if name == "dot"
-            && let [a, b] = args
-            && matches!((&a.kind, &b.kind), (NodeKind::Name(_), NodeKind::Name(_)))
-        {
-            // Both vectors of a dot product replaced (Blinn's `dot(n, h)` for `dot(v, r)`).
-            let locals = self.locals_before(node.start);
-            let (head, tail) = (
-                &self.source[node.start..a.start],
-                &self.source[b.end..node.end],
-            );
-            let middle = &self.source[a.end..b.start];
-            let mut tried = Vec::new();
-            for x in locals.iter().filter(|x| **x != self.text(a)) {
-                for y in locals.iter().filter(|y| **y != self.text(b) && *y != x) {
-                    tried.push(format!("{head}{x}{middle}{y}{tail}"));
-                }
-            }
-            for to in tried {
-                self.push(node, to, EditKind::Local);
-            }
+        if name == "dot" {
+            self.dot_pairs(node, args);
         }
         if name == "texel"
             && let (Some(uv), Some(fragment)) = (args.first(), self.param_of("Fragment"))
@@ -390,6 +372,30 @@ impl EditMaker<'_> {
             for field in self.fields_of_type("vec3") {
                 self.push(node, field, EditKind::Number);
             }
+        }
+    }
+
+    /// Both vectors of a dot product of two locals replaced (Blinn's `dot(n, h)` for
+    /// `dot(v, r)`).
+    fn dot_pairs(&mut self, node: &Node, args: &[Node]) {
+        let [a, b] = args else {
+            return;
+        };
+        if !matches!((&a.kind, &b.kind), (NodeKind::Name(_), NodeKind::Name(_))) {
+            return;
+        }
+        let locals = self.locals_before(node.start);
+        let head = &self.source[node.start..a.start];
+        let middle = &self.source[a.end..b.start];
+        let tail = &self.source[b.end..node.end];
+        let mut tried = Vec::new();
+        for x in locals.iter().filter(|x| **x != self.text(a)) {
+            for y in locals.iter().filter(|y| **y != self.text(b) && *y != x) {
+                tried.push(format!("{head}{x}{middle}{y}{tail}"));
+            }
+        }
+        for to in tried {
+            self.push(node, to, EditKind::Local);
         }
     }
 
@@ -713,60 +719,112 @@ fn known_lets(source: &str, probes: &Probes) -> Vec<(u32, &'static str)> {
 /// The most single edits whose pairs are tried when no single edit repairs the file.
 const PAIRED: usize = 40;
 
-/// The best `most` repairs of `source` on `probes`, best first (fewest edits, then as
-/// `kind_rank` and the comments below say): each makes the function agree with the formula on
-/// every probe, run on the CPU. Not yet verified on the GPU.
+/// The best `most` repairs of `source` on `probes`, best first (see `rank`): each makes the
+/// function agree with the formula on every probe, run on the CPU. Not yet verified on the GPU.
 pub fn find_repairs(source: &str, probes: &Probes, most: usize) -> Vec<Repair> {
     let Some(original) = probes.answers(source) else {
         return Vec::new();
     };
-    let all = probes.table.entries.len();
-    let before = probes.agreeing(&original);
-    if before == all {
+    if probes.agreeing(&original) == probes.table.entries.len() {
         return Vec::new();
     }
-    let edits = candidate_edits(source);
+    let mut repairs = mending_edits(source, probes, &original);
+    rank(source, probes, &mut repairs);
+    repairs.truncate(most);
+    repairs
+        .into_iter()
+        .map(|mut edits| {
+            edits.sort_by_key(|e| e.bytes.0);
+            let mends = mends(source, probes, &original, &edits);
+            Repair {
+                edits,
+                verified: false,
+                mends,
+            }
+        })
+        .collect()
+}
+
+/// Every single edit that repairs `source`; where none does, every pair of the best
+/// [`PAIRED`] single edits (those that make the most probes agree) that does.
+fn mending_edits(source: &str, probes: &Probes, original: &[Vec3]) -> Vec<Vec<Edit>> {
+    let all = probes.table.entries.len();
+    let before = probes.agreeing(original);
+    let singles: Vec<Vec<Edit>> = candidate_edits(source)
+        .into_iter()
+        .map(|e| vec![e])
+        .collect();
+    let agreeing = in_parallel(&singles, |edits| {
+        probes
+            .answers(&apply(source, edits))
+            .map_or(0, |answers| probes.agreeing(&answers))
+    });
     let mut scored: Vec<(usize, Edit)> = Vec::new();
     let mut repairs: Vec<Vec<Edit>> = Vec::new();
-    for edit in edits {
-        let Some(answers) = probes.answers(&apply(source, std::slice::from_ref(&edit))) else {
-            continue;
-        };
-        let agreeing = probes.agreeing(&answers);
+    for (mut edits, agreeing) in singles.into_iter().zip(agreeing) {
         if agreeing == all {
-            repairs.push(vec![edit]);
+            repairs.push(edits);
         } else if agreeing > before {
-            scored.push((agreeing, edit));
+            scored.push((agreeing, edits.remove(0)));
         }
     }
-    if repairs.is_empty() {
-        scored.sort_by_key(|(agreeing, edit)| (std::cmp::Reverse(*agreeing), size(edit)));
-        scored.truncate(PAIRED);
-        for (i, (_, a)) in scored.iter().enumerate() {
-            for (_, b) in &scored[i + 1..] {
-                let overlap = a.bytes.0 < b.bytes.1 && b.bytes.0 < a.bytes.1;
-                if overlap {
-                    continue;
-                }
-                let pair = vec![a.clone(), b.clone()];
-                let fixed = probes.answers(&apply(source, &pair));
-                if fixed.is_some_and(|answers| probes.agreeing(&answers) == all) {
-                    repairs.push(pair);
-                }
+    if !repairs.is_empty() {
+        return repairs;
+    }
+    scored.sort_by_key(|(agreeing, edit)| (std::cmp::Reverse(*agreeing), size(edit)));
+    scored.truncate(PAIRED);
+    let mut pairs = Vec::new();
+    for (i, (_, a)) in scored.iter().enumerate() {
+        for (_, b) in &scored[i + 1..] {
+            let overlap = a.bytes.0 < b.bytes.1 && b.bytes.0 < a.bytes.1;
+            if !overlap {
+                pairs.push(vec![a.clone(), b.clone()]);
             }
         }
     }
-    // Several repairs can mend a file (`reflect(L, N)` where `-L` is due, or V negated): the
-    // one that leaves the lines holding the formula's own quantities alone, then the one after
-    // which the most `let`s hold them (the factor put where the term is made, not where it is
-    // used), then the earliest (a mistake is carried forward from where it is made), then by
-    // kind (`kind_rank`), then the most local, then the smallest.
+    let mends = in_parallel(&pairs, |pair| {
+        probes
+            .answers(&apply(source, pair))
+            .is_some_and(|answers| probes.agreeing(&answers) == all)
+    });
+    pairs
+        .into_iter()
+        .zip(mends)
+        .filter_map(|(pair, mends)| mends.then_some(pair))
+        .collect()
+}
+
+/// `run` of every item, on as many threads as the machine has (the candidates are
+/// independent; each thread parses its own modules).
+fn in_parallel<T: Sync, R: Send>(items: &[T], run: impl Fn(&T) -> R + Sync) -> Vec<R> {
+    let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let chunk = items.len().div_ceil(threads).max(1);
+    std::thread::scope(|scope| {
+        let run = &run;
+        let handles: Vec<_> = items
+            .chunks(chunk)
+            .map(|part| scope.spawn(move || part.iter().map(run).collect::<Vec<R>>()))
+            .collect();
+        handles
+            .into_iter()
+            .flat_map(|h| h.join().expect("a candidate's run does not panic"))
+            .collect()
+    })
+}
+
+/// Orders repairs, the best first. Several can mend a file (`reflect(L, N)` where `-L` is due,
+/// or V negated): the fewest edits, then the one that leaves the lines holding the formula's
+/// own quantities alone, then the one after which the most `let`s hold them (the factor put
+/// where the term is made, not where it is used), then the earliest (a mistake is carried
+/// forward from where it is made), then by kind (`kind_rank`), then the most local, then the
+/// smallest.
+fn rank(source: &str, probes: &Probes, repairs: &mut Vec<Vec<Edit>>) {
     let right: Vec<u32> = known_lets(source, probes)
         .iter()
         .map(|(line, _)| *line)
         .collect();
     let mut ranked: Vec<(_, Vec<Edit>)> = repairs
-        .into_iter()
+        .drain(..)
         .map(|edits| {
             let on_right_lines = edits.iter().filter(|e| right.contains(&e.line)).count();
             let known_after = known_lets(&apply(source, &edits), probes).len();
@@ -787,33 +845,25 @@ pub fn find_repairs(source: &str, probes: &Probes, most: usize) -> Vec<Repair> {
         })
         .collect();
     ranked.sort_by_key(|(key, _)| *key);
-    let mut repairs: Vec<Vec<Edit>> = ranked.into_iter().map(|(_, edits)| edits).collect();
-    repairs.truncate(most);
-    repairs
-        .into_iter()
-        .map(|mut edits| {
-            edits.sort_by_key(|e| e.bytes.0);
-            let repaired_lets = known_lets(&apply(source, &edits), probes);
-            let mends = edits
-                .iter()
-                .map(|edit| {
-                    let mut parts = mended(source, edit, &original, probes);
-                    // The part the edited line holds once repaired, when it is one it mends.
-                    let line_part = repaired_lets.iter().find(|(line, _)| *line == edit.line);
-                    if let Some((_, part)) = line_part
-                        && let Some(at) = parts.iter().position(|p| p == part)
-                    {
-                        let part = parts.remove(at);
-                        parts.insert(0, part);
-                    }
-                    parts
-                })
-                .collect();
-            Repair {
-                edits,
-                verified: false,
-                mends,
+    repairs.extend(ranked.into_iter().map(|(_, edits)| edits));
+}
+
+/// The parts of the formula each of a repair's `edits` mends, the part its line holds once
+/// repaired first (when it is one it mends).
+fn mends(source: &str, probes: &Probes, original: &[Vec3], edits: &[Edit]) -> Vec<Vec<String>> {
+    let repaired_lets = known_lets(&apply(source, edits), probes);
+    edits
+        .iter()
+        .map(|edit| {
+            let mut parts = mended(source, edit, original, probes);
+            let line_part = repaired_lets.iter().find(|(line, _)| *line == edit.line);
+            if let Some((_, part)) = line_part
+                && let Some(at) = parts.iter().position(|p| p == part)
+            {
+                let part = parts.remove(at);
+                parts.insert(0, part);
             }
+            parts
         })
         .collect()
 }

@@ -57,8 +57,9 @@ pub struct FileResult {
     /// What is wrong, for a file that fails.
     #[serde(default)]
     pub diagnosis: Option<Diagnosis>,
-    /// The verified repair the diagnosis names (labs.md §13), as much of it as `--hint` tells.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
+    /// The verified repair the diagnosis names (labs.md §13), as much of it as `--hint` tells;
+    /// `null` when none is named.
+    #[serde(default)]
     pub repair: Option<Repair>,
     /// The properties of the formula the probes measured, the most basic first.
     #[serde(default)]

@@ -687,4 +687,8 @@ as the handout's Gouraud shader computes the light in the vertex shader. Compare
         "repair.condition",
         "the test in {0} does not belong: the formula has no such condition",
     ),
+    (
+        "measure.camera_blind",
+        "With the camera swept through the plane of N and L, the specular term does not change: it is {0} at every angle; the formula's is brightest {1}° from the normal.",
+    ),
 ];

@@ -655,4 +655,8 @@ V는 표면에서 카메라를 향합니다: normalize(fragment.view_position �
         "repair.condition",
         "{0}의 조건은 필요 없습니다: 공식에는 그런 조건이 없습니다",
     ),
+    (
+        "measure.camera_blind",
+        "카메라를 N과 L의 평면에서 돌려도 거울반사 항이 변하지 않습니다: 모든 각도에서 {0}입니다. 공식은 법선에서 {1}°에서 가장 밝습니다.",
+    ),
 ];
