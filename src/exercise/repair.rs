@@ -184,6 +184,8 @@ struct EditMaker<'s> {
     source: &'s str,
     function: &'s FunctionSyntax,
     out: Vec<Edit>,
+    /// The bytes of the arguments of `length` and `distance` calls seen.
+    measured: Vec<(usize, usize)>,
 }
 
 impl EditMaker<'_> {
@@ -284,7 +286,12 @@ impl EditMaker<'_> {
             self.push(node, format!("max({text}, 0.0)"), EditKind::MaxAdded);
         }
         let normalizable = atom || matches!(&node.kind, NodeKind::Binary(op, ..) if op == "-");
-        if normalizable && !matches!(&node.kind, NodeKind::Call(n, _) if n == "normalize") {
+        // A length of a normalized vector is 1: that would take `d` away, not mend it.
+        let measured = self.measured.contains(&(node.start, node.end));
+        if normalizable
+            && !measured
+            && !matches!(&node.kind, NodeKind::Call(n, _) if n == "normalize")
+        {
             self.push(node, format!("normalize({text})"), EditKind::NormalizeAdded);
         }
         if term {
@@ -326,6 +333,9 @@ impl EditMaker<'_> {
     }
 
     fn call(&mut self, node: &Node, name: &str, args: &[Node]) {
+        if name == "length" || name == "distance" {
+            self.measured.extend(args.iter().map(|a| (a.start, a.end)));
+        }
         // An argument put in the call's place keeps its precedence: `(a + b)`.
         let arg = |i: usize| {
             args.get(i).map(|a| {
@@ -512,6 +522,7 @@ pub fn candidate_edits(source: &str) -> Vec<Edit> {
             source,
             function: &function,
             out: Vec::new(),
+            measured: Vec::new(),
         };
         for (root, condition) in function.expressions.iter().zip(&function.conditions) {
             if *condition {
@@ -814,8 +825,8 @@ fn in_parallel<T: Sync, R: Send>(items: &[T], run: impl Fn(&T) -> R + Sync) -> V
 
 /// Orders repairs, the best first. Several can mend a file (`reflect(L, N)` where `-L` is due,
 /// or V negated): the fewest edits, then the one that leaves the lines holding the formula's
-/// own quantities alone, then the one after which the most `let`s hold them (the factor put
-/// where the term is made, not where it is used), then the earliest (a mistake is carried
+/// own quantities alone, then the one after which the most `let`s hold them (the factor put where the term is made, not where it is used), then
+/// the earliest (a mistake is carried
 /// forward from where it is made), then by kind (`kind_rank`), then the most local, then the
 /// smallest.
 fn rank(source: &str, probes: &Probes, repairs: &mut Vec<Vec<Edit>>) {
@@ -827,7 +838,8 @@ fn rank(source: &str, probes: &Probes, repairs: &mut Vec<Vec<Edit>>) {
         .drain(..)
         .map(|edits| {
             let on_right_lines = edits.iter().filter(|e| right.contains(&e.line)).count();
-            let known_after = known_lets(&apply(source, &edits), probes).len();
+            let repaired = apply(source, &edits);
+            let known_after = known_lets(&repaired, probes).len();
             let first_line = edits.iter().map(|e| e.line).min().unwrap_or(0);
             let kinds: usize = edits.iter().map(|e| kind_rank(e.kind)).sum();
             let from: usize = edits.iter().map(|e| e.from.len()).sum();
