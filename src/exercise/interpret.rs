@@ -642,13 +642,7 @@ fn float_op(op: Bin, x: f32, y: f32) -> Run<Value> {
         Bin::Multiply => Value::F(x * y),
         Bin::Divide => Value::F(x / y),
         Bin::Modulo => Value::F(x - y * (x / y).trunc()),
-        Bin::Equal => Value::B(x == y),
-        Bin::NotEqual => Value::B(x != y),
-        Bin::Less => Value::B(x < y),
-        Bin::LessEqual => Value::B(x <= y),
-        Bin::Greater => Value::B(x > y),
-        Bin::GreaterEqual => Value::B(x >= y),
-        _ => return unsupported(op),
+        _ => return compare(op, x, y),
     })
 }
 
@@ -670,14 +664,21 @@ fn int_op(op: Bin, x: i64, y: i64, unsigned: bool) -> Run<Value> {
         Bin::And => wrap(x & y),
         Bin::InclusiveOr => wrap(x | y),
         Bin::ExclusiveOr => wrap(x ^ y),
-        Bin::Equal => Value::B(x == y),
-        Bin::NotEqual => Value::B(x != y),
-        Bin::Less => Value::B(x < y),
-        Bin::LessEqual => Value::B(x <= y),
-        Bin::Greater => Value::B(x > y),
-        Bin::GreaterEqual => Value::B(x >= y),
-        _ => return unsupported(op),
+        _ => return compare(op, x, y),
     })
+}
+
+/// A comparison of two numbers of one kind.
+fn compare<T: PartialOrd>(op: Bin, x: T, y: T) -> Run<Value> {
+    Ok(Value::B(match op {
+        Bin::Equal => x == y,
+        Bin::NotEqual => x != y,
+        Bin::Less => x < y,
+        Bin::LessEqual => x <= y,
+        Bin::Greater => x > y,
+        Bin::GreaterEqual => x >= y,
+        _ => return unsupported(op),
+    }))
 }
 
 fn zip3_select(condition: &Value, accept: &Value, reject: &Value) -> Run<Value> {
