@@ -1,6 +1,6 @@
 //! The crate's modules depend one way: each may use only the modules below it in [`LAYERS`].
-//! Read off the `crate::` paths of the sources (tests, which may use the harness and the
-//! scenes, left out).
+//! Read off the `crate::` paths of the sources. Tests may also use the headless harness and
+//! the scenes they run on ([`TEST_HELPERS`]), and nothing else above them.
 
 use std::{collections::BTreeSet, path::Path};
 
@@ -12,6 +12,10 @@ const LAYERS: &[&str] = &[
     "text", "lighting", "texture", "seeded", "schedule", "logging", "material", "input", "scenes",
     "lab", "exercise", "ui", "headless", "app", "cli", "prelude",
 ];
+
+/// What a module's tests may use from above it: the harness that runs an app, the scenes it
+/// opens, and the plugins those scenes come with (input, the lab, exercises).
+const TEST_HELPERS: &[&str] = &["headless", "scenes", "input", "lab", "exercise"];
 
 /// The first segment of every `crate::` path in `source` (`crate::a::b`, `crate::{a, b::c}`).
 fn crate_paths(source: &str) -> BTreeSet<String> {
@@ -51,14 +55,24 @@ fn crate_paths(source: &str) -> BTreeSet<String> {
     names
 }
 
-/// The module's code without its tests and comments.
-fn code_of(path: &Path) -> String {
+/// The module's code and its tests' code, without comments. A `_tests.rs` file, or a file
+/// under `scenes/tests/`, is tests whole.
+fn code_of(path: &Path) -> (String, String) {
     let source = std::fs::read_to_string(path).unwrap();
-    let code = source.split("#[cfg(test)]").next().unwrap_or_default();
-    code.lines()
-        .map(|line| line.split("//").next().unwrap_or_default())
-        .collect::<Vec<_>>()
-        .join("\n")
+    let name = path.to_string_lossy();
+    let whole_test = name.ends_with("_tests.rs") || name.contains("scenes/tests/");
+    let (code, tests) = match source.split_once("#[cfg(test)]") {
+        _ if whole_test => ("", source.as_str()),
+        Some((code, tests)) => (code, tests),
+        None => (source.as_str(), ""),
+    };
+    let strip = |text: &str| {
+        text.lines()
+            .map(|line| line.split("//").next().unwrap_or_default())
+            .collect::<Vec<_>>()
+            .join("\n")
+    };
+    (strip(code), strip(tests))
 }
 
 fn sources(dir: &Path, found: &mut Vec<std::path::PathBuf>) {
@@ -82,9 +96,6 @@ fn modules_depend_only_on_the_layers_below_them() {
     for file in files {
         let relative = file.strip_prefix(&src).unwrap();
         let name = relative.to_string_lossy();
-        if name.ends_with("_tests.rs") || name.contains("scenes/tests/") {
-            continue;
-        }
         let module = relative
             .components()
             .next()
@@ -97,14 +108,20 @@ fn modules_depend_only_on_the_layers_below_them() {
             continue;
         };
         checked += 1;
-        for used in crate_paths(&code_of(&file)) {
-            let above = LAYERS
+        let above = |used: &String| {
+            LAYERS
                 .iter()
-                .position(|m| *m == used)
-                .is_some_and(|r| r > rank);
-            if above {
-                wrong.push(format!("{name} uses crate::{used}"));
-            }
+                .position(|m| m == used)
+                .is_some_and(|r| r > rank)
+        };
+        let (code, tests) = code_of(&file);
+        for used in crate_paths(&code).iter().filter(|used| above(used)) {
+            wrong.push(format!("{name} uses crate::{used}"));
+        }
+        let tests = crate_paths(&tests);
+        let helper = |used: &&String| TEST_HELPERS.contains(&used.as_str());
+        for used in tests.iter().filter(|used| above(used)).filter(|u| !helper(u)) {
+            wrong.push(format!("{name}'s tests use crate::{used}"));
         }
     }
     assert!(checked > 40, "{checked} files read");

@@ -547,4 +547,83 @@ mod tests {
             assert!(help.contains(&expected), "{expected} missing from:\n{help}");
         }
     }
+
+    /// An edit beyond what the command line accepts is held at the same bound, so the panel
+    /// and `render` cannot disagree about what a value may be.
+    #[test]
+    fn panel_edits_keep_to_the_command_line_bounds() {
+        use crate::{
+            PhongLabPlugin,
+            headless::HeadlessApp,
+            lab::edits::{Edit, EditTarget, LightField, LightTarget, MaterialField},
+            material::{PhongLight, PhongMaterial, SceneObject},
+            scenes::probe,
+        };
+        use bevy::prelude::{AppExtStates, Assets, MeshMaterial3d};
+        let mut app = HeadlessApp::simulation(|app| {
+            app.add_plugins(PhongLabPlugin).insert_state(probe::SCENE);
+        });
+        app.step_frames(2);
+        for field in [
+            MaterialField::Ka(1e9),
+            MaterialField::Kd(-3.0),
+            MaterialField::Ks(f32::NAN),
+            MaterialField::Shininess(1e12),
+        ] {
+            app.world_mut()
+                .write_message(Edit::Material(EditTarget::All, field));
+        }
+        app.world_mut()
+            .write_message(Edit::Light(LightTarget::All, LightField::Intensity(1e9)));
+        app.step();
+        let world = app.world_mut();
+        let handle = world
+            .query_filtered::<&MeshMaterial3d<PhongMaterial>, SceneObject>()
+            .iter(world)
+            .next()
+            .unwrap()
+            .0
+            .clone();
+        let material = world
+            .resource::<Assets<PhongMaterial>>()
+            .get(&handle)
+            .unwrap()
+            .clone();
+        let intensity = world
+            .query::<&PhongLight>()
+            .single(world)
+            .unwrap()
+            .intensity;
+        // What the material now holds, the command line accepts, and a hair more it refuses.
+        let accepts = |option: &str, value: f32| {
+            let value = format!("--{option}={value}");
+            let args = [
+                "phong-lab",
+                "render",
+                "--width=8",
+                "--height=8",
+                "--out=x.png",
+                &value,
+            ];
+            matches!(
+                parse_from(args),
+                Ok(Cli {
+                    command: Some(Command::Render(_)),
+                    ..
+                })
+            )
+        };
+        for (option, value) in [
+            ("ka", material.ka),
+            ("kd", material.kd),
+            ("ks", material.ks),
+            ("shininess", material.shininess),
+            ("light-intensity", intensity),
+        ] {
+            assert!(accepts(option, value), "--{option}={value}");
+            let outside = if value == 0.0 { -1e-3 } else { value * 1.001 };
+            assert!(!accepts(option, outside), "--{option}={outside}");
+        }
+        assert_eq!((material.kd, material.ks), (0.0, 0.0));
+    }
 }

@@ -15,8 +15,6 @@ mod parse;
 mod probe_options;
 mod render;
 
-#[cfg(test)]
-pub(crate) use args::parse_from;
 pub(crate) use args::{Cli, Command};
 
 use std::process::ExitCode;

@@ -256,7 +256,6 @@ struct UpscalePipelines(Vec<(UpscaleKey, CachedRenderPipelineId)>);
 
 /// Takes each scaled view's output over from Bevy's upscaling pass (its camera is set to skip
 /// it this frame); a view back at scale 1 keeps Bevy's.
-#[allow(clippy::type_complexity)]
 fn take_over_output(
     mut views: Query<(Entity, &ViewTarget, &mut ExtractedCamera), With<ScaledView>>,
     unscaled: Query<Entity, (With<ScaledOutput>, Without<ScaledView>)>,

@@ -431,14 +431,16 @@ pub fn lower_body_limit() -> f32 {
     FLOOR_HALF_SIZE - LOWER_BODY_SIZE.x / 2.0
 }
 
-#[allow(clippy::type_complexity)]
+/// The arm's pivots, kept apart from the two bodies they ride on.
+type NeitherBody = (Without<LowerBody>, Without<MiddleBody>);
+
 fn move_crane(
     time: Res<Time>,
     mut motion: ResMut<CraneMotion>,
     mut arm_angle: ResMut<ArmAngle>,
     mut lower: Query<&mut Transform, (With<LowerBody>, Without<MiddleBody>)>,
     mut middle: Query<&mut Transform, (With<MiddleBody>, Without<LowerBody>)>,
-    mut pivots: Query<(&ArmPivot, &mut Transform), (Without<LowerBody>, Without<MiddleBody>)>,
+    mut pivots: Query<(&ArmPivot, &mut Transform), NeitherBody>,
 ) {
     let dt = time.delta_secs();
     if let Some(sign) = motion.lower_body {

@@ -393,7 +393,6 @@ fn dress_bodies(
     }
 }
 
-#[allow(clippy::too_many_arguments)]
 fn apply_actions(
     mut triggered: MessageReader<Triggered<SolarAction>>,
     mut state: ResMut<SolarState>,

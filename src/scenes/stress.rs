@@ -81,7 +81,6 @@ fn grid(bodies: u32) -> (Vec<Vec3>, f32) {
     (places, extent)
 }
 
-#[allow(clippy::too_many_arguments)]
 fn spawn_stress(
     stress: Res<StressScene>,
     mut meshes: ResMut<Assets<Mesh>>,

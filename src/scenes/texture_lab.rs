@@ -455,16 +455,18 @@ fn turn(time: Res<Time>, mut state: ResMut<TextureLab>) {
 /// Carries the state to the entities: the shape's rotation and faces, the camera's distance
 /// and the background every time it changes; the faces' materials only when `t`, `l` or `f`
 /// changed what they show, so the control panel's edits of them stay until then.
-#[allow(clippy::type_complexity, clippy::too_many_arguments)]
 fn show_state(
     state: Res<TextureLab>,
-    (mut store, mut images): (ResMut<ImageStore>, ResMut<Assets<Image>>),
+    (mut store, mut images, mut materials): (
+        ResMut<ImageStore>,
+        ResMut<Assets<Image>>,
+        ResMut<Assets<PhongMaterial>>,
+    ),
     mut shown_looks: Local<Option<(bool, bool, TextureFilter)>>,
     mut root: Query<&mut Transform, With<ShapeRoot>>,
     mut faces: Query<(&Face, &mut Visibility, &MeshMaterial3d<PhongMaterial>)>,
     mut camera: Query<&mut Transform, (With<TextureLabCamera>, Without<ShapeRoot>)>,
     mut background: Query<&mut Visibility, (With<Backdrop>, Without<Face>)>,
-    mut materials: ResMut<Assets<PhongMaterial>>,
 ) {
     if !state.is_changed() {
         return;

@@ -371,7 +371,7 @@ mod tests {
     #[test]
     fn f7_cycles_auto_then_the_steps() {
         let mut auto = AutoRenderScale::new(true, wgpu::DeviceType::Cpu);
-        let mut scale = auto.scale(crate::app::WINDOW_SIZE);
+        let mut scale = auto.scale(UVec2::new(1280, 720));
         let mut seen = Vec::new();
         for _ in 0..6 {
             next_render_scale(&mut scale, Some(&mut auto));

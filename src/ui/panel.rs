@@ -50,6 +50,8 @@ type PanelObjects<'w, 's> = Query<
     SceneObject,
 >;
 
+// The panel shows most of the app's state: one system reads it all, so one frame's panel is
+// consistent.
 #[allow(clippy::too_many_arguments)]
 pub(super) fn control_panel(
     mut contexts: EguiContexts,

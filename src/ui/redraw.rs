@@ -5,6 +5,7 @@
 use std::time::Duration;
 
 use bevy::{
+    ecs::system::SystemParam,
     prelude::*,
     render::storage::ShaderBuffer,
     window::RequestRedraw,
@@ -39,36 +40,50 @@ fn limit_frame_step(mut time: ResMut<Time<Virtual>>) {
     time.set_max_delta(MAX_FRAME_STEP);
 }
 
-/// Whether this frame changed anything that is drawn.
-#[allow(clippy::type_complexity, clippy::too_many_arguments)]
+/// Objects that moved: a mesh, a light or a camera.
+type Moved = (
+    Changed<GlobalTransform>,
+    Or<(With<Mesh3d>, With<PhongLight>, With<Camera>)>,
+);
+
+/// Everything whose change is drawn.
+#[derive(SystemParam)]
+pub(crate) struct DrawnChanges<'w, 's> {
+    moved: Query<'w, 's, (), Moved>,
+    lights: Query<'w, 's, (), Changed<PhongLight>>,
+    projections: Query<'w, 's, (), Changed<Projection>>,
+    materials: MessageReader<'w, 's, AssetEvent<PhongMaterial>>,
+    buffers: MessageReader<'w, 's, AssetEvent<ShaderBuffer>>,
+    scene: Res<'w, State<Scene>>,
+    settings: Res<'w, LightingSettings>,
+    pipelines: Option<Res<'w, SharedPipelineReport>>,
+    shaders: Option<Res<'w, ShaderStatus>>,
+}
+
+impl DrawnChanges<'_, '_> {
+    /// Whether this frame changed anything that is drawn (reading the frame's asset events).
+    fn any(&mut self) -> bool {
+        !self.moved.is_empty()
+            || !self.lights.is_empty()
+            || !self.projections.is_empty()
+            || self.materials.read().count() > 0
+            || self.buffers.read().count() > 0
+            || self.scene.is_changed()
+            || self.settings.is_changed()
+            || self
+                .shaders
+                .as_ref()
+                .is_some_and(|status| status.is_changed())
+            || (self.pipelines.as_ref()).is_some_and(|report| report.get().waiting > 0)
+    }
+}
+
+/// Asks for a frame when this frame changed anything that is drawn.
 pub(crate) fn request_redraw_on_change(
-    moved: Query<
-        (),
-        (
-            Changed<GlobalTransform>,
-            Or<(With<Mesh3d>, With<PhongLight>, With<Camera>)>,
-        ),
-    >,
-    lights: Query<(), Changed<PhongLight>>,
-    projections: Query<(), Changed<Projection>>,
-    mut materials: MessageReader<AssetEvent<PhongMaterial>>,
-    mut buffers: MessageReader<AssetEvent<ShaderBuffer>>,
-    scene: Res<State<Scene>>,
-    settings: Res<LightingSettings>,
-    pipelines: Option<Res<SharedPipelineReport>>,
-    shaders: Option<Res<ShaderStatus>>,
+    mut changes: DrawnChanges,
     mut redraw: MessageWriter<RequestRedraw>,
 ) {
-    let changed = !moved.is_empty()
-        || !lights.is_empty()
-        || !projections.is_empty()
-        || materials.read().count() > 0
-        || buffers.read().count() > 0
-        || scene.is_changed()
-        || settings.is_changed()
-        || shaders.is_some_and(|status| status.is_changed())
-        || pipelines.is_some_and(|report| report.get().waiting > 0);
-    if changed {
+    if changes.any() {
         redraw.write(RequestRedraw);
     }
 }
