@@ -120,7 +120,11 @@ fn modules_depend_only_on_the_layers_below_them() {
         }
         let tests = crate_paths(&tests);
         let helper = |used: &&String| TEST_HELPERS.contains(&used.as_str());
-        for used in tests.iter().filter(|used| above(used)).filter(|u| !helper(u)) {
+        for used in tests
+            .iter()
+            .filter(|used| above(used))
+            .filter(|u| !helper(u))
+        {
             wrong.push(format!("{name}'s tests use crate::{used}"));
         }
     }

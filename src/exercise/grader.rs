@@ -20,10 +20,11 @@ use super::{
     diagnosis::{Diagnosis, diagnose, term_status},
     gpu_probe::run_probes,
     grade::{CaseImages, closeness, difference_image, fit_terms},
-    probe::{Answers, Property, probe_table, properties},
+    interpret::{Interpreter, takes_derivatives},
+    probe::{Answers, ProbeTable, Property, probe_table, properties},
     repair::{Hint, Probes, Repair, find_repairs},
     report::{CaseResult, FileResult},
-    student_file::{StudentFile, probe_source},
+    student_file::{StudentFile, probe_module, probe_source},
 };
 use crate::{
     lighting::LightKind,
@@ -222,7 +223,7 @@ impl<A: GraderApp> Grader<A> {
                 let message = texts.get(text_id!("probe.per_pixel")).to_string();
                 Diagnosis::single("per_pixel", &["per-vertex"], message)
             } else if let Some(probed) = probed {
-                match self.verified_repair(exercise, file, stage) {
+                match self.verified_repair(exercise, file, stage, texts) {
                     Some(repair) => {
                         let (source, hint) = (&file.source, self.hint);
                         let said =
@@ -251,17 +252,42 @@ impl<A: GraderApp> Grader<A> {
     ) -> Result<(Vec<Property>, Option<Diagnosis>), String> {
         let name = file.path.display().to_string();
         let table = probe_table(exercise);
-        let source = probe_source(&file.source, stage).map_err(|error| error.line(&name))?;
-        let (device, queue) = self
-            .app
-            .gpu()
-            .ok_or_else(|| format!("{name}: no GPU to run the probes on"))?;
-        let yours = run_probes(&device, &queue, &source, &table.inputs())
-            .map_err(|error| texts.fill(text_id!("check.gpu_refused"), &[&name, &error]))?;
+        let yours = self.answers(&file.source, stage, &table, &name, texts)?;
         let answers = Answers::new(exercise, &table, &yours);
         let mut measured = properties(exercise, &answers);
         let probed = diagnose(exercise, &answers, &mut measured, texts);
         Ok((measured, probed))
+    }
+
+    /// The student's function's answers to `table`: from the GPU, the function compiled as
+    /// it is; or, for a function that takes derivatives (`fwidth`, `dpdx`: the fragment
+    /// stage's alone, which a compute dispatch cannot run), from naga's IR run on the CPU,
+    /// where a probe's derivatives are 0 as on a quad whose pixels all see its inputs.
+    fn answers(
+        &self,
+        source: &str,
+        stage: StudentStage,
+        table: &ProbeTable,
+        name: &str,
+        texts: &Texts,
+    ) -> Result<Vec<Vec3>, String> {
+        let refused = |error: &dyn std::fmt::Display| {
+            texts.fill(text_id!("check.gpu_refused"), &[&name, error])
+        };
+        let module = probe_module(source).map_err(|error| error.line(name))?;
+        if takes_derivatives(&module) {
+            let interpreter = Interpreter::new(&module);
+            let answers = table.entries.iter().map(|(_, input)| {
+                (interpreter.shade(stage.function(), input)).map_err(|e| refused(&e.0))
+            });
+            return answers.collect();
+        }
+        let shader = probe_source(source, stage).map_err(|error| error.line(name))?;
+        let (device, queue) = self
+            .app
+            .gpu()
+            .ok_or_else(|| format!("{name}: no GPU to run the probes on"))?;
+        run_probes(&device, &queue, &shader, &table.inputs()).map_err(|error| refused(&error))
     }
 
     /// The smallest repair of `file` found on the CPU that holds again on the GPU (labs.md
@@ -272,20 +298,18 @@ impl<A: GraderApp> Grader<A> {
         exercise: &Exercise,
         file: &StudentFile,
         stage: StudentStage,
+        texts: &Texts,
     ) -> Option<Repair> {
         const TRIES: usize = 3;
         let table = probe_table(exercise);
         let probes = Probes::new(exercise, &table, stage);
-        let (device, queue) = self.app.gpu()?;
         for mut repair in find_repairs(&file.source, &probes, TRIES) {
             let repaired = StudentFile {
                 path: file.path.clone(),
                 source: repair.apply(&file.source),
             };
-            let Ok(source) = probe_source(&repaired.source, stage) else {
-                continue;
-            };
-            let agrees = run_probes(&device, &queue, &source, &table.inputs())
+            let name = repaired.path.display().to_string();
+            let agrees = (self.answers(&repaired.source, stage, &table, &name, texts))
                 .is_ok_and(|answers| probes.agreeing(&answers) == table.entries.len());
             if !agrees {
                 continue;

@@ -23,6 +23,13 @@ fn unsupported<T>(what: impl std::fmt::Debug) -> Run<T> {
     Err(Unsupported(format!("{what:?}")))
 }
 
+/// Whether any function of `module` takes a derivative (`dpdx`, `dpdy`, `fwidth`).
+pub fn takes_derivatives(module: &Module) -> bool {
+    let functions = module.functions.iter().map(|(_, f)| f);
+    let mut expressions = functions.flat_map(|f| f.expressions.iter().map(|(_, e)| e));
+    expressions.any(|e| matches!(e, E::Derivative { .. }))
+}
+
 /// A value of the function: a scalar, a list (a vector's components, a struct's members, an
 /// array's elements) or a pointer into a local variable.
 #[derive(Clone, Debug, PartialEq)]
@@ -505,6 +512,9 @@ impl<'m> Interpreter<'m> {
                 let value = self.eval(frame, *expr)?;
                 value.map(&|v| cast(v, *kind, convert.is_some()))?
             }
+            // A probe's inputs are the same at every pixel of its quad: nothing changes from
+            // one pixel to the next.
+            E::Derivative { expr, .. } => self.eval(frame, *expr)?.map_f(&|_| 0.0)?,
             E::CallResult(_) => return unsupported("a call's result before the call"),
             other => return unsupported(other),
         })

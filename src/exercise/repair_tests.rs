@@ -55,6 +55,27 @@ fn every_reference_solution_runs_on_the_cpu_as_the_formula() {
     }
 }
 
+/// A function that takes derivatives (the fragment stage's alone) is run here, derivatives 0:
+/// `fwidth` added to a right file leaves it right, and a wrong one is still repaired.
+#[test]
+fn derivatives_are_zero_at_a_probe() {
+    use super::{interpret::takes_derivatives, student_file::probe_module};
+    let exercise = &EXERCISES[1];
+    let path = folder("").join(exercise.file_name());
+    let reference = std::fs::read_to_string(path).unwrap();
+    let line = "normalize(fragment.normal)";
+    assert!(reference.contains(line));
+    let with = "normalize(fragment.normal + 0.0 * fwidth(fragment.position))";
+    let source = reference.replace(line, with);
+    assert!(takes_derivatives(&probe_module(&source).unwrap()));
+    assert!(!takes_derivatives(&probe_module(&reference).unwrap()));
+    assert!(all_agree(exercise, &source));
+    let wrong = source.replace("material.kd", "material.ka");
+    assert!(!all_agree(exercise, &wrong));
+    let repairs = repairs_of(exercise, &wrong);
+    assert!(repairs.first().is_some_and(|r| r.apply(&wrong) == source));
+}
+
 /// Each usual mistake is the reference solution with a line or two changed: its repair is on
 /// those lines, and the repaired file agrees with the formula.
 #[test]
