@@ -7,7 +7,10 @@ use bevy::math::{Vec2, Vec3};
 use super::{
     Exercise,
     diagnosis::{Status, diagnose, term_status},
-    probe::{Answers, ProbeInput, Property, probe_table, probe_texel, properties},
+    probe::{
+        Answers, Change, ConePlace, Input, ProbeInput, Property, PropertyId as Id, Term,
+        probe_table, probe_texel, properties,
+    },
 };
 use crate::text::Texts;
 
@@ -169,7 +172,7 @@ fn student(exercise: &Exercise, slip: Slip, input: &ProbeInput) -> Vec3 {
 
 /// The properties that fail, the diagnosis's findings (what each explains) and its message, for
 /// `slip` in exercise `number`.
-fn probed(number: u32, slip: Slip) -> (Vec<Property>, Vec<Vec<String>>, String) {
+fn probed(number: u32, slip: Slip) -> (Vec<Property>, Vec<Vec<Id>>, String) {
     let exercise = Exercise::get(number).unwrap();
     let table = probe_table(exercise);
     let yours: Vec<Vec3> = table
@@ -190,6 +193,50 @@ fn probed(number: u32, slip: Slip) -> (Vec<Property>, Vec<Vec<String>>, String) 
     (failing, explains, message)
 }
 
+/// Every probe is read: a wrong answer to it alone (brighter, or black) fails the property its
+/// [`Probe::read_by`](super::probe::Probe::read_by) names, in every exercise.
+#[test]
+fn every_probe_is_read_by_the_property_it_names() {
+    let mut unread = Vec::new();
+    for exercise in &super::EXERCISES {
+        let table = probe_table(exercise);
+        let right: Vec<Vec3> = (table.entries.iter())
+            .map(|(_, input)| super::probe::expected(exercise, input))
+            .collect();
+        for (i, (probe, _)) in table.entries.iter().enumerate() {
+            let id = probe.read_by(exercise);
+            let fails = [|v: Vec3| v + 0.5, |_| Vec3::ZERO].iter().any(|wrong| {
+                let mut yours = right.clone();
+                yours[i] = wrong(yours[i]);
+                let answers = Answers::new(exercise, &table, &yours);
+                let measured = properties(exercise, &answers);
+                measured.iter().any(|p| p.id == id && !p.pass)
+            });
+            if !fails {
+                unread.push(format!("{}: {} ({id})", exercise.number, probe.name()));
+            }
+        }
+    }
+    assert!(
+        unread.is_empty(),
+        "probes their property does not read: {unread:#?}"
+    );
+}
+
+/// Every property id reads back from its name (`--json`, `--from`).
+#[test]
+fn property_ids_read_back_from_their_names() {
+    for exercise in &super::EXERCISES {
+        let table = probe_table(exercise);
+        for (probe, _) in &table.entries {
+            for id in [probe.read_by(exercise), Id::Disagrees(*probe)] {
+                assert_eq!(id.to_string().parse::<Id>(), Ok(id));
+            }
+        }
+    }
+    assert!("diffuse.nonsense".parse::<Id>().is_err());
+}
+
 #[test]
 fn a_right_formula_has_every_property_in_every_exercise() {
     for exercise in &super::EXERCISES {
@@ -200,33 +247,61 @@ fn a_right_formula_has_every_property_in_every_exercise() {
 }
 
 /// Each slip, the exercise it is made in and the property it breaks.
-const SLIPS: &[(Slip, u32, &str)] = &[
-    (Slip::RawNormal, 4, "diffuse.normal_length"),
-    (Slip::LightReversed, 4, "diffuse.behind"),
-    (Slip::LightNotNormalized, 4, "diffuse.distance"),
-    (Slip::LightNotNormalized, 2, "diffuse.distance"),
-    (Slip::NoMaxDiffuse, 4, "diffuse.behind"),
-    (Slip::NoMaxSpecular, 3, "specular.behind"),
-    (Slip::ReflectL, 3, "specular.behind"),
-    (Slip::ViewNotNormalized, 4, "specular.camera_distance"),
-    (Slip::ViewFromOrigin, 4, "specular.moved"),
-    (Slip::Blinn, 4, "specular.exponent"),
-    (Slip::SquareDistance, 4, "diffuse.distance"),
-    (Slip::NoDistance, 4, "specular.distance"),
-    (Slip::AmbientUsesIp, 1, "ambient.follows.ip"),
-    (Slip::NoKa, 4, "ambient.follows.ka"),
-    (Slip::NoIp, 4, "diffuse.follows.ip"),
-    (Slip::NoColor, 2, "diffuse.follows.color"),
-    (Slip::HalfExponent, 3, "specular.exponent"),
-    (Slip::FixedExponent, 7, "specular.exponent"),
-    (Slip::DiffuseTwice, 4, "diffuse.value"),
-    (Slip::SpecularInExercise2, 2, "specular.absent"),
-    (Slip::NoCone, 7, "cone.outside"),
-    (Slip::UnclampedCone, 7, "cone.inside"),
-    (Slip::ConeOnAmbient, 7, "ambient.cone"),
-    (Slip::ConeOnPointLight, 4, "diffuse.spot_inputs"),
-    (Slip::TexelFlippedU, 6, "texture.diffuse"),
-    (Slip::TexelOnDiffuseOnly, 6, "texture.ambient"),
+const SLIPS: &[(Slip, u32, Id)] = &[
+    (
+        Slip::RawNormal,
+        4,
+        Id::Changed(Term::Diffuse, Change::LongNormal),
+    ),
+    (Slip::LightReversed, 4, Id::DiffuseBehind),
+    (Slip::LightNotNormalized, 4, Id::Distance(Term::Diffuse)),
+    (Slip::LightNotNormalized, 2, Id::Distance(Term::Diffuse)),
+    (Slip::NoMaxDiffuse, 4, Id::DiffuseBehind),
+    (Slip::NoMaxSpecular, 3, Id::SpecularBehind),
+    (Slip::ReflectL, 3, Id::SpecularBehind),
+    (
+        Slip::ViewNotNormalized,
+        4,
+        Id::Changed(Term::Specular, Change::CameraBack),
+    ),
+    (
+        Slip::ViewFromOrigin,
+        4,
+        Id::Changed(Term::Specular, Change::Moved),
+    ),
+    (Slip::Blinn, 4, Id::SpecularExponent),
+    (Slip::SquareDistance, 4, Id::Distance(Term::Diffuse)),
+    (Slip::NoDistance, 4, Id::Distance(Term::Specular)),
+    (
+        Slip::AmbientUsesIp,
+        1,
+        Id::Follows(Term::Ambient, Input::Ip),
+    ),
+    (Slip::NoKa, 4, Id::Follows(Term::Ambient, Input::Ka)),
+    (Slip::NoIp, 4, Id::Follows(Term::Diffuse, Input::Ip)),
+    (
+        Slip::NoColor,
+        2,
+        Id::Follows(Term::Diffuse, Input::ColorRed),
+    ),
+    (Slip::HalfExponent, 3, Id::SpecularExponent),
+    (Slip::FixedExponent, 7, Id::SpecularExponent),
+    (Slip::DiffuseTwice, 4, Id::Value(Term::Diffuse)),
+    (Slip::SpecularInExercise2, 2, Id::Absent(Term::Specular)),
+    (Slip::NoCone, 7, Id::Cone(ConePlace::Outside)),
+    (Slip::UnclampedCone, 7, Id::Cone(ConePlace::Inside)),
+    (Slip::ConeOnAmbient, 7, Id::AmbientCone),
+    (
+        Slip::ConeOnPointLight,
+        4,
+        Id::Changed(Term::Diffuse, Change::SpotInputs),
+    ),
+    (Slip::TexelFlippedU, 6, Id::Texture(Term::Diffuse, false)),
+    (
+        Slip::TexelOnDiffuseOnly,
+        6,
+        Id::Texture(Term::Ambient, false),
+    ),
 ];
 
 /// Each slip breaks its property, and the diagnosis says what that property measured (its
@@ -237,7 +312,7 @@ fn each_slip_breaks_its_property_and_is_measured() {
     for (slip, number, id) in SLIPS {
         let (failing, explains, message) = probed(*number, *slip);
         let Some(property) = failing.iter().find(|p| p.id == *id) else {
-            let ids: Vec<&str> = failing.iter().map(|p| p.id.as_str()).collect();
+            let ids: Vec<String> = failing.iter().map(|p| p.id.to_string()).collect();
             wrong.push(format!(
                 "{slip:?} in {number}: {id} holds; failing: {ids:?}"
             ));

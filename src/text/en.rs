@@ -627,8 +627,16 @@ as the handout's Gouraud shader computes the light in the vertex shader. Compare
         "With light.direction and the cone changed for this point light, the {0} term becomes ×{1}; the formula's ×{2}.",
     ),
     (
+        "measure.formula_value",
+        "With every term on, your function gives {0}; the formula gives {1}.",
+    ),
+    (
+        "measure.camera_at_origin",
+        "With the point, the light and the camera moved so that the camera is at the world origin, the {0} term becomes ×{1}; the formula's ×{2}.",
+    ),
+    (
         "measure.ambient_cone",
-        "Outside the spot's cone the ambient term becomes ×{0}; the formula's ×{1}.",
+        "With the spot turned so that the point is inside the cone, between its angles, outside and behind, the ambient term becomes ×{0}; the formula's ×{1}.",
     ),
     (
         "measure.cosine",
