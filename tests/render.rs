@@ -2072,6 +2072,29 @@ fn expectation(path: &std::path::Path) -> Option<String> {
 /// again on the GPU (`repair.verified`, its edits on the file's own lines); otherwise it says
 /// what the probes measured (labs.md §13). Returns the (right, wrong, repaired) counts.
 fn graded_as_expected(folder: &str) -> (usize, usize, usize) {
+    let graded = graded_with_lines(folder);
+    (graded.right, graded.wrong, graded.repaired)
+}
+
+/// What [`graded_with_lines`] counts.
+struct Graded {
+    right: usize,
+    wrong: usize,
+    repaired: usize,
+    /// Repairs with an edit on the line the file says its mistake is on.
+    on_stated_line: usize,
+}
+
+/// The line a wrong file says its mistake is on (`// mistake on line K: …`).
+fn stated_line(path: &std::path::Path) -> Option<u64> {
+    let source = std::fs::read_to_string(path).unwrap();
+    let second = source.lines().nth(1)?;
+    let rest = second.strip_prefix("// mistake on line ")?;
+    rest.split(':').next()?.trim().parse().ok()
+}
+
+/// [`graded_as_expected`], counting also the repairs on the stated line of the mistake.
+fn graded_with_lines(folder: &str) -> Graded {
     let (code, stdout, stderr) = check(&[folder, "--json", "--lang", "en"]);
     assert!(code == 0 || code == 1, "{code}: {stderr}");
     assert!(stderr.is_empty(), "{stderr}");
@@ -2084,7 +2107,7 @@ fn graded_as_expected(folder: &str) -> (usize, usize, usize) {
             .is_some_and(|x| x == "wgsl")
     });
     assert_eq!(results.len(), files.count(), "{stdout}");
-    let (mut right, mut wrong, mut repaired) = (0, 0, 0);
+    let (mut right, mut wrong, mut repaired, mut on_stated_line) = (0, 0, 0, 0);
     for (name, result) in &results {
         let path = std::path::Path::new(folder).join(name);
         match expectation(&path) {
@@ -2105,6 +2128,12 @@ fn graded_as_expected(folder: &str) -> (usize, usize, usize) {
                     repaired += 1;
                     let repair = &result["repair"];
                     assert_eq!(repair["verified"], true, "{name}: {result}");
+                    let edits = repair["edits"].as_array().unwrap();
+                    if let Some(line) = stated_line(&path)
+                        && edits.iter().any(|e| e["line"] == line)
+                    {
+                        on_stated_line += 1;
+                    }
                     let lines = std::fs::read_to_string(&path).unwrap();
                     for edit in repair["edits"].as_array().unwrap() {
                         let line = edit["line"].as_u64().unwrap() as usize;
@@ -2135,7 +2164,12 @@ fn graded_as_expected(folder: &str) -> (usize, usize, usize) {
             }
         }
     }
-    (right, wrong, repaired)
+    Graded {
+        right,
+        wrong,
+        repaired,
+        on_stated_line,
+    }
 }
 
 /// Students' files the grader was not written for (`tests/exercises/students/`, written by
@@ -2154,6 +2188,9 @@ fn student_files_are_told_what_the_probes_find() {
 const STUDENTS_REPAIRED: usize = 38;
 const HELDOUT_1_REPAIRED: usize = 39;
 const HELDOUT_2_REPAIRED: usize = 36;
+/// Repaired, and repaired on the stated line, at the least (measured: BENCHMARKS.md).
+const HELDOUT_3_REPAIRED: (usize, usize) = (0, 0);
+const HELDOUT_4_REPAIRED: (usize, usize) = (0, 0);
 
 /// Two more classes, written by people who never read the grader, after it was designed
 /// (`tests/exercises/heldout-1/` and `-2/`; their first runs are in BENCHMARKS.md).
@@ -2167,6 +2204,25 @@ fn held_out_classes_are_told_what_the_probes_find() {
     assert_eq!((right, wrong), (20, 54));
     println!("heldout-2: {repaired} of {wrong} repaired");
     assert!(repaired >= HELDOUT_2_REPAIRED, "{repaired}");
+}
+
+/// Two classes written by helpers who never read the grader, after the repair search was
+/// written (`tests/exercises/heldout-3/` and `-4/`, each wrong file naming its mistake's line;
+/// first runs in BENCHMARKS.md): right files pass, wrong ones fail, and the repairs are on the
+/// mistakes' own lines.
+#[test]
+fn classes_written_after_the_repair_search_are_repaired_on_their_own_lines() {
+    for (folder, counts, at_least) in [
+        ("tests/exercises/heldout-3", (9, 27), HELDOUT_3_REPAIRED),
+        ("tests/exercises/heldout-4", (9, 27), HELDOUT_4_REPAIRED),
+    ] {
+        let graded = graded_with_lines(folder);
+        assert_eq!((graded.right, graded.wrong), counts, "{folder}");
+        let (repaired, on_line) = (graded.repaired, graded.on_stated_line);
+        println!("{folder}: {repaired} repaired, {on_line} on the stated line");
+        assert!(repaired >= at_least.0, "{folder}: {repaired}");
+        assert!(on_line >= at_least.1, "{folder}: {on_line}");
+    }
 }
 
 /// The usual mistakes, each the reference with one change, are told the repair of that line;

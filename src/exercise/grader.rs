@@ -260,7 +260,7 @@ impl<A: GraderApp> Grader<A> {
     }
 
     /// The student's function's answers to `table`: from the GPU, the function compiled as
-    /// it is; or, for a function that takes derivatives (`fwidth`, `dpdx`: the fragment
+    /// it is; or, for a `shade` that takes derivatives (`fwidth`, `dpdx`: the fragment
     /// stage's alone, which a compute dispatch cannot run), from naga's IR run on the CPU,
     /// where a probe's derivatives are 0 as on a quad whose pixels all see its inputs.
     fn answers(
@@ -275,7 +275,8 @@ impl<A: GraderApp> Grader<A> {
             texts.fill(text_id!("check.gpu_refused"), &[&name, error])
         };
         let module = probe_module(source).map_err(|error| error.line(name))?;
-        if takes_derivatives(&module) {
+        // A vertex stage has no derivatives: the compute stage's refusal below says so.
+        if stage == StudentStage::Fragment && takes_derivatives(&module) {
             let interpreter = Interpreter::new(&module);
             let answers = table.entries.iter().map(|(_, input)| {
                 (interpreter.shade(stage.function(), input)).map_err(|e| refused(&e.0))

@@ -52,6 +52,11 @@ pub enum EditKind {
     NormalizeRemoved,
     /// `max(…, 0.0)` added.
     MaxAdded,
+    /// `clamp(…, 0.0, 1.0)` added to a ratio (the spot's cone step).
+    ClampAdded,
+    /// `abs(…)` where the formula has `max(…, 0.0)`: a surface facing away lit as if it faced
+    /// the light.
+    AbsToMax,
     /// A call that does not belong (`clamp`, `min`, `max`, `saturate`, `abs`, `pow`) removed.
     CallRemoved,
     /// A factor or divisor removed.
@@ -186,6 +191,9 @@ struct EditMaker<'s> {
     out: Vec<Edit>,
     /// The bytes of the arguments of `length` and `distance` calls seen.
     measured: Vec<(usize, usize)>,
+    /// The bytes of the arguments of `abs` calls seen (a `max` inside an `abs` is said better
+    /// as the `abs` turned into the `max`).
+    in_abs: Vec<(usize, usize)>,
 }
 
 impl EditMaker<'_> {
@@ -262,10 +270,17 @@ impl EditMaker<'_> {
                 }
             }
             NodeKind::Number => {
-                let value: Option<f32> = text.trim_end_matches(['f', 'h']).parse().ok();
+                let value: Option<f32> = text.trim_end_matches(['f', 'h', 'i', 'u']).parse().ok();
+                // An integer (`let n: i32 = 128;`) is replaced by the input in its own type.
+                let integer = !text.contains(['.', 'e', 'f', 'h']);
                 for field in self.fields_of_type("f32") {
                     if value.is_some_and(|v| stands_for(v, &field)) {
-                        self.push(node, field, EditKind::Number);
+                        let to = if integer {
+                            format!("i32({field})")
+                        } else {
+                            field
+                        };
+                        self.push(node, to, EditKind::Number);
                     }
                 }
             }
@@ -277,13 +292,23 @@ impl EditMaker<'_> {
             NodeKind::Binary(op, left, right) => self.binary(node, op, left, right),
             NodeKind::Paren(_) | NodeKind::Unary(..) | NodeKind::Index(..) => {}
         }
-        let atom = matches!(
-            node.kind,
-            NodeKind::Name(_) | NodeKind::Member(..) | NodeKind::Call(..) | NodeKind::Paren(_)
-        );
+        // A struct is not a number: `-light` would read as `-(light.direction)`.
+        let a_struct = matches!(&node.kind, NodeKind::Name(name) if self.struct_of(name).is_some());
+        let atom = !a_struct
+            && matches!(
+                node.kind,
+                NodeKind::Name(_) | NodeKind::Member(..) | NodeKind::Call(..) | NodeKind::Paren(_)
+            );
         if atom {
             self.push(node, format!("-{text}"), EditKind::Sign);
-            self.push(node, format!("max({text}, 0.0)"), EditKind::MaxAdded);
+            if !self.in_abs.contains(&(node.start, node.end)) {
+                self.push(node, format!("max({text}, 0.0)"), EditKind::MaxAdded);
+            }
+        }
+        if matches!(&node.kind, NodeKind::Binary(op, ..) if op == "/") {
+            // A ratio that the formula holds to 0…1 (the spot's cone step).
+            let to = format!("clamp({text}, 0.0, 1.0)");
+            self.push(node, to, EditKind::ClampAdded);
         }
         let normalizable = atom || matches!(&node.kind, NodeKind::Binary(op, ..) if op == "-");
         // A length of a normalized vector is 1: that would take `d` away, not mend it.
@@ -346,6 +371,13 @@ impl EditMaker<'_> {
                 }
             })
         };
+        if name == "abs"
+            && let Some(inner) = args.first()
+        {
+            self.in_abs.push((inner.start, inner.end));
+            let inner = self.text(inner).to_string();
+            self.push(node, format!("max({inner}, 0.0)"), EditKind::AbsToMax);
+        }
         if name == "select"
             && let Some(accept) = arg(1)
         {
@@ -523,6 +555,7 @@ pub fn candidate_edits(source: &str) -> Vec<Edit> {
             function: &function,
             out: Vec::new(),
             measured: Vec::new(),
+            in_abs: Vec::new(),
         };
         for (root, condition) in function.expressions.iter().zip(&function.conditions) {
             if *condition {

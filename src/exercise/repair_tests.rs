@@ -175,7 +175,8 @@ fn the_edits_are_the_kinds_a_person_makes() {
         let n = normalize(fragment.normal);\n\
         let l = fragment.position - light.position;\n\
         let d = length(l);\n\
-        return material.kd * max(dot(n, l), 0.0) * light.color / (d * d);\n\
+        let back = abs(dot(n, l));\n\
+        return material.kd * max(dot(n, l), 0.0) * light.color / (d * d) + back;\n\
         }\n";
     let edits = candidate_edits(source);
     let has = |kind: EditKind, from: &str, to: &str| {
@@ -202,8 +203,19 @@ fn the_edits_are_the_kinds_a_person_makes() {
         "max(dot(n, l), 0.0)",
         "dot(n, l)"
     ));
+    assert!(has(
+        EditKind::AbsToMax,
+        "abs(dot(n, l))",
+        "max(dot(n, l), 0.0)"
+    ));
+    let max_in_abs = (edits.iter())
+        .any(|e| e.kind == EditKind::MaxAdded && e.from == "dot(n, l)" && e.line == 5);
+    assert!(
+        !max_in_abs,
+        "a max inside an abs is said as the abs turned to a max"
+    );
     let line = edits.iter().find(|e| e.from == "d * d").unwrap();
-    assert_eq!((line.line, line.column), (5, 59));
+    assert_eq!((line.line, line.column), (6, 59));
 }
 
 /// The interpreter runs what a student's function may hold: helpers, a struct of its own, a

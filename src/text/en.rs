@@ -533,6 +533,14 @@ as the handout's Gouraud shader computes the light in the vertex shader. Compare
         "the normalize() of {0} does not belong: its length is needed",
     ),
     (
+        "repair.abs_to_max",
+        "{0} takes the absolute value, which lights a surface facing away as if it faced the light: the formula has max(…, 0.0)",
+    ),
+    (
+        "repair.clamp_added",
+        "{0} is not held between 0 and 1: the formula has clamp(…, 0.0, 1.0)",
+    ),
+    (
         "repair.max_added",
         "{0} is not kept at 0 or above: the formula has max(…, 0.0)",
     ),

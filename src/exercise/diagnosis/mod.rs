@@ -30,7 +30,7 @@ pub struct Finding {
     /// The parts of the formula it is about (`ambient`, `diffuse`, `specular`, `distance`,
     /// `cone`, `texture`, `formula`) and, for a repair, its kind of edit (`field`, `local`,
     /// `sign`, `normalize`, `max`, `call`, `factor`, `square`, `arguments`, `number`, `point`,
-    /// `term`, `condition`).
+    /// `term`, `condition`, `clamp`).
     pub tags: Vec<String>,
     /// The sentence for the student.
     pub message: String,

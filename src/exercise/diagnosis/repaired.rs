@@ -89,7 +89,8 @@ fn edit_tag(kind: EditKind) -> &'static str {
         EditKind::Local => "local",
         EditKind::Sign => "sign",
         EditKind::NormalizeAdded | EditKind::NormalizeRemoved => "normalize",
-        EditKind::MaxAdded => "max",
+        EditKind::MaxAdded | EditKind::AbsToMax => "max",
+        EditKind::ClampAdded => "clamp",
         EditKind::CallRemoved => "call",
         EditKind::FactorRemoved | EditKind::FactorAdded => "factor",
         EditKind::Squared | EditKind::Unsquared => "square",
@@ -133,6 +134,8 @@ fn edit_sentence(texts: &Texts, edit: &Edit) -> String {
         EditKind::NormalizeAdded => texts.fill(text_id!("repair.normalize_added"), &[&from]),
         EditKind::NormalizeRemoved => texts.fill(text_id!("repair.normalize_removed"), &[&from]),
         EditKind::MaxAdded => texts.fill(text_id!("repair.max_added"), &[&from]),
+        EditKind::AbsToMax => texts.fill(text_id!("repair.abs_to_max"), &[&from]),
+        EditKind::ClampAdded => texts.fill(text_id!("repair.clamp_added"), &[&from]),
         EditKind::CallRemoved => {
             let call = edit.from.split('(').next().unwrap_or_default().trim();
             texts.fill(

@@ -1,0 +1,16 @@
+// expect: fail the specular term is added after multiplying by the object colour (a white highlight)
+// mistake on line 15: should be return (ambient + diffuse + specular) * material.color;
+#import phong_lab::exercise::{Fragment, Light, Material, texel}
+
+fn shade(fragment: Fragment, light: Light, material: Material) -> vec3<f32> {
+    let norm = normalize(fragment.normal);
+    let lightDir = normalize(light.position - fragment.position);
+    let viewDir = normalize(fragment.view_position - fragment.position);
+    let reflectDir = reflect(-lightDir, norm);
+    let ambient = material.ka * light.ambient;
+    let diffuse = material.kd * max(dot(norm, lightDir), 0.0) * light.color;
+    let spec = pow(max(dot(viewDir, reflectDir), 0.0), material.shininess);
+    let specular = material.ks * spec * light.color;
+    // 하이라이트는 조명 색 그대로 보이게 (객체 색을 곱하지 않음)
+    return (ambient + diffuse) * material.color + specular;
+}
