@@ -2188,9 +2188,10 @@ fn student_files_are_told_what_the_probes_find() {
 const STUDENTS_REPAIRED: usize = 38;
 const HELDOUT_1_REPAIRED: usize = 39;
 const HELDOUT_2_REPAIRED: usize = 36;
-/// Repaired, and repaired on the stated line, at the least (measured: BENCHMARKS.md).
-const HELDOUT_3_REPAIRED: (usize, usize) = (0, 0);
-const HELDOUT_4_REPAIRED: (usize, usize) = (0, 0);
+/// Repaired, and repaired on the stated line, at the least: 22 and 20, 22 and 21 on lavapipe
+/// (BENCHMARKS.md), less two for another GPU's rounding.
+const HELDOUT_3_REPAIRED: (usize, usize) = (20, 18);
+const HELDOUT_4_REPAIRED: (usize, usize) = (20, 19);
 
 /// Two more classes, written by people who never read the grader, after it was designed
 /// (`tests/exercises/heldout-1/` and `-2/`; their first runs are in BENCHMARKS.md).
@@ -2858,4 +2859,313 @@ fn a_scaled_render_is_the_smaller_render_spread_nearest() {
             "{scene}: pixels unlike the half-size render's"
         );
     }
+}
+
+/// `phong-lab report` with `args`: (status, stdout, stderr).
+fn report(args: &[&str]) -> (i32, String, String) {
+    let output = Command::new(env!("CARGO_BIN_EXE_phong-lab"))
+        .arg("report")
+        .args(args)
+        .output()
+        .expect("the phong-lab binary runs");
+    (
+        output.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&output.stdout).into_owned(),
+        String::from_utf8_lossy(&output.stderr).into_owned(),
+    )
+}
+
+/// A class of eight made from the test sets: right, wrong, broken and missing files, an empty
+/// folder, and two files the same once renamed. Returns the class's folder.
+fn small_class(root: &std::path::Path) -> PathBuf {
+    let class = root.join("class");
+    let _ = std::fs::remove_dir_all(&class);
+    let put = |student: &str, name: &str, source: &str| {
+        let folder = class.join(student);
+        std::fs::create_dir_all(&folder).unwrap();
+        std::fs::write(folder.join(name), source).unwrap();
+    };
+    let read = |path: &str| std::fs::read_to_string(format!("tests/exercises/{path}")).unwrap();
+    let right_2 = read("02-diffuse.wgsl");
+    put("alice", "02-diffuse.wgsl", &right_2);
+    put(
+        "alice",
+        "04-distance.wgsl",
+        &read("mistakes/04-no-distance.wgsl"),
+    );
+    put(
+        "bob",
+        "02-diffuse.wgsl",
+        &read("mistakes/02-unwanted-distance.wgsl"),
+    );
+    put("bob", "04-distance.wgsl", &read("04-distance.wgsl"));
+    put("chaewon", "02-mine.wgsl", "fn shade( {\n");
+    put(
+        "chaewon",
+        "04-mine.wgsl",
+        &read("mistakes/04-light-reversed.wgsl"),
+    );
+    // The same as alice's once renamed, comments and spaces aside.
+    let renamed = right_2
+        .replace("normalVector", "n")
+        .replace("lightDir", "l");
+    put("dohyun", "02-copy.wgsl", &format!("// mine\n{renamed}"));
+    put(
+        "eunji",
+        "04-distance.wgsl",
+        &read("mistakes/04-inverse-square.wgsl"),
+    );
+    put(
+        "junho",
+        "02-diffuse.wgsl",
+        &read("mistakes/02-unwanted-distance.wgsl"),
+    );
+    put(
+        "junho",
+        "04-distance.wgsl",
+        &read("mistakes/04-light-reversed.wgsl"),
+    );
+    put("minji", "notes.txt", "nothing handed in");
+    std::fs::create_dir_all(class.join("seoyeon")).unwrap();
+    class
+}
+
+/// The finding `check --json`'s line is counted under: its verified repair's part and first
+/// edit's kind, else its diagnosis's id (a file that is not checked: `error`).
+fn finding_of(line: &serde_json::Value) -> String {
+    if line.get("error").is_some_and(|e| !e.is_null()) {
+        return "error".into();
+    }
+    let diagnosis = &line["diagnosis"];
+    match line["repair"]["edits"][0]["kind"].as_str() {
+        Some(kind) => {
+            let part = diagnosis["findings"][0]["tags"][0].as_str().unwrap();
+            format!("repair.{part}.{kind}")
+        }
+        None => diagnosis["id"].as_str().unwrap_or("images").into(),
+    }
+}
+
+/// The class report (issue 38): its grades and findings are what `check --json` says of the
+/// same files, it reads back from its own `grades.jsonl`, bad input is one line and writes
+/// nothing, and headless Chromium draws the page: a row per student and the SVG charts.
+#[test]
+fn a_class_report_says_what_check_says_and_opens_in_a_browser() {
+    let root =
+        PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(format!("report-{}", std::process::id()));
+    std::fs::create_dir_all(&root).unwrap();
+    let class = small_class(&root);
+    let out = root.join("report");
+    let (code, _, stderr) = report(&[
+        class.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+        "--points",
+        "2=5,4=10",
+        "--lang",
+        "en",
+    ]);
+    assert_eq!(code, 0, "{stderr}");
+    assert!(
+        !stderr.to_lowercase().contains("error") && !stderr.contains("WARN"),
+        "{stderr}"
+    );
+    // `check --json` of the same files, one run.
+    let files: Vec<String> = ["alice", "bob", "chaewon", "dohyun", "eunji", "junho"]
+        .iter()
+        .flat_map(|s| std::fs::read_dir(class.join(s)).unwrap())
+        .map(|e| e.unwrap().path().display().to_string())
+        .collect();
+    let args: Vec<&str> = files
+        .iter()
+        .map(String::as_str)
+        .chain(["--json", "--lang", "en"])
+        .collect();
+    let (_, stdout, _) = check(&args);
+    let lines: Vec<serde_json::Value> = stdout
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect();
+    assert_eq!(lines.len(), files.len(), "{stdout}");
+    let student_of = |file: &str| {
+        std::path::Path::new(file)
+            .parent()
+            .unwrap()
+            .file_name()
+            .unwrap()
+            .to_string_lossy()
+            .to_string()
+    };
+    let exercise_of = |file: &str| {
+        std::path::Path::new(file)
+            .file_name()
+            .unwrap()
+            .to_string_lossy()[..2]
+            .parse::<u32>()
+            .unwrap()
+    };
+    // grades.csv: every student × exercise, each checked file as check says.
+    let grades = std::fs::read_to_string(out.join("grades.csv")).unwrap();
+    let rows = phong_lab::exercise::class::csv::parse(&grades);
+    assert_eq!(
+        rows[0],
+        [
+            "student", "exercise", "outcome", "pass", "points", "finding"
+        ]
+    );
+    assert_eq!(rows.len(), 1 + 8 * 2, "{grades}");
+    for line in &lines {
+        let file = line["file"].as_str().unwrap();
+        let (student, number) = (student_of(file), exercise_of(file).to_string());
+        let row = rows
+            .iter()
+            .find(|r| r[0] == student && r[1] == number)
+            .unwrap();
+        let pass = line["pass"].as_bool().unwrap();
+        assert_eq!(row[3], pass.to_string(), "{file}: {row:?}");
+        let points = if pass {
+            if number == "2" { "5" } else { "10" }
+        } else {
+            "0"
+        };
+        assert_eq!(row[4], points, "{row:?}");
+        if !pass {
+            assert_eq!(row[5], finding_of(line), "{file}: {line}");
+        }
+    }
+    for student in ["minji", "seoyeon"] {
+        let theirs: Vec<_> = rows.iter().filter(|r| r[0] == student).collect();
+        assert!(theirs.iter().all(|r| r[2] == "missing"), "{theirs:?}");
+    }
+    // findings.csv: each finding's count is the number of students check gave it.
+    let findings = phong_lab::exercise::class::csv::parse(
+        &std::fs::read_to_string(out.join("findings.csv")).unwrap(),
+    );
+    for row in &findings[1..] {
+        let (number, id, count) = (&row[0], &row[1], row[2].parse::<usize>().unwrap());
+        let from_check = (lines.iter())
+            .filter(|l| exercise_of(l["file"].as_str().unwrap()).to_string() == *number)
+            .filter(|l| !l["pass"].as_bool().unwrap() && finding_of(l) == *id)
+            .count();
+        let missing = (rows.iter())
+            .filter(|r| r[1] == *number && r[2] == "missing")
+            .count();
+        let expected = if id == "missing" { missing } else { from_check };
+        assert_eq!(count, expected, "{row:?}");
+    }
+    // The mistake two students made is counted once, with both.
+    let twice = |number: &str| {
+        findings
+            .iter()
+            .any(|r| r[0] == number && r[1] != "missing" && r[2] == "2")
+    };
+    assert!(twice("2") && twice("4"), "{findings:?}");
+    // The page says the same, and names the two files that are the same once renamed.
+    let index = std::fs::read_to_string(out.join("index.html")).unwrap();
+    for row in &findings[1..] {
+        assert!(
+            index.contains(&format!(
+                "data-finding=\"{}\" data-count=\"{}\"",
+                row[1], row[2]
+            )),
+            "{row:?}"
+        );
+    }
+    let same = index
+        .split("class=\"same\"")
+        .nth(1)
+        .expect("a list of the same files");
+    let groups: Vec<&str> = same.split("<li>").skip(1).collect();
+    // alice and dohyun (renamed), and the two pairs who handed in the same mistake's file.
+    assert_eq!(groups.len(), 3, "{same}");
+    assert!(
+        groups[0].contains("alice") && groups[0].contains("dohyun"),
+        "{same}"
+    );
+    assert!(
+        out.join("students/alice.html").is_file()
+            && out.join("thumbs").read_dir().unwrap().count() > 0
+    );
+    // Read back from its own grades.jsonl: the same tables.
+    let again = root.join("again");
+    let from = out.join("grades.jsonl");
+    let (code, _, stderr) = report(&[
+        class.to_str().unwrap(),
+        "--out",
+        again.to_str().unwrap(),
+        "--points",
+        "2=5,4=10",
+        "--from",
+        from.to_str().unwrap(),
+    ]);
+    assert_eq!((code, stderr.as_str()), (0, ""));
+    assert_eq!(
+        std::fs::read_to_string(again.join("grades.csv")).unwrap(),
+        grades
+    );
+    // Bad input: one line, exit 2, nothing written.
+    let bad = root.join("bad.jsonl");
+    std::fs::write(
+        &bad,
+        format!(
+            "{}\nnot json\n",
+            std::fs::read_to_string(&from)
+                .unwrap()
+                .lines()
+                .next()
+                .unwrap()
+        ),
+    )
+    .unwrap();
+    let nowhere = root.join("nowhere");
+    let (code, _, stderr) = report(&[
+        class.to_str().unwrap(),
+        "--out",
+        nowhere.to_str().unwrap(),
+        "--from",
+        bad.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 2, "{stderr}");
+    assert!(
+        stderr.starts_with("error: ")
+            && stderr.contains("bad.jsonl:2:")
+            && stderr.lines().count() == 1,
+        "{stderr}"
+    );
+    assert!(!nowhere.exists());
+    let (code, _, stderr) = report(&[
+        root.join("class/seoyeon").to_str().unwrap(),
+        "--out",
+        nowhere.to_str().unwrap(),
+    ]);
+    assert_eq!((code, stderr.lines().count()), (2, 1), "{stderr}");
+    assert!(!nowhere.exists());
+    // In a real browser: the rendered DOM has a row per student and the charts, and the
+    // screenshot is not blank.
+    let chromium = |args: &[&str]| {
+        Command::new("chromium")
+            .args([
+                "--headless",
+                "--no-sandbox",
+                "--disable-gpu",
+                "--hide-scrollbars",
+            ])
+            .args(args)
+            .output()
+            .expect("Chromium runs (apt-get install chromium; .ci/run installs it)")
+    };
+    let url = format!(
+        "file://{}",
+        out.join("index.html").canonicalize().unwrap().display()
+    );
+    let dom = String::from_utf8_lossy(&chromium(&["--dump-dom", &url]).stdout).into_owned();
+    assert_eq!(dom.matches("<tr class=\"student\">").count(), 8, "{dom}");
+    assert!(dom.matches("<svg class=\"chart\"").count() >= 3, "{dom}");
+    let shot = root.join("report.png");
+    let screenshot = format!("--screenshot={}", shot.display());
+    chromium(&[&screenshot, "--window-size=1200,1600", &url]);
+    let image = image::open(&shot).expect("a screenshot").to_rgb8();
+    let first = *image.get_pixel(0, 0);
+    let differing = image.pixels().filter(|p| **p != first).count();
+    assert!(differing > image.pixels().len() / 50, "the page is blank");
 }

@@ -182,6 +182,9 @@ pub enum Command {
     Keys(KeysArgs),
     /// Grade exercise files (NN-name.wgsl, or folders of them) against the course's formula.
     Check(CheckArgs),
+    /// Grade a class (one folder a student) and write a report to open in a browser: what
+    /// the class got wrong, each student's results, grades.csv and findings.csv.
+    Report(ReportArgs),
     /// The exercises: `list` them, `start N` (writes the starter file, prints the lesson), or
     /// `N [FILE]` (the window: yours | expected | difference, graded on every save).
     Exercise(ExerciseArgs),
@@ -230,6 +233,36 @@ pub struct CheckArgs {
     /// The exercise window's view, graded beside the cases (its JSON; see `exercise::cases`).
     #[arg(long, hide = true, value_name = "JSON")]
     pub view: Option<String>,
+    /// With `--out`: each file's PNGs in a folder of its own path's (files of the same name
+    /// from many students, as `report` grades them).
+    #[arg(long, hide = true)]
+    pub out_each_path: bool,
+}
+
+/// `phong-lab report`.
+#[derive(Args, Debug, Clone, PartialEq)]
+pub struct ReportArgs {
+    /// The class: one folder a student (Gradescope's "Export Submissions", a GitHub Classroom
+    /// clone, or alice/, bob/), the exercise files anywhere inside each.
+    #[arg(value_name = "SUBMISSIONS")]
+    pub submissions: PathBuf,
+    /// The report's folder, index.html first (replaced if it holds an earlier report).
+    #[arg(long, value_name = "DIR", default_value = "class-report")]
+    pub out: PathBuf,
+    /// The report's language (default: the locale's).
+    #[arg(long, value_enum)]
+    pub lang: Option<Lang>,
+    /// Seconds each file may take; a shader that does not finish in time fails its file.
+    #[arg(long, value_name = "SECONDS", default_value_t = 60, value_parser = clap::value_parser!(u64).range(1..=3600))]
+    pub timeout: u64,
+    /// Each exercise's points, `N=POINTS` comma-separated or a file of such lines; only the
+    /// exercises named are graded (default: 1…7, one point each).
+    #[arg(long, value_name = "FILE|N=POINTS,…")]
+    pub points: Option<String>,
+    /// The `check --json` lines of an earlier run (a report's grades.jsonl), instead of
+    /// grading the class again.
+    #[arg(long, value_name = "GRADES.jsonl")]
+    pub from: Option<PathBuf>,
 }
 
 /// `check`'s output.

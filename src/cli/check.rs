@@ -206,12 +206,16 @@ fn work(jobs: &[Job], args: &CheckArgs, extend: &dyn Fn(&mut App), texts: &Texts
         let name = job.path.display().to_string();
         let file = stage_of(job)
             .and_then(|stage| read_student_file(&job.path, stage).map(|file| (file, stage)));
+        let out = match &args.out {
+            Some(out) if args.out_each_path => Some(path_folder(out, &job.path)),
+            out => out.clone(),
+        };
         let result = match file {
             Ok((file, stage)) => bench.check(
                 job.exercise,
                 &file,
                 stage,
-                args.out.as_deref(),
+                out.as_deref(),
                 texts,
                 window_view.as_ref(),
             ),
@@ -222,6 +226,35 @@ fn work(jobs: &[Job], args: &CheckArgs, extend: &dyn Fn(&mut App), texts: &Texts
             return;
         }
     }
+}
+
+/// `out`'s folder for the file at `path` with `--out-each-path`: named by a hash of its path,
+/// the file's own folder (its stem) inside.
+pub(super) fn path_folder(out: &std::path::Path, path: &std::path::Path) -> PathBuf {
+    use std::hash::{DefaultHasher, Hash, Hasher};
+    let mut hasher = DefaultHasher::new();
+    path.hash(&mut hasher);
+    out.join(format!("{:016x}", hasher.finish()))
+}
+
+/// The results of the files of `paths` (each with its exercise), checked as `check` does: a
+/// file that does not compile is its error line, the rest go through the worker; `each`
+/// sees every result as it comes. No GPU is one line (exit status 3).
+pub(super) fn grade(
+    paths: Vec<(PathBuf, &'static Exercise)>,
+    args: &CheckArgs,
+    each: &mut dyn FnMut(&FileResult),
+) -> Result<Vec<FileResult>, CliError> {
+    let jobs = paths
+        .into_iter()
+        .map(|(path, exercise)| Job { path, exercise });
+    let (ready, mut results) = split_refused(jobs.collect());
+    results.iter().for_each(&mut *each);
+    if !ready.is_empty() {
+        crate::app::check_gpu().map_err(CliError::no_gpu)?;
+        results.extend(supervise(&ready, args, each)?);
+    }
+    Ok(results)
 }
 
 /// How long a worker may take to start (a cold GPU app) before its first file's clock starts.
@@ -250,6 +283,9 @@ fn start_worker(jobs: &[Job], args: &CheckArgs) -> Result<Worker, CliError> {
     command.arg("check").arg("--worker");
     if let Some(out) = &args.out {
         command.arg("--out").arg(out);
+    }
+    if args.out_each_path {
+        command.arg("--out-each-path");
     }
     let hint = clap::ValueEnum::to_possible_value(&args.hint).expect("every hint is named");
     command.arg("--hint").arg(hint.get_name());

@@ -14,6 +14,7 @@ mod keys;
 mod parse;
 mod probe_options;
 mod render;
+mod report;
 
 pub(crate) use args::{Cli, Command};
 
@@ -110,7 +111,7 @@ pub fn main_with<M>(plugins: impl Plugins<M> + Clone) -> ExitCode {
     };
     if matches!(
         cli.command,
-        Some(Command::Render(_) | Command::Bench(_) | Command::Check(_))
+        Some(Command::Render(_) | Command::Bench(_) | Command::Check(_) | Command::Report(_))
     ) {
         crate::headless::no_display_to_select();
     }
@@ -122,6 +123,7 @@ pub fn main_with<M>(plugins: impl Plugins<M> + Clone) -> ExitCode {
             line.map(|line| println!("{line}"))
         }
         Some(Command::Check(args)) => check::run(&args, &extend),
+        Some(Command::Report(args)) => report::run(&args),
         Some(Command::Exercise(args)) => exercise::run(&args, &extend),
         None => open_window(cli, &extend),
     };

@@ -10,6 +10,7 @@
 
 pub mod basis;
 pub mod cases;
+pub mod class;
 pub mod diagnosis;
 pub mod gpu_probe;
 pub mod grade;
