@@ -248,6 +248,11 @@ fn write_report(
         let name = format!("{}.html", class.students[row].slug);
         std::fs::write(staging.join("students").join(name), page)?;
     }
+    let fonts = staging.join("fonts");
+    std::fs::create_dir_all(&fonts)?;
+    std::fs::write(fonts.join(html::FONT_FILE), crate::ui::fonts::HANGUL_FONT)?;
+    let licence = include_str!("../../assets/fonts/OFL.txt");
+    std::fs::write(fonts.join("OFL.txt"), licence)?;
     std::fs::write(staging.join("grades.csv"), csv::grades(class))?;
     std::fs::write(staging.join("findings.csv"), csv::findings(class))?;
     let lines: Vec<String> = results.iter().map(FileResult::to_line).collect();

@@ -4,7 +4,7 @@
 
 mod curves;
 mod exercise;
-mod fonts;
+pub(crate) mod fonts;
 mod formula;
 mod inspector;
 mod panel;

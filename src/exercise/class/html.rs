@@ -29,19 +29,31 @@ pub fn escape(text: &str) -> String {
     out
 }
 
-const STYLE: &str = "body{font-family:system-ui,'Noto Sans KR',sans-serif;margin:2em;color:#222;max-width:80em}\
+/// The Hangul font the report carries (the app's own, `fonts/` beside `index.html`), so that
+/// Korean reads on a machine with no Korean font.
+pub const FONT_FILE: &str = "PhongLabHangul-Regular.ttf";
+
+const STYLE: &str = "body{margin:2em;color:#222;max-width:80em}\
 table{border-collapse:collapse;margin:1em 0}td,th{border:1px solid #ccc;padding:.3em .6em;text-align:left;vertical-align:top}\
 td.pass{background:#e3f4e3}td.fail{background:#fbe3e3}td.error{background:#f3e3fb}td.timed_out{background:#fbf0d9}\
 td.missing{background:#eee;color:#777}.chart text{font-size:13px;fill:#222}.chart .track{fill:#eee}.chart .bar{fill:#3a78c2}\
 .gallery{display:flex;flex-wrap:wrap;gap:1em}.gallery figure{margin:0}.gallery img,.cases img{image-rendering:pixelated;width:96px;height:96px}\
 code{background:#f4f4f4;padding:0 .2em}.note{color:#555}";
 
-/// The page around `body`.
-fn page(lang: &str, title: &str, body: &str) -> String {
+/// The page around `body`; `root` leads from the page's folder to the report's.
+fn page(lang: &str, title: &str, body: &str, root: &str) -> String {
+    let face =
+        format!("@font-face{{font-family:'PhongLab Hangul';src:url('{root}fonts/{FONT_FILE}')}}");
+    // Korean in the report's own font first (a system font may lack some syllables).
+    let family = match lang {
+        "ko" => "'PhongLab Hangul',system-ui,sans-serif",
+        _ => "system-ui,sans-serif,'PhongLab Hangul'",
+    };
+    let font = format!("{face}body{{font-family:{family}}}");
     format!(
         "<!DOCTYPE html>\n<html lang=\"{lang}\"><head><meta charset=\"utf-8\">\
          <meta name=\"viewport\" content=\"width=device-width\"><title>{}</title>\
-         <style>{STYLE}</style></head><body>\n{body}\n</body></html>\n",
+         <style>{font}{STYLE}</style></head><body>\n{body}\n</body></html>\n",
         escape(title)
     )
 }
@@ -143,7 +155,7 @@ pub fn index(
     body += &findings_section(class, texts, thumbnails);
     body += &grid(class, texts);
     body += &same_section(class, same, texts);
-    page(lang_code(texts), &title, &body)
+    page(lang_code(texts), &title, &body, "")
 }
 
 fn findings_section(
@@ -169,7 +181,7 @@ fn findings_section(
             );
             continue;
         }
-        let most = groups.first().map_or(0, |g| g.students.len()) as f64;
+        let most = groups.iter().map(|g| g.students.len()).max().unwrap_or(0) as f64;
         let bars: Vec<Bar> = (groups.iter())
             .map(|g| Bar {
                 label: g.id.clone(),
@@ -372,7 +384,7 @@ pub fn student_page(
         }
         body += "</section>\n";
     }
-    page(lang_code(texts), &student.name, &body)
+    page(lang_code(texts), &student.name, &body, "../")
 }
 
 fn repair_table(result: &FileResult, texts: &Texts) -> String {

@@ -180,12 +180,28 @@ fn classroom_prefix(folders: &[PathBuf]) -> String {
 mod tests {
     use super::*;
 
-    fn folder(name: &str) -> PathBuf {
-        let dir =
-            std::env::temp_dir().join(format!("phong-lab-class-{name}-{}", std::process::id()));
+    /// A folder of its own for a test, taken away after it.
+    struct Scratch(PathBuf);
+
+    impl std::ops::Deref for Scratch {
+        type Target = Path;
+        fn deref(&self) -> &Path {
+            &self.0
+        }
+    }
+
+    impl Drop for Scratch {
+        fn drop(&mut self) {
+            let _ = std::fs::remove_dir_all(&self.0);
+        }
+    }
+
+    fn folder(name: &str) -> Scratch {
+        let id = std::process::id();
+        let dir = std::env::temp_dir().join(format!("phong-lab-class-{name}-{id}"));
         let _ = std::fs::remove_dir_all(&dir);
         std::fs::create_dir_all(&dir).unwrap();
-        dir
+        Scratch(dir)
     }
 
     fn touch(path: PathBuf) {
