@@ -91,8 +91,7 @@ impl WindowedApp {
 
     /// The app with `args`, in a project folder `name` of its own.
     fn start_with(display: &VirtualDisplay, args: &[&str], name: &str) -> Self {
-        let folder = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(name);
-        let _ = std::fs::remove_dir_all(&folder);
+        let folder = fresh_folder(name);
         let project = Path::new(env!("CARGO_MANIFEST_DIR"));
         for dir in ["shaders", "assets"] {
             std::fs::create_dir_all(folder.join(dir)).unwrap();
@@ -123,8 +122,18 @@ impl WindowedApp {
             if let Some(id) = found.lines().next() {
                 break id.to_string();
             }
-            assert!(started.elapsed() < START_TIMEOUT, "no window appeared");
-            assert!(app.try_wait().unwrap().is_none(), "the app quit early");
+            let tail = || stderr_tail(&folder);
+            assert!(
+                started.elapsed() < START_TIMEOUT,
+                "no window appeared; the app's stderr ends:\n{}",
+                tail()
+            );
+            let status = app.try_wait().unwrap();
+            assert!(
+                status.is_none(),
+                "the app quit early ({status:?}); its stderr ends:\n{}",
+                tail()
+            );
             sleep(Duration::from_millis(250));
         };
         Self {
@@ -142,8 +151,8 @@ impl WindowedApp {
             line.clear();
             assert!(
                 self.stdout.read_line(&mut line).unwrap() > 0,
-                "the app stopped:\n{}",
-                self.stderr()
+                "the app stopped; its stderr ends:\n{}",
+                self.stderr_tail()
             );
         }
         line
@@ -151,6 +160,11 @@ impl WindowedApp {
 
     fn stderr(&self) -> String {
         std::fs::read_to_string(self.folder.join("stderr.log")).unwrap_or_default()
+    }
+
+    /// The last lines of the app's stderr, for a failure's message.
+    fn stderr_tail(&self) -> String {
+        stderr_tail(&self.folder)
     }
 
     fn focus(&self, display: &VirtualDisplay) {
@@ -166,8 +180,8 @@ impl WindowedApp {
             line.clear();
             assert!(
                 self.stdout.read_line(&mut line).unwrap() > 0,
-                "the app stopped:\n{}",
-                self.stderr()
+                "the app stopped; its stderr ends:\n{}",
+                self.stderr_tail()
             );
         }
         let path = PathBuf::from(line.trim_start_matches("screenshot: ").trim());
@@ -203,8 +217,8 @@ impl WindowedApp {
     fn assert_running(&mut self, after: &str) {
         assert!(
             self.app.try_wait().unwrap().is_none(),
-            "the app quit after {after}:\n{}",
-            self.stderr()
+            "the app quit after {after}; its stderr ends:\n{}",
+            self.stderr_tail()
         );
     }
 }
@@ -213,6 +227,10 @@ impl Drop for WindowedApp {
     fn drop(&mut self) {
         let _ = self.app.kill();
         let _ = self.app.wait();
+        // A failed test's folder is kept, its stderr.log to read.
+        if !std::thread::panicking() {
+            let _ = std::fs::remove_dir_all(&self.folder);
+        }
     }
 }
 
@@ -307,9 +325,18 @@ fn the_window_carries_on_through_resizes_minimising_focus_loss_and_a_deleted_sha
     app.quit_with_escape(&display);
 }
 
-/// An empty folder `name` under the tests' temporary folder.
+/// The last 20 lines of the stderr of the app run in `folder`.
+fn stderr_tail(folder: &Path) -> String {
+    let log = std::fs::read_to_string(folder.join("stderr.log")).unwrap_or_default();
+    let lines: Vec<&str> = log.lines().collect();
+    lines[lines.len().saturating_sub(20)..].join("\n")
+}
+
+/// An empty folder `name` of this run's own under the tests' temporary folder (which every
+/// checkout that shares the build cache shares).
 fn fresh_folder(name: &str) -> PathBuf {
-    let folder = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(name);
+    let own = format!("{name}-{}", std::process::id());
+    let folder = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(own);
     let _ = std::fs::remove_dir_all(&folder);
     std::fs::create_dir_all(&folder).unwrap();
     folder

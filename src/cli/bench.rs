@@ -187,8 +187,20 @@ fn with_fields(mut line: serde_json::Value, more: serde_json::Value) -> serde_js
     line
 }
 
+/// Exercise 4's reference solution, built in, written to a file of its own for the exercise
+/// window to follow (so that `bench --scene exercise` runs from any folder).
+fn reference_file() -> Result<std::path::PathBuf, CliError> {
+    const REFERENCE: &str = include_str!("../../tests/exercises/04-distance.wgsl");
+    let folder = std::env::temp_dir().join(format!("phong-lab-bench-{}", std::process::id()));
+    let file = folder.join("04-distance.wgsl");
+    std::fs::create_dir_all(&folder)
+        .and_then(|()| std::fs::write(&file, REFERENCE))
+        .map_err(|e| CliError::failed(format!("error: {}: {e}", file.display())))?;
+    Ok(file)
+}
+
 /// For `--scene exercise`: the exercise window on `--formula` (default: exercise 4's
-/// reference-like file in the tests), not graded.
+/// reference solution, built in), not graded.
 fn exercise_window(
     scene: &str,
     args: &BenchArgs,
@@ -196,10 +208,10 @@ fn exercise_window(
     if scene != crate::exercise::window::SCENE.name() {
         return Ok(None);
     }
-    let file = args
-        .formula
-        .clone()
-        .unwrap_or_else(|| "tests/exercises/04-distance.wgsl".into());
+    let file = match &args.formula {
+        Some(file) => file.clone(),
+        None => reference_file()?,
+    };
     let exercise = crate::exercise::scene_formula::check_formula_file(&file)
         .map_err(CliError::bad_argument)?;
     Ok(Some(crate::exercise::window::ExerciseWindow {
