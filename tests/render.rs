@@ -3133,6 +3133,15 @@ fn a_class_report_says_what_check_says_and_opens_in_a_browser() {
         "{stderr}"
     );
     assert!(!nowhere.exists());
+    let staging = |root: &std::path::Path| {
+        let names = std::fs::read_dir(root)
+            .unwrap()
+            .map(|e| e.unwrap().file_name());
+        names
+            .filter(|n| n.to_string_lossy().contains(".writing-"))
+            .count()
+    };
+    assert_eq!(staging(&root), 0, "a half-written report is left behind");
     let (code, _, stderr) = report(&[
         root.join("class/seoyeon").to_str().unwrap(),
         "--out",

@@ -107,7 +107,8 @@ pub fn command() -> clap::Command {
         let render = render.mut_arg("keys", |arg| {
             arg.help(format!(
                 "Keys to press first, space-separated: a letter (C is Shift+c) is pressed for one \
-                 frame, wait=N runs N frames; names: {}",
+                 frame, wait=N runs N frames; @FILE reads them from a file (any number a line, # \
+                 starts a comment); names: {}",
                 script_key_names()
             ))
         });
@@ -579,6 +580,35 @@ mod tests {
         ] {
             assert!(help.contains(&expected), "{expected} missing from:\n{help}");
         }
+    }
+
+    /// `--keys @FILE` reads a script file; its mistake is one line naming the file, the line
+    /// and the column.
+    #[test]
+    fn keys_read_from_a_file_say_where_a_mistake_is() {
+        let folder = std::env::temp_dir().join(format!("phong-lab-keys-{}", std::process::id()));
+        std::fs::create_dir_all(&folder).unwrap();
+        let (good, bad) = (folder.join("play.keys"), folder.join("bad.keys"));
+        std::fs::write(&good, "# the crane\nb wait=30\nB\n").unwrap();
+        std::fs::write(&bad, "b\nwait=3 Hyper\n").unwrap();
+        let keys = |file: &std::path::Path| {
+            let keys = format!("--keys=@{}", file.display());
+            parse(&["render", "--width=8", "--height=8", "--out=x.png", &keys])
+        };
+        let Ok(Cli {
+            command: Some(Command::Render(args)),
+            ..
+        }) = keys(&good)
+        else {
+            panic!("the file parses");
+        };
+        let expected = crate::input::script::parse_script("b wait=30 B").unwrap();
+        assert_eq!(args.keys.unwrap().0, expected);
+        let error = keys(&bad).unwrap_err().to_string();
+        let at = format!("{}:2:8: unknown key 'Hyper'", bad.display());
+        assert!(error.contains(&at), "{error}");
+        assert!(keys(&folder.join("none.keys")).is_err());
+        let _ = std::fs::remove_dir_all(folder);
     }
 
     /// An edit beyond what the command line accepts is held at the same bound, so the panel

@@ -44,9 +44,13 @@ pub fn run(args: &ReportArgs) -> Result<(), CliError> {
     let found = submissions(class_folder).map_err(CliError::bad_argument)?;
     let staging = staging_folder(&args.out)?;
     let results = match &args.from {
-        Some(from) => read_results(from)?,
-        None => grade_class(&found, &points, args, &staging, &texts)?,
+        Some(from) => read_results(from),
+        None => grade_class(&found, &points, args, &staging, &texts),
     };
+    // Nothing is left behind by a run that ends here (a bad line, no GPU).
+    let results = results.inspect_err(|_| {
+        let _ = std::fs::remove_dir_all(&staging);
+    })?;
     let title = (class_folder.canonicalize().ok())
         .and_then(|p| p.file_name().map(|n| n.to_string_lossy().to_string()))
         .unwrap_or_else(|| class_folder.display().to_string());

@@ -4,7 +4,8 @@
 //! file, checked before any GPU work ([`student_file`]). The grader ([`grader`]) probes the
 //! student's function ([`probe`], run on the GPU by [`gpu_probe`]) and says what fails
 //! ([`diagnosis`]); it draws the [`cases`] and compares them ([`grade`]), with each term's image
-//! ([`basis`]) to fit a difference no probe explains. [`report`] is its result, typed. A
+//! ([`basis`]) to fit a difference no probe explains. [`report`] is its result, typed, and
+//! [`class`] a class's results put together (`phong-lab report`). A
 //! student's file also lights the labs' scenes ([`scene_formula`], `--formula FILE`); both it
 //! and the exercise window follow the file as editors save it ([`watch`]).
 

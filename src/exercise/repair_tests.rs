@@ -176,7 +176,9 @@ fn the_edits_are_the_kinds_a_person_makes() {
         let l = fragment.position - light.position;\n\
         let d = length(l);\n\
         let back = abs(dot(n, l));\n\
-        return material.kd * max(dot(n, l), 0.0) * light.color / (d * d) + back;\n\
+        let far = select(0.0, 1.0, d > 2.0);\n\
+        let spec = material.ks * pow(dot(n, l), 32.0) / d;\n\
+        return material.kd * max(dot(n, l), 0.0) * light.color / (d * d) + back + spec;\n\
         }\n";
     let edits = candidate_edits(source);
     let has = |kind: EditKind, from: &str, to: &str| {
@@ -214,8 +216,73 @@ fn the_edits_are_the_kinds_a_person_makes() {
         !max_in_abs,
         "a max inside an abs is said as the abs turned to a max"
     );
+    assert!(has(
+        EditKind::NormalizeAdded,
+        "fragment.normal",
+        "normalize(fragment.normal)"
+    ));
+    assert!(has(EditKind::MaxAdded, "back", "max(back, 0.0)"));
+    assert!(has(
+        EditKind::PointToDirection,
+        "light.position",
+        "(light.position - fragment.position)"
+    ));
+    assert!(has(
+        EditKind::ConditionRemoved,
+        "select(0.0, 1.0, d > 2.0)",
+        "1.0"
+    ));
+    assert!(has(EditKind::Number, "32.0", "material.shininess"));
+    let spec = "material.ks * pow(dot(n, l), 32.0) / d";
+    let undivided = "material.ks * pow(dot(n, l), 32.0)";
+    assert!(has(EditKind::FactorRemoved, spec, undivided));
+    assert!(has(
+        EditKind::Squared,
+        spec,
+        &format!("{undivided} / (d * d)")
+    ));
+    assert!(has(
+        EditKind::FactorAdded,
+        "normalize(fragment.normal)",
+        "normalize(fragment.normal) * light.color"
+    ));
+    let sum = "material.kd * max(dot(n, l), 0.0) * light.color / (d * d) + back";
+    assert!(has(EditKind::TermAdded, sum, &format!("{sum} + far")));
+    // Every kind of edit is made somewhere in this function.
+    let kinds = [
+        EditKind::Field,
+        EditKind::Local,
+        EditKind::Sign,
+        EditKind::NormalizeAdded,
+        EditKind::NormalizeRemoved,
+        EditKind::MaxAdded,
+        EditKind::ClampAdded,
+        EditKind::AbsToMax,
+        EditKind::CallRemoved,
+        EditKind::FactorRemoved,
+        EditKind::FactorAdded,
+        EditKind::Squared,
+        EditKind::Unsquared,
+        EditKind::ArgumentsSwapped,
+        EditKind::Number,
+        EditKind::PointToDirection,
+        EditKind::TermAdded,
+        EditKind::ConditionRemoved,
+    ];
+    for kind in kinds {
+        assert!(edits.iter().any(|e| e.kind == kind), "{kind:?}");
+    }
+    // A new kind fails to compile here until it is in `kinds` above.
+    let _listed = |kind: EditKind| match kind {
+        EditKind::Field | EditKind::Local | EditKind::Sign | EditKind::NormalizeAdded => {}
+        EditKind::NormalizeRemoved | EditKind::MaxAdded | EditKind::ClampAdded => {}
+        EditKind::AbsToMax | EditKind::CallRemoved | EditKind::FactorRemoved => {}
+        EditKind::FactorAdded | EditKind::Squared | EditKind::Unsquared => {}
+        EditKind::ArgumentsSwapped | EditKind::Number | EditKind::PointToDirection => {}
+        EditKind::TermAdded | EditKind::ConditionRemoved => {}
+    };
     let line = edits.iter().find(|e| e.from == "d * d").unwrap();
-    assert_eq!((line.line, line.column), (6, 59));
+    assert_eq!((line.line, line.column), (8, 59));
 }
 
 /// The interpreter runs what a student's function may hold: helpers, a struct of its own, a

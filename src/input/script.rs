@@ -1,5 +1,6 @@
 //! Scripted input: `"c c r wait=60 s"` — key tokens pressed for one frame each, `wait=N`
-//! running N frames.
+//! running N frames — or the same in a file ([`parse_script_file`]): steps on as many lines
+//! as you like, `#` starting a comment.
 
 use super::keys::{KeyName, KeyStroke, script_key_names};
 
@@ -49,6 +50,34 @@ pub fn parse_script(script: &str) -> Result<Vec<ScriptStep>, String> {
     Ok(steps)
 }
 
+/// The most bytes a script file may have.
+pub const MAX_SCRIPT_FILE_BYTES: usize = 1 << 20;
+
+/// Parses the text of a script file: the same steps as [`parse_script`], any number a line,
+/// `#` to the line's end a comment. An error names the line and column (`3:7: unknown key
+/// 'Ctrl'…`), and the file's bounds are the script's.
+pub fn parse_script_file(text: &str) -> Result<Vec<ScriptStep>, String> {
+    if text.len() > MAX_SCRIPT_FILE_BYTES {
+        return Err(format!(
+            "the file has {} bytes; at most {MAX_SCRIPT_FILE_BYTES}",
+            text.len()
+        ));
+    }
+    let mut script = String::new();
+    for (number, line) in text.lines().enumerate() {
+        let code = line.split('#').next().unwrap_or_default();
+        // Each word with its byte offset in the line (a word is a slice of it).
+        let words = code.split_whitespace();
+        for (at, token) in words.map(|w| (w.as_ptr() as usize - code.as_ptr() as usize, w)) {
+            let column = code[..at].chars().count() + 1;
+            parse_token(token).map_err(|e| format!("{}:{column}: {e}", number + 1))?;
+            script.push_str(token);
+            script.push(' ');
+        }
+    }
+    parse_script(&script)
+}
+
 fn parse_token(token: &str) -> Result<ScriptStep, String> {
     if let Some(frames) = token.strip_prefix("wait=") {
         return frames
@@ -72,6 +101,21 @@ mod tests {
     use bevy::prelude::KeyCode;
 
     use super::*;
+
+    #[test]
+    fn a_file_has_lines_and_comments_and_says_where_it_is_wrong() {
+        let file = "# a play\nc c   # twice\n\nwait=60 s\n";
+        assert_eq!(
+            parse_script_file(file).unwrap(),
+            parse_script("c c wait=60 s").unwrap()
+        );
+        let error = parse_script_file("c\nwait=2  Ctrl\n").unwrap_err();
+        assert!(error.starts_with("2:9: unknown key 'Ctrl'"), "{error}");
+        let error = parse_script_file("c\n  wait=x").unwrap_err();
+        assert!(error.starts_with("2:3: 'wait=x'"), "{error}");
+        let long = "wait=216000 c\n";
+        assert!(parse_script_file(long).unwrap_err().contains("at most"));
+    }
 
     #[test]
     fn parses_the_issue_example() {
