@@ -247,6 +247,17 @@ impl EditMaker<'_> {
     }
 
     /// The locals (and non-contract parameters) declared before byte `at`.
+    /// Whether `local` is declared as `normalize(…)` or `reflect(…)`: a unit vector.
+    fn is_direction(&self, local: &str) -> bool {
+        let declared = self.function.declared.iter().find(|d| d.name == local);
+        let initializer = declared.and_then(|d| {
+            let rest = &self.source[d.at..];
+            let (equals, end) = (rest.find('=')?, rest.find(';')?);
+            (equals < end).then(|| rest[equals + 1..end].trim_start())
+        });
+        initializer.is_some_and(|i| i.starts_with("normalize(") || i.starts_with("reflect("))
+    }
+
     fn locals_before(&self, at: usize) -> Vec<String> {
         self.function
             .declared
@@ -319,7 +330,13 @@ impl EditMaker<'_> {
         {
             self.push(node, format!("normalize({text})"), EditKind::NormalizeAdded);
         }
-        if term {
+        // A unit vector is never a term's missing factor's place.
+        let direction = match &node.kind {
+            NodeKind::Call(name, _) => name == "normalize" || name == "reflect",
+            NodeKind::Name(name) => self.is_direction(name),
+            _ => false,
+        };
+        if term && !direction {
             self.factors(node, &text);
         }
     }
@@ -513,6 +530,10 @@ impl EditMaker<'_> {
             false
         };
         for local in self.locals_before(node.start) {
+            // A unit vector (`let n = normalize(…)`, `reflect(…)`) is never a term's factor.
+            if self.is_direction(&local) {
+                continue;
+            }
             if !uses('*', &local) {
                 self.push(node, format!("{wrapped} / {local}"), EditKind::FactorAdded);
             }

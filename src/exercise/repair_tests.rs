@@ -241,11 +241,22 @@ fn the_edits_are_the_kinds_a_person_makes() {
         spec,
         &format!("{undivided} / (d * d)")
     ));
+    // A sum gets its factor outside parentheses; a unit vector gets none.
     assert!(has(
+        EditKind::FactorAdded,
+        "fragment.position - light.position",
+        "(fragment.position - light.position) * light.color"
+    ));
+    assert!(!has(
         EditKind::FactorAdded,
         "normalize(fragment.normal)",
         "normalize(fragment.normal) * light.color"
     ));
+    assert!(
+        !edits
+            .iter()
+            .any(|e| e.kind == EditKind::FactorAdded && e.to.ends_with("* n"))
+    );
     let sum = "material.kd * max(dot(n, l), 0.0) * light.color / (d * d) + back";
     assert!(has(EditKind::TermAdded, sum, &format!("{sum} + far")));
     // Every kind of edit is made somewhere in this function.
