@@ -3177,4 +3177,5 @@ fn a_class_report_says_what_check_says_and_opens_in_a_browser() {
     let first = *image.get_pixel(0, 0);
     let differing = image.pixels().filter(|p| **p != first).count();
     assert!(differing > image.pixels().len() / 50, "the page is blank");
+    let _ = std::fs::remove_dir_all(root);
 }
