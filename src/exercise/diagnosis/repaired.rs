@@ -179,7 +179,15 @@ fn edit_sentence(texts: &Texts, edit: &Edit) -> String {
             let call = edit.from.split('(').next().unwrap_or_default().trim();
             texts.fill(text_id!("repair.arguments"), &[&from, &code(call)])
         }
-        EditKind::Number => texts.fill(text_id!("repair.number"), &[&from, &to]),
+        EditKind::Number => {
+            // The input itself, not the conversion an integer `let` needs (`i32(…)`).
+            let input = edit
+                .to
+                .strip_prefix("i32(")
+                .and_then(|t| t.strip_suffix(')'));
+            let input = input.map_or(to.clone(), code);
+            texts.fill(text_id!("repair.number"), &[&from, &input])
+        }
         EditKind::PointToDirection => texts.fill(text_id!("repair.point"), &[&from, &to]),
         EditKind::ConditionRemoved => texts.fill(text_id!("repair.condition"), &[&from]),
         EditKind::TermAdded => {
