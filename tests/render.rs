@@ -1964,10 +1964,10 @@ fn compare_draws_each_mode_in_its_third_as_a_single_mode_render_does() {
     );
 }
 
-/// `phong-lab check` with `args`, its exit status, stdout and stderr.
-fn check(args: &[&str]) -> (i32, String, String) {
+/// `phong-lab COMMAND` with `args`, its exit status, stdout and stderr.
+fn phong_lab(command: &str, args: &[&str]) -> (i32, String, String) {
     let output = Command::new(env!("CARGO_BIN_EXE_phong-lab"))
-        .arg("check")
+        .arg(command)
         .args(args)
         .output()
         .expect("the phong-lab binary runs");
@@ -1976,6 +1976,11 @@ fn check(args: &[&str]) -> (i32, String, String) {
         String::from_utf8_lossy(&output.stdout).into_owned(),
         String::from_utf8_lossy(&output.stderr).into_owned(),
     )
+}
+
+/// `phong-lab check` with `args`, its exit status, stdout and stderr.
+fn check(args: &[&str]) -> (i32, String, String) {
+    phong_lab("check", args)
 }
 
 /// Each `--json` line of a check, by file name.
@@ -2863,16 +2868,7 @@ fn a_scaled_render_is_the_smaller_render_spread_nearest() {
 
 /// `phong-lab report` with `args`: (status, stdout, stderr).
 fn report(args: &[&str]) -> (i32, String, String) {
-    let output = Command::new(env!("CARGO_BIN_EXE_phong-lab"))
-        .arg("report")
-        .args(args)
-        .output()
-        .expect("the phong-lab binary runs");
-    (
-        output.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&output.stdout).into_owned(),
-        String::from_utf8_lossy(&output.stderr).into_owned(),
-    )
+    phong_lab("report", args)
 }
 
 /// A class of eight made from the test sets: right, wrong, broken and missing files, an empty

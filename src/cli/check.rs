@@ -23,7 +23,7 @@ use super::{
 use crate::{
     exercise::{
         Exercise,
-        report::{FileResult, Started, remember_result},
+        report::{CaseResult, FileResult, Started, remember_result},
         student_file::read_student_file,
     },
     material::student::StudentStage,
@@ -444,25 +444,11 @@ fn result_text(result: &FileResult, texts: &Texts) -> String {
     }
     let t = |id| texts.get(id);
     let mut out = format!(
-        "| {} | {} | {} | {} |\n| --- | ---: | ---: | --- |\n",
-        t(text_id!("check.case")),
-        t(text_id!("check.within")),
-        t(text_id!("check.worst")),
-        t(text_id!("check.pass"))
+        "| {} |\n| --- | ---: | ---: | --- |\n",
+        CaseResult::headings(texts).join(" | ")
     );
     for case in &result.cases {
-        let pass = if case.pass {
-            text_id!("check.yes")
-        } else {
-            text_id!("check.no")
-        };
-        out += &format!(
-            "| {} | {:.1} % | {}/255 | {} |\n",
-            case.case,
-            case.within * 100.0,
-            case.worst,
-            t(pass)
-        );
+        out += &format!("| {} |\n", case.cells(texts).join(" | "));
     }
     let (passed, exercise) = (result.passed_cases, result.exercise);
     if result.pass {

@@ -9,6 +9,7 @@ use super::{
     probe::Property,
     repair::Repair,
 };
+use crate::{text::Texts, text_id};
 
 /// One case's comparison.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -24,6 +25,34 @@ pub struct CaseResult {
     pub covered: u64,
     /// Whether the case is within the parity bar.
     pub pass: bool,
+}
+
+impl CaseResult {
+    /// The cases' table's headings, in `texts`' language: case, within 2/255, worst, pass.
+    pub fn headings(texts: &Texts) -> [String; 4] {
+        [
+            text_id!("check.case"),
+            text_id!("check.within"),
+            text_id!("check.worst"),
+            text_id!("check.pass"),
+        ]
+        .map(|id| texts.get(id).to_string())
+    }
+
+    /// This case's row of the table, under [`CaseResult::headings`].
+    pub fn cells(&self, texts: &Texts) -> [String; 4] {
+        let pass = if self.pass {
+            text_id!("check.yes")
+        } else {
+            text_id!("check.no")
+        };
+        [
+            self.case.clone(),
+            format!("{:.1} %", self.within * 100.0),
+            format!("{}/255", self.worst),
+            texts.get(pass).to_string(),
+        ]
+    }
 }
 
 /// One file's result.

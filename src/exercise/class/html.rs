@@ -8,7 +8,10 @@ use super::{
     svg::{Bar, bar_chart},
 };
 use crate::{
-    exercise::{Exercise, report::FileResult},
+    exercise::{
+        Exercise,
+        report::{CaseResult, FileResult},
+    },
     text::Texts,
     text_id,
 };
@@ -414,27 +417,16 @@ fn cases_table(result: &FileResult, texts: &Texts) -> String {
     if result.cases.is_empty() {
         return String::new();
     }
-    let t = |id| escape(texts.get(id));
+    let row = |cells: [String; 4], tag: &str| {
+        let cells = cells.map(|c| format!("<{tag}>{}</{tag}>", escape(&c)));
+        format!("<tr>{}</tr>", cells.concat())
+    };
     let mut out = format!(
-        "<table class=\"cases\"><tr><th>{}</th><th>{}</th><th>{}</th><th>{}</th></tr>",
-        t(text_id!("check.case")),
-        t(text_id!("check.within")),
-        t(text_id!("check.worst")),
-        t(text_id!("check.pass"))
+        "<table class=\"cases\">{}",
+        row(CaseResult::headings(texts), "th")
     );
     for case in &result.cases {
-        let pass = if case.pass {
-            text_id!("check.yes")
-        } else {
-            text_id!("check.no")
-        };
-        out += &format!(
-            "<tr><td>{}</td><td>{:.1} %</td><td>{}/255</td><td>{}</td></tr>",
-            escape(&case.case),
-            case.within * 100.0,
-            case.worst,
-            t(pass)
-        );
+        out += &row(case.cells(texts), "td");
     }
     out + "</table>\n"
 }
