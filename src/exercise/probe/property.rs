@@ -161,9 +161,14 @@ impl std::str::FromStr for PropertyId {
     type Err = String;
 
     fn from_str(name: &str) -> Result<Self, String> {
-        (Self::every().into_iter())
-            .find(|id| id.to_string() == name)
-            .ok_or_else(|| format!("no property is named `{name}`"))
+        // Every id by name, made once: a file's JSON line holds a hundred of them.
+        static BY_NAME: std::sync::OnceLock<std::collections::HashMap<String, PropertyId>> =
+            std::sync::OnceLock::new();
+        let by_name = BY_NAME.get_or_init(|| {
+            let ids = PropertyId::every().into_iter();
+            ids.map(|id| (id.to_string(), id)).collect()
+        });
+        (by_name.get(name).copied()).ok_or_else(|| format!("no property is named `{name}`"))
     }
 }
 
