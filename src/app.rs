@@ -67,6 +67,7 @@ pub fn window_app(settings: material::LightingSettings) -> App {
     .add_plugins((
         PhongLabPlugin,
         ui::plugin,
+        crate::play::record::plugin,
         material::warmup::plugin,
         material::window_plugin,
         FrameTimeDiagnosticsPlugin::default(),

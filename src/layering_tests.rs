@@ -5,12 +5,12 @@
 use std::{collections::BTreeSet, path::Path};
 
 /// The top-level modules from the bottom up: the words for people, the formula and what it
-/// reads, the material, input, the scenes, the lighting lab, the interface, the headless
+/// reads, the material, input, the scenes, the lighting lab, plays, exercises, the interface, the headless
 /// harness, the window's app, the command line, and the prelude that gathers a scene author's
 /// names.
 const LAYERS: &[&str] = &[
     "text", "lighting", "texture", "seeded", "schedule", "logging", "material", "input", "scenes",
-    "lab", "exercise", "ui", "headless", "app", "cli", "prelude",
+    "lab", "play", "exercise", "ui", "headless", "app", "cli", "prelude",
 ];
 
 /// What a module's tests may use from above it: the harness that runs an app, the scenes it

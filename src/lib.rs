@@ -42,6 +42,8 @@
 //! - [`scenes`]: the open list of scenes ([`scenes::SceneAppExt`]), the kit they are built
 //!   from ([`scenes::kit`]), the built-in ones, the shared light keys.
 //! - [`lab`]: the lighting lab's edits and the formula inspector's numbers.
+//! - [`play`]: plays — key steps and the panel's edits, one frame at a time, with a header
+//!   saying where they were recorded — which the window records and a headless app replays.
 //! - [`exercise`]: exercise mode — the seven exercises, the student's file, the cases, the
 //!   mistake catalogue, the grader and the exercise window.
 //! - the window's interface (bevy_egui), which [`app::window_app`] adds.
@@ -60,6 +62,7 @@ mod layering_tests;
 pub mod lighting;
 mod logging;
 pub mod material;
+pub mod play;
 pub mod prelude;
 pub mod scenes;
 pub mod schedule;

@@ -1,6 +1,12 @@
 //! The one app-wide order of each frame's work, which every module's systems join.
 
+use std::time::Duration;
+
 use bevy::prelude::*;
+
+/// One step of the fixed clock headless apps run (1/60 s, to the nanosecond), in which plays are
+/// written and replayed.
+pub const FRAME_TIME: Duration = Duration::from_nanos(16_666_667);
 
 /// The order of each frame's work: keys become actions, actions change the scene's state,
 /// the simulation moves things over time, and what is shown (overlays) is updated last.

@@ -7,11 +7,16 @@ use std::{ops::RangeInclusive, path::PathBuf};
 use bevy::math::{UVec2, Vec2, Vec3};
 use clap::{Args, CommandFactory, FromArgMatches, Parser, Subcommand};
 
+pub(crate) use super::parse::Terms;
 use super::parse::*;
-pub(crate) use super::parse::{KeyScript, Terms};
+use crate::play::Play;
 use crate::{
     exercise::repair::Hint,
-    input::keys::script_key_names,
+    input::{
+        keys::script_key_names,
+        script::{HOLD_REPEAT_DELAY_FRAMES, HOLD_REPEAT_EVERY_FRAMES},
+    },
+    lab::edit_text::EDIT_FIELDS,
     lighting::{
         Attenuation, AttenuationMode, LightKindName, LightingOptions, SpecularModel, limits,
     },
@@ -62,7 +67,39 @@ where
     T: Into<std::ffi::OsString> + Clone,
 {
     let matches = command().try_get_matches_from(args)?;
-    Cli::from_arg_matches(&matches)
+    let mut cli = Cli::from_arg_matches(&matches)?;
+    if let (Some(Command::Render(render)), Some(given)) =
+        (&mut cli.command, matches.subcommand_matches("render"))
+    {
+        render.take_play_header(given);
+    }
+    Ok(cli)
+}
+
+impl RenderArgs {
+    /// A play's header fills in what the command line leaves out: the scene, the student's
+    /// formula and the render scale it was recorded with.
+    fn take_play_header(&mut self, given: &clap::ArgMatches) {
+        let Some(header) = self.keys.as_ref().map(|play| play.header.clone()) else {
+            return;
+        };
+        let unset =
+            |id: &str| given.value_source(id) != Some(clap::parser::ValueSource::CommandLine);
+        if let Some(scene) = header.scene.filter(|_| unset("scene")) {
+            self.scene = scene;
+        }
+        if let Some(formula) = header.formula.filter(|_| unset("formula")) {
+            self.lighting.formula = Some(formula);
+        }
+        if let Some(scale) = header.render_scale.filter(|_| unset("render_scale")) {
+            self.render_scale = scale;
+        }
+    }
+
+    /// Every how many frames of the play the animation takes one.
+    pub fn animation_every(&self) -> u32 {
+        self.every.unwrap_or_else(|| (60 / self.fps).max(1))
+    }
 }
 
 /// The command line, with each probe option's help ending in its default, read from
@@ -107,8 +144,14 @@ pub fn command() -> clap::Command {
         let render = render.mut_arg("keys", |arg| {
             arg.help(format!(
                 "Keys to press first, space-separated: a letter (C is Shift+c) is pressed for one \
-                 frame, wait=N runs N frames; @FILE reads them from a file (any number a line, # \
-                 starts a comment); names: {}",
+                 frame, wait=N runs N frames, hold=KEY:N holds a key N frames (repeating after {} \
+                 frames, then every {}, as a desktop does), down=KEY / up=KEY / repeat=KEY send \
+                 one key message, edit=FIELD:VALUE is the panel's edit ({EDIT_FIELDS}); @FILE reads a \
+                 play file (any number a line, # starts a comment, a header of scene=, lang=, \
+                 formula=, render-scale= that fills in those options; F8 in the window records \
+                 one); key names: {}",
+                HOLD_REPEAT_DELAY_FRAMES,
+                HOLD_REPEAT_EVERY_FRAMES,
                 script_key_names()
             ))
         });
@@ -387,12 +430,24 @@ pub struct RenderArgs {
     /// The image's height in pixels, 1..=8192.
     #[arg(long, value_name = "H", value_parser = parse_size)]
     pub height: u32,
-    /// Where to write the PNG (its folder must exist).
-    #[arg(long, value_name = "FILE.png")]
-    pub out: PathBuf,
+    /// Where to write the PNG of the last frame (its folder must exist); needed unless
+    /// --animation is given.
+    #[arg(long, value_name = "FILE.png", required_unless_present = "animation")]
+    pub out: Option<PathBuf>,
     /// Keys to press first (the names are filled in by `command()`).
     #[arg(long, value_name = "SCRIPT", value_parser = parse_keys, allow_hyphen_values = true)]
-    pub keys: Option<KeyScript>,
+    pub keys: Option<Play>,
+    /// Write the play's frames as an animation: FILE.png (APNG, lossless: every pixel the
+    /// formula's value) or FILE.gif (256 colours a frame, no dithering), a frame every
+    /// --every frames of the play, played at --fps.
+    #[arg(long, value_name = "FILE.png|FILE.gif", requires = "keys")]
+    pub animation: Option<PathBuf>,
+    /// The animation's frames a second, 1…60.
+    #[arg(long, value_name = "N", default_value_t = 15, value_parser = clap::value_parser!(u32).range(1..=60))]
+    pub fps: u32,
+    /// Take every Nth frame of the play (1…3600) [default: 60 ÷ --fps, so it plays in real time].
+    #[arg(long, value_name = "N", value_parser = clap::value_parser!(u32).range(1..=3600))]
+    pub every: Option<u32>,
     /// Write the scene's state after the last frame as JSON.
     #[arg(long, value_name = "FILE.json")]
     pub state: Option<PathBuf>,
@@ -602,8 +657,8 @@ mod tests {
         else {
             panic!("the file parses");
         };
-        let expected = crate::input::script::parse_script("b wait=30 B").unwrap();
-        assert_eq!(args.keys.unwrap().0, expected);
+        let expected = Play::parse_inline("b wait=30 B").unwrap();
+        assert_eq!(args.keys.unwrap().steps, expected.steps);
         let error = keys(&bad).unwrap_err().to_string();
         let at = format!("{}:2:8: unknown key 'Hyper'", bad.display());
         assert!(error.contains(&at), "{error}");

@@ -4,6 +4,7 @@
 //! One file a subcommand (`render`, `keys`, `bench`), the arguments in `args`, their value
 //! parsers in `parse`; every failure is one [`CliError`]: the line to print and the exit status.
 
+mod animation;
 mod args;
 mod bench;
 mod check;

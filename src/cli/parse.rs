@@ -5,10 +5,9 @@ use std::ops::RangeInclusive;
 
 use bevy::math::{UVec2, Vec2, Vec3};
 
-pub(crate) use crate::input::script::KeyScript;
 use crate::{
-    input::script::parse_script,
     lighting::{LightingOptions, limits},
+    play::Play,
 };
 
 /// Which terms are on.
@@ -120,27 +119,13 @@ pub(super) fn parse_sphere(s: &str) -> Result<UVec2, String> {
     }
 }
 
-/// `--keys`: a script, or `@FILE` for a script file (a step or more a line, `#` comments);
-/// a file's error names its line and column.
-pub(super) fn parse_keys(s: &str) -> Result<KeyScript, String> {
-    let Some(path) = s.strip_prefix('@') else {
-        return parse_script(s).map(KeyScript);
-    };
-    let too_big = |size: u64| size > crate::input::script::MAX_SCRIPT_FILE_BYTES as u64;
-    match std::fs::metadata(path) {
-        Ok(meta) if too_big(meta.len()) => {
-            return Err(format!(
-                "{path}: {} bytes; a script file has at most 1 MiB",
-                meta.len()
-            ));
-        }
-        Err(e) => return Err(format!("{path}: {e}")),
-        Ok(_) => {}
+/// `--keys`: a script, or `@FILE` for a play file (steps on any number of lines, `#`
+/// comments, a header); a file's error names its line and column.
+pub(super) fn parse_keys(s: &str) -> Result<Play, String> {
+    match s.strip_prefix('@') {
+        Some(path) => Play::read(std::path::Path::new(path)),
+        None => Play::parse_inline(s),
     }
-    let text = std::fs::read_to_string(path).map_err(|e| format!("{path}: {e}"))?;
-    crate::input::script::parse_script_file(&text)
-        .map(KeyScript)
-        .map_err(|e| format!("{path}:{e}"))
 }
 
 pub(super) fn parse_size(s: &str) -> Result<u32, String> {

@@ -4,10 +4,16 @@ use std::path::Path;
 
 use bevy::prelude::*;
 
-use super::{CliError, args::RenderArgs, check_scene};
+use super::{
+    CliError,
+    animation::{AnimationFormat, AnimationWriter},
+    args::RenderArgs,
+    check_scene,
+};
 use crate::{
     PhongLabPlugin,
     headless::{HeadlessApp, HeadlessError},
+    play::Play,
     scenes::{kit::report::scene_report, open_scene, probe, probe::ProbeSettings},
 };
 
@@ -34,18 +40,32 @@ fn validate(args: &RenderArgs) -> Result<(), CliError> {
             args.width
         )));
     }
-    folder_exists(&args.out, "--out")?;
+    if let Some(out) = &args.out {
+        folder_exists(out, "--out")?;
+        if !out
+            .extension()
+            .is_some_and(|ext| ext.eq_ignore_ascii_case("png"))
+        {
+            return Err(CliError::bad_argument(
+                "error: invalid value for '--out': the file name must end in .png",
+            ));
+        }
+    }
     if let Some(state) = &args.state {
         folder_exists(state, "--state")?;
     }
-    let is_png = args
-        .out
-        .extension()
-        .is_some_and(|ext| ext.eq_ignore_ascii_case("png"));
-    if !is_png {
-        return Err(CliError::bad_argument(
-            "error: invalid value for '--out': the file name must end in .png",
-        ));
+    if let Some(animation) = &args.animation {
+        folder_exists(animation, "--animation")?;
+        if AnimationFormat::of(animation).is_none() {
+            return Err(CliError::bad_argument(
+                "error: invalid value for '--animation': the file name must end in .png (APNG) or .gif",
+            ));
+        }
+        if args.keys.as_ref().is_none_or(|play| play.frames() == 0) {
+            return Err(CliError::bad_argument(
+                "error: --animation animates a play: give --keys steps that run frames (wait=N, hold=KEY:N)",
+            ));
+        }
     }
     Ok(())
 }
@@ -61,10 +81,11 @@ fn folder_exists(path: &Path, argument: &str) -> Result<(), CliError> {
     }
 }
 
-/// Renders the scene and writes the PNG (and the state); returns how many frames were run.
+/// Renders the scene and writes the PNG (and the state, and the animation); returns how many
+/// frames were run.
 ///
-/// The key script plays from the first frame; the image is of the first frame after it that
-/// shows the whole scene (usually the script's last), and the state is of that same frame.
+/// The play (`--keys`) runs from the first frame; the image is of the first frame after it
+/// that shows the whole scene (usually the play's last), and the state is of that same frame.
 /// `extend` adds an outside crate's plugins (its scenes) to the app.
 pub fn run(args: &RenderArgs, extend: &dyn Fn(&mut App)) -> Result<u32, CliError> {
     validate(args)?;
@@ -89,10 +110,18 @@ pub fn run(args: &RenderArgs, extend: &dyn Fn(&mut App)) -> Result<u32, CliError
         return Err(CliError::failed(format!("error: {error}")));
     }
     let failed = |e: HeadlessError| CliError::failed(format!("error: {e}"));
-    harness.run_script(args.keys.as_ref().map_or(&[], |script| &script.0));
-    harness.finish_frame().map_err(failed)?;
-    let image = harness.capture().map_err(failed)?;
-    save_png(&image, &args.out)?;
+    let play = args.keys.clone().unwrap_or_default();
+    match &args.animation {
+        Some(path) => animate(&mut harness, &play, args, path)?,
+        None => harness
+            .run_play(&play, |_| Ok(()))
+            .map_err(|e| CliError::failed(format!("error: {e}")))?,
+    }
+    if let Some(out) = &args.out {
+        harness.finish_frame().map_err(failed)?;
+        let image = harness.capture().map_err(failed)?;
+        save_png(&image, out)?;
+    }
     if let Some(path) = &args.state {
         let frames = harness.frames();
         let report = scene_report(harness.world_mut(), frames);
@@ -102,6 +131,46 @@ pub fn run(args: &RenderArgs, extend: &dyn Fn(&mut App)) -> Result<u32, CliError
         })?;
     }
     Ok(harness.frames())
+}
+
+/// Plays `play`, writing every `--every`th frame (and the last) to the animation at `path`:
+/// frame k of it is the image `render` of the play cut at frame k writes. A file left half
+/// written by a failure is removed.
+fn animate(
+    harness: &mut HeadlessApp,
+    play: &Play,
+    args: &RenderArgs,
+    path: &Path,
+) -> Result<(), CliError> {
+    let every = args.animation_every();
+    let total = play.frames_run();
+    let frames = total.div_ceil(u64::from(every)) as u32;
+    let format = AnimationFormat::of(path).expect("validated");
+    let size = (args.width, args.height);
+    let could_not =
+        |e: String| CliError::failed(format!("error: could not write {}: {e}", path.display()));
+    let mut writer =
+        AnimationWriter::create(path, format, size, frames, args.fps).map_err(could_not)?;
+    let mut write_error = None;
+    let played = harness.run_play(play, |harness| {
+        let frame = u64::from(harness.frames());
+        if frame.is_multiple_of(u64::from(every)) || frame == total {
+            let image = harness.capture()?;
+            if let Err(e) = writer.add(&image) {
+                write_error.get_or_insert(e);
+            }
+        }
+        Ok(())
+    });
+    let finished = match (played, write_error) {
+        (Err(e), _) => Err(CliError::failed(format!("error: {e}"))),
+        (Ok(()), Some(e)) => Err(could_not(e)),
+        (Ok(()), None) => writer.finish().map_err(could_not),
+    };
+    if finished.is_err() {
+        let _ = std::fs::remove_file(path);
+    }
+    finished
 }
 
 fn save_png(image: &image::RgbaImage, path: &Path) -> Result<(), CliError> {

@@ -5,8 +5,7 @@
 
 mod readback;
 mod readiness;
-
-use std::time::Duration;
+mod replay;
 
 use bevy::{
     asset::AssetPlugin,
@@ -30,11 +29,15 @@ use bevy::{
 };
 
 pub use crate::input::keys::{KeyStroke, send_key};
-use crate::input::script::ScriptStep;
+use crate::{
+    input::script::ScriptStep,
+    play::{Play, PlayStep},
+};
 pub use readiness::RenderStatus;
+pub use replay::PlayError;
 
 /// Every frame of a headless app advances time by 1/60 s (to the nanosecond).
-pub const FRAME_TIME: Duration = Duration::from_nanos(16_666_667);
+pub use crate::schedule::FRAME_TIME;
 
 /// How many frames a scene may take to load its shaders and pipelines before rendering is
 /// declared stuck.
@@ -305,18 +308,17 @@ impl HeadlessApp {
         self.pending_release = Some(stroke.clone());
     }
 
-    /// Plays a key script: each key token takes one frame, `wait=N` N frames; a key still
-    /// down at the end is released in one more frame.
+    /// Plays a key script: each key token takes one frame, `wait=N` and `hold=K:N` N frames;
+    /// a key still down at the end is released in one more frame (see
+    /// [`HeadlessApp::run_play`]).
     pub fn run_script(&mut self, steps: &[ScriptStep]) {
-        for step in steps {
-            match step {
-                ScriptStep::Key(stroke) => self.press_for_one_frame(stroke),
-                ScriptStep::Wait(frames) => self.step_frames(*frames),
-            }
-        }
-        if self.pending_release.is_some() {
-            self.step();
-        }
+        let play = Play {
+            steps: steps.iter().cloned().map(PlayStep::Key).collect(),
+            lines: vec![1; steps.len()],
+            ..Play::default()
+        };
+        self.run_play(&play, |_| Ok(()))
+            .expect("key steps and no callback cannot fail");
     }
 
     /// Runs `frames` frames.

@@ -200,6 +200,21 @@ impl KeyName {
         }
     }
 
+    /// The key of the table a key event with this logical key is, if any (`None` for keys
+    /// the app has no name for: Shift alone, digits).
+    pub fn of_logical(key: &Key) -> Option<KeyName> {
+        KEY_TABLE.iter().find_map(|row| {
+            let name = match row.name {
+                KeyName::Char(c) if c.is_ascii_alphabetic() => [c, c.to_ascii_uppercase()]
+                    .into_iter()
+                    .map(KeyName::Char)
+                    .find(|n| n.matches(key))?,
+                other => other.matches(key).then_some(other)?,
+            };
+            Some(name)
+        })
+    }
+
     /// How a key script writes the key (`c`, `C`, `Space`, `Plus`, `F3`…).
     pub fn token(self) -> String {
         match self {
@@ -305,9 +320,37 @@ pub fn send_key(world: &mut World, stroke: &KeyStroke, state: ButtonState) {
     }
 }
 
+/// Writes the message a keyboard sends while `stroke` is held down and the system's
+/// auto-repeat fires: a press with `repeat` set (Shift stays down, so it is not sent again).
+pub fn send_key_repeat(world: &mut World, stroke: &KeyStroke) {
+    world.write_message(KeyboardInput {
+        key_code: stroke.key_code,
+        logical_key: stroke.logical_key.clone(),
+        state: ButtonState::Pressed,
+        text: match &stroke.logical_key {
+            Key::Character(c) => Some(c.clone()),
+            _ => None,
+        },
+        repeat: true,
+        window: Entity::PLACEHOLDER,
+    });
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn every_stroke_is_found_again_from_its_logical_key() {
+        for row in &KEY_TABLE {
+            let stroke = row.name.stroke().unwrap();
+            assert_eq!(KeyName::of_logical(&stroke.logical_key), Some(row.name));
+        }
+        let upper = KeyStroke::letter('C').logical_key;
+        assert_eq!(KeyName::of_logical(&upper), Some(KeyName::Char('C')));
+        assert_eq!(KeyName::of_logical(&Key::Shift), None);
+        assert_eq!(KeyName::of_logical(&Key::Character("7".into())), None);
+    }
 
     #[test]
     fn case_tells_lower_from_upper() {

@@ -36,6 +36,8 @@ pub enum GlobalAction {
     Screenshot,
     /// The 3D views' render scale: the next step (window only).
     NextRenderScale,
+    /// Start recording a play (the scene starts again), or stop and save it (window only).
+    Record,
 }
 
 /// The keys every scene shares.
@@ -82,6 +84,7 @@ pub const GLOBAL_KEYS: &[Binding<GlobalAction>] = &[
         GlobalAction::NextRenderScale,
         text_id!("key.render_scale"),
     ),
+    Binding::once(KeyName::F(8), GlobalAction::Record, text_id!("key.record")),
     Binding::once(
         KeyName::F(12),
         GlobalAction::Screenshot,

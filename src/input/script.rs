@@ -1,16 +1,65 @@
 //! Scripted input: `"c c r wait=60 s"` — key tokens pressed for one frame each, `wait=N`
-//! running N frames — or the same in a file ([`parse_script_file`]): steps on as many lines
-//! as you like, `#` starting a comment.
+//! running N frames, `hold=Up:30` a key held down for 30 frames (auto-repeating as a
+//! keyboard does), `down=K` / `up=K` / `repeat=K` one key message each. A file of them, with
+//! the panel's edits and a header, is a play ([`crate::play`]).
 
 use super::keys::{KeyName, KeyStroke, script_key_names};
 
-/// One step of a key script.
+/// A held key's first auto-repeat comes this many frames after the press (0.5 s at 60 frames
+/// a second, a desktop's usual delay)…
+pub const HOLD_REPEAT_DELAY_FRAMES: u32 = 30;
+/// …and the next ones every this many frames (30 a second, a desktop's usual rate).
+pub const HOLD_REPEAT_EVERY_FRAMES: u32 = 2;
+
+/// One step of a key script. The message steps (`Down`, `Up`, `Repeat`) take no frame of their
+/// own: they are read by the next frame that runs, with any others sent before it.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub enum ScriptStep {
     /// Pressed for one frame, released at the start of the next.
     Key(KeyStroke),
     /// Run this many frames.
     Wait(u32),
+    /// Held down for this many frames, auto-repeating after [`HOLD_REPEAT_DELAY_FRAMES`] every
+    /// [`HOLD_REPEAT_EVERY_FRAMES`], released at the start of the next frame.
+    Hold(KeyStroke, u32),
+    /// The key goes down (`down=Up`).
+    Down(KeyStroke),
+    /// The key comes up (`up=Up`).
+    Up(KeyStroke),
+    /// The key, held down, auto-repeats once (`repeat=Up`).
+    Repeat(KeyStroke),
+}
+
+impl ScriptStep {
+    /// How many frames the step runs.
+    pub fn frames(&self) -> u64 {
+        match self {
+            ScriptStep::Key(_) => 1,
+            ScriptStep::Wait(frames) | ScriptStep::Hold(_, frames) => u64::from(*frames),
+            ScriptStep::Down(_) | ScriptStep::Up(_) | ScriptStep::Repeat(_) => 0,
+        }
+    }
+
+    /// Whether a held key auto-repeats before frame `frame` of its hold (0 is the press).
+    pub fn hold_repeats_at(frame: u32) -> bool {
+        frame >= HOLD_REPEAT_DELAY_FRAMES
+            && (frame - HOLD_REPEAT_DELAY_FRAMES).is_multiple_of(HOLD_REPEAT_EVERY_FRAMES)
+    }
+
+    /// The step as a script writes it (`c`, `wait=60`, `hold=Up:30`, `down=C`); `None` for a
+    /// stroke of no key the table names.
+    pub fn token(&self) -> Option<String> {
+        let name =
+            |stroke: &KeyStroke| KeyName::of_logical(&stroke.logical_key).map(KeyName::token);
+        Some(match self {
+            ScriptStep::Key(stroke) => name(stroke)?,
+            ScriptStep::Wait(frames) => format!("wait={frames}"),
+            ScriptStep::Hold(stroke, frames) => format!("hold={}:{frames}", name(stroke)?),
+            ScriptStep::Down(stroke) => format!("down={}", name(stroke)?),
+            ScriptStep::Up(stroke) => format!("up={}", name(stroke)?),
+            ScriptStep::Repeat(stroke) => format!("repeat={}", name(stroke)?),
+        })
+    }
 }
 
 /// A parsed key script.
@@ -33,67 +82,69 @@ pub fn parse_script(script: &str) -> Result<Vec<ScriptStep>, String> {
     }
     let steps = script
         .split_whitespace()
-        .map(parse_token)
+        .map(parse_step)
         .collect::<Result<Vec<_>, _>>()?;
-    let frames: u64 = steps
-        .iter()
-        .map(|step| match step {
-            ScriptStep::Key(_) => 1,
-            ScriptStep::Wait(frames) => u64::from(*frames),
-        })
-        .sum();
+    check_frames(steps.iter().map(ScriptStep::frames).sum())?;
+    Ok(steps)
+}
+
+/// A script of `frames` frames is within [`MAX_SCRIPT_FRAMES`], or the error says by how much.
+pub fn check_frames(frames: u64) -> Result<(), String> {
     if frames > MAX_SCRIPT_FRAMES {
         return Err(format!(
             "the script runs {frames} frames; at most {MAX_SCRIPT_FRAMES} (an hour at 60 frames per second)"
         ));
     }
-    Ok(steps)
+    Ok(())
 }
 
 /// The most bytes a script file may have.
 pub const MAX_SCRIPT_FILE_BYTES: usize = 1 << 20;
 
-/// Parses the text of a script file: the same steps as [`parse_script`], any number a line,
-/// `#` to the line's end a comment. An error names the line and column (`3:7: unknown key
-/// 'Ctrl'…`), and the file's bounds are the script's.
-pub fn parse_script_file(text: &str) -> Result<Vec<ScriptStep>, String> {
-    if text.len() > MAX_SCRIPT_FILE_BYTES {
-        return Err(format!(
-            "the file has {} bytes; at most {MAX_SCRIPT_FILE_BYTES}",
-            text.len()
-        ));
-    }
-    let mut script = String::new();
-    for (number, line) in text.lines().enumerate() {
-        let code = line.split('#').next().unwrap_or_default();
-        // Each word with its byte offset in the line (a word is a slice of it).
-        let words = code.split_whitespace();
-        for (at, token) in words.map(|w| (w.as_ptr() as usize - code.as_ptr() as usize, w)) {
-            let column = code[..at].chars().count() + 1;
-            parse_token(token).map_err(|e| format!("{}:{column}: {e}", number + 1))?;
-            script.push_str(token);
-            script.push(' ');
-        }
-    }
-    parse_script(&script)
-}
-
-fn parse_token(token: &str) -> Result<ScriptStep, String> {
+/// Parses one step (`c`, `wait=60`, `hold=Up:30`, `down=Up`, `up=Up`, `repeat=Up`).
+pub fn parse_step(token: &str) -> Result<ScriptStep, String> {
     if let Some(frames) = token.strip_prefix("wait=") {
         return frames
             .parse::<u32>()
             .map(ScriptStep::Wait)
             .map_err(|_| format!("'{token}': wait=N takes a whole number of frames"));
     }
-    KeyName::from_token(token)
-        .and_then(KeyName::stroke)
-        .map(ScriptStep::Key)
-        .ok_or_else(|| {
+    if let Some(hold) = token.strip_prefix("hold=") {
+        let malformed = || {
             format!(
-                "unknown key '{token}': use a letter (C is Shift+c), wait=N, or one of {}",
-                script_key_names()
+                "'{token}': hold=KEY:FRAMES holds a key for a whole number of frames (hold=Up:30)"
             )
-        })
+        };
+        let (key, frames) = hold.rsplit_once(':').ok_or_else(malformed)?;
+        let frames = frames
+            .parse::<u32>()
+            .ok()
+            .filter(|f| *f > 0)
+            .ok_or_else(malformed)?;
+        return Ok(ScriptStep::Hold(stroke(key, token)?, frames));
+    }
+    let messages: [(&str, fn(KeyStroke) -> ScriptStep); 3] = [
+        ("down=", ScriptStep::Down),
+        ("up=", ScriptStep::Up),
+        ("repeat=", ScriptStep::Repeat),
+    ];
+    for (prefix, step) in messages {
+        if let Some(key) = token.strip_prefix(prefix) {
+            return stroke(key, token).map(step);
+        }
+    }
+    stroke(token, token).map(ScriptStep::Key)
+}
+
+/// The stroke of a key's script name; the error quotes the whole `token` it came in.
+fn stroke(key: &str, token: &str) -> Result<KeyStroke, String> {
+    KeyName::from_token(key).and_then(KeyName::stroke).ok_or_else(|| {
+        let within = if key == token { String::new() } else { format!(" in '{token}'") };
+        format!(
+            "unknown key '{key}'{within}: use a letter (C is Shift+c), wait=N, hold=KEY:N, or one of {}",
+            script_key_names()
+        )
+    })
 }
 
 #[cfg(test)]
@@ -101,21 +152,6 @@ mod tests {
     use bevy::prelude::KeyCode;
 
     use super::*;
-
-    #[test]
-    fn a_file_has_lines_and_comments_and_says_where_it_is_wrong() {
-        let file = "# a play\nc c   # twice\n\nwait=60 s\n";
-        assert_eq!(
-            parse_script_file(file).unwrap(),
-            parse_script("c c wait=60 s").unwrap()
-        );
-        let error = parse_script_file("c\nwait=2  Ctrl\n").unwrap_err();
-        assert!(error.starts_with("2:9: unknown key 'Ctrl'"), "{error}");
-        let error = parse_script_file("c\n  wait=x").unwrap_err();
-        assert!(error.starts_with("2:3: 'wait=x'"), "{error}");
-        let long = "wait=216000 c\n";
-        assert!(parse_script_file(long).unwrap_err().contains("at most"));
-    }
 
     #[test]
     fn parses_the_issue_example() {
@@ -151,6 +187,40 @@ mod tests {
         let many = "c ".repeat(MAX_SCRIPT_TOKENS + 1);
         let error = parse_script(&many).unwrap_err();
         assert!(error.contains("100001 tokens"), "{error}");
+    }
+
+    #[test]
+    fn held_keys_and_key_messages_parse_and_write_back() {
+        for token in [
+            "hold=Up:30",
+            "down=C",
+            "up=C",
+            "repeat=Plus",
+            "wait=7",
+            "F3",
+            "y",
+        ] {
+            let step = parse_step(token).unwrap();
+            assert_eq!(step.token().as_deref(), Some(token));
+        }
+        let steps = parse_script("hold=y:45 down=Up wait=3 up=Up").unwrap();
+        assert_eq!(steps.iter().map(ScriptStep::frames).sum::<u64>(), 48);
+        for bad in [
+            "hold=Up",
+            "hold=Up:x",
+            "hold=Up:0",
+            "hold=Ctrl:3",
+            "down=",
+            "up=7",
+        ] {
+            let error = parse_step(bad).unwrap_err();
+            assert!(error.contains(bad), "{error}");
+        }
+        // A desktop's repeat: first after half a second, then 30 a second.
+        let repeats: Vec<u32> = (0..40)
+            .filter(|f| ScriptStep::hold_repeats_at(*f))
+            .collect();
+        assert_eq!(repeats, [30, 32, 34, 36, 38]);
     }
 
     #[test]

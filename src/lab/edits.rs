@@ -91,6 +91,10 @@ pub enum Edit {
     ToggleSpecularModel,
     /// The three shading modes side by side ↔ one view (`F5`).
     ToggleCompare,
+    /// The three shading modes side by side (`true`) or one view.
+    Compare(bool),
+    /// The student's formula (`true`, where one is loaded) or the course's.
+    StudentFormula(bool),
     /// The student's formula ↔ the course's (`F6`), where a student's formula is loaded.
     ToggleFormula,
     /// Back to how the scene started: materials and light, and the settings the app started
@@ -317,6 +321,8 @@ fn apply_edits(
             Edit::NextShadingMode => settings.shading = settings.shading.next(),
             Edit::Options(options) => settings.options = options,
             Edit::ToggleCompare => settings.compare = !settings.compare,
+            Edit::Compare(on) => settings.compare = on,
+            Edit::StudentFormula(on) => settings.student_formula = on && loaded.formula.is_some(),
             Edit::ToggleFormula if loaded.formula.is_some() => {
                 settings.student_formula = !settings.student_formula;
             }

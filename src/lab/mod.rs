@@ -3,6 +3,7 @@
 //! tests drive them exactly as the panel and a click do.
 
 pub mod compare;
+pub mod edit_text;
 pub mod edits;
 pub mod inspector;
 pub mod textures;

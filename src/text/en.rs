@@ -24,6 +24,12 @@ pub(super) const TEXTS: &[(&str, &str)] = &[
         "key.render_scale",
         "render scale: auto / 1 / 0.75 / 0.5 / 0.375 / 0.25 (window, cycles)",
     ),
+    (
+        "key.record",
+        "record a play: the scene starts again; F8 again saves it in plays/ (window)",
+    ),
+    ("record.on", "● REC {0} s — F8 stops and saves"),
+    ("record.saved", "play saved: {0}"),
     ("key.screenshot", "save a screenshot (window)"),
     // The help overlay and `phong-lab keys`.
     ("help.title", "Keys (F1)"),

@@ -63,6 +63,7 @@ pub(crate) fn plugin(app: &mut App) {
                 compare_labels,
                 exercise::exercise_panel,
                 formula::formula_note,
+                recording_badge,
                 shader_error_banner,
                 panel::control_panel,
                 inspector::inspector_window,
@@ -112,6 +113,44 @@ fn spawn_interface_camera(mut commands: Commands) {
         Msaa::Off,
         PrimaryEguiContext,
     ));
+}
+
+/// "● REC 3.2 s" at the top right while a play is recorded (`F8`), redrawn every frame so
+/// the recorded times are the scene's own; after, "play saved: …" with the last file's name.
+fn recording_badge(
+    mut contexts: EguiContexts,
+    recorder: Option<Res<crate::play::record::Recorder>>,
+    texts: Res<Texts>,
+    mut redraw: MessageWriter<bevy::window::RequestRedraw>,
+) -> Result {
+    let Some(recorder) = recorder else {
+        return Ok(());
+    };
+    let text = if recorder.is_recording() {
+        redraw.write(bevy::window::RequestRedraw);
+        texts.fill(
+            text_id!("record.on"),
+            &[&format!("{:.1}", recorder.seconds())],
+        )
+    } else if let Some((play, _)) = &recorder.saved {
+        let name = play.file_name().unwrap_or_default().to_string_lossy();
+        texts.fill(text_id!("record.saved"), &[&name])
+    } else {
+        return Ok(());
+    };
+    let ctx = contexts.ctx_mut()?;
+    egui::Area::new(egui::Id::new("recording"))
+        .anchor(egui::Align2::RIGHT_TOP, [-12.0, 12.0])
+        .show(ctx, |ui| {
+            let red = egui::Color32::from_rgb(230, 40, 40);
+            let color = if recorder.is_recording() {
+                red
+            } else {
+                egui::Color32::LIGHT_GRAY
+            };
+            ui.label(egui::RichText::new(text).color(color).strong());
+        });
+    Ok(())
 }
 
 /// The window-only keys: the control panel and screenshots.

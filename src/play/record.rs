@@ -1,0 +1,387 @@
+//! Recording a play (`F8` in the window): the scene starts again, and every key down, repeat
+//! and up and every edit of the panel is written at the fixed-clock frame it happened in — the
+//! window's own frame times added up and counted in the 1/60 s frames a headless replay runs.
+//! `F8` again writes `plays/<scene>-<date>-<time>.keys` and, beside it, the scene's `--state`
+//! at that moment (`.state.json`), which the replay's equals.
+//!
+//! Off, it reads the frame's messages and does nothing else.
+
+use std::{
+    path::{Path, PathBuf},
+    time::{Duration, SystemTime},
+};
+
+use bevy::{
+    input::{ButtonState, keyboard::KeyboardInput},
+    platform::collections::HashMap,
+    prelude::*,
+};
+
+use super::PlayHeader;
+use crate::{
+    AppSet,
+    input::{GlobalAction, keymap::KeyboardTaken, keymap::Triggered, keys::KeyName},
+    lab::{edit_text::ScriptEdit, edits::Edit},
+    material::{LightingSettings, RenderScale, student::LoadedSceneFormula},
+    scenes::{Scene, kit::report::scene_report},
+    schedule::FRAME_TIME,
+    text::Texts,
+};
+
+/// The recorder: whether a play is being recorded, and the last one saved.
+#[derive(Resource, Default)]
+pub struct Recorder {
+    recording: Option<Recording>,
+    /// The files of the last play saved: the play and the state it ended in.
+    pub saved: Option<(PathBuf, PathBuf)>,
+}
+
+struct Recording {
+    /// The scene's time since it started again.
+    elapsed: Duration,
+    /// Frames the steps written so far run.
+    written: u64,
+    /// The play's lines after the header.
+    lines: Vec<String>,
+    /// The keys down, by physical key, as their press was written (Shift may be up by
+    /// their release).
+    down: HashMap<KeyCode, KeyName>,
+    header: PlayHeader,
+    started: SystemTime,
+    stop: bool,
+}
+
+impl Recorder {
+    /// Whether a play is being recorded.
+    pub fn is_recording(&self) -> bool {
+        self.recording.is_some()
+    }
+
+    /// The seconds recorded so far (of the scene's clock).
+    pub fn seconds(&self) -> f32 {
+        self.recording
+            .as_ref()
+            .map_or(0.0, |r| r.elapsed.as_secs_f32())
+    }
+
+    /// Starts recording in `scene`, from the settings it is shown with.
+    pub fn start(&mut self, header: PlayHeader, settings: &LightingSettings) {
+        let first = [
+            Edit::Shading(settings.shading),
+            Edit::Options(settings.options),
+            Edit::Compare(settings.compare),
+            Edit::StudentFormula(settings.student_formula),
+        ];
+        let edits: Vec<String> = first
+            .iter()
+            .filter_map(|edit| ScriptEdit::write(edit, |_| None))
+            .map(|text| format!("edit={text}"))
+            .collect();
+        self.recording = Some(Recording {
+            elapsed: Duration::ZERO,
+            written: 0,
+            lines: vec![format!(
+                "{}    # the settings as the recording began",
+                edits.join(" ")
+            )],
+            down: HashMap::default(),
+            header,
+            started: SystemTime::now(),
+            stop: false,
+        });
+    }
+}
+
+impl Recording {
+    /// The frame of the fixed clock the current frame's input belongs to: the one whose end
+    /// is nearest the scene's time, never before a frame already written.
+    fn frame(&self) -> u64 {
+        let steps = (self.elapsed.as_secs_f64() / FRAME_TIME.as_secs_f64()).round() as u64;
+        steps.saturating_sub(1).max(self.written)
+    }
+
+    /// Writes `token` at the current frame, after the wait that brings the play there.
+    fn write(&mut self, token: String) {
+        let frame = self.frame();
+        if frame > self.written || self.lines.is_empty() {
+            self.lines.push(format!("wait={}", frame - self.written));
+            self.written = frame;
+        }
+        let line = self.lines.last_mut().expect("a line was pushed");
+        line.push(' ');
+        line.push_str(&token);
+    }
+}
+
+/// The recorder's systems; the window's app adds them (a headless app can too, to time them).
+pub fn plugin(app: &mut App) {
+    app.init_resource::<Recorder>()
+        .add_systems(First, advance_clock.after(bevy::time::TimeSystems))
+        .add_systems(PreUpdate, record_keys)
+        .add_systems(
+            Update,
+            (
+                record_edits.in_set(AppSet::Input),
+                start_or_stop.in_set(AppSet::Control),
+            ),
+        )
+        .add_systems(Last, save_when_stopped);
+}
+
+fn advance_clock(time: Res<Time<Virtual>>, mut recorder: ResMut<Recorder>) {
+    if let Some(recording) = recorder.bypass_change_detection().recording.as_mut() {
+        recording.elapsed += time.delta();
+    }
+}
+
+/// Every key message, F8's aside, as a `down=`, `repeat=` or `up=` step; none while a text
+/// field of the interface has the keys (they type there, and the panel's edit is written).
+fn record_keys(
+    mut keys: MessageReader<KeyboardInput>,
+    taken: Option<Res<KeyboardTaken>>,
+    mut recorder: ResMut<Recorder>,
+) {
+    let Some(recording) = recorder.bypass_change_detection().recording.as_mut() else {
+        keys.clear();
+        return;
+    };
+    if taken.is_some_and(|taken| taken.0) {
+        keys.clear();
+        return;
+    }
+    for key in keys.read() {
+        if key.key_code == KeyCode::F8 {
+            continue;
+        }
+        let step = match (key.state, key.repeat) {
+            (ButtonState::Pressed, false) => KeyName::of_logical(&key.logical_key).map(|name| {
+                recording.down.insert(key.key_code, name);
+                format!("down={}", name.token())
+            }),
+            (ButtonState::Pressed, true) => recording
+                .down
+                .get(&key.key_code)
+                .map(|name| format!("repeat={}", name.token())),
+            // A key that went down before the recording began has no up either.
+            (ButtonState::Released, _) => recording
+                .down
+                .remove(&key.key_code)
+                .map(|name| format!("up={}", name.token())),
+        };
+        if let Some(step) = step {
+            recording.write(step);
+        }
+    }
+}
+
+/// The panel's edits, at the frame they take effect in. The edits the keys make (`F3`…`F6`)
+/// are left out: their keys are written.
+fn record_edits(
+    mut edits: MessageReader<Edit>,
+    names: Query<&Name>,
+    mut recorder: ResMut<Recorder>,
+) {
+    let Some(recording) = recorder.bypass_change_detection().recording.as_mut() else {
+        edits.clear();
+        return;
+    };
+    for edit in edits.read() {
+        let from_a_key = matches!(
+            edit,
+            Edit::NextShadingMode
+                | Edit::ToggleSpecularModel
+                | Edit::ToggleCompare
+                | Edit::ToggleFormula
+        );
+        let name = |entity: Entity| names.get(entity).ok().map(|n| n.to_string());
+        if let (false, Some(text)) = (from_a_key, ScriptEdit::write(edit, name)) {
+            recording.write(format!("edit={text}"));
+        }
+    }
+}
+
+/// `F8`: starts a recording (the scene starts again, so the replay's first frame is the
+/// scene's), or asks the one running to stop at the end of this frame.
+#[allow(clippy::too_many_arguments)]
+fn start_or_stop(
+    mut triggered: MessageReader<Triggered<GlobalAction>>,
+    mut recorder: ResMut<Recorder>,
+    scene: Res<State<Scene>>,
+    mut next: ResMut<NextState<Scene>>,
+    (settings, texts, loaded, scale): (
+        Res<LightingSettings>,
+        Option<Res<Texts>>,
+        Res<LoadedSceneFormula>,
+        Option<Res<RenderScale>>,
+    ),
+) {
+    for Triggered(action) in triggered.read() {
+        if *action != GlobalAction::Record {
+            continue;
+        }
+        if let Some(recording) = recorder.recording.as_mut() {
+            recording.stop = true;
+            continue;
+        }
+        let formula = loaded
+            .formula
+            .as_ref()
+            .map(|_| absolute(Path::new(&loaded.file)));
+        let header = PlayHeader {
+            scene: Some(scene.get().name().to_string()),
+            lang: texts.as_ref().map(|texts| texts.lang()),
+            formula,
+            render_scale: scale.as_ref().map(|scale| scale.0),
+        };
+        recorder.start(header, &settings);
+        next.set(*scene.get());
+    }
+}
+
+fn absolute(path: &Path) -> PathBuf {
+    std::fs::canonicalize(path).unwrap_or_else(|_| path.to_path_buf())
+}
+
+/// At the end of the frame `F8` stopped: the play's last wait, its file and the state beside it.
+fn save_when_stopped(world: &mut World) {
+    let stopping = world
+        .resource::<Recorder>()
+        .recording
+        .as_ref()
+        .is_some_and(|r| r.stop);
+    if !stopping {
+        return;
+    }
+    let mut recording = world
+        .resource_mut::<Recorder>()
+        .recording
+        .take()
+        .expect("stopping");
+    let frames = recording.frame() + 1;
+    recording
+        .lines
+        .push(format!("wait={}", frames - recording.written));
+    let scene = recording.header.scene.clone().unwrap_or_default();
+    let state = scene_report(world, frames as u32);
+    match save(&recording, frames, &scene, &state) {
+        Ok((play, state)) => {
+            println!("play: {}", play.display());
+            world.resource_mut::<Recorder>().saved = Some((play, state));
+        }
+        Err(e) => error!("could not save the play: {e}"),
+    }
+}
+
+fn save(
+    recording: &Recording,
+    frames: u64,
+    scene: &str,
+    state: &serde_json::Value,
+) -> std::io::Result<(PathBuf, PathBuf)> {
+    let folder = absolute(Path::new("plays"));
+    std::fs::create_dir_all(&folder)?;
+    let stamp = utc_stamp(recording.started);
+    let base = (1..)
+        .map(|n| match n {
+            1 => format!("{scene}-{}", stamp.replace([' ', ':'], "").replace('-', "")),
+            n => format!(
+                "{scene}-{}-{n}",
+                stamp.replace([' ', ':'], "").replace('-', "")
+            ),
+        })
+        .find(|base| !folder.join(format!("{base}.keys")).exists())
+        .expect("some number is free");
+    let seconds = frames as f64 * FRAME_TIME.as_secs_f64();
+    let mut text = format!(
+        "# phong-lab play, recorded in the window {stamp} UTC: {frames} frames ({seconds:.1} s at 60 a second)\n\
+         # replay: phong-lab render --keys @{base}.keys --width 640 --height 360 --out end.png --state end.json\n"
+    );
+    for line in recording
+        .header
+        .lines()
+        .into_iter()
+        .chain(recording.lines.iter().cloned())
+    {
+        text.push_str(&line);
+        text.push('\n');
+    }
+    let (play, state_path) = (
+        folder.join(format!("{base}.keys")),
+        folder.join(format!("{base}.state.json")),
+    );
+    let state_text = serde_json::to_string_pretty(state).expect("the report is plain JSON") + "\n";
+    write_whole(&state_path, &state_text)?;
+    write_whole(&play, &text)?;
+    Ok((play, state_path))
+}
+
+/// Writes the file whole or not at all: into a hidden file beside it, then renamed.
+fn write_whole(path: &Path, text: &str) -> std::io::Result<()> {
+    let name = path.file_name().expect("a file").to_string_lossy();
+    let partial = path.with_file_name(format!(".{name}.writing"));
+    std::fs::write(&partial, text)?;
+    std::fs::rename(&partial, path)
+}
+
+/// `2026-12-20 03:40:12`, of the clock's UTC time.
+fn utc_stamp(time: SystemTime) -> String {
+    let seconds = time
+        .duration_since(SystemTime::UNIX_EPOCH)
+        .map_or(0, |d| d.as_secs());
+    let (days, rest) = (seconds / 86_400, seconds % 86_400);
+    let (year, month, day) = civil_from_days(days as i64);
+    let (h, m, s) = (rest / 3600, rest % 3600 / 60, rest % 60);
+    format!("{year:04}-{month:02}-{day:02} {h:02}:{m:02}:{s:02}")
+}
+
+/// The calendar date `days` after 1970-01-01 (Howard Hinnant's `civil_from_days`).
+fn civil_from_days(days: i64) -> (i64, u32, u32) {
+    let z = days + 719_468;
+    let era = z.div_euclid(146_097);
+    let doe = z.rem_euclid(146_097);
+    let yoe = (doe - doe / 1460 + doe / 36_524 - doe / 146_096) / 365;
+    let doy = doe - (365 * yoe + yoe / 4 - yoe / 100);
+    let mp = (5 * doy + 2) / 153;
+    let day = (doy - (153 * mp + 2) / 5 + 1) as u32;
+    let month = if mp < 10 { mp + 3 } else { mp - 9 } as u32;
+    let year = yoe + era * 400 + i64::from(month <= 2);
+    (year, month, day)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn dates_are_the_calendars() {
+        assert_eq!(civil_from_days(0), (1970, 1, 1));
+        assert_eq!(civil_from_days(20_442), (2025, 12, 20));
+        assert_eq!(civil_from_days(11_016), (2000, 2, 29));
+        let stamp = utc_stamp(SystemTime::UNIX_EPOCH + Duration::from_secs(86_400 + 3_723));
+        assert_eq!(stamp, "1970-01-02 01:02:03");
+    }
+
+    /// Input lands on the fixed-clock frame whose end is nearest: a window frame of 50 ms
+    /// ends at frame 3 of the fixed clock, so its keys are read by frame index 2.
+    #[test]
+    fn a_window_frame_becomes_the_nearest_fixed_frame() {
+        let mut recorder = Recorder::default();
+        recorder.start(PlayHeader::default(), &LightingSettings::default());
+        let recording = recorder.recording.as_mut().unwrap();
+        recording.elapsed = Duration::from_millis(50);
+        recording.write("down=Up".into());
+        recording.write("down=y".into());
+        recording.elapsed = Duration::from_millis(1050);
+        recording.write("up=Up".into());
+        assert_eq!(recording.lines[1], "wait=2 down=Up down=y");
+        assert_eq!(recording.lines[2], "wait=60 up=Up");
+        assert!(
+            recording.lines[0]
+                .starts_with("edit=mode:phong edit=options:ambient+diffuse+specular:phong")
+        );
+        // The clock never goes back: a frame shorter than one step lands on the last written.
+        recording.elapsed = Duration::from_millis(1051);
+        recording.write("down=b".into());
+        assert_eq!(recording.lines[2], "wait=60 up=Up down=b");
+    }
+}
