@@ -316,6 +316,33 @@ mod tests {
         }
     }
 
+    /// A play recorded in the game's window (`F8`: out to +x, back across to −x, the camera
+    /// stepped with `x` held), committed beside this file with the state the window ended in,
+    /// replays headless to the same crane and wins the round.
+    #[test]
+    fn a_recorded_play_replays_to_the_round_it_won() {
+        let folder = concat!(env!("CARGO_MANIFEST_DIR"), "/examples");
+        let mut app = HeadlessApp::simulation(|app| {
+            app.add_plugins((PhongLabPlugin, crane_game))
+                .insert_state(crane::SCENE);
+        });
+        app.replay(format!("{folder}/crane_game.play.keys"))
+            .unwrap();
+        let window = std::fs::read_to_string(format!("{folder}/crane_game.play.state.json"));
+        let window: serde_json::Value = serde_json::from_str(&window.unwrap()).unwrap();
+        assert_eq!(u64::from(app.frames()), window["frame"].as_u64().unwrap());
+        // The state `render --state` writes, read the way the window wrote its own.
+        let frames = app.frames();
+        let replayed = phong_lab::scenes::kit::report::scene_report(app.world_mut(), frames);
+        // It drove to the floor's edge and stopped there, and the camera moves in steps: the
+        // same to the last digit.
+        for part in ["crane", "camera", "light", "headlamp"] {
+            assert_eq!(replayed[part], window[part], "{part}");
+        }
+        assert_eq!(app.world().resource::<Round>().score, TARGETS as u32);
+        assert_eq!(standing(&mut app), 0);
+    }
+
     #[test]
     fn the_round_ends_when_time_runs_out_and_backspace_restarts_it() {
         let mut app = game();

@@ -3175,3 +3175,127 @@ fn a_class_report_says_what_check_says_and_opens_in_a_browser() {
     assert!(differing > image.pixels().len() / 50, "the page is blank");
     let _ = std::fs::remove_dir_all(root);
 }
+
+/// The frames of an APNG, decoded as RGB.
+fn apng_frames(path: &std::path::Path) -> Vec<image::RgbImage> {
+    let file = std::io::BufReader::new(std::fs::File::open(path).unwrap());
+    let mut reader = png::Decoder::new(file).read_info().unwrap();
+    let frames = reader.info().animation_control.expect("an APNG").num_frames;
+    let mut buffer = vec![0; reader.output_buffer_size().unwrap()];
+    (0..frames)
+        .map(|_| {
+            let info = reader.next_frame(&mut buffer).unwrap();
+            image::RgbImage::from_raw(info.width, info.height, buffer[..info.buffer_size()].to_vec())
+                .unwrap()
+        })
+        .collect()
+}
+
+/// A play with a held key, the panel's edits and a drive of the crane: replayed twice it
+/// writes the same state and the same animation to the byte; frame k of the APNG is the image
+/// `render` writes of the play cut at frame k; the GIF has the same frames, 256 colours each.
+#[test]
+fn a_play_replays_the_same_every_time_and_animates_frame_for_frame() {
+    let folder = out_path("play").with_extension("");
+    std::fs::create_dir_all(&folder).unwrap();
+    let play = folder.join("crane.keys");
+    let steps = "hold=x:40\nedit=kd:0.2@lower_body down=b wait=20";
+    std::fs::write(&play, format!("# a test play\nscene=crane\n{steps}\nedit=mode:gouraud wait=20\n")).unwrap();
+    let run = |name: &str, keys: &str, extra: &[&str]| {
+        let file = |ext: &str| folder.join(format!("{name}.{ext}"));
+        let (code, _, stderr) = phong_lab(
+            "render",
+            &[
+                &format!("--keys={keys}"),
+                "--width=96",
+                "--height=54",
+                &format!("--state={}", file("json").display()),
+            ]
+            .into_iter()
+            .chain(extra.iter().copied())
+            .collect::<Vec<_>>(),
+        );
+        assert!(code == 0 && stderr.is_empty(), "{name}: {stderr}");
+        file("json")
+    };
+    let every = ["--every=20"];
+    let animate = |name: &str, ext: &str| {
+        let path = folder.join(format!("{name}.{ext}"));
+        let animation = format!("--animation={}", path.display());
+        let state = run(name, &format!("@{}", play.display()), &[&animation, every[0]]);
+        (std::fs::read(&path).unwrap(), std::fs::read(state).unwrap(), path)
+    };
+    let (first, first_state, path) = animate("first", "png");
+    let (second, second_state, _) = animate("second", "png");
+    assert!(first == second, "the same play, another animation");
+    assert_eq!(
+        String::from_utf8(first_state.clone()).unwrap(),
+        String::from_utf8(second_state).unwrap()
+    );
+    let state: serde_json::Value = serde_json::from_slice(&first_state).unwrap();
+    assert_eq!(state["frame"], 80);
+    assert_eq!(state["lighting"]["shading"], "gouraud");
+    assert_eq!(state["crane"]["moving"]["lower_body"], "+");
+
+    let frames = apng_frames(&path);
+    assert_eq!(frames.len(), 4, "frames 20, 40, 60 and 80");
+    assert!(frames.iter().all(|f| f.dimensions() == (96, 54)));
+    assert_ne!(frames[0], frames[3], "the crane moved");
+    // The play cut at frames 20 and 60, rendered as one still each.
+    for (k, cut) in [(20, "down=x wait=20".to_string()), (60, steps.replace('\n', " "))] {
+        let out = folder.join(format!("cut-{k}.png"));
+        run(&format!("cut-{k}"), &cut, &["--scene=crane", &format!("--out={}", out.display())]);
+        let still = image::open(&out).unwrap().into_rgb8();
+        assert!(still == frames[k / 20 - 1], "frame {k} of the animation is not the still of the play cut there");
+    }
+
+    let (gif, _, gif_path) = animate("gif", "gif");
+    assert!(gif.starts_with(b"GIF89a"));
+    let decoder = image::codecs::gif::GifDecoder::new(std::io::Cursor::new(gif)).unwrap();
+    let gif_frames = image::AnimationDecoder::into_frames(decoder).collect_frames().unwrap();
+    assert_eq!(gif_frames.len(), 4, "{}", gif_path.display());
+    for (gif, exact) in gif_frames.iter().zip(&frames) {
+        assert_eq!(gif.buffer().dimensions(), exact.dimensions());
+    }
+    let _ = std::fs::remove_dir_all(folder);
+}
+
+/// A play's mistakes are one line that says where, exit status 2, and nothing is written.
+#[test]
+fn a_bad_play_is_one_line_with_its_place_and_exit_status_2() {
+    let folder = out_path("bad-plays").with_extension("");
+    std::fs::create_dir_all(&folder).unwrap();
+    let out = folder.join("never.png");
+    for (name, text, says) in [
+        ("unknown-key", "wait=3 Hyper\n", "unknown-key.keys:1:8: unknown key 'Hyper'"),
+        ("hold", "c\nhold=Up\n", "hold.keys:2:1: 'hold=Up': hold=KEY:FRAMES"),
+        ("edit", "edit=kd:x\n", "edit.keys:1:1: edit=kd:x: 'x' is not a number"),
+        ("edit-field", "wait=1 edit=glow:1\n", "edit-field.keys:1:8: edit=glow:1: unknown edit 'glow'"),
+        ("scene", "# recorded\nscene=moon\nwait=3\n", "scene.keys:2: scene=moon: unknown scene 'moon'; the scenes are"),
+        ("long", "wait=216000 c\n", "the script runs 216001 frames; at most 216000"),
+    ] {
+        let play = folder.join(format!("{name}.keys"));
+        std::fs::write(&play, text).unwrap();
+        let keys = format!("--keys=@{}", play.display());
+        let (code, stdout, stderr) =
+            phong_lab("render", &["--width=8", "--height=8", &format!("--out={}", out.display()), &keys]);
+        assert_eq!(code, 2, "{name}: {stderr}");
+        assert_eq!(stderr.trim_end().lines().count(), 1, "{name}: {stderr}");
+        assert!(stderr.contains(says), "{name}: {stderr}");
+        assert!(stdout.is_empty() && !out.exists(), "{name}");
+    }
+    for (args, says) in [
+        (vec!["--keys=wait=3", "--animation=a.bmp"], "--animation"),
+        (vec!["--animation=a.png"], "--keys"),
+        (vec!["--keys=c", "--animation=a.png", "--fps=0"], "--fps"),
+        (vec!["--keys=edit=reset", "--animation=a.png"], "--animation"),
+        (vec!["--keys=wait=3"], "--out"),
+    ] {
+        let (code, _, stderr) = phong_lab("render", &[&["--width=8", "--height=8"], &args[..]].concat());
+        assert_eq!(code, 2, "{args:?}: {stderr}");
+        assert_eq!(stderr.trim_end().lines().count(), 1, "{args:?}: {stderr}");
+        assert!(stderr.contains(says), "{args:?}: {stderr}");
+    }
+    assert!(!std::path::Path::new("a.png").exists());
+    let _ = std::fs::remove_dir_all(folder);
+}

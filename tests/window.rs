@@ -508,3 +508,126 @@ fn the_exercise_window_keeps_one_grader_through_an_editors_saves() {
     sleep(Duration::from_millis(500));
     assert_eq!(graders_alive(), [], "a grader outlived the window");
 }
+
+/// A number of the state JSON at `path` (`crane.middle_yaw_deg`), or the array there.
+fn state_at<'a>(state: &'a serde_json::Value, path: &str) -> &'a serde_json::Value {
+    path.split('.').fold(state, |value, key| &value[key])
+}
+
+fn numbers(value: &serde_json::Value) -> Vec<f64> {
+    match value {
+        serde_json::Value::Array(items) => items.iter().filter_map(|v| v.as_f64()).collect(),
+        other => other.as_f64().into_iter().collect(),
+    }
+}
+
+/// F8 in the window records a play: a key tapped, a key held down (auto-repeating, as X
+/// repeats it), `F3`'s edit and a motion started and stopped; F8 again saves it with the
+/// state the window ended in. Replayed headless, the play ends in that state: the toggles and
+/// the frame exactly, what moved within two fixed frames of its motion (each key lands on the
+/// 1/60 s frame nearest its time, so a motion a key starts and another stops may start up to
+/// one frame early or late and stop so too).
+#[test]
+fn a_play_recorded_in_the_window_replays_headless_to_the_state_it_ended_in() {
+    let display = VirtualDisplay::start();
+    let args = ["--scene", "crane", "--lang", "en"];
+    let mut app = WindowedApp::start_with(&display, &args, "window-record");
+    // Some frames first: the recording starts the scene again, whatever it was doing.
+    app.screenshot(&display, STEP_TIMEOUT);
+    app.focus(&display);
+    display.xdotool(&["key", "z", "F8"]);
+    sleep(Duration::from_millis(700));
+    display.xdotool(&["key", "b"]);
+    display.xdotool(&["keydown", "x"]);
+    sleep(Duration::from_millis(1200));
+    display.xdotool(&["keyup", "x"]);
+    display.xdotool(&["key", "F3", "n"]);
+    sleep(Duration::from_millis(800));
+    display.xdotool(&["key", "n"]);
+    sleep(Duration::from_millis(300));
+    display.xdotool(&["key", "F8"]);
+    let line = app.wait_for_line("play: ");
+    let play_path = PathBuf::from(line.trim_start_matches("play: ").trim());
+    app.assert_running("F8 saved the play");
+
+    let play = phong_lab::play::Play::read(&play_path).expect("the play parses");
+    assert_eq!(play.header.scene.as_deref(), Some("crane"));
+    let tokens: Vec<String> = play
+        .steps
+        .iter()
+        .filter_map(|step| match step {
+            phong_lab::play::PlayStep::Key(key) => key.token(),
+            phong_lab::play::PlayStep::Edit(_) => None,
+        })
+        .collect();
+    for expected in ["down=b", "down=x", "repeat=x", "up=x", "down=F3", "down=n"] {
+        assert!(
+            tokens.iter().any(|t| t == expected),
+            "{expected} in {tokens:?}"
+        );
+    }
+    assert!(
+        !tokens.iter().any(|t| t.contains("F8") || t == "down=z"),
+        "{tokens:?}"
+    );
+    let read = |path: &Path| -> serde_json::Value {
+        serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap()
+    };
+    let window = read(&play_path.with_extension("state.json"));
+
+    let replayed = app.folder.join("replayed.json");
+    let output = Command::new(env!("CARGO_BIN_EXE_phong-lab"))
+        .arg("render")
+        .arg(format!("--keys=@{}", play_path.display()))
+        .args(["--width", "64", "--height", "36", "--out"])
+        .arg(app.folder.join("replayed.png"))
+        .arg("--state")
+        .arg(&replayed)
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert!(output.status.success() && stderr.is_empty(), "{stderr}");
+    let replayed = read(&replayed);
+    for exact in [
+        "scene",
+        "frame",
+        "lighting",
+        "crane.moving",
+        "headlamp.on",
+        "camera.projection",
+    ] {
+        assert_eq!(
+            state_at(&replayed, exact),
+            state_at(&window, exact),
+            "{exact}"
+        );
+    }
+    assert_eq!(
+        state_at(&window, "lighting.shading"),
+        "flat",
+        "F3 was recorded"
+    );
+    // The crane's speeds: 2 units a second, 60° a second; the camera steps by keys.
+    let step = 1.0 / 60.0;
+    for (moved, tolerance) in [
+        ("crane.lower_body", 2.0 * 2.0 * step),
+        ("crane.middle_yaw_deg", 60.0 * 2.0 * step),
+        ("camera.position", 1e-4),
+    ] {
+        let (a, b) = (
+            numbers(state_at(&window, moved)),
+            numbers(state_at(&replayed, moved)),
+        );
+        assert!(!a.is_empty() && a.len() == b.len(), "{moved}: {a:?} {b:?}");
+        let off = a
+            .iter()
+            .zip(&b)
+            .map(|(a, b)| (a - b).abs())
+            .fold(0.0, f64::max);
+        assert!(
+            off <= tolerance,
+            "{moved}: the window's {a:?}, the replay's {b:?}"
+        );
+    }
+    app.quit_with_escape(&display);
+}

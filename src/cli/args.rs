@@ -87,6 +87,7 @@ impl RenderArgs {
             |id: &str| given.value_source(id) != Some(clap::parser::ValueSource::CommandLine);
         if let Some(scene) = header.scene.filter(|_| unset("scene")) {
             self.scene = scene;
+            self.scene_from_play = true;
         }
         if let Some(formula) = header.formula.filter(|_| unset("formula")) {
             self.lighting.formula = Some(formula);
@@ -459,6 +460,9 @@ pub struct RenderArgs {
     pub lighting: LightingArgs,
     #[command(flatten)]
     pub probe: ProbeArgs,
+    /// The scene is the one the play's header names (not given on the command line).
+    #[arg(skip)]
+    pub scene_from_play: bool,
 }
 
 /// The probe scene's set-up (they apply to `--scene probe` only); each is `None` unless given,

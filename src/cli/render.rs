@@ -89,8 +89,20 @@ fn folder_exists(path: &Path, argument: &str) -> Result<(), CliError> {
 /// `extend` adds an outside crate's plugins (its scenes) to the app.
 pub fn run(args: &RenderArgs, extend: &dyn Fn(&mut App)) -> Result<u32, CliError> {
     validate(args)?;
-    // A mistyped scene is refused before any GPU work.
-    check_scene(&args.scene, extend)?;
+    // A mistyped scene is refused before any GPU work; one the play's header names is said
+    // where it is written.
+    let header_scene = args.keys.as_ref().filter(|_| args.scene_from_play);
+    check_scene(&args.scene, extend).map_err(|error| match header_scene {
+        Some(play) => {
+            let place = play.header_place("scene").unwrap_or_default();
+            let why = error
+                .line
+                .split_once("'--scene': ")
+                .map_or("", |(_, why)| why);
+            CliError::bad_argument(format!("error: {place}: scene={}: {why}", args.scene))
+        }
+        None => error,
+    })?;
     let probe = ProbeSettings::try_from(&args.probe).map_err(CliError::bad_argument)?;
     let mut formula = super::formula_plugin(args.lighting.formula.as_deref())?;
     crate::app::check_gpu().map_err(CliError::no_gpu)?;

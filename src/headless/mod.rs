@@ -312,11 +312,7 @@ impl HeadlessApp {
     /// a key still down at the end is released in one more frame (see
     /// [`HeadlessApp::run_play`]).
     pub fn run_script(&mut self, steps: &[ScriptStep]) {
-        let play = Play {
-            steps: steps.iter().cloned().map(PlayStep::Key).collect(),
-            lines: vec![1; steps.len()],
-            ..Play::default()
-        };
+        let play = Play::from_steps(steps.iter().cloned().map(PlayStep::Key).collect());
         self.run_play(&play, |_| Ok(()))
             .expect("key steps and no callback cannot fail");
     }

@@ -151,3 +151,102 @@ impl HeadlessApp {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::{PhongLabPlugin, material::PhongMaterial, scenes::crane};
+
+    fn crane_app() -> HeadlessApp {
+        HeadlessApp::simulation(|app| {
+            app.add_plugins(PhongLabPlugin).insert_state(crane::SCENE);
+        })
+    }
+
+    fn camera_x(app: &mut HeadlessApp) -> f32 {
+        let world = app.world_mut();
+        let mut cameras = world.query_filtered::<&Transform, With<Camera3d>>();
+        cameras.single(world).unwrap().translation.x
+    }
+
+    /// A held key steps once for the press and once for every auto-repeat: after half a second,
+    /// 30 a second; the frames run are the ones `Play::frames_run` counts.
+    #[test]
+    fn a_held_key_repeats_as_a_keyboard_does_and_edits_reach_the_named_object() {
+        let mut app = crane_app();
+        app.step();
+        let start = camera_x(&mut app);
+        let play = Play::parse("hold=x:45\nedit=kd:0.25@lower_body edit=mode:flat\n").unwrap();
+        app.run_play(&play, |_| Ok(())).unwrap();
+        // The press and the repeats at frames 30, 32, … 44: 9 steps of the camera.
+        let moved = camera_x(&mut app) - start;
+        assert!((moved - 9.0 * crane::CAMERA_STEP).abs() < 1e-4, "{moved}");
+        assert_eq!(u64::from(app.frames()), 1 + play.frames_run());
+        let world = app.world_mut();
+        let settings = *world.resource::<crate::material::LightingSettings>();
+        assert_eq!(settings.shading, crate::material::ShadingMode::Flat);
+        let mut objects = world.query::<(&Name, &MeshMaterial3d<PhongMaterial>)>();
+        let named: Vec<(String, AssetId<PhongMaterial>)> = objects
+            .iter(world)
+            .map(|(name, material)| (name.to_string(), material.0.id()))
+            .collect();
+        let materials = world.resource::<Assets<PhongMaterial>>();
+        let kd = named
+            .into_iter()
+            .map(|(name, id)| (name, materials.get(id).unwrap().kd));
+        for (name, kd) in kd {
+            assert_eq!(kd == 0.25, name == "lower body", "{name}: {kd}");
+        }
+    }
+
+    #[test]
+    fn frames_run_counts_the_release_and_the_messages_no_frame_read() {
+        for (script, frames) in [
+            ("wait=3", 3),
+            ("c", 2),
+            ("c wait=2", 3),
+            ("hold=y:4", 5),
+            ("down=b", 1),
+            ("down=b wait=2 up=b", 3),
+            ("edit=reset wait=1", 1),
+            ("wait=2 edit=reset wait=0", 3),
+        ] {
+            let play = Play::parse_inline(script).unwrap();
+            let mut app = crane_app();
+            app.run_play(&play, |_| Ok(())).unwrap();
+            assert_eq!(u64::from(app.frames()), frames, "{script}");
+            assert_eq!(play.frames_run(), frames, "{script}");
+        }
+    }
+
+    #[test]
+    fn a_play_of_another_scene_or_an_unknown_object_is_refused() {
+        let folder = std::env::temp_dir().join(format!("phong-lab-replay-{}", std::process::id()));
+        std::fs::create_dir_all(&folder).unwrap();
+        let file = |name: &str, text: &str| {
+            let path = folder.join(name);
+            std::fs::write(&path, text).unwrap();
+            path
+        };
+        let solar = file("solar.keys", "scene=solar\nwait=3\n");
+        let error = crane_app().replay(&solar).unwrap_err().to_string();
+        assert_eq!(
+            error,
+            "the play was recorded in the scene 'solar'; the app shows 'crane'"
+        );
+        let unknown = file("unknown.keys", "scene=crane\nwait=1\nedit=kd:0.3@moon\n");
+        let error = crane_app().replay(&unknown).unwrap_err().to_string();
+        assert_eq!(
+            error,
+            "line 3: no object or light of the scene is named 'moon'"
+        );
+        let mut started = crane_app();
+        started.step();
+        let error = started.replay(&solar).unwrap_err();
+        assert!(matches!(error, PlayError::NotAtStart(1)), "{error}");
+        let bad = file("bad.keys", "wait=1\nhold=Up\n");
+        let error = crane_app().replay(&bad).unwrap_err().to_string();
+        assert!(error.ends_with("bad.keys:2:1: 'hold=Up': hold=KEY:FRAMES holds a key for a whole number of frames (hold=Up:30)"), "{error}");
+        let _ = std::fs::remove_dir_all(folder);
+    }
+}

@@ -72,6 +72,9 @@ pub struct Play {
     pub steps: Vec<PlayStep>,
     /// The line (from 1) of each step.
     pub lines: Vec<usize>,
+    /// The file it was read from, and the line of each header entry, for errors.
+    source: Option<PathBuf>,
+    header_lines: Vec<(&'static str, usize)>,
 }
 
 impl Play {
@@ -135,7 +138,7 @@ impl Play {
         let play = Play {
             lines: vec![1; steps.len()],
             steps,
-            header: PlayHeader::default(),
+            ..Play::default()
         };
         check_frames(play.frames())?;
         Ok(play)
@@ -157,6 +160,7 @@ impl Play {
         let text = String::from_utf8(text)
             .map_err(|_| format!("{}: the file is not UTF-8 text", path.display()))?;
         let mut play = Play::parse(&text).map_err(|e| format!("{}:{e}", path.display()))?;
+        play.source = Some(path.to_path_buf());
         if let Some(formula) = &mut play.header.formula
             && formula.is_relative()
         {
@@ -168,6 +172,25 @@ impl Play {
     /// How many frames the play runs.
     pub fn frames(&self) -> u64 {
         self.steps.iter().map(PlayStep::frames).sum()
+    }
+
+    /// Where a header entry (`scene`, `lang`, `formula`, `render-scale`) is written, for an
+    /// error about its value: `play.keys:2` (the file, where the play was read from one).
+    pub fn header_place(&self, name: &str) -> Option<String> {
+        let (_, line) = self.header_lines.iter().find(|(n, _)| *n == name)?;
+        Some(match &self.source {
+            Some(path) => format!("{}:{line}", path.display()),
+            None => format!("line {line}"),
+        })
+    }
+
+    /// A play of these key steps, no header (`--keys` on one line).
+    pub fn from_steps(steps: Vec<PlayStep>) -> Play {
+        Play {
+            lines: vec![1; steps.len()],
+            steps,
+            ..Play::default()
+        }
     }
 
     /// How many frames a replay runs: [`Play::frames`], and one more where the play ends with

@@ -281,20 +281,19 @@ fn save(
     let folder = absolute(Path::new("plays"));
     std::fs::create_dir_all(&folder)?;
     let stamp = utc_stamp(recording.started);
+    // `crane-20261220-034012`: the date and the time, UTC.
+    let compact = stamp.replace([':', '-'], "").replace(' ', "-");
     let base = (1..)
         .map(|n| match n {
-            1 => format!("{scene}-{}", stamp.replace([' ', ':'], "").replace('-', "")),
-            n => format!(
-                "{scene}-{}-{n}",
-                stamp.replace([' ', ':'], "").replace('-', "")
-            ),
+            1 => format!("{scene}-{compact}"),
+            n => format!("{scene}-{compact}-{n}"),
         })
         .find(|base| !folder.join(format!("{base}.keys")).exists())
         .expect("some number is free");
     let seconds = frames as f64 * FRAME_TIME.as_secs_f64();
     let mut text = format!(
         "# phong-lab play, recorded in the window {stamp} UTC: {frames} frames ({seconds:.1} s at 60 a second)\n\
-         # replay: phong-lab render --keys @{base}.keys --width 640 --height 360 --out end.png --state end.json\n"
+         # replay: phong-lab render --keys @plays/{base}.keys --width 640 --height 360 --animation play.png --state end.json\n"
     );
     for line in recording
         .header

@@ -28,7 +28,7 @@ pub(super) const TEXTS: &[(&str, &str)] = &[
         "key.record",
         "record a play: the scene starts again; F8 again saves it in plays/ (window)",
     ),
-    ("record.on", "● REC {0} s — F8 stops and saves"),
+    ("record.on", "REC {0} s — F8 stops and saves"),
     ("record.saved", "play saved: {0}"),
     ("key.screenshot", "save a screenshot (window)"),
     // The help overlay and `phong-lab keys`.

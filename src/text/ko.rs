@@ -20,7 +20,7 @@ pub(super) const TEXTS: &[(&str, &str)] = &[
         "key.record",
         "플레이 녹화: 장면이 처음부터 시작, F8을 다시 누르면 plays/에 저장 (창)",
     ),
-    ("record.on", "● 녹화 {0}초 — F8: 멈추고 저장"),
+    ("record.on", "녹화 {0}초 — F8: 멈추고 저장"),
     ("record.saved", "플레이 저장됨: {0}"),
     ("key.screenshot", "스크린샷 저장 (창)"),
     // 도움말과 `phong-lab keys`.

@@ -115,7 +115,7 @@ fn spawn_interface_camera(mut commands: Commands) {
     ));
 }
 
-/// "● REC 3.2 s" at the top right while a play is recorded (`F8`), redrawn every frame so
+/// A red dot and "REC 3.2 s" at the top right while a play is recorded (`F8`), redrawn every frame so
 /// the recorded times are the scene's own; after, "play saved: …" with the last file's name.
 fn recording_badge(
     mut contexts: EguiContexts,

@@ -58,6 +58,7 @@ pub fn scene_report(world: &mut World, frame: u32) -> Value {
         });
     report.insert("camera".into(), camera.unwrap_or(Value::Null));
     report.insert("formula".into(), formula_json(world));
+    report.insert("lighting".into(), lighting_json(world));
 
     let scene_report = world
         .get_resource::<SceneRegistry>()
@@ -67,6 +68,23 @@ pub fn scene_report(world: &mut World, frame: u32) -> Value {
         report.extend(scene_report(world));
     }
     Value::Object(report)
+}
+
+/// The lighting switches: the shading mode, the terms, the specular model and compare.
+fn lighting_json(world: &World) -> Value {
+    let Some(settings) = world.get_resource::<LightingSettings>() else {
+        return Value::Null;
+    };
+    json!({
+        "shading": settings.shading,
+        "terms": {
+            "ambient": settings.options.ambient,
+            "diffuse": settings.options.diffuse,
+            "specular": settings.options.specular,
+        },
+        "specular_model": settings.options.specular_model,
+        "compare": settings.compare,
+    })
 }
 
 /// The formula the scene is drawn with: `course`, or `student` with the file and the kinds of
