@@ -259,6 +259,19 @@ mod tests {
 
     use super::*;
 
+    /// The same JSON, numbers to f32's precision (the file's were f32s written as decimals).
+    fn same(a: &serde_json::Value, b: &serde_json::Value) -> bool {
+        use serde_json::Value::{Array, Number, Object};
+        match (a, b) {
+            (Number(a), Number(b)) => (a.as_f64().unwrap() - b.as_f64().unwrap()).abs() < 1e-6,
+            (Array(a), Array(b)) => a.len() == b.len() && a.iter().zip(b).all(|(a, b)| same(a, b)),
+            (Object(a), Object(b)) => {
+                a.len() == b.len() && a.iter().all(|(k, v)| b.get(k).is_some_and(|w| same(v, w)))
+            }
+            (a, b) => a == b,
+        }
+    }
+
     fn game() -> HeadlessApp {
         let mut app = HeadlessApp::simulation(|app| {
             app.add_plugins((PhongLabPlugin, crane_game))
@@ -335,9 +348,14 @@ mod tests {
         let frames = app.frames();
         let replayed = phong_lab::scenes::kit::report::scene_report(app.world_mut(), frames);
         // It drove to the floor's edge and stopped there, and the camera moves in steps: the
-        // same to the last digit.
+        // same, to the float.
         for part in ["crane", "camera", "light", "headlamp"] {
-            assert_eq!(replayed[part], window[part], "{part}");
+            assert!(
+                same(&replayed[part], &window[part]),
+                "{part}: {} {}",
+                replayed[part],
+                window[part]
+            );
         }
         assert_eq!(app.world().resource::<Round>().score, TARGETS as u32);
         assert_eq!(standing(&mut app), 0);

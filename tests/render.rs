@@ -3185,8 +3185,12 @@ fn apng_frames(path: &std::path::Path) -> Vec<image::RgbImage> {
     (0..frames)
         .map(|_| {
             let info = reader.next_frame(&mut buffer).unwrap();
-            image::RgbImage::from_raw(info.width, info.height, buffer[..info.buffer_size()].to_vec())
-                .unwrap()
+            image::RgbImage::from_raw(
+                info.width,
+                info.height,
+                buffer[..info.buffer_size()].to_vec(),
+            )
+            .unwrap()
         })
         .collect()
 }
@@ -3200,7 +3204,11 @@ fn a_play_replays_the_same_every_time_and_animates_frame_for_frame() {
     std::fs::create_dir_all(&folder).unwrap();
     let play = folder.join("crane.keys");
     let steps = "hold=x:40\nedit=kd:0.2@lower_body down=b wait=20";
-    std::fs::write(&play, format!("# a test play\nscene=crane\n{steps}\nedit=mode:gouraud wait=20\n")).unwrap();
+    std::fs::write(
+        &play,
+        format!("# a test play\nscene=crane\n{steps}\nedit=mode:gouraud wait=20\n"),
+    )
+    .unwrap();
     let run = |name: &str, keys: &str, extra: &[&str]| {
         let file = |ext: &str| folder.join(format!("{name}.{ext}"));
         let (code, _, stderr) = phong_lab(
@@ -3222,8 +3230,16 @@ fn a_play_replays_the_same_every_time_and_animates_frame_for_frame() {
     let animate = |name: &str, ext: &str| {
         let path = folder.join(format!("{name}.{ext}"));
         let animation = format!("--animation={}", path.display());
-        let state = run(name, &format!("@{}", play.display()), &[&animation, every[0]]);
-        (std::fs::read(&path).unwrap(), std::fs::read(state).unwrap(), path)
+        let state = run(
+            name,
+            &format!("@{}", play.display()),
+            &[&animation, every[0]],
+        );
+        (
+            std::fs::read(&path).unwrap(),
+            std::fs::read(state).unwrap(),
+            path,
+        )
     };
     let (first, first_state, path) = animate("first", "png");
     let (second, second_state, _) = animate("second", "png");
@@ -3242,17 +3258,29 @@ fn a_play_replays_the_same_every_time_and_animates_frame_for_frame() {
     assert!(frames.iter().all(|f| f.dimensions() == (96, 54)));
     assert_ne!(frames[0], frames[3], "the crane moved");
     // The play cut at frames 20 and 60, rendered as one still each.
-    for (k, cut) in [(20, "down=x wait=20".to_string()), (60, steps.replace('\n', " "))] {
+    for (k, cut) in [
+        (20, "down=x wait=20".to_string()),
+        (60, steps.replace('\n', " ")),
+    ] {
         let out = folder.join(format!("cut-{k}.png"));
-        run(&format!("cut-{k}"), &cut, &["--scene=crane", &format!("--out={}", out.display())]);
+        run(
+            &format!("cut-{k}"),
+            &cut,
+            &["--scene=crane", &format!("--out={}", out.display())],
+        );
         let still = image::open(&out).unwrap().into_rgb8();
-        assert!(still == frames[k / 20 - 1], "frame {k} of the animation is not the still of the play cut there");
+        assert!(
+            still == frames[k / 20 - 1],
+            "frame {k} of the animation is not the still of the play cut there"
+        );
     }
 
     let (gif, _, gif_path) = animate("gif", "gif");
     assert!(gif.starts_with(b"GIF89a"));
     let decoder = image::codecs::gif::GifDecoder::new(std::io::Cursor::new(gif)).unwrap();
-    let gif_frames = image::AnimationDecoder::into_frames(decoder).collect_frames().unwrap();
+    let gif_frames = image::AnimationDecoder::into_frames(decoder)
+        .collect_frames()
+        .unwrap();
     assert_eq!(gif_frames.len(), 4, "{}", gif_path.display());
     for (gif, exact) in gif_frames.iter().zip(&frames) {
         assert_eq!(gif.buffer().dimensions(), exact.dimensions());
@@ -3267,18 +3295,49 @@ fn a_bad_play_is_one_line_with_its_place_and_exit_status_2() {
     std::fs::create_dir_all(&folder).unwrap();
     let out = folder.join("never.png");
     for (name, text, says) in [
-        ("unknown-key", "wait=3 Hyper\n", "unknown-key.keys:1:8: unknown key 'Hyper'"),
-        ("hold", "c\nhold=Up\n", "hold.keys:2:1: 'hold=Up': hold=KEY:FRAMES"),
-        ("edit", "edit=kd:x\n", "edit.keys:1:1: edit=kd:x: 'x' is not a number"),
-        ("edit-field", "wait=1 edit=glow:1\n", "edit-field.keys:1:8: edit=glow:1: unknown edit 'glow'"),
-        ("scene", "# recorded\nscene=moon\nwait=3\n", "scene.keys:2: scene=moon: unknown scene 'moon'; the scenes are"),
-        ("long", "wait=216000 c\n", "the script runs 216001 frames; at most 216000"),
+        (
+            "unknown-key",
+            "wait=3 Hyper\n",
+            "unknown-key.keys:1:8: unknown key 'Hyper'",
+        ),
+        (
+            "hold",
+            "c\nhold=Up\n",
+            "hold.keys:2:1: 'hold=Up': hold=KEY:FRAMES",
+        ),
+        (
+            "edit",
+            "edit=kd:x\n",
+            "edit.keys:1:1: edit=kd:x: 'x' is not a number",
+        ),
+        (
+            "edit-field",
+            "wait=1 edit=glow:1\n",
+            "edit-field.keys:1:8: edit=glow:1: unknown edit 'glow'",
+        ),
+        (
+            "scene",
+            "# recorded\nscene=moon\nwait=3\n",
+            "scene.keys:2: scene=moon: unknown scene 'moon'; the scenes are",
+        ),
+        (
+            "long",
+            "wait=216000 c\n",
+            "the script runs 216001 frames; at most 216000",
+        ),
     ] {
         let play = folder.join(format!("{name}.keys"));
         std::fs::write(&play, text).unwrap();
         let keys = format!("--keys=@{}", play.display());
-        let (code, stdout, stderr) =
-            phong_lab("render", &["--width=8", "--height=8", &format!("--out={}", out.display()), &keys]);
+        let (code, stdout, stderr) = phong_lab(
+            "render",
+            &[
+                "--width=8",
+                "--height=8",
+                &format!("--out={}", out.display()),
+                &keys,
+            ],
+        );
         assert_eq!(code, 2, "{name}: {stderr}");
         assert_eq!(stderr.trim_end().lines().count(), 1, "{name}: {stderr}");
         assert!(stderr.contains(says), "{name}: {stderr}");
@@ -3288,10 +3347,16 @@ fn a_bad_play_is_one_line_with_its_place_and_exit_status_2() {
         (vec!["--keys=wait=3", "--animation=a.bmp"], "--animation"),
         (vec!["--animation=a.png"], "--keys"),
         (vec!["--keys=c", "--animation=a.png", "--fps=0"], "--fps"),
-        (vec!["--keys=edit=reset", "--animation=a.png"], "--animation"),
+        (
+            vec!["--keys=edit=reset", "--animation=a.png"],
+            "--animation",
+        ),
         (vec!["--keys=wait=3"], "--out"),
     ] {
-        let (code, _, stderr) = phong_lab("render", &[&["--width=8", "--height=8"], &args[..]].concat());
+        let (code, _, stderr) = phong_lab(
+            "render",
+            &[&["--width=8", "--height=8"], &args[..]].concat(),
+        );
         assert_eq!(code, 2, "{args:?}: {stderr}");
         assert_eq!(stderr.trim_end().lines().count(), 1, "{args:?}: {stderr}");
         assert!(stderr.contains(says), "{args:?}: {stderr}");

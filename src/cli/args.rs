@@ -402,9 +402,13 @@ pub struct BenchArgs {
     /// the scenes: what the student's formula costs beside the course's.
     #[arg(long, value_name = "FILE")]
     pub formula: Option<PathBuf>,
-    /// How many frames to time (after the warm-up), 1..=10000.
-    #[arg(long, value_name = "F", default_value_t = 60, value_parser = clap::value_parser!(u32).range(1..=10_000))]
+    /// How many frames to time (after the warm-up), 1..=216000 (an hour at 60 a second).
+    #[arg(long, value_name = "F", default_value_t = 60, value_parser = clap::value_parser!(u32).range(1..=216_000))]
     pub frames: u32,
+    /// Record a play while timing, as F8 does in the window, with a key going down or up every
+    /// frame: what recording costs (the line gains the play's size and the memory it took).
+    #[arg(long)]
+    pub record: bool,
 }
 
 impl BenchArgs {

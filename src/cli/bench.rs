@@ -5,14 +5,16 @@
 
 use std::time::{Duration, Instant};
 
-use bevy::prelude::*;
+use bevy::{input::ButtonState, prelude::*};
 use serde_json::json;
 
 use super::{CliError, args::BenchArgs};
 use crate::{
     PhongLabPlugin,
     headless::HeadlessApp,
+    input::keys::{KeyName, KeyStroke, send_key},
     material::{LightingSettings, RenderScale},
+    play::{PlayHeader, record::Recorder},
     scenes::stress::{self, StressMaterial, StressScene},
     text::value_name,
 };
@@ -37,8 +39,14 @@ impl Timed {
 }
 
 /// Runs the app until it shows the whole scene, a few frames more, then `frames` timed frames,
-/// each waited for on the GPU.
-fn time_frames(harness: &mut HeadlessApp, start: Instant, frames: u32) -> Result<Timed, CliError> {
+/// each waited for on the GPU. Recording, a key (`F9`, which no scene binds) goes down or up
+/// before every timed frame, for the recorder to write.
+fn time_frames(
+    harness: &mut HeadlessApp,
+    start: Instant,
+    frames: u32,
+    record: bool,
+) -> Result<Timed, CliError> {
     let failed = |e: crate::headless::HeadlessError| CliError::failed(format!("error: {e}"));
     harness.run_until_ready().map_err(failed)?;
     harness.wait_for_gpu().map_err(failed)?;
@@ -47,8 +55,18 @@ fn time_frames(harness: &mut HeadlessApp, start: Instant, frames: u32) -> Result
         harness.step();
         harness.wait_for_gpu().map_err(failed)?;
     }
+    if record {
+        let settings = *harness.world().resource::<LightingSettings>();
+        let mut recorder = harness.world_mut().resource_mut::<Recorder>();
+        recorder.start(PlayHeader::default(), &settings);
+    }
+    let key = KeyStroke::key(KeyName::F(9));
     let mut times: Vec<Duration> = Vec::with_capacity(frames as usize);
-    for _ in 0..frames {
+    for index in 0..frames {
+        if record {
+            let state = [ButtonState::Pressed, ButtonState::Released][index as usize % 2];
+            send_key(harness.world_mut(), &key, state);
+        }
         let frame = Instant::now();
         harness.step();
         harness.wait_for_gpu().map_err(failed)?;
@@ -158,13 +176,24 @@ fn time_app(
     let start = Instant::now();
     let mut harness = HeadlessApp::new(args.width, args.height, |app| {
         app.add_plugins(PhongLabPlugin);
+        if args.record {
+            app.add_plugins(crate::play::record::plugin);
+        }
         extend(app);
         app.insert_resource(settings)
             .insert_resource(RenderScale(scale));
         scene(app);
     });
-    let timed = time_frames(&mut harness, start, args.frames)?;
+    let rss_before = resident_kib();
+    let timed = time_frames(&mut harness, start, args.frames, args.record)?;
+    let recorded = args.record.then(|| {
+        json!({
+            "steps": harness.world().resource::<Recorder>().steps(),
+            "rss_growth_kib": resident_kib().zip(rss_before).map(|(after, before)| after as i64 - before as i64),
+        })
+    });
     Ok(json!({
+        "record": recorded,
         "shading": value_name(settings.shading),
         "compare": args.compare,
         "formula": args.formula.as_ref().map(|file| file.display().to_string()),
@@ -177,6 +206,13 @@ fn time_app(
         "median_frame_ms": timed.rank_ms(0.5),
         "p95_frame_ms": timed.rank_ms(0.95),
     }))
+}
+
+/// This process's resident memory in KiB (Linux), for the memory a recording takes.
+fn resident_kib() -> Option<u64> {
+    let status = std::fs::read_to_string("/proc/self/status").ok()?;
+    let line = status.lines().find(|line| line.starts_with("VmRSS:"))?;
+    line.split_whitespace().nth(1)?.parse().ok()
 }
 
 /// `line` with `more`'s fields added (both JSON objects).

@@ -98,11 +98,18 @@ pub fn main_with<M>(plugins: impl Plugins<M> + Clone) -> ExitCode {
         Ok(cli) => cli,
         Err(error) if error.use_stderr() => {
             // One line naming the argument; clap's usage hint would bury it.
+            // clap's first paragraph, on one line ("…not provided: --keys <SCRIPT>").
             let message = error.to_string();
-            eprintln!(
-                "{}",
-                message.lines().next().unwrap_or("error: bad arguments")
-            );
+            let first: Vec<&str> = message
+                .lines()
+                .take_while(|line| !line.trim().is_empty())
+                .map(str::trim)
+                .collect();
+            let line = match first.join(" ") {
+                line if line.is_empty() => "error: bad arguments".to_string(),
+                line => line,
+            };
+            eprintln!("{line}");
             return ExitCode::from(2);
         }
         Err(help_or_version) => {

@@ -102,6 +102,7 @@ impl Play {
                 play.header
                     .set(name, value)
                     .map_err(|e| format!("{number}:1: {e}"))?;
+                play.header_lines.push((name, number));
                 continue;
             }
             // Each word with its column (a word is a slice of the line).

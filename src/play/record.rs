@@ -37,8 +37,10 @@ pub struct Recorder {
 }
 
 struct Recording {
-    /// The scene's time since it started again.
+    /// The scene's time since it started again, at the end of this frame…
     elapsed: Duration,
+    /// …and at its start.
+    before: Duration,
     /// Frames the steps written so far run.
     written: u64,
     /// The play's lines after the header.
@@ -64,7 +66,18 @@ impl Recorder {
             .map_or(0.0, |r| r.elapsed.as_secs_f32())
     }
 
-    /// Starts recording in `scene`, from the settings it is shown with.
+    /// The steps written so far (the header's aside).
+    pub fn steps(&self) -> usize {
+        self.recording.as_ref().map_or(0, |r| {
+            r.lines
+                .iter()
+                .map(|line| line.split_whitespace().count())
+                .sum()
+        })
+    }
+
+    /// Starts recording (the scene is the caller's to start again), from the settings the
+    /// scene is shown with: they are the play's first steps.
     pub fn start(&mut self, header: PlayHeader, settings: &LightingSettings) {
         let first = [
             Edit::Shading(settings.shading),
@@ -79,6 +92,7 @@ impl Recorder {
             .collect();
         self.recording = Some(Recording {
             elapsed: Duration::ZERO,
+            before: Duration::ZERO,
             written: 0,
             lines: vec![format!(
                 "{}    # the settings as the recording began",
@@ -93,11 +107,18 @@ impl Recorder {
 }
 
 impl Recording {
-    /// The frame of the fixed clock the current frame's input belongs to: the one whose end
-    /// is nearest the scene's time, never before a frame already written.
+    /// The frame of the fixed clock the current frame's input belongs to: the one starting
+    /// nearest the start of this frame, whose motion the window's frame took from there on
+    /// (a key read in a frame moves things for the whole of it); never before a frame
+    /// already written.
     fn frame(&self) -> u64 {
-        let steps = (self.elapsed.as_secs_f64() / FRAME_TIME.as_secs_f64()).round() as u64;
-        steps.saturating_sub(1).max(self.written)
+        steps(self.before).max(self.written)
+    }
+
+    /// The frames the play runs to the end of this frame: the fixed frames nearest the time,
+    /// and at least one after the last written (its steps need a frame to be read).
+    fn frames(&self) -> u64 {
+        steps(self.elapsed).max(self.written + 1)
     }
 
     /// Writes `token` at the current frame, after the wait that brings the play there.
@@ -128,8 +149,14 @@ pub fn plugin(app: &mut App) {
         .add_systems(Last, save_when_stopped);
 }
 
+/// The fixed frames nearest `time`.
+fn steps(time: Duration) -> u64 {
+    (time.as_secs_f64() / FRAME_TIME.as_secs_f64()).round() as u64
+}
+
 fn advance_clock(time: Res<Time<Virtual>>, mut recorder: ResMut<Recorder>) {
     if let Some(recording) = recorder.bypass_change_detection().recording.as_mut() {
+        recording.before = recording.elapsed;
         recording.elapsed += time.delta();
     }
 }
@@ -257,7 +284,7 @@ fn save_when_stopped(world: &mut World) {
         .recording
         .take()
         .expect("stopping");
-    let frames = recording.frame() + 1;
+    let frames = recording.frames();
     recording
         .lines
         .push(format!("wait={}", frames - recording.written));
@@ -278,8 +305,8 @@ fn save(
     scene: &str,
     state: &serde_json::Value,
 ) -> std::io::Result<(PathBuf, PathBuf)> {
+    std::fs::create_dir_all("plays")?;
     let folder = absolute(Path::new("plays"));
-    std::fs::create_dir_all(&folder)?;
     let stamp = utc_stamp(recording.started);
     // `crane-20261220-034012`: the date and the time, UTC.
     let compact = stamp.replace([':', '-'], "").replace(' ', "-");
@@ -360,27 +387,34 @@ mod tests {
         assert_eq!(stamp, "1970-01-02 01:02:03");
     }
 
-    /// Input lands on the fixed-clock frame whose end is nearest: a window frame of 50 ms
-    /// ends at frame 3 of the fixed clock, so its keys are read by frame index 2.
+    /// Input lands on the fixed-clock frame that starts nearest the window frame's start: a
+    /// window frame from 50 ms to 100 ms moved things from 50 ms on, as fixed frames 3… do.
     #[test]
     fn a_window_frame_becomes_the_nearest_fixed_frame() {
         let mut recorder = Recorder::default();
         recorder.start(PlayHeader::default(), &LightingSettings::default());
         let recording = recorder.recording.as_mut().unwrap();
-        recording.elapsed = Duration::from_millis(50);
+        let at = |recording: &mut Recording, from: u64, to: u64| {
+            recording.before = Duration::from_millis(from);
+            recording.elapsed = Duration::from_millis(to);
+        };
+        at(recording, 50, 100);
         recording.write("down=Up".into());
         recording.write("down=y".into());
-        recording.elapsed = Duration::from_millis(1050);
+        at(recording, 1050, 1100);
         recording.write("up=Up".into());
-        assert_eq!(recording.lines[1], "wait=2 down=Up down=y");
+        assert_eq!(recording.lines[1], "wait=3 down=Up down=y");
         assert_eq!(recording.lines[2], "wait=60 up=Up");
         assert!(
             recording.lines[0]
                 .starts_with("edit=mode:phong edit=options:ambient+diffuse+specular:phong")
         );
-        // The clock never goes back: a frame shorter than one step lands on the last written.
-        recording.elapsed = Duration::from_millis(1051);
+        assert_eq!(recording.frames(), 66, "1.1 s");
+        // The clock never goes back: a frame shorter than one step lands on the last written,
+        // and the play runs a frame past it.
+        at(recording, 1051, 1052);
         recording.write("down=b".into());
         assert_eq!(recording.lines[2], "wait=60 up=Up down=b");
+        assert_eq!(recording.frames(), 64);
     }
 }

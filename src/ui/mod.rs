@@ -143,12 +143,17 @@ fn recording_badge(
         .anchor(egui::Align2::RIGHT_TOP, [-12.0, 12.0])
         .show(ctx, |ui| {
             let red = egui::Color32::from_rgb(230, 40, 40);
-            let color = if recorder.is_recording() {
-                red
-            } else {
-                egui::Color32::LIGHT_GRAY
-            };
-            ui.label(egui::RichText::new(text).color(color).strong());
+            ui.horizontal(|ui| {
+                if recorder.is_recording() {
+                    // A recorder's red dot, drawn: the fonts have no ●.
+                    let size = egui::vec2(14.0, 14.0);
+                    let (dot, _) = ui.allocate_exact_size(size, egui::Sense::hover());
+                    ui.painter().circle_filled(dot.center(), 6.0, red);
+                    ui.label(egui::RichText::new(text).color(red).strong());
+                } else {
+                    ui.label(egui::RichText::new(text).color(egui::Color32::LIGHT_GRAY));
+                }
+            });
         });
     Ok(())
 }
