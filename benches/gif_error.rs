@@ -34,8 +34,13 @@ fn gif(path: &str) -> Vec<RgbImage> {
 }
 
 fn main() {
-    let files: Vec<String> = std::env::args().skip(1).filter(|a| a != "--bench").collect();
-    println!("| animation | frames | largest error (/255) | mean error (/255) | pixels off by more than 8 |");
+    let files: Vec<String> = std::env::args()
+        .skip(1)
+        .filter(|a| a != "--bench")
+        .collect();
+    println!(
+        "| animation | frames | largest error (/255) | mean error (/255) | pixels off by more than 8 |"
+    );
     println!("| --- | --- | --- | --- | --- |");
     for pair in files.chunks(2) {
         let (exact, gif_frames) = (apng(&pair[0]), gif(&pair[1]));
@@ -54,7 +59,10 @@ fn main() {
         let share = 100.0 * far as f64 / pixels as f64;
         println!(
             "| {} | {} | {largest} | {:.2} | {share:.2} % |",
-            pair[1],
+            std::path::Path::new(&pair[1])
+                .file_name()
+                .unwrap()
+                .to_string_lossy(),
             exact.len(),
             sum as f64 / count as f64
         );

@@ -29,7 +29,10 @@ echo "| --- | --- | --- | --- |"
 echo "| median of $rounds × $frames frames | $(printf %.2f "$o") | $(printf %.2f "$r") | $(ratio "$o" "$r") |"
 echo
 long=$((minutes * 3600))
+growth() { sed 's/.*"rss_growth_kib":\(-\{0,1\}[0-9]*\).*/\1/'; }
 line=$("$bin" bench --scene crane --width 16 --height 9 --record --frames "$long")
 steps=$(echo "$line" | sed 's/.*"steps":\([0-9]*\).*/\1/')
-growth=$(echo "$line" | sed 's/.*"rss_growth_kib":\(-\{0,1\}[0-9]*\).*/\1/')
-echo "A $minutes-minute recording ($long frames, $steps steps written): resident memory grew by $growth KiB."
+recording=$(echo "$line" | growth)
+plain=$("$bin" bench --scene crane --width 16 --height 9 --frames "$long" | growth)
+echo "$minutes minutes ($long frames) at 16 × 9: resident memory grew by $plain KiB not recording," \
+  "by $recording KiB recording ($steps steps written)."

@@ -1200,7 +1200,9 @@ fn the_bench_command_prints_one_json_line_with_every_field() {
             (&line["formula"], &line["render_scale"]),
             (&serde_json::Value::Null, &1.0.into())
         );
-        assert_eq!(line.as_object().unwrap().len(), 17, "{line}");
+        assert_eq!(line["record"], serde_json::Value::Null);
+        assert!(line["rss_growth_kib"].is_i64(), "{line}");
+        assert_eq!(line.as_object().unwrap().len(), 19, "{line}");
     }
     // A lab scene as the window draws it, at a render scale.
     let output = Command::new(env!("CARGO_BIN_EXE_phong-lab"))

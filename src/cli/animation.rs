@@ -68,7 +68,7 @@ impl AnimationWriter {
                 Encoder::Apng(encoder.write_header().map_err(error)?)
             }
             AnimationFormat::Gif => {
-                let mut encoder = GifEncoder::new_with_speed(file, 10);
+                let mut encoder = GifEncoder::new_with_speed(file, 1);
                 encoder
                     .set_repeat(image::codecs::gif::Repeat::Infinite)
                     .map_err(|e| e.to_string())?;

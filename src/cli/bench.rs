@@ -26,6 +26,8 @@ pub const WARMUP_FRAMES: u32 = 5;
 struct Timed {
     first_frame: Duration,
     times: Vec<Duration>,
+    /// How much the resident memory grew over the timed frames.
+    rss_growth_kib: Option<i64>,
 }
 
 impl Timed {
@@ -61,6 +63,7 @@ fn time_frames(
         recorder.start(PlayHeader::default(), &settings);
     }
     let key = KeyStroke::key(KeyName::F(9));
+    let rss_before = resident_kib();
     let mut times: Vec<Duration> = Vec::with_capacity(frames as usize);
     for index in 0..frames {
         if record {
@@ -73,7 +76,14 @@ fn time_frames(
         times.push(frame.elapsed());
     }
     times.sort();
-    Ok(Timed { first_frame, times })
+    let rss_growth_kib = resident_kib()
+        .zip(rss_before)
+        .map(|(after, before)| after as i64 - before as i64);
+    Ok(Timed {
+        first_frame,
+        times,
+        rss_growth_kib,
+    })
 }
 
 /// `phong-lab bench`: builds the stress scene (or `--scene`'s), times its frames and returns
@@ -184,16 +194,15 @@ fn time_app(
             .insert_resource(RenderScale(scale));
         scene(app);
     });
-    let rss_before = resident_kib();
     let timed = time_frames(&mut harness, start, args.frames, args.record)?;
     let recorded = args.record.then(|| {
-        json!({
-            "steps": harness.world().resource::<Recorder>().steps(),
-            "rss_growth_kib": resident_kib().zip(rss_before).map(|(after, before)| after as i64 - before as i64),
-        })
+        let steps = harness.world().resource::<Recorder>().steps();
+        json!({ "steps": steps })
     });
+
     Ok(json!({
         "record": recorded,
+        "rss_growth_kib": timed.rss_growth_kib,
         "shading": value_name(settings.shading),
         "compare": args.compare,
         "formula": args.formula.as_ref().map(|file| file.display().to_string()),

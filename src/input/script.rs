@@ -123,15 +123,14 @@ pub fn parse_step(token: &str) -> Result<ScriptStep, String> {
             .ok_or_else(malformed)?;
         return Ok(ScriptStep::Hold(stroke(key, token)?, frames));
     }
-    let messages: [(&str, fn(KeyStroke) -> ScriptStep); 3] = [
-        ("down=", ScriptStep::Down),
-        ("up=", ScriptStep::Up),
-        ("repeat=", ScriptStep::Repeat),
-    ];
-    for (prefix, step) in messages {
-        if let Some(key) = token.strip_prefix(prefix) {
-            return stroke(key, token).map(step);
-        }
+    if let Some(key) = token.strip_prefix("down=") {
+        return stroke(key, token).map(ScriptStep::Down);
+    }
+    if let Some(key) = token.strip_prefix("up=") {
+        return stroke(key, token).map(ScriptStep::Up);
+    }
+    if let Some(key) = token.strip_prefix("repeat=") {
+        return stroke(key, token).map(ScriptStep::Repeat);
     }
     stroke(token, token).map(ScriptStep::Key)
 }

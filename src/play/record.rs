@@ -12,6 +12,7 @@ use std::{
 };
 
 use bevy::{
+    ecs::system::SystemParam,
     input::{ButtonState, keyboard::KeyboardInput},
     platform::collections::HashMap,
     prelude::*,
@@ -227,20 +228,23 @@ fn record_edits(
     }
 }
 
+/// How the scene is shown: what a play's header and first steps say.
+#[derive(SystemParam)]
+struct Shown<'w> {
+    settings: Res<'w, LightingSettings>,
+    texts: Option<Res<'w, Texts>>,
+    loaded: Res<'w, LoadedSceneFormula>,
+    scale: Option<Res<'w, RenderScale>>,
+}
+
 /// `F8`: starts a recording (the scene starts again, so the replay's first frame is the
 /// scene's), or asks the one running to stop at the end of this frame.
-#[allow(clippy::too_many_arguments)]
 fn start_or_stop(
     mut triggered: MessageReader<Triggered<GlobalAction>>,
     mut recorder: ResMut<Recorder>,
     scene: Res<State<Scene>>,
     mut next: ResMut<NextState<Scene>>,
-    (settings, texts, loaded, scale): (
-        Res<LightingSettings>,
-        Option<Res<Texts>>,
-        Res<LoadedSceneFormula>,
-        Option<Res<RenderScale>>,
-    ),
+    shown: Shown,
 ) {
     for Triggered(action) in triggered.read() {
         if *action != GlobalAction::Record {
@@ -250,17 +254,18 @@ fn start_or_stop(
             recording.stop = true;
             continue;
         }
+        let loaded = &shown.loaded;
         let formula = loaded
             .formula
             .as_ref()
             .map(|_| absolute(Path::new(&loaded.file)));
         let header = PlayHeader {
             scene: Some(scene.get().name().to_string()),
-            lang: texts.as_ref().map(|texts| texts.lang()),
+            lang: shown.texts.as_ref().map(|texts| texts.lang()),
             formula,
-            render_scale: scale.as_ref().map(|scale| scale.0),
+            render_scale: shown.scale.as_ref().map(|scale| scale.0),
         };
-        recorder.start(header, &settings);
+        recorder.start(header, &shown.settings);
         next.set(*scene.get());
     }
 }
