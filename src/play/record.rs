@@ -44,8 +44,9 @@ struct Recording {
     before: Duration,
     /// Frames the steps written so far run.
     written: u64,
-    /// The play's lines after the header.
-    lines: Vec<String>,
+    /// The play after the header: one line a frame that has steps, the last one open for
+    /// more (one string: a long recording takes little memory).
+    text: String,
     /// The keys down, by physical key, as their press was written (Shift may be up by
     /// their release).
     down: HashMap<KeyCode, KeyName>,
@@ -70,8 +71,9 @@ impl Recorder {
     /// The steps written so far (the header's aside).
     pub fn steps(&self) -> usize {
         self.recording.as_ref().map_or(0, |r| {
-            r.lines
-                .iter()
+            r.text
+                .lines()
+                .filter(|line| !line.starts_with('#'))
                 .map(|line| line.split_whitespace().count())
                 .sum()
         })
@@ -95,10 +97,7 @@ impl Recorder {
             elapsed: Duration::ZERO,
             before: Duration::ZERO,
             written: 0,
-            lines: vec![format!(
-                "{}    # the settings as the recording began",
-                edits.join(" ")
-            )],
+            text: format!("# the settings as the recording began\n{}", edits.join(" ")),
             down: HashMap::default(),
             header,
             started: SystemTime::now(),
@@ -125,13 +124,13 @@ impl Recording {
     /// Writes `token` at the current frame, after the wait that brings the play there.
     fn write(&mut self, token: String) {
         let frame = self.frame();
-        if frame > self.written || self.lines.is_empty() {
-            self.lines.push(format!("wait={}", frame - self.written));
+        if frame > self.written {
+            let wait = frame - self.written;
+            self.text.push_str(&format!("\nwait={wait}"));
             self.written = frame;
         }
-        let line = self.lines.last_mut().expect("a line was pushed");
-        line.push(' ');
-        line.push_str(&token);
+        self.text.push(' ');
+        self.text.push_str(&token);
     }
 }
 
@@ -290,9 +289,8 @@ fn save_when_stopped(world: &mut World) {
         .take()
         .expect("stopping");
     let frames = recording.frames();
-    recording
-        .lines
-        .push(format!("wait={}", frames - recording.written));
+    let wait = frames - recording.written;
+    recording.text.push_str(&format!("\nwait={wait}\n"));
     let scene = recording.header.scene.clone().unwrap_or_default();
     let state = scene_report(world, frames as u32);
     match save(&recording, frames, &scene, &state) {
@@ -327,15 +325,11 @@ fn save(
         "# phong-lab play, recorded in the window {stamp} UTC: {frames} frames ({seconds:.1} s at 60 a second)\n\
          # replay: phong-lab render --keys @plays/{base}.keys --width 640 --height 360 --animation play.png --state end.json\n"
     );
-    for line in recording
-        .header
-        .lines()
-        .into_iter()
-        .chain(recording.lines.iter().cloned())
-    {
+    for line in recording.header.lines() {
         text.push_str(&line);
         text.push('\n');
     }
+    text.push_str(&recording.text);
     let (play, state_path) = (
         folder.join(format!("{base}.keys")),
         folder.join(format!("{base}.state.json")),
@@ -403,23 +397,39 @@ mod tests {
             recording.before = Duration::from_millis(from);
             recording.elapsed = Duration::from_millis(to);
         };
+        // Keys of the first frame go on the line of the settings: both are frame 0's.
+        at(recording, 0, 40);
+        recording.write("down=c".into());
         at(recording, 50, 100);
         recording.write("down=Up".into());
         recording.write("down=y".into());
         at(recording, 1050, 1100);
         recording.write("up=Up".into());
-        assert_eq!(recording.lines[1], "wait=3 down=Up down=y");
-        assert_eq!(recording.lines[2], "wait=60 up=Up");
+        let lines: Vec<&str> = recording.text.lines().collect();
+        assert_eq!(lines[0], "# the settings as the recording began");
         assert!(
-            recording.lines[0]
-                .starts_with("edit=mode:phong edit=options:ambient+diffuse+specular:phong")
+            lines[1].starts_with("edit=mode:phong edit=options:ambient+diffuse+specular:phong")
         );
+        assert!(
+            lines[1].ends_with("edit=formula:course down=c"),
+            "{}",
+            lines[1]
+        );
+        assert_eq!(lines[2], "wait=3 down=Up down=y");
+        assert_eq!(lines[3], "wait=60 up=Up");
         assert_eq!(recording.frames(), 66, "1.1 s");
         // The clock never goes back: a frame shorter than one step lands on the last written,
         // and the play runs a frame past it.
         at(recording, 1051, 1052);
         recording.write("down=b".into());
-        assert_eq!(recording.lines[2], "wait=60 up=Up down=b");
+        assert!(recording.text.ends_with("wait=60 up=Up down=b"));
         assert_eq!(recording.frames(), 64);
+        assert_eq!(recorder.steps(), 4 + 5 + 2, "the settings, the keys and the waits");
+        let play = crate::play::Play::parse(&recorder.recording.unwrap().text).unwrap();
+        assert_eq!(
+            play.frames(),
+            63,
+            "the waits bring the play to the last step's frame"
+        );
     }
 }
