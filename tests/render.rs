@@ -1942,8 +1942,12 @@ fn compare_draws_each_mode_in_its_third_as_a_single_mode_render_does() {
             let mut b: serde_json::Value =
                 serde_json::from_str(&std::fs::read_to_string(state(&single_name)).unwrap())
                     .unwrap();
+            // The switches themselves differ (`lighting`: compare, the mode); nothing else may.
+            assert_eq!(a["lighting"]["compare"], true);
+            assert_eq!(b["lighting"]["shading"], *mode);
             for report in [&mut a, &mut b] {
                 report.as_object_mut().unwrap().remove("frame");
+                report.as_object_mut().unwrap().remove("lighting");
             }
             assert_eq!(a, b, "{scene}: --compare leaves --state as it is");
         }

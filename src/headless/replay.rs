@@ -53,6 +53,7 @@ impl HeadlessApp {
     /// `render --keys @FILE` does).
     ///
     /// ```no_run
+    /// # use bevy::prelude::*;
     /// # use phong_lab::{PhongLabPlugin, headless::HeadlessApp, scenes::crane};
     /// let mut app = HeadlessApp::simulation(|app| {
     ///     app.add_plugins(PhongLabPlugin).insert_state(crane::SCENE);

@@ -424,7 +424,11 @@ mod tests {
         recording.write("down=b".into());
         assert!(recording.text.ends_with("wait=60 up=Up down=b"));
         assert_eq!(recording.frames(), 64);
-        assert_eq!(recorder.steps(), 4 + 5 + 2, "the settings, the keys and the waits");
+        assert_eq!(
+            recorder.steps(),
+            4 + 5 + 2,
+            "the settings, the keys and the waits"
+        );
         let play = crate::play::Play::parse(&recorder.recording.unwrap().text).unwrap();
         assert_eq!(
             play.frames(),
