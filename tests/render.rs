@@ -3281,6 +3281,25 @@ fn a_play_replays_the_same_every_time_and_animates_frame_for_frame() {
         );
     }
 
+    // The lab's hand-in: the same play lit by a student's file, in one command.
+    let hand_in = folder.join("hand-in.png");
+    let formula = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/exercises/04-distance.wgsl"
+    );
+    let state = run(
+        "hand-in",
+        &format!("@{}", play.display()),
+        &[
+            &format!("--animation={}", hand_in.display()),
+            "--every=20",
+            &format!("--formula={formula}"),
+        ],
+    );
+    let state: serde_json::Value = serde_json::from_slice(&std::fs::read(state).unwrap()).unwrap();
+    assert_eq!(state["formula"]["in_use"], "student", "{state}");
+    assert_eq!(apng_frames(&hand_in).len(), 4);
+
     let (gif, _, gif_path) = animate("gif", "gif");
     assert!(gif.starts_with(b"GIF89a"));
     let decoder = image::codecs::gif::GifDecoder::new(std::io::Cursor::new(gif)).unwrap();

@@ -68,7 +68,9 @@ impl AnimationWriter {
                 Encoder::Apng(encoder.write_header().map_err(error)?)
             }
             AnimationFormat::Gif => {
-                let mut encoder = GifEncoder::new_with_speed(file, 1);
+                // NeuQuant learning from every third pixel: at every pixel (1) the colours are
+                // a little closer and a 640 × 360 frame takes 0.2 s (BENCHMARKS.md).
+                let mut encoder = GifEncoder::new_with_speed(file, 3);
                 encoder
                     .set_repeat(image::codecs::gif::Repeat::Infinite)
                     .map_err(|e| e.to_string())?;

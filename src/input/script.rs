@@ -74,18 +74,24 @@ pub const MAX_SCRIPT_TOKENS: usize = 100_000;
 /// Parses a script; an unknown token is an error naming it, and so is a script longer than
 /// [`MAX_SCRIPT_TOKENS`] tokens or [`MAX_SCRIPT_FRAMES`] frames.
 pub fn parse_script(script: &str) -> Result<Vec<ScriptStep>, String> {
+    let steps = parse_tokens(script, parse_step)?;
+    check_frames(steps.iter().map(ScriptStep::frames).sum())?;
+    Ok(steps)
+}
+
+/// The script's space-separated tokens, each read by `parse`: an error names the first
+/// token `parse` refuses, and a script of more than [`MAX_SCRIPT_TOKENS`] is refused whole.
+pub fn parse_tokens<T>(
+    script: &str,
+    parse: impl Fn(&str) -> Result<T, String>,
+) -> Result<Vec<T>, String> {
     let tokens = script.split_whitespace().count();
     if tokens > MAX_SCRIPT_TOKENS {
         return Err(format!(
             "the script has {tokens} tokens; at most {MAX_SCRIPT_TOKENS}"
         ));
     }
-    let steps = script
-        .split_whitespace()
-        .map(parse_step)
-        .collect::<Result<Vec<_>, _>>()?;
-    check_frames(steps.iter().map(ScriptStep::frames).sum())?;
-    Ok(steps)
+    script.split_whitespace().map(parse).collect()
 }
 
 /// A script of `frames` frames is within [`MAX_SCRIPT_FRAMES`], or the error says by how much.

@@ -25,6 +25,7 @@ use std::path::{Path, PathBuf};
 use crate::{
     input::script::{
         MAX_SCRIPT_FILE_BYTES, MAX_SCRIPT_TOKENS, ScriptStep, check_frames, parse_step,
+        parse_tokens,
     },
     lab::edit_text::ScriptEdit,
     text::Lang,
@@ -126,21 +127,7 @@ impl Play {
     /// Parses a script given on the command line (`--keys "c c wait=60"`): the steps of a
     /// play, no header; an error names the step without a line.
     pub fn parse_inline(text: &str) -> Result<Play, String> {
-        let tokens = text.split_whitespace().count();
-        if tokens > MAX_SCRIPT_TOKENS {
-            return Err(format!(
-                "the script has {tokens} tokens; at most {MAX_SCRIPT_TOKENS}"
-            ));
-        }
-        let steps = text
-            .split_whitespace()
-            .map(parse_play_step)
-            .collect::<Result<Vec<_>, _>>()?;
-        let play = Play {
-            lines: vec![1; steps.len()],
-            steps,
-            ..Play::default()
-        };
+        let play = Play::from_steps(parse_tokens(text, parse_play_step)?);
         check_frames(play.frames())?;
         Ok(play)
     }

@@ -80,14 +80,19 @@ impl Recorder {
     }
 
     /// Starts recording (the scene is the caller's to start again), from the settings the
-    /// scene is shown with: they are the play's first steps.
+    /// scene is shown with: they are the play's first steps (the formula's only where the
+    /// header names a student's file).
     pub fn start(&mut self, header: PlayHeader, settings: &LightingSettings) {
-        let first = [
+        let mut first = vec![
             Edit::Shading(settings.shading),
             Edit::Options(settings.options),
             Edit::Compare(settings.compare),
-            Edit::StudentFormula(settings.student_formula),
         ];
+        // Which formula only where a student's was loaded: a play recorded without one keeps
+        // the `--formula` a replay is given (a lab's hand-in is the play lit by the file).
+        if header.formula.is_some() {
+            first.push(Edit::StudentFormula(settings.student_formula));
+        }
         let edits: Vec<String> = first
             .iter()
             .filter_map(|edit| ScriptEdit::write(edit, |_| None))
@@ -411,7 +416,7 @@ mod tests {
             lines[1].starts_with("edit=mode:phong edit=options:ambient+diffuse+specular:phong")
         );
         assert!(
-            lines[1].ends_with("edit=formula:course down=c"),
+            lines[1].ends_with("edit=compare:off down=c"),
             "{}",
             lines[1]
         );
@@ -426,7 +431,7 @@ mod tests {
         assert_eq!(recording.frames(), 64);
         assert_eq!(
             recorder.steps(),
-            4 + 5 + 2,
+            3 + 5 + 2,
             "the settings, the keys and the waits"
         );
         let play = crate::play::Play::parse(&recorder.recording.unwrap().text).unwrap();
