@@ -86,16 +86,16 @@ impl AnimationWriter {
         })
     }
 
-    /// Adds the next frame.
-    pub fn add(&mut self, frame: &RgbaImage) -> Result<(), String> {
+    /// Adds the next frame (taken, not copied: every frame of a long play passes here).
+    pub fn add(&mut self, frame: RgbaImage) -> Result<(), String> {
         match &mut self.encoder {
             Encoder::Apng(writer) => {
-                let rgb = image::DynamicImage::ImageRgba8(frame.clone()).into_rgb8();
+                let rgb = image::DynamicImage::ImageRgba8(frame).into_rgb8();
                 writer.write_image_data(&rgb).map_err(|e| e.to_string())?;
             }
             Encoder::Gif(encoder) => {
                 let delay = image::Delay::from_numer_denom_ms(1000, self.fps);
-                let frame = image::Frame::from_parts(frame.clone(), 0, 0, delay);
+                let frame = image::Frame::from_parts(frame, 0, 0, delay);
                 encoder.encode_frame(frame).map_err(|e| e.to_string())?;
             }
         }

@@ -168,7 +168,7 @@ fn animate(
         let frame = u64::from(harness.frames());
         if frame.is_multiple_of(u64::from(every)) || frame == total {
             let image = harness.capture()?;
-            if let Err(e) = writer.add(&image) {
+            if let Err(e) = writer.add(image) {
                 write_error.get_or_insert(e);
             }
         }
