@@ -111,6 +111,9 @@ impl WindowedApp {
             .env("XDG_RUNTIME_DIR", &runtime)
             // The copy's shaders, not the repository's, are the ones watched (and deleted).
             .env("CARGO_MANIFEST_DIR", &folder)
+            // Inherited by every process the app starts, so a test finds its own graders
+            // among those of the tests running beside it.
+            .env(APP_TAG, name)
             .stdout(Stdio::piped())
             .stderr(std::fs::File::create(folder.join("stderr.log")).unwrap())
             .spawn()
@@ -402,9 +405,14 @@ fn the_exercise_window_regrades_on_save_and_the_difference_goes_black() {
     assert!(!app.stderr().contains("ERROR"), "{}", app.stderr());
 }
 
-/// The processes of `phong-lab check` (a grader and its worker) alive now, as (pid, process
-/// group); a zombie, ended and waiting to be reaped, is not alive.
-fn graders_alive() -> Vec<(u32, u32)> {
+/// The environment variable that names the test's app (`WindowedApp::start_with`'s `name`).
+const APP_TAG: &str = "PHONG_LAB_TEST_APP";
+
+/// The processes of `phong-lab check` (a grader and its worker) started by the app named
+/// `app` and alive now, as (pid, process group); a zombie, ended and waiting to be reaped, is
+/// not alive.
+fn graders_alive(app: &str) -> Vec<(u32, u32)> {
+    let tag = format!("{APP_TAG}={app}");
     let binary = std::fs::canonicalize(env!("CARGO_BIN_EXE_phong-lab")).unwrap();
     let mut found = Vec::new();
     for entry in std::fs::read_dir("/proc").unwrap().flatten() {
@@ -416,14 +424,16 @@ fn graders_alive() -> Vec<(u32, u32)> {
         };
         let cmdline = std::fs::read(entry.path().join("cmdline")).unwrap_or_default();
         let is_check = cmdline.split(|b| *b == 0).nth(1) == Some(b"check".as_slice());
-        // `stat`: pid (name) state ppid pgrp …
+        let environ = std::fs::read(entry.path().join("environ")).unwrap_or_default();
+        let is_ours = environ.split(|b| *b == 0).any(|v| v == tag.as_bytes());
+        // `stat`: pid (name) state ppid pgrp session …; after the name, pgrp is the third.
         let stat = std::fs::read_to_string(entry.path().join("stat")).unwrap_or_default();
         let fields: Vec<&str> = stat
             .rsplit_once(')')
             .map_or(vec![], |(_, rest)| rest.split_whitespace().collect());
         let alive = fields.first().is_some_and(|state| *state != "Z");
-        if exe == binary && is_check && alive {
-            found.push((pid, fields[3].parse().unwrap_or(0)));
+        if exe == binary && is_check && is_ours && alive {
+            found.push((pid, fields[2].parse().unwrap_or(0)));
         }
     }
     found
@@ -444,15 +454,16 @@ fn the_exercise_window_keeps_one_grader_through_an_editors_saves() {
     let right = std::fs::read_to_string(exercises.join("04-distance.wgsl")).unwrap();
     std::fs::write(&file, &wrong[0]).unwrap();
     let file_arg = file.display().to_string();
+    let name = "exercise-editor-app";
     let mut app = WindowedApp::start_with(
         &display,
         &["exercise", "4", &file_arg, "--lang", "en"],
-        "exercise-editor-app",
+        name,
     );
     let mut most = 0;
     let watch = |most: &mut usize| {
         let groups: std::collections::BTreeSet<u32> =
-            graders_alive().iter().map(|(_, group)| *group).collect();
+            graders_alive(name).iter().map(|(_, group)| *group).collect();
         *most = (*most).max(groups.len());
     };
     for save in 0..20 {
@@ -480,7 +491,8 @@ fn the_exercise_window_keeps_one_grader_through_an_editors_saves() {
             break;
         }
     }
-    assert!(most <= 1, "{most} graders ran at once");
+    // Seen at all, so the count is of this app's graders (and not of none found).
+    assert_eq!(most, 1, "{most} graders ran at once (0: none was seen)");
     app.assert_running("the saves");
 
     std::fs::remove_file(&file).unwrap();
@@ -506,7 +518,7 @@ fn the_exercise_window_keeps_one_grader_through_an_editors_saves() {
     let rest = std::io::read_to_string(&mut app.stdout).unwrap();
     assert!(!rest.contains("check: "), "a later verdict:\n{rest}");
     sleep(Duration::from_millis(500));
-    assert_eq!(graders_alive(), [], "a grader outlived the window");
+    assert_eq!(graders_alive(name), [], "a grader outlived the window");
 }
 
 /// A number of the state JSON at `path` (`crane.middle_yaw_deg`), or the array there.
