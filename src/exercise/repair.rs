@@ -78,6 +78,23 @@ pub enum EditKind {
     TermAdded,
     /// A test the formula does not make taken away (`if n_dot_l > 0.0` → `if true`).
     ConditionRemoved,
+    /// An operator for another (`ambient + material.color` → `ambient * material.color`).
+    OperatorChanged,
+    /// A term taken out of the product or quotient its sum is in (`(ambient + diffuse) / d` →
+    /// `ambient + diffuse / d`).
+    TermTakenOut,
+    /// V·R written from the file's own N, L and V where a dot product is something else
+    /// (Blinn's `dot(n, normalize(l + v))` → `dot(v, reflect(-l, n))`).
+    ReflectionWritten,
+    /// A divisor written another way than the formula's d replaced by the `let` that holds d
+    /// (`1.0 / (1.0 + 0.09 * d + 0.032 * d * d)` → `1.0 / d`).
+    DistanceWritten,
+    /// The length of a normalized vector (always 1) taken of the vector before `normalize`
+    /// (`length(l)` → `length(light.position - fragment.position)`).
+    LengthBeforeNormalize,
+    /// Two contract fields of one type swapped wherever they are read in an expression (the
+    /// spot's `cos_inner` and `cos_outer`).
+    FieldsSwapped,
 }
 
 /// One edit of the student's source.
@@ -97,6 +114,10 @@ pub struct Edit {
     /// The edit's bytes in the source.
     #[serde(skip)]
     pub bytes: (usize, usize),
+    /// What the edit's sentence names besides `from` and `to`: the two operators, the term
+    /// and its factor, the two fields, the `let` that holds d, or the normalized vector.
+    #[serde(skip)]
+    pub names: Vec<String>,
 }
 
 /// A repair of the student's file: its edits in the student's line order.
@@ -194,6 +215,10 @@ struct EditMaker<'s> {
     /// The bytes of the arguments of `abs` calls seen (a `max` inside an `abs` is said better
     /// as the `abs` turned into the `max`).
     in_abs: Vec<(usize, usize)>,
+    /// The `let`s known to hold one of the formula's quantities.
+    known: &'s [KnownLocal],
+    /// The bytes of the expression being walked (a let's value, a return's).
+    root: (usize, usize),
 }
 
 impl EditMaker<'_> {
@@ -206,6 +231,16 @@ impl EditMaker<'_> {
     }
 
     fn push_bytes(&mut self, bytes: (usize, usize), to: String, kind: EditKind) {
+        self.push_named(bytes, to, kind, Vec::new());
+    }
+
+    fn push_named(
+        &mut self,
+        bytes: (usize, usize),
+        to: String,
+        kind: EditKind,
+        names: Vec<String>,
+    ) {
         let from = &self.source[bytes.0..bytes.1];
         if from == to || self.out.iter().any(|e| e.bytes == bytes && e.to == to) {
             return;
@@ -218,7 +253,22 @@ impl EditMaker<'_> {
             to,
             kind,
             bytes,
+            names,
         });
+    }
+
+    /// The `let` declared before byte `at` that holds `quantity`, if any.
+    fn known_before(&self, quantity: Quantity, at: usize) -> Option<&str> {
+        self.known
+            .iter()
+            .filter(|k| k.quantity == quantity)
+            .find(|k| self.declared_before(&k.name, at))
+            .map(|k| k.name.as_str())
+    }
+
+    fn declared_before(&self, name: &str, at: usize) -> bool {
+        let declared = self.function.declared.iter().find(|d| d.name == name);
+        declared.is_some_and(|d| d.at < at)
     }
 
     /// The parameter of contract struct `ty`, by its name in this function.
@@ -246,18 +296,21 @@ impl EditMaker<'_> {
             .collect()
     }
 
-    /// The locals (and non-contract parameters) declared before byte `at`.
-    /// Whether `local` is declared as `normalize(…)` or `reflect(…)`: a unit vector.
-    fn is_direction(&self, local: &str) -> bool {
-        let declared = self.function.declared.iter().find(|d| d.name == local);
-        let initializer = declared.and_then(|d| {
-            let rest = &self.source[d.at..];
-            let (equals, end) = (rest.find('=')?, rest.find(';')?);
-            (equals < end).then(|| rest[equals + 1..end].trim_start())
-        });
-        initializer.is_some_and(|i| i.starts_with("normalize(") || i.starts_with("reflect("))
+    /// The text `local` is declared as (`let l = normalize(…);` → `normalize(…)`).
+    fn initializer(&self, local: &str) -> Option<&str> {
+        let declared = self.function.declared.iter().find(|d| d.name == local)?;
+        let rest = &self.source[declared.at..];
+        let (equals, end) = (rest.find('=')?, rest.find(';')?);
+        (equals < end).then(|| rest[equals + 1..end].trim())
     }
 
+    /// Whether `local` is declared as `normalize(…)` or `reflect(…)`: a unit vector.
+    fn is_direction(&self, local: &str) -> bool {
+        self.initializer(local)
+            .is_some_and(|i| i.starts_with("normalize(") || i.starts_with("reflect("))
+    }
+
+    /// The locals (and non-contract parameters) declared before byte `at`.
     fn locals_before(&self, at: usize) -> Vec<String> {
         self.function
             .declared
@@ -420,6 +473,12 @@ impl EditMaker<'_> {
         }
         if name == "dot" {
             self.dot_pairs(node, args);
+            self.reflection(node);
+        }
+        if name == "length"
+            && let Some(arg) = args.first()
+        {
+            self.length_before_normalize(arg);
         }
         if name == "texel"
             && let (Some(uv), Some(fragment)) = (args.first(), self.param_of("Fragment"))
@@ -458,7 +517,135 @@ impl EditMaker<'_> {
         }
     }
 
+    /// V·R from the file's own N, L and V, in place of a dot product of other vectors.
+    fn reflection(&mut self, node: &Node) {
+        use Quantity::{L, N, V};
+        let [Some(n), Some(l), Some(v)] = [N, L, V].map(|q| self.known_before(q, node.start))
+        else {
+            return;
+        };
+        let to = format!("dot({v}, reflect(-{l}, {n}))");
+        self.push(node, to, EditKind::ReflectionWritten);
+    }
+
+    /// `length(l)` of `let l = normalize(x)`: the length of `x`.
+    fn length_before_normalize(&mut self, arg: &Node) {
+        let NodeKind::Name(local) = &arg.kind else {
+            return;
+        };
+        let Some(inner) = self
+            .initializer(local)
+            .and_then(|i| call_argument(i, "normalize"))
+        else {
+            return;
+        };
+        let (to, names) = (inner.to_string(), vec![local.clone()]);
+        self.push_named(
+            (arg.start, arg.end),
+            to,
+            EditKind::LengthBeforeNormalize,
+            names,
+        );
+    }
+
+    /// `+` for `*` and the like, the operands kept: parentheses where the new operator binds
+    /// tighter than an operand's, and round the whole where it binds looser.
+    fn operator_changed(&mut self, node: &Node, op: &str, left: &Node, right: &Node) {
+        let others: &[&str] = match op {
+            "+" => &["-", "*"],
+            "-" => &["+"],
+            "*" => &["+", "/"],
+            "/" => &["*"],
+            _ => &[],
+        };
+        let additive =
+            |n: &Node| matches!(&n.kind, NodeKind::Binary(o, ..) if o == "+" || o == "-");
+        for new in others {
+            let tighter = matches!(*new, "*" | "/");
+            let operand = |n: &Node| match tighter && additive(n) {
+                true => format!("({})", self.text(n)),
+                false => self.text(n).to_string(),
+            };
+            let mut to = format!("{} {new} {}", operand(left), operand(right));
+            if !tighter && matches!(op, "*" | "/") && (node.start, node.end) != self.root {
+                to = format!("({to})");
+            }
+            let names = vec![op.to_string(), new.to_string()];
+            self.push_named((node.start, node.end), to, EditKind::OperatorChanged, names);
+        }
+    }
+
+    /// `(a + b + c) * f` (or `f * (a + b + c)`, or `(a + b + c) / f`) with one term taken out:
+    /// `a + (b + c) * f`.
+    fn term_taken_out(&mut self, node: &Node, op: &str, left: &Node, right: &Node) {
+        let sides = [(left, right, true), (right, left, false)];
+        for (sum, factor, sum_first) in sides {
+            let Some(terms) = sum_terms(sum) else {
+                continue;
+            };
+            if !sum_first && op != "*" {
+                continue;
+            }
+            let factor = self.text(factor).to_string();
+            for (i, (sign, term)) in terms.iter().enumerate() {
+                if *sign != "+" {
+                    continue;
+                }
+                let rest: Vec<String> = (terms.iter().enumerate().filter(|(j, _)| *j != i))
+                    .enumerate()
+                    .map(|(k, (_, (sign, t)))| match (k, *sign) {
+                        (0, "+") => self.text(t).to_string(),
+                        (0, _) => format!("-{}", self.text(t)),
+                        _ => format!("{sign} {}", self.text(t)),
+                    })
+                    .collect();
+                let rest = match rest.len() {
+                    1 => rest[0].clone(),
+                    _ => format!("({})", rest.join(" ")),
+                };
+                let term = self.text(term).to_string();
+                let product = match sum_first {
+                    true => format!("{rest} {op} {factor}"),
+                    false => format!("{factor} * {rest}"),
+                };
+                let mut to = format!("{term} + {product}");
+                if (node.start, node.end) != self.root {
+                    to = format!("({to})");
+                }
+                let applied = match sum_first {
+                    true => format!("{op} {factor}"),
+                    false => format!("{factor} *"),
+                };
+                let names = vec![term, applied];
+                self.push_named((node.start, node.end), to, EditKind::TermTakenOut, names);
+            }
+        }
+    }
+
+    /// A divisor other than a name replaced by the `let` that holds d.
+    fn distance_written(&mut self, node: &Node, right: &Node) {
+        if matches!(right.kind, NodeKind::Name(_)) {
+            return;
+        }
+        if let Some(d) = self.known_before(Quantity::D, node.start) {
+            let (to, names) = (d.to_string(), vec![d.to_string()]);
+            self.push_named(
+                (right.start, right.end),
+                to,
+                EditKind::DistanceWritten,
+                names,
+            );
+        }
+    }
+
     fn binary(&mut self, node: &Node, op: &str, left: &Node, right: &Node) {
+        self.operator_changed(node, op, left, right);
+        if matches!(op, "*" | "/") {
+            self.term_taken_out(node, op, left, right);
+        }
+        if op == "/" {
+            self.distance_written(node, right);
+        }
         let (l, r) = (self.text(left).to_string(), self.text(right).to_string());
         if op == "+" {
             let used = self.text(node).to_string();
@@ -567,8 +754,111 @@ fn line_column(source: &str, at: usize) -> (u32, u32) {
     (line, column)
 }
 
-/// Every single edit tried on `source`.
+/// The argument of `text` when it is one call of `name` (`normalize(a - b)` → `a - b`).
+fn call_argument<'t>(text: &'t str, name: &str) -> Option<&'t str> {
+    let inner = text.strip_prefix(name)?.trim_start().strip_prefix('(')?;
+    let inner = inner.strip_suffix(')')?;
+    // The parentheses close at the end, not before (`normalize(a) * (b)`).
+    let mut depth = 0i32;
+    for c in inner.chars() {
+        depth += match c {
+            '(' => 1,
+            ')' => -1,
+            _ => 0,
+        };
+        if depth < 0 {
+            return None;
+        }
+    }
+    (depth == 0 && !inner.contains(',')).then_some(inner.trim())
+}
+
+/// The terms of a sum in parentheses, each with its sign (`"+"` for the first):
+/// `(a + b - c)` → `[("+", a), ("+", b), ("-", c)]`; `None` for anything else, or one term.
+fn sum_terms(node: &Node) -> Option<Vec<(&'static str, &Node)>> {
+    let NodeKind::Paren(inner) = &node.kind else {
+        return None;
+    };
+    let mut terms = Vec::new();
+    let mut at = &**inner;
+    while let NodeKind::Binary(op, left, right) = &at.kind {
+        let sign = match op.as_str() {
+            "+" => "+",
+            "-" => "-",
+            _ => break,
+        };
+        terms.push((sign, &**right));
+        at = left;
+    }
+    terms.push(("+", at));
+    terms.reverse();
+    (terms.len() > 1).then_some(terms)
+}
+
+/// Two contract fields of one type, both read in `root`, swapped wherever they are: one edit
+/// from the first of them to the last.
+fn fields_swapped(maker: &mut EditMaker, root: &Node) {
+    let mut nodes = Vec::new();
+    root.walk(&mut nodes);
+    let fields: Vec<(&Node, &'static str)> = nodes
+        .into_iter()
+        .filter_map(|n| {
+            let NodeKind::Member(base, field) = &n.kind else {
+                return None;
+            };
+            let NodeKind::Name(param) = &base.kind else {
+                return None;
+            };
+            let ty = maker.struct_of(param)?;
+            let (_, _, field_type) = FIELDS.iter().find(|(s, f, _)| *s == ty && f == field)?;
+            Some((n, *field_type))
+        })
+        .collect();
+    let source = maker.source;
+    let texts: Vec<&str> = fields
+        .iter()
+        .map(|(n, _)| &source[n.start..n.end])
+        .collect();
+    let mut pairs: Vec<(&str, &str)> = Vec::new();
+    for (i, (_, ty)) in fields.iter().enumerate() {
+        for (j, (_, other)) in fields.iter().enumerate().skip(i + 1) {
+            let (a, b) = (texts[i].min(texts[j]), texts[i].max(texts[j]));
+            if ty == other && a != b && !pairs.contains(&(a, b)) {
+                pairs.push((a, b));
+            }
+        }
+    }
+    for (a, b) in pairs {
+        let swapped: Vec<&(&Node, &str)> = (fields.iter().zip(&texts))
+            .filter(|(_, t)| **t == a || **t == b)
+            .map(|(f, _)| f)
+            .collect();
+        let (start, end) = (swapped[0].0.start, swapped[swapped.len() - 1].0.end);
+        let mut to = String::new();
+        let mut at = start;
+        for (node, _) in &swapped {
+            to += &source[at..node.start];
+            to += if &source[node.start..node.end] == a {
+                b
+            } else {
+                a
+            };
+            at = node.end;
+        }
+        to += &source[at..end];
+        let names = vec![a.to_string(), b.to_string()];
+        maker.push_named((start, end), to, EditKind::FieldsSwapped, names);
+    }
+}
+
+/// Every single edit tried on `source`, knowing nothing of what its `let`s hold.
 pub fn candidate_edits(source: &str) -> Vec<Edit> {
+    candidate_edits_knowing(source, &[])
+}
+
+/// Every single edit tried on `source`, with those that write one of the formula's quantities
+/// from the `known` lets that hold others (V·R from N, L and V; d).
+pub(crate) fn candidate_edits_knowing(source: &str, known: &[KnownLocal]) -> Vec<Edit> {
     let mut out = Vec::new();
     for function in functions(source) {
         let mut maker = EditMaker {
@@ -577,8 +867,11 @@ pub fn candidate_edits(source: &str) -> Vec<Edit> {
             out: Vec::new(),
             measured: Vec::new(),
             in_abs: Vec::new(),
+            known,
+            root: (0, 0),
         };
         for (root, condition) in function.expressions.iter().zip(&function.conditions) {
+            maker.root = (root.start, root.end);
             if *condition {
                 // Only the test itself goes: a name swapped inside it could make it always
                 // hold without saying that the formula has no such test.
@@ -598,6 +891,8 @@ pub fn candidate_edits(source: &str) -> Vec<Edit> {
                 let term = terms.iter().any(|t| std::ptr::eq(*t, node));
                 maker.node(node, term);
             }
+            // After the walk: `a - b` with two fields swapped is said as the sign it is.
+            fields_swapped(&mut maker, root);
         }
         out.extend(maker.out);
     }
@@ -676,11 +971,56 @@ impl<'t> Probes<'t> {
     }
 }
 
-/// The quantities of the formula on `input`, each with the part of the formula it belongs to
-/// and its numbers: N, L and its unnormalized vector, d, V and its vector, R, the clamped dot
-/// products, each term (with and without C), I, and C. A `let` that holds one of them on every
-/// probe is right.
-fn known_quantities(exercise: &Exercise, input: &ProbeInput) -> Vec<(&'static str, Vec<f32>)> {
+/// One of the formula's quantities a `let` can hold (see `known_quantities`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Quantity {
+    N,
+    ToLight,
+    L,
+    ToCamera,
+    V,
+    R,
+    Lit,
+    Intensity,
+    IntensityTimesC,
+    C,
+    Ambient,
+    Diffuse,
+    Specular,
+    AmbientTimesC,
+    DiffuseTimesC,
+    SpecularTimesC,
+    D,
+    Attenuation,
+    NDotL,
+    VDotR,
+    Shine,
+    KdNDotL,
+    KsShine,
+    Cone,
+}
+
+impl Quantity {
+    /// The part of the formula it belongs to.
+    fn part(self) -> &'static str {
+        use Quantity::*;
+        match self {
+            N | ToLight | L | NDotL | KdNDotL | Diffuse | DiffuseTimesC => "diffuse",
+            ToCamera | V | R | VDotR | Shine | KsShine | Specular | SpecularTimesC => "specular",
+            Lit | D | Attenuation => "distance",
+            Intensity | IntensityTimesC => "formula",
+            C => "texture",
+            Ambient | AmbientTimesC => "ambient",
+            Cone => "cone",
+        }
+    }
+}
+
+/// The quantities of the formula on `input`, with their numbers: N, L and its unnormalized
+/// vector, d, V and its vector, R, the clamped dot products, each term (with and without C),
+/// I, and C. A `let` that holds one of them on every probe is right.
+fn known_quantities(exercise: &Exercise, input: &ProbeInput) -> Vec<(Quantity, Vec<f32>)> {
+    use Quantity::*;
     let (t, color) = formula_terms(exercise, input, Default::default(), exercise.textured);
     let (f, l) = (&input.fragment, &input.light);
     let to_light = l.position - f.position;
@@ -688,44 +1028,57 @@ fn known_quantities(exercise: &Exercise, input: &ProbeInput) -> Vec<(&'static st
     let shine = t.v_dot_r.max(0.0).powf(input.material.shininess);
     let intensity = t.intensity_with(&exercise.terms);
     let vectors = [
-        ("diffuse", t.n),
-        ("diffuse", to_light),
-        ("diffuse", t.l),
-        ("specular", f.view_position - f.position),
-        ("specular", t.v),
-        ("specular", t.r),
-        ("distance", lit),
-        ("formula", intensity),
-        ("formula", intensity * color),
-        ("texture", color),
-        ("ambient", t.ambient),
-        ("diffuse", t.diffuse),
-        ("specular", t.specular),
-        ("ambient", t.ambient * color),
-        ("diffuse", t.diffuse * color),
-        ("specular", t.specular * color),
+        (N, t.n),
+        (ToLight, to_light),
+        (L, t.l),
+        (ToCamera, f.view_position - f.position),
+        (V, t.v),
+        (R, t.r),
+        (Lit, lit),
+        (Intensity, intensity),
+        (IntensityTimesC, intensity * color),
+        (C, color),
+        (Ambient, t.ambient),
+        (Diffuse, t.diffuse),
+        (Specular, t.specular),
+        (AmbientTimesC, t.ambient * color),
+        (DiffuseTimesC, t.diffuse * color),
+        (SpecularTimesC, t.specular * color),
     ];
     let scalars = [
-        ("distance", to_light.length()),
-        ("distance", t.attenuation),
-        ("diffuse", t.n_dot_l.max(0.0)),
-        ("specular", t.v_dot_r.max(0.0)),
-        ("specular", shine),
-        ("diffuse", input.material.kd * t.n_dot_l.max(0.0)),
-        ("specular", input.material.ks * shine),
-        ("cone", t.cone.unwrap_or(1.0)),
+        (D, to_light.length()),
+        (Attenuation, t.attenuation),
+        (NDotL, t.n_dot_l.max(0.0)),
+        (VDotR, t.v_dot_r.max(0.0)),
+        (Shine, shine),
+        (KdNDotL, input.material.kd * t.n_dot_l.max(0.0)),
+        (KsShine, input.material.ks * shine),
+        (Cone, t.cone.unwrap_or(1.0)),
     ];
-    let mut out: Vec<(&str, Vec<f32>)> = vectors
+    let mut out: Vec<(Quantity, Vec<f32>)> = vectors
         .iter()
-        .map(|(part, v)| (*part, v.to_array().to_vec()))
+        .map(|(q, v)| (*q, v.to_array().to_vec()))
         .collect();
-    out.extend(scalars.iter().map(|(part, s)| (*part, vec![*s])));
+    out.extend(scalars.iter().map(|(q, s)| (*q, vec![*s])));
     out
 }
 
-/// For each `let` of the student's function in `source` that holds one of the formula's
-/// quantities on every probe: its line and the quantity's part of the formula.
-fn known_lets(source: &str, probes: &Probes) -> Vec<(u32, &'static str)> {
+/// A `let` of the student's function that holds one of the formula's quantities on every
+/// probe.
+#[derive(Clone, Debug, PartialEq)]
+pub(crate) struct KnownLocal {
+    /// Its name.
+    pub name: String,
+    /// Its line (1 on).
+    pub line: u32,
+    /// The quantity it holds.
+    pub quantity: Quantity,
+}
+
+/// The `let`s of the student's function in `source` that hold one of the formula's
+/// quantities on every probe (a `let` holding two, such as C and C × I where I is 1, is
+/// listed once, by the first).
+pub(crate) fn known_locals(source: &str, probes: &Probes) -> Vec<KnownLocal> {
     let Ok(module) = probe_module(source) else {
         return Vec::new();
     };
@@ -736,8 +1089,8 @@ fn known_lets(source: &str, probes: &Probes) -> Vec<(u32, &'static str)> {
     else {
         return Vec::new();
     };
-    // Each let's candidates (quantity index), kept while every probe agrees.
-    let mut held: Option<Vec<(String, usize)>> = None;
+    // Each let's candidates, kept while every probe agrees.
+    let mut held: Option<Vec<(String, Quantity)>> = None;
     for (_, input) in &probes.table.entries {
         let Ok((_, lets)) = interpreter.shade_with_lets(probes.function, input) else {
             return Vec::new();
@@ -749,13 +1102,13 @@ fn known_lets(source: &str, probes: &Probes) -> Vec<(u32, &'static str)> {
                     .zip(numbers)
                     .all(|(a, b)| b.is_finite() && close(*a, *b))
         };
-        let here: Vec<(String, usize)> = lets
+        let here: Vec<(String, Quantity)> = lets
             .iter()
             .flat_map(|(name, numbers)| {
-                let known = &known;
-                (0..known.len())
-                    .filter(move |i| matches(numbers, &known[*i].1))
-                    .map(move |i| (name.clone(), i))
+                known
+                    .iter()
+                    .filter(|(_, k)| matches(numbers, k))
+                    .map(|(q, _)| (name.clone(), *q))
             })
             .collect();
         held = Some(match held {
@@ -764,20 +1117,27 @@ fn known_lets(source: &str, probes: &Probes) -> Vec<(u32, &'static str)> {
         });
     }
     let held = held.unwrap_or_default();
-    let parts = probes
-        .table
-        .entries
-        .first()
-        .map(|(_, input)| known_quantities(probes.exercise, input))
-        .unwrap_or_default();
     function
         .declared
         .iter()
         .filter(|d| d.ty.is_empty())
         .filter_map(|d| {
-            let (_, i) = held.iter().find(|(name, _)| *name == d.name)?;
-            Some((line_column(source, d.at).0, parts[*i].0))
+            let (_, quantity) = held.iter().find(|(name, _)| *name == d.name)?;
+            Some(KnownLocal {
+                name: d.name.clone(),
+                line: line_column(source, d.at).0,
+                quantity: *quantity,
+            })
         })
+        .collect()
+}
+
+/// For each `let` that holds one of the formula's quantities on every probe: its line and the
+/// quantity's part of the formula.
+fn known_lets(source: &str, probes: &Probes) -> Vec<(u32, &'static str)> {
+    known_locals(source, probes)
+        .iter()
+        .map(|k| (k.line, k.quantity.part()))
         .collect()
 }
 
@@ -815,7 +1175,8 @@ pub fn find_repairs(source: &str, probes: &Probes, most: usize) -> Vec<Repair> {
 fn mending_edits(source: &str, probes: &Probes, original: &[Vec3]) -> Vec<Vec<Edit>> {
     let all = probes.table.entries.len();
     let before = probes.agreeing(original);
-    let singles: Vec<Vec<Edit>> = candidate_edits(source)
+    let known = known_locals(source, probes);
+    let singles: Vec<Vec<Edit>> = candidate_edits_knowing(source, &known)
         .into_iter()
         .map(|e| vec![e])
         .collect();
@@ -943,6 +1304,8 @@ fn kind_rank(kind: EditKind) -> usize {
         // A local for another, or a number for an input, can make up for a factor elsewhere
         // (`dot(n, to_light) / d`, `max(n, 4.0)` → `max(n, material.ka)`).
         EditKind::Local | EditKind::Number | EditKind::NormalizeRemoved => 1,
+        // Whole expressions written anew: a smaller edit that mends the file says more.
+        EditKind::TermTakenOut | EditKind::ReflectionWritten | EditKind::DistanceWritten => 1,
         _ => 0,
     }
 }

@@ -7,7 +7,10 @@ use std::path::{Path, PathBuf};
 use super::{
     EXERCISES, Exercise,
     probe::probe_table,
-    repair::{EditKind, Probes, Repair, candidate_edits, find_repairs},
+    repair::{
+        EditKind, Probes, Quantity, Repair, candidate_edits, candidate_edits_knowing, find_repairs,
+        known_locals,
+    },
 };
 
 fn folder(name: &str) -> PathBuf {
@@ -167,7 +170,7 @@ fn the_classes_files_are_repaired_where_an_edit_mends_them() {
 }
 
 /// The wrong files of the three classes the CPU search repairs (measured: BENCHMARKS.md).
-const REPAIRED_AT_LEAST: usize = 122;
+const REPAIRED_AT_LEAST: usize = 146;
 
 #[test]
 fn the_edits_are_the_kinds_a_person_makes() {
@@ -291,9 +294,85 @@ fn the_edits_are_the_kinds_a_person_makes() {
         EditKind::FactorAdded | EditKind::Squared | EditKind::Unsquared => {}
         EditKind::ArgumentsSwapped | EditKind::Number | EditKind::PointToDirection => {}
         EditKind::TermAdded | EditKind::ConditionRemoved => {}
+        // In `the_edits_that_write_an_expression_anew`.
+        EditKind::OperatorChanged | EditKind::TermTakenOut | EditKind::ReflectionWritten => {}
+        EditKind::DistanceWritten | EditKind::LengthBeforeNormalize => {}
+        EditKind::FieldsSwapped => {}
     };
     let line = edits.iter().find(|e| e.from == "d * d").unwrap();
     assert_eq!((line.line, line.column), (8, 59));
+}
+
+/// The edits that write more than a name or a call: an operator, a term taken out of a
+/// product, V·R and d from the `let`s that hold N, L, V and d, the length of the vector before
+/// `normalize`, two fields swapped throughout an expression.
+#[test]
+fn the_edits_that_write_an_expression_anew() {
+    let source = "fn shade(fragment: Fragment, light: Light, material: Material) -> vec3<f32> {\n\
+        let n = normalize(fragment.normal);\n\
+        let to_light = light.position - fragment.position;\n\
+        let l = normalize(to_light);\n\
+        let dist = length(to_light);\n\
+        let unit = length(l);\n\
+        let v = normalize(fragment.view_position - fragment.position);\n\
+        let spec = pow(max(dot(n, normalize(l + v)), 0.0), material.shininess);\n\
+        let cone = (dot(-l, light.direction) - light.cos_inner) / (light.cos_outer - light.cos_inner);\n\
+        let falloff = 1.0 / (1.0 + 0.09 * dist);\n\
+        let sum = (material.ka * light.ambient + material.kd * max(dot(n, l), 0.0)) / dist;\n\
+        return sum + material.color + spec * cone * falloff * unit;\n\
+        }\n";
+    let exercise = &EXERCISES[6];
+    let table = probe_table(exercise);
+    let known = known_locals(source, &Probes::new(exercise, &table, exercise.stage));
+    let names: Vec<(&str, Quantity)> = known
+        .iter()
+        .map(|k| (k.name.as_str(), k.quantity))
+        .collect();
+    for held in [
+        ("n", Quantity::N),
+        ("l", Quantity::L),
+        ("dist", Quantity::D),
+    ] {
+        assert!(names.contains(&held), "{held:?} in {names:?}");
+    }
+    let edits = candidate_edits_knowing(source, &known);
+    let has = |kind: EditKind, from: &str, to: &str| {
+        edits
+            .iter()
+            .any(|e| e.kind == kind && e.from == from && e.to == to)
+    };
+    let sum = "sum + material.color";
+    assert!(has(EditKind::OperatorChanged, sum, "sum * material.color"));
+    // Parentheses kept where the new operator binds tighter than an operand.
+    let whole = "sum + material.color + spec * cone * falloff * unit";
+    let product = "(sum + material.color) * spec * cone * falloff * unit";
+    assert!(has(EditKind::OperatorChanged, whole, product));
+    let divided = "(material.ka * light.ambient + material.kd * max(dot(n, l), 0.0)) / dist";
+    let taken_out = "material.ka * light.ambient + material.kd * max(dot(n, l), 0.0) / dist";
+    assert!(has(EditKind::TermTakenOut, divided, taken_out));
+    let blinn = "dot(n, normalize(l + v))";
+    assert!(has(
+        EditKind::ReflectionWritten,
+        blinn,
+        "dot(v, reflect(-l, n))"
+    ));
+    assert!(has(
+        EditKind::DistanceWritten,
+        "(1.0 + 0.09 * dist)",
+        "dist"
+    ));
+    assert!(has(EditKind::LengthBeforeNormalize, "l", "to_light"));
+    let cone = "light.cos_inner) / (light.cos_outer - light.cos_inner";
+    let swapped = "light.cos_outer) / (light.cos_inner - light.cos_outer";
+    assert!(has(EditKind::FieldsSwapped, cone, swapped));
+    let swap = edits.iter().find(|e| e.from == cone).unwrap();
+    assert_eq!(swap.names, ["light.cos_inner", "light.cos_outer"]);
+    // Known nothing, none writes V·R or d.
+    let blind = candidate_edits(source);
+    assert!(!blind.iter().any(|e| matches!(
+        e.kind,
+        EditKind::ReflectionWritten | EditKind::DistanceWritten
+    )));
 }
 
 /// The interpreter runs what a student's function may hold: helpers, a struct of its own, a

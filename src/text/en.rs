@@ -578,6 +578,24 @@ as the handout's Gouraud shader computes the light in the vertex shader. Compare
         "{0} is a point where a direction is due: {1}",
     ),
     ("repair.term_added", "{0} leaves out {1}"),
+    ("repair.operator", "{0} has {1} where the formula has {2}"),
+    (
+        "repair.term_taken_out",
+        "{0} applies {2} to {1} as well: the formula adds {1} on its own",
+    ),
+    (
+        "repair.reflection",
+        "{0} is not the formula's V·R, which is {1}",
+    ),
+    (
+        "repair.distance",
+        "{0} stands where the formula has d, which {1} holds",
+    ),
+    (
+        "repair.length_normalized",
+        "{1} is normalized, so its length is 1: d is the length of {0}",
+    ),
+    ("repair.fields_swapped", "{0} and {1} are swapped"),
     (
         "measure.zero",
         "With Ka = Kd = Ks = 0 your function gives {0}; the formula gives {1}.",

@@ -553,6 +553,30 @@ V는 표면에서 카메라를 향합니다: normalize(fragment.view_position �
     ("repair.point", "{0}은(는) 점인데 방향이 와야 합니다: {1}"),
     ("repair.term_added", "{0}에 {1}이(가) 빠졌습니다"),
     (
+        "repair.operator",
+        "{0}에서 {2}이(가) 와야 할 곳에 {1}이(가) 있습니다",
+    ),
+    (
+        "repair.term_taken_out",
+        "{0}은(는) {1}에도 {2}을(를) 적용합니다: 공식에서 {1}은(는) 따로 더해집니다",
+    ),
+    (
+        "repair.reflection",
+        "{0}은(는) 공식의 V·R이 아닙니다: V·R은 {1}입니다",
+    ),
+    (
+        "repair.distance",
+        "공식에서 d가 와야 할 곳에 {0}이(가) 있습니다: d는 {1}에 있습니다",
+    ),
+    (
+        "repair.length_normalized",
+        "{1}은(는) 정규화되어 길이가 1입니다: d는 {0}의 길이입니다",
+    ),
+    (
+        "repair.fields_swapped",
+        "{0}와(과) {1}이(가) 서로 바뀌었습니다",
+    ),
+    (
         "measure.zero",
         "Ka = Kd = Ks = 0일 때 함수는 {0}, 공식은 {1}입니다.",
     ),

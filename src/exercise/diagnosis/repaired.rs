@@ -99,12 +99,19 @@ fn edit_tag(kind: EditKind) -> &'static str {
         EditKind::PointToDirection => "point",
         EditKind::TermAdded => "term",
         EditKind::ConditionRemoved => "condition",
+        EditKind::OperatorChanged => "operator",
+        EditKind::TermTakenOut => "term",
+        EditKind::ReflectionWritten => "reflect",
+        EditKind::DistanceWritten => "distance",
+        EditKind::LengthBeforeNormalize => "normalize",
+        EditKind::FieldsSwapped => "field",
     }
 }
 
 /// What is wrong at the edit's place, in the course's words: `Line 12: …`.
 fn edit_sentence(texts: &Texts, edit: &Edit) -> String {
     let (from, to) = (code(&edit.from), code(&edit.to));
+    let named = |i: usize| edit.names.get(i).map_or(String::new(), |n| code(n));
     // What the edit adds or takes away, when it is one piece of `to` or of `from`.
     let wrapped = format!("({})", edit.from);
     let added = edit
@@ -193,6 +200,21 @@ fn edit_sentence(texts: &Texts, edit: &Edit) -> String {
         EditKind::TermAdded => {
             let term = added.map_or(to.clone(), |a| code(a.trim_start_matches('+').trim()));
             texts.fill(text_id!("repair.term_added"), &[&from, &term])
+        }
+        EditKind::OperatorChanged => {
+            texts.fill(text_id!("repair.operator"), &[&from, &named(0), &named(1)])
+        }
+        EditKind::TermTakenOut => texts.fill(
+            text_id!("repair.term_taken_out"),
+            &[&from, &named(0), &named(1)],
+        ),
+        EditKind::ReflectionWritten => texts.fill(text_id!("repair.reflection"), &[&from, &to]),
+        EditKind::DistanceWritten => texts.fill(text_id!("repair.distance"), &[&from, &named(0)]),
+        EditKind::LengthBeforeNormalize => {
+            texts.fill(text_id!("repair.length_normalized"), &[&to, &named(0)])
+        }
+        EditKind::FieldsSwapped => {
+            texts.fill(text_id!("repair.fields_swapped"), &[&named(0), &named(1)])
         }
     };
     texts.fill(text_id!("repair.line"), &[&edit.line, &what])

@@ -1,0 +1,18 @@
+// expect: fail the cone is a hard cut at the outer angle (1 inside, 0 outside) with no falloff between the inner and outer cones
+// mistake on line 13: should be let spot = clamp((cos_theta - light.cos_outer) / (light.cos_inner - light.cos_outer), 0.0, 1.0);
+#import phong_lab::exercise::{Fragment, Light, Material, texel}
+
+fn shade(fragment: Fragment, light: Light, material: Material) -> vec3<f32> {
+    let n = normalize(fragment.normal);
+    let to_light = light.position - fragment.position;
+    let d = length(to_light);
+    let l = to_light / d;
+    let v = normalize(fragment.view_position - fragment.position);
+    let r = reflect(-l, n);
+    let cos_theta = dot(-l, light.direction);
+    let spot = select(0.0, 1.0, cos_theta > light.cos_outer);
+    let diffuse = material.kd * max(dot(n, l), 0.0) * light.color / d;
+    let specular = material.ks * pow(max(dot(v, r), 0.0), material.shininess) * light.color / d;
+    let ambient = material.ka * light.ambient;
+    return (ambient + spot * (diffuse + specular)) * material.color;
+}
