@@ -100,12 +100,28 @@ fn zip(a: &Value, b: &Value, f: &dyn Fn(&Value, &Value) -> Run<Value>) -> Run<Va
     }
 }
 
+/// `f` of three scalars, or component by component where any is a vector (a scalar standing
+/// for each component: `mix(a, b, t)`).
 fn zip3(a: &Value, b: &Value, c: &Value, f: &dyn Fn(f32, f32, f32) -> f32) -> Run<Value> {
-    let ab = zip(a, b, &|x, y| Ok(Value::List(vec![x.clone(), y.clone()])))?;
-    zip(&ab, c, &|pair, z| {
-        let pair = pair.list()?;
-        Ok(Value::F(f(pair[0].f()?, pair[1].f()?, z.f()?)))
-    })
+    let vectors: Vec<&Value> = [a, b, c]
+        .into_iter()
+        .filter(|v| matches!(v, Value::List(_)))
+        .collect();
+    let Some(first) = vectors.first() else {
+        return Ok(Value::F(f(a.f()?, b.f()?, c.f()?)));
+    };
+    let n = first.list()?.len();
+    let at = |v: &Value, i: usize| -> Run<f32> {
+        match v {
+            Value::List(items) if items.len() == n => items[i].f(),
+            Value::List(_) => unsupported(v),
+            scalar => scalar.f(),
+        }
+    };
+    let items = (0..n)
+        .map(|i| Ok(Value::F(f(at(a, i)?, at(b, i)?, at(c, i)?))))
+        .collect::<Run<_>>()?;
+    Ok(Value::List(items))
 }
 
 fn floats(v: &Value) -> Run<Vec<f32>> {

@@ -95,6 +95,9 @@ pub enum EditKind {
     /// Two contract fields of one type swapped wherever they are read in an expression (the
     /// spot's `cos_inner` and `cos_outer`).
     FieldsSwapped,
+    /// `smoothstep(a, b, x)`, which eases in and out, where the formula's step is linear:
+    /// `clamp((x - a) / (b - a), 0.0, 1.0)`.
+    SmoothstepToLinear,
 }
 
 /// One edit of the student's source.
@@ -210,7 +213,8 @@ struct EditMaker<'s> {
     source: &'s str,
     function: &'s FunctionSyntax,
     out: Vec<Edit>,
-    /// The bytes of the arguments of `length` and `distance` calls seen.
+    /// The bytes of the arguments of `length` and `distance` calls seen, and of `dot(x, x)`
+    /// (a length squared): a `normalize` there would take the length away, not mend it.
     measured: Vec<(usize, usize)>,
     /// The bytes of the arguments of `abs` calls seen (a `max` inside an `abs` is said better
     /// as the `abs` turned into the `max`).
@@ -474,6 +478,17 @@ impl EditMaker<'_> {
         if name == "dot" {
             self.dot_pairs(node, args);
             self.reflection(node);
+            if let [a, b] = args
+                && self.text(a) == self.text(b)
+            {
+                self.measured.extend([(a.start, a.end), (b.start, b.end)]);
+                let to = format!("length({})", self.text(a));
+                self.push(node, to, EditKind::Unsquared);
+            }
+        }
+        if let ("smoothstep", [Some(a), Some(b), Some(x)]) = (name, [0, 1, 2].map(arg)) {
+            let to = format!("clamp(({x} - {a}) / ({b} - {a}), 0.0, 1.0)");
+            self.push(node, to, EditKind::SmoothstepToLinear);
         }
         if name == "length"
             && let Some(arg) = args.first()

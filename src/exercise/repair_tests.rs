@@ -297,7 +297,7 @@ fn the_edits_are_the_kinds_a_person_makes() {
         // In `the_edits_that_write_an_expression_anew`.
         EditKind::OperatorChanged | EditKind::TermTakenOut | EditKind::ReflectionWritten => {}
         EditKind::DistanceWritten | EditKind::LengthBeforeNormalize => {}
-        EditKind::FieldsSwapped => {}
+        EditKind::FieldsSwapped | EditKind::SmoothstepToLinear => {}
     };
     let line = edits.iter().find(|e| e.from == "d * d").unwrap();
     assert_eq!((line.line, line.column), (8, 59));
@@ -362,6 +362,31 @@ fn the_edits_that_write_an_expression_anew() {
         "dist"
     ));
     assert!(has(EditKind::LengthBeforeNormalize, "l", "to_light"));
+    let smooth = "smoothstep(light.cos_outer, light.cos_inner, dot(-l, light.direction))";
+    let linear = "clamp((dot(-l, light.direction) - light.cos_outer) / (light.cos_inner - light.cos_outer), 0.0, 1.0)";
+    let spot = source.replace(
+        "(dot(-l, light.direction) - light.cos_inner) / (light.cos_outer - light.cos_inner)",
+        smooth,
+    );
+    let spot_edits = candidate_edits(&spot);
+    assert!(
+        spot_edits
+            .iter()
+            .any(|e| e.kind == EditKind::SmoothstepToLinear && e.from == smooth && e.to == linear)
+    );
+    // A length squared as a dot product is unsquared, not half normalized.
+    let square = "fn shade(fragment: Fragment, light: Light, material: Material) -> vec3<f32> {\n\
+        let t = light.position - fragment.position;\n\
+        return light.color / dot(t, t);\n\
+        }\n";
+    let edits_of_square = candidate_edits(square);
+    let unsquared = |e: &&super::repair::Edit| e.kind == EditKind::Unsquared && e.to == "length(t)";
+    assert!(edits_of_square.iter().any(|e| unsquared(&e)));
+    assert!(
+        !edits_of_square
+            .iter()
+            .any(|e| e.kind == EditKind::NormalizeAdded && e.from == "t")
+    );
     let cone = "light.cos_inner) / (light.cos_outer - light.cos_inner";
     let swapped = "light.cos_outer) / (light.cos_inner - light.cos_outer";
     assert!(has(EditKind::FieldsSwapped, cone, swapped));
@@ -409,4 +434,29 @@ fn the_interpreter_runs_a_function_written_its_own_way() {
         "i < i32(material.shininess) - 1",
     );
     assert!(!all_agree(Exercise::get(4).unwrap(), &short));
+}
+
+/// `smoothstep`, `mix` and `fma` run on scalars as on vectors: a spot written with them is the
+/// formula where it should be, and a smoothstep cone is repaired to the linear one.
+#[test]
+fn three_argument_calls_run_on_scalars_and_vectors() {
+    let exercise = Exercise::get(7).unwrap();
+    let reference = std::fs::read_to_string(folder("").join(exercise.file_name())).unwrap();
+    let linear =
+        "clamp((cos_theta - light.cos_outer) / (light.cos_inner - light.cos_outer), 0.0, 1.0)";
+    assert!(reference.contains(linear));
+    let mixed = format!("mix(0.0, 1.0, fma(1.0, {linear}, 0.0))");
+    let same = reference.replace(linear, &mixed).replace(
+        "light.color / d",
+        "mix(light.color, vec3<f32>(0.0), 0.0) / d",
+    );
+    assert!(all_agree(exercise, &same));
+    let smooth = reference.replace(
+        linear,
+        "smoothstep(light.cos_outer, light.cos_inner, cos_theta)",
+    );
+    assert!(!all_agree(exercise, &smooth));
+    let repair = repairs_of(exercise, &smooth).into_iter().next().unwrap();
+    assert_eq!(repair.edits[0].kind, EditKind::SmoothstepToLinear);
+    assert_eq!(repair.apply(&smooth), reference);
 }

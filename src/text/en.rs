@@ -595,6 +595,10 @@ as the handout's Gouraud shader computes the light in the vertex shader. Compare
         "repair.length_normalized",
         "{1} is normalized, so its length is 1: d is the length of {0}",
     ),
+    (
+        "repair.smoothstep",
+        "{0} eases in and out where the formula's step is linear: {1}",
+    ),
     ("repair.fields_swapped", "{0} and {1} are swapped"),
     (
         "measure.zero",

@@ -573,6 +573,10 @@ V는 표면에서 카메라를 향합니다: normalize(fragment.view_position �
         "{1}은(는) 정규화되어 길이가 1입니다: d는 {0}의 길이입니다",
     ),
     (
+        "repair.smoothstep",
+        "{0}은(는) 부드럽게 변하지만 공식의 변화는 선형입니다: {1}",
+    ),
+    (
         "repair.fields_swapped",
         "{0}와(과) {1}이(가) 서로 바뀌었습니다",
     ),

@@ -105,6 +105,7 @@ fn edit_tag(kind: EditKind) -> &'static str {
         EditKind::DistanceWritten => "distance",
         EditKind::LengthBeforeNormalize => "normalize",
         EditKind::FieldsSwapped => "field",
+        EditKind::SmoothstepToLinear => "smoothstep",
     }
 }
 
@@ -213,6 +214,7 @@ fn edit_sentence(texts: &Texts, edit: &Edit) -> String {
         EditKind::LengthBeforeNormalize => {
             texts.fill(text_id!("repair.length_normalized"), &[&to, &named(0)])
         }
+        EditKind::SmoothstepToLinear => texts.fill(text_id!("repair.smoothstep"), &[&from, &to]),
         EditKind::FieldsSwapped => {
             texts.fill(text_id!("repair.fields_swapped"), &[&named(0), &named(1)])
         }

@@ -1,0 +1,18 @@
+// expect: fail the cone factor multiplies the ambient term too, so outside the cone it goes black instead of ambient
+// mistake on line 17: should be return (ambient + cone * (diffuse + specular)) * material.color;
+#import phong_lab::exercise::{Fragment, Light, Material, texel}
+
+fn shade(fragment: Fragment, light: Light, material: Material) -> vec3<f32> {
+    let n = normalize(fragment.normal);
+    let to_light = light.position - fragment.position;
+    let d = length(to_light);
+    let l = to_light / d;
+    let v = normalize(fragment.view_position - fragment.position);
+    let r = reflect(-l, n);
+    let cos_theta = dot(-l, light.direction);
+    let cone = clamp((cos_theta - light.cos_outer) / (light.cos_inner - light.cos_outer), 0.0, 1.0);
+    let ambient = material.ka * light.ambient;
+    let diffuse = light.color / d * material.kd * max(dot(n, l), 0.0);
+    let specular = light.color / d * material.ks * pow(max(dot(v, r), 0.0), material.shininess);
+    return cone * (ambient + diffuse + specular) * material.color;
+}
