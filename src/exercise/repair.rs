@@ -98,6 +98,9 @@ pub enum EditKind {
     /// `smoothstep(a, b, x)`, which eases in and out, where the formula's step is linear:
     /// `clamp((x - a) / (b - a), 0.0, 1.0)`.
     SmoothstepToLinear,
+    /// A factor raised to the power with the base, taken out of it: `pow(ks * x, n)` →
+    /// `ks * pow(x, n)` (inside a `max(…, 0.0)` too).
+    FactorOutOfPower,
 }
 
 /// One edit of the student's source.
@@ -490,6 +493,11 @@ impl EditMaker<'_> {
             let to = format!("clamp(({x} - {a}) / ({b} - {a}), 0.0, 1.0)");
             self.push(node, to, EditKind::SmoothstepToLinear);
         }
+        if name == "pow"
+            && let [base, exponent] = args
+        {
+            self.factor_out_of_power(node, base, exponent);
+        }
         if name == "length"
             && let Some(arg) = args.first()
         {
@@ -541,6 +549,38 @@ impl EditMaker<'_> {
         };
         let to = format!("dot({v}, reflect(-{l}, {n}))");
         self.push(node, to, EditKind::ReflectionWritten);
+    }
+
+    /// `pow(a * b, n)` → `a * pow(b, n)` and `b * pow(a, n)`, and so inside `max(a * b, 0.0)`.
+    fn factor_out_of_power(&mut self, node: &Node, base: &Node, exponent: &Node) {
+        let (product, clamp) = match &base.kind {
+            NodeKind::Call(name, inner) if name == "max" && inner.len() == 2 => {
+                (&inner[0], Some(self.text(&inner[1]).to_string()))
+            }
+            _ => (base, None),
+        };
+        let NodeKind::Binary(op, left, right) = &product.kind else {
+            return;
+        };
+        if op != "*" {
+            return;
+        }
+        let exponent = self.text(exponent).to_string();
+        for (factor, rest) in [(left, right), (right, left)] {
+            let (factor, rest) = (self.text(factor).to_string(), self.text(rest));
+            let base = match &clamp {
+                Some(zero) => format!("max({rest}, {zero})"),
+                None => rest.to_string(),
+            };
+            let to = format!("{factor} * pow({base}, {exponent})");
+            let names = vec![factor];
+            self.push_named(
+                (node.start, node.end),
+                to,
+                EditKind::FactorOutOfPower,
+                names,
+            );
+        }
     }
 
     /// `length(l)` of `let l = normalize(x)`: the length of `x`.

@@ -298,14 +298,31 @@ fn the_edits_are_the_kinds_a_person_makes() {
         EditKind::OperatorChanged | EditKind::TermTakenOut | EditKind::ReflectionWritten => {}
         EditKind::DistanceWritten | EditKind::LengthBeforeNormalize => {}
         EditKind::FieldsSwapped | EditKind::SmoothstepToLinear => {}
+        EditKind::FactorOutOfPower => {}
     };
     let line = edits.iter().find(|e| e.from == "d * d").unwrap();
     assert_eq!((line.line, line.column), (8, 59));
 }
 
+/// The candidate edits of a function that declares `n`, `l` and `v`, then `lines`, and
+/// returns `s`.
+fn edits_in(lines: &str) -> Vec<super::repair::Edit> {
+    let source = format!(
+        "fn shade(fragment: Fragment, light: Light, material: Material) -> vec3<f32> {{\n\
+        let n = normalize(fragment.normal);\n\
+        let l = normalize(light.position - fragment.position);\n\
+        let v = normalize(fragment.view_position - fragment.position);\n\
+        {lines}\n\
+        return vec3<f32>(s);\n\
+        }}\n"
+    );
+    candidate_edits(&source)
+}
+
 /// The edits that write more than a name or a call: an operator, a term taken out of a
 /// product, V·R and d from the `let`s that hold N, L, V and d, the length of the vector before
-/// `normalize`, two fields swapped throughout an expression.
+/// `normalize`, two fields swapped throughout an expression, the linear step for `smoothstep`,
+/// a factor taken out of a power, `dot(x, x)` unsquared.
 #[test]
 fn the_edits_that_write_an_expression_anew() {
     let source = "fn shade(fragment: Fragment, light: Light, material: Material) -> vec3<f32> {\n\
@@ -373,6 +390,16 @@ fn the_edits_that_write_an_expression_anew() {
         spot_edits
             .iter()
             .any(|e| e.kind == EditKind::SmoothstepToLinear && e.from == smooth && e.to == linear)
+    );
+    // Ks raised to the power with V·R, inside the max too.
+    let inside = "pow(max(material.ks * dot(v, r), 0.0), material.shininess)";
+    let outside = "material.ks * pow(max(dot(v, r), 0.0), material.shininess)";
+    let ks_inside = format!("let s = {inside};");
+    let power = edits_in(&format!("let r = reflect(-l, n);\n{ks_inside}"));
+    assert!(
+        power
+            .iter()
+            .any(|e| e.kind == EditKind::FactorOutOfPower && e.to == outside)
     );
     // A length squared as a dot product is unsquared, not half normalized.
     let square = "fn shade(fragment: Fragment, light: Light, material: Material) -> vec3<f32> {\n\

@@ -599,6 +599,10 @@ as the handout's Gouraud shader computes the light in the vertex shader. Compare
         "repair.smoothstep",
         "{0} eases in and out where the formula's step is linear: {1}",
     ),
+    (
+        "repair.out_of_power",
+        "{0} raises {1} to the power as well: the formula multiplies by {1} outside the power",
+    ),
     ("repair.fields_swapped", "{0} and {1} are swapped"),
     (
         "measure.zero",

@@ -106,6 +106,7 @@ fn edit_tag(kind: EditKind) -> &'static str {
         EditKind::LengthBeforeNormalize => "normalize",
         EditKind::FieldsSwapped => "field",
         EditKind::SmoothstepToLinear => "smoothstep",
+        EditKind::FactorOutOfPower => "factor",
     }
 }
 
@@ -215,6 +216,9 @@ fn edit_sentence(texts: &Texts, edit: &Edit) -> String {
             texts.fill(text_id!("repair.length_normalized"), &[&to, &named(0)])
         }
         EditKind::SmoothstepToLinear => texts.fill(text_id!("repair.smoothstep"), &[&from, &to]),
+        EditKind::FactorOutOfPower => {
+            texts.fill(text_id!("repair.out_of_power"), &[&from, &named(0)])
+        }
         EditKind::FieldsSwapped => {
             texts.fill(text_id!("repair.fields_swapped"), &[&named(0), &named(1)])
         }
