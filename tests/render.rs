@@ -2199,10 +2199,13 @@ fn student_files_are_told_what_the_probes_find() {
 const STUDENTS_REPAIRED: usize = 38;
 const HELDOUT_1_REPAIRED: usize = 39;
 const HELDOUT_2_REPAIRED: usize = 36;
-/// Repaired, and repaired on the stated line, at the least: 22 and 20, 22 and 21 on lavapipe
-/// (BENCHMARKS.md), less two for another GPU's rounding.
-const HELDOUT_3_REPAIRED: (usize, usize) = (20, 18);
-const HELDOUT_4_REPAIRED: (usize, usize) = (20, 19);
+/// Repaired, and repaired on the stated line, at the least: what lavapipe gives (BENCHMARKS.md),
+/// less two for another GPU's rounding.
+const HELDOUT_3_REPAIRED: (usize, usize) = (25, 23);
+const HELDOUT_4_REPAIRED: (usize, usize) = (25, 24);
+const HELDOUT_5_REPAIRED: (usize, usize) = (24, 24);
+const HELDOUT_6_REPAIRED: (usize, usize) = (23, 20);
+const HELDOUT_7_REPAIRED: (usize, usize) = (25, 23);
 
 /// Two more classes, written by people who never read the grader, after it was designed
 /// (`tests/exercises/heldout-1/` and `-2/`; their first runs are in BENCHMARKS.md).
@@ -2218,15 +2221,18 @@ fn held_out_classes_are_told_what_the_probes_find() {
     assert!(repaired >= HELDOUT_2_REPAIRED, "{repaired}");
 }
 
-/// Two classes written by helpers who never read the grader, after the repair search was
-/// written (`tests/exercises/heldout-3/` and `-4/`, each wrong file naming its mistake's line;
-/// first runs in BENCHMARKS.md): right files pass, wrong ones fail, and the repairs are on the
+/// Classes written by helpers who never read the grader, after the repair search was written
+/// (`tests/exercises/heldout-3/` to `-7/`, each wrong file naming its mistake's line; first
+/// runs in BENCHMARKS.md): right files pass, wrong ones fail, and the repairs are on the
 /// mistakes' own lines.
 #[test]
 fn classes_written_after_the_repair_search_are_repaired_on_their_own_lines() {
     for (folder, counts, at_least) in [
         ("tests/exercises/heldout-3", (9, 27), HELDOUT_3_REPAIRED),
         ("tests/exercises/heldout-4", (9, 27), HELDOUT_4_REPAIRED),
+        ("tests/exercises/heldout-5", (9, 27), HELDOUT_5_REPAIRED),
+        ("tests/exercises/heldout-6", (9, 27), HELDOUT_6_REPAIRED),
+        ("tests/exercises/heldout-7", (9, 27), HELDOUT_7_REPAIRED),
     ] {
         let graded = graded_with_lines(folder);
         assert_eq!((graded.right, graded.wrong), counts, "{folder}");

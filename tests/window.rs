@@ -462,8 +462,10 @@ fn the_exercise_window_keeps_one_grader_through_an_editors_saves() {
     );
     let mut most = 0;
     let watch = |most: &mut usize| {
-        let groups: std::collections::BTreeSet<u32> =
-            graders_alive(name).iter().map(|(_, group)| *group).collect();
+        let groups: std::collections::BTreeSet<u32> = graders_alive(name)
+            .iter()
+            .map(|(_, group)| *group)
+            .collect();
         *most = (*most).max(groups.len());
     };
     for save in 0..20 {
