@@ -603,28 +603,24 @@ impl EditMaker<'_> {
         );
     }
 
-    /// `+` for `*` and the like, the operands kept: parentheses where the new operator binds
-    /// tighter than an operand's, and round the whole where it binds looser.
+    /// `*` for `+` (a colour added), `/` for `*` and `*` for `/`, the operands kept:
+    /// parentheses where the new operator binds tighter than an operand's. (`+` for `-` is a
+    /// sign, said as such; `+` for `*` never came up in the classes, and every candidate costs.)
     fn operator_changed(&mut self, node: &Node, op: &str, left: &Node, right: &Node) {
         let others: &[&str] = match op {
-            "+" => &["-", "*"],
-            "-" => &["+"],
-            "*" => &["+", "/"],
+            "+" => &["*"],
+            "*" => &["/"],
             "/" => &["*"],
             _ => &[],
         };
         let additive =
             |n: &Node| matches!(&n.kind, NodeKind::Binary(o, ..) if o == "+" || o == "-");
         for new in others {
-            let tighter = matches!(*new, "*" | "/");
-            let operand = |n: &Node| match tighter && additive(n) {
+            let operand = |n: &Node| match additive(n) {
                 true => format!("({})", self.text(n)),
                 false => self.text(n).to_string(),
             };
-            let mut to = format!("{} {new} {}", operand(left), operand(right));
-            if !tighter && matches!(op, "*" | "/") && (node.start, node.end) != self.root {
-                to = format!("({to})");
-            }
+            let to = format!("{} {new} {}", operand(left), operand(right));
             let names = vec![op.to_string(), new.to_string()];
             self.push_named((node.start, node.end), to, EditKind::OperatorChanged, names);
         }
