@@ -1004,6 +1004,18 @@ impl<'t> Probes<'t> {
             .collect()
     }
 
+    /// Whether `source` agrees with the formula on every probe, run on the CPU up to the first
+    /// probe it does not agree on (most candidates fail within a few).
+    pub fn all_agree(&self, source: &str) -> bool {
+        let Ok(module) = probe_module(source) else {
+            return false;
+        };
+        let interpreter = Interpreter::new(&module);
+        (self.table.entries.iter().zip(&self.expected)).all(|((_, input), expected)| {
+            (interpreter.shade(self.function, input)).is_ok_and(|y| agrees(y, *expected))
+        })
+    }
+
     /// How many probes `answers` agree with the formula on.
     pub fn agreeing(&self, answers: &[Vec3]) -> usize {
         answers
@@ -1224,29 +1236,32 @@ pub fn find_repairs(source: &str, probes: &Probes, most: usize) -> Vec<Repair> {
 /// Every single edit that repairs `source`; where none does, every pair of the best
 /// [`PAIRED`] single edits (those that make the most probes agree) that does.
 fn mending_edits(source: &str, probes: &Probes, original: &[Vec3]) -> Vec<Vec<Edit>> {
-    let all = probes.table.entries.len();
     let before = probes.agreeing(original);
     let known = known_locals(source, probes);
     let singles: Vec<Vec<Edit>> = candidate_edits_knowing(source, &known)
         .into_iter()
         .map(|e| vec![e])
         .collect();
+    // Each single first run only until a probe disagrees; the counts that rank them for
+    // pairing are taken only where no single repairs the file.
+    let mends = in_parallel(&singles, |edits| probes.all_agree(&apply(source, edits)));
+    let repairs: Vec<Vec<Edit>> = (singles.iter().zip(&mends))
+        .filter(|(_, mends)| **mends)
+        .map(|(edits, _)| edits.clone())
+        .collect();
+    if !repairs.is_empty() {
+        return repairs;
+    }
     let agreeing = in_parallel(&singles, |edits| {
         probes
             .answers(&apply(source, edits))
             .map_or(0, |answers| probes.agreeing(&answers))
     });
     let mut scored: Vec<(usize, Edit)> = Vec::new();
-    let mut repairs: Vec<Vec<Edit>> = Vec::new();
     for (mut edits, agreeing) in singles.into_iter().zip(agreeing) {
-        if agreeing == all {
-            repairs.push(edits);
-        } else if agreeing > before {
+        if agreeing > before {
             scored.push((agreeing, edits.remove(0)));
         }
-    }
-    if !repairs.is_empty() {
-        return repairs;
     }
     scored.sort_by_key(|(agreeing, edit)| (std::cmp::Reverse(*agreeing), size(edit)));
     scored.truncate(PAIRED);
@@ -1259,11 +1274,7 @@ fn mending_edits(source: &str, probes: &Probes, original: &[Vec3]) -> Vec<Vec<Ed
             }
         }
     }
-    let mends = in_parallel(&pairs, |pair| {
-        probes
-            .answers(&apply(source, pair))
-            .is_some_and(|answers| probes.agreeing(&answers) == all)
-    });
+    let mends = in_parallel(&pairs, |pair| probes.all_agree(&apply(source, pair)));
     pairs
         .into_iter()
         .zip(mends)
