@@ -494,7 +494,12 @@ fn the_exercise_window_keeps_one_grader_through_an_editors_saves() {
         }
     }
     // Seen at all, so the count is of this app's graders (and not of none found).
-    assert_eq!(most, 1, "{most} graders ran at once (0: none was seen)");
+    assert_eq!(
+        most,
+        1,
+        "{most} graders ran at once (0: none was seen); the app's stderr ends:\n{}",
+        app.stderr_tail()
+    );
     app.assert_running("the saves");
 
     std::fs::remove_file(&file).unwrap();
