@@ -2007,6 +2007,64 @@ fn check_results(stdout: &str) -> Vec<(String, serde_json::Value)> {
         .collect()
 }
 
+/// A file checked after others of its exercise (which draws only its own view beside the
+/// views kept from the first file) is drawn and told exactly what it is when checked alone:
+/// the same JSON line and the same PNGs, byte for byte, for a lit and a textured exercise.
+#[test]
+fn a_file_checked_after_others_is_drawn_as_when_it_is_alone() {
+    let folder = out_path("checked-after-others");
+    let _ = std::fs::remove_dir_all(&folder);
+    std::fs::create_dir_all(&folder).unwrap();
+    let files = [
+        ("tests/exercises/04-distance.wgsl", "04-a-right.wgsl"),
+        ("tests/exercises/mistakes/04-no-ks.wgsl", "04-b-wrong.wgsl"),
+        ("tests/exercises/06-texture.wgsl", "06-a-right.wgsl"),
+        (
+            "tests/exercises/mistakes/06-no-texel.wgsl",
+            "06-b-wrong.wgsl",
+        ),
+    ];
+    for (from, to) in files {
+        std::fs::copy(from, folder.join(to)).unwrap();
+    }
+    let (together, alone) = (out_path("checked-together"), out_path("checked-alone"));
+    for out in [&together, &alone] {
+        let _ = std::fs::remove_dir_all(out);
+    }
+    let out_arg = |out: &PathBuf| out.to_str().unwrap().to_string();
+    let (_, stdout, stderr) = check(&[
+        folder.to_str().unwrap(),
+        "--json",
+        "--out",
+        &out_arg(&together),
+    ]);
+    assert!(stderr.is_empty(), "{stderr}");
+    let results = check_results(&stdout);
+    assert_eq!(results.len(), 4, "{stdout}");
+    for name in ["04-b-wrong.wgsl", "06-b-wrong.wgsl"] {
+        let path = folder.join(name);
+        let (_, stdout, _) = check(&[path.to_str().unwrap(), "--json", "--out", &out_arg(&alone)]);
+        let (_, by_itself) = &check_results(&stdout)[0];
+        let (_, after_others) = results.iter().find(|(n, _)| n == name).unwrap();
+        assert_eq!(by_itself, after_others, "{name}");
+        assert_eq!(after_others["pass"], false, "{name}");
+        let stem = name.trim_end_matches(".wgsl");
+        let mut pngs = 0;
+        for entry in std::fs::read_dir(alone.join(stem)).unwrap() {
+            let png = entry.unwrap().file_name();
+            let read = |out: &PathBuf| std::fs::read(out.join(stem).join(&png)).unwrap();
+            assert!(read(&alone) == read(&together), "{name}: {png:?}");
+            pngs += 1;
+        }
+        assert_eq!(pngs, 3 * after_others["cases"].as_array().unwrap().len());
+    }
+    let (_, lit) = results
+        .iter()
+        .find(|(n, _)| n == "04-b-wrong.wgsl")
+        .unwrap();
+    assert_eq!(lit["repair"]["verified"], true, "{lit}");
+}
+
 /// The product's own solutions pass all seven exercises in one process; the starters that
 /// `exercise start` writes (and never overwrites) fail every one.
 #[test]

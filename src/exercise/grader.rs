@@ -49,6 +49,9 @@ enum Shows {
     Basis(Basis),
 }
 
+/// The student's view's place in [`VIEWS`].
+const YOURS: usize = 1;
+
 /// The views of every case.
 const VIEWS: [Shows; 6] = [
     Shows::Expected,
@@ -64,9 +67,9 @@ pub const WIDTH: u32 = VIEW * VIEWS.len() as u32;
 
 const SCENE: Scene = Scene::new("exercise-check");
 
-/// A view's camera (each draws its own render layer into its part of the image).
+/// The camera of view `index` (each draws its own render layer into its part of the image).
 #[derive(Component, Clone, Copy)]
-struct GraderCamera;
+struct GraderCamera(usize);
 
 /// The object of view `index` (the sphere or the floor).
 #[derive(Component, Clone, Copy)]
@@ -80,6 +83,12 @@ pub trait GraderApp {
     fn gpu(&self) -> Option<(RenderDevice, RenderQueue)>;
     /// Draws a frame once every pipeline is ready and reads it back: [`WIDTH`] × [`VIEW`].
     fn draw(&mut self) -> Result<RgbImage, String>;
+    /// Draws a frame as [`GraderApp::draw`] does, where every mesh, texture, shader and camera
+    /// of it was drawn before and only values changed (the cameras' places, the materials', the
+    /// light's): an app may then read back the first frame when it is complete.
+    fn redraw(&mut self) -> Result<RgbImage, String> {
+        self.draw()
+    }
 }
 
 /// Adds the grader's scene (its views and light) to a headless app of [`WIDTH`] × [`VIEW`].
@@ -98,7 +107,7 @@ fn spawn_views(
     for index in 0..VIEWS.len() {
         let layer = RenderLayers::layer(index + 1);
         commands.spawn((
-            GraderCamera,
+            GraderCamera(index),
             formula_camera(),
             Camera {
                 order: index as isize,
@@ -142,6 +151,13 @@ pub struct Grader<A: GraderApp> {
     installed: Vec<u32>,
     meshes: Vec<((UVec2, bool), Handle<Mesh>)>,
     textures: Vec<(TextureFilter, Handle<Image>)>,
+    /// Each exercise's cases as drawn once: the views but the student's are the same for every
+    /// file, so the files after the first draw the student's view alone.
+    drawn: Vec<(u32, Case, CaseImages)>,
+    /// The views whose cameras are on.
+    active: Vec<usize>,
+    /// Whether everything the next frame draws was drawn before (see [`GraderApp::redraw`]).
+    settled: bool,
 }
 
 /// What a case drew, and the PNGs to write of it.
@@ -161,6 +177,9 @@ impl<A: GraderApp> Grader<A> {
             installed: Vec::new(),
             meshes: Vec::new(),
             textures: Vec::new(),
+            drawn: Vec::new(),
+            active: (0..VIEWS.len()).collect(),
+            settled: false,
         }
     }
 
@@ -360,6 +379,7 @@ impl<A: GraderApp> Grader<A> {
             }
         }
         self.installed.push(exercise.number);
+        self.settled = false;
         let mut settings = world.resource_mut::<LightingSettings>();
         settings.shading = match exercise.stage {
             StudentStage::Vertex => ShadingMode::Gouraud,
@@ -386,6 +406,7 @@ impl<A: GraderApp> Grader<A> {
         let world = self.app.world_mut();
         let handle = world.resource_mut::<Assets<Mesh>>().add(mesh);
         self.meshes.push((key, handle.clone()));
+        self.settled = false;
         handle
     }
 
@@ -401,33 +422,57 @@ impl<A: GraderApp> Grader<A> {
             .resource_mut::<Assets<Image>>()
             .add(image);
         self.textures.push((filter, made.clone()));
+        self.settled = false;
         made
     }
 
-    /// Sets every view to `case` and draws it; the views cut out of the one image.
+    /// Draws `case`: every view the first time for this exercise (a case of its table is kept),
+    /// then the student's view alone beside the views kept.
     fn draw(&mut self, exercise: &Exercise, case: &Case) -> Result<CaseImages, String> {
+        let number = exercise.number;
+        let kept = (self.drawn.iter()).position(|(n, c, _)| *n == number && c == case);
+        let Some(kept) = kept else {
+            let images = self.draw_every_view(exercise, case)?;
+            if cases(exercise).contains(case) {
+                self.drawn.push((number, *case, images.clone()));
+            }
+            return Ok(images);
+        };
+        // The textured exercise's student view is drawn in the expected image's place (see
+        // `draw_every_view`); any other in its own.
+        let view = if exercise.textured { 0 } else { YOURS };
+        let formula = |index: usize| (index == view).then(|| slot(number, YOURS));
+        self.set_case(exercise, case, &formula);
+        self.activate(&[view]);
+        let yours = cut(&self.frame()?, view);
+        Ok(CaseImages {
+            yours,
+            ..self.drawn[kept].2.clone()
+        })
+    }
+
+    /// Sets every view to `case` and draws it; the views cut out of the one image.
+    fn draw_every_view(&mut self, exercise: &Exercise, case: &Case) -> Result<CaseImages, String> {
         let number = exercise.number;
         let formula = |index: usize| match VIEWS[index] {
             Shows::Expected => None,
             _ => Some(slot(number, index)),
         };
         self.set_case(exercise, case, &formula);
-        let rgb = self.app.draw()?;
-        let cut = |image: &RgbImage, index: usize| {
-            image::imageops::crop_imm(image, index as u32 * VIEW, 0, VIEW, VIEW).to_image()
-        };
+        self.activate(&(0..VIEWS.len()).collect::<Vec<_>>());
+        let rgb = self.frame()?;
         let at = |shows: Shows| cut(&rgb, VIEWS.iter().position(|v| *v == shows).unwrap_or(0));
         let mut yours = at(Shows::Yours);
         if exercise.textured {
             // Drawn again in the expected image's place: a nearest texel at a boundary can
             // flip with the view's place on the target, so the two are compared in one place.
             let swapped = |index: usize| match index {
-                0 => Some(slot(number, 1)),
+                0 => Some(slot(number, YOURS)),
                 1 => None,
                 _ => formula(index),
             };
             self.set_case(exercise, case, &swapped);
-            yours = cut(&self.app.draw()?, 0);
+            yours = cut(&self.frame()?, 0);
         }
         Ok(CaseImages {
             expected: at(Shows::Expected),
@@ -435,6 +480,31 @@ impl<A: GraderApp> Grader<A> {
             coverage: at(Shows::Basis(Basis::Coverage)),
             terms: [Basis::Ambient, Basis::Diffuse, Basis::Specular].map(|b| at(Shows::Basis(b))),
         })
+    }
+
+    /// Turns on the cameras of `views` and off the others'.
+    fn activate(&mut self, views: &[usize]) {
+        if self.active == views {
+            return;
+        }
+        let world = self.app.world_mut();
+        let mut cameras = world.query::<(&GraderCamera, &mut Camera)>();
+        for (view, mut camera) in cameras.iter_mut(world) {
+            camera.is_active = views.contains(&view.0);
+        }
+        self.active = views.to_vec();
+        self.settled = false;
+    }
+
+    /// Draws a frame: one frame where nothing in it is new, more where something is.
+    fn frame(&mut self) -> Result<RgbImage, String> {
+        let frame = if self.settled {
+            self.app.redraw()
+        } else {
+            self.app.draw()
+        };
+        self.settled = frame.is_ok();
+        frame
     }
 
     /// Puts `case` in every view: the camera, the object, the material (view `i` drawn with
@@ -491,6 +561,11 @@ impl<A: GraderApp> Grader<A> {
             };
         }
     }
+}
+
+/// View `index` of the grader's image.
+fn cut(image: &RgbImage, index: usize) -> RgbImage {
+    image::imageops::crop_imm(image, index as u32 * VIEW, 0, VIEW, VIEW).to_image()
 }
 
 fn case_result(case: &Case, images: &CaseImages) -> CaseResult {

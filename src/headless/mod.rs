@@ -393,6 +393,14 @@ impl HeadlessApp {
     }
 }
 
+impl HeadlessApp {
+    /// The last frame's image as 8-bit RGB, the error in words.
+    fn capture_rgb(&mut self) -> Result<image::RgbImage, String> {
+        let image = self.capture().map_err(|e| e.to_string())?;
+        Ok(image::DynamicImage::ImageRgba8(image).into_rgb8())
+    }
+}
+
 /// The grader draws through a headless app: its views side by side in the target.
 impl crate::exercise::grader::GraderApp for HeadlessApp {
     fn world_mut(&mut self) -> &mut World {
@@ -419,8 +427,13 @@ impl crate::exercise::grader::GraderApp for HeadlessApp {
     fn draw(&mut self) -> Result<image::RgbImage, String> {
         self.step();
         self.run_until_ready().map_err(|e| e.to_string())?;
-        let image = self.capture().map_err(|e| e.to_string())?;
-        Ok(image::DynamicImage::ImageRgba8(image).into_rgb8())
+        self.capture_rgb()
+    }
+
+    fn redraw(&mut self) -> Result<image::RgbImage, String> {
+        self.step();
+        self.finish_frame().map_err(|e| e.to_string())?;
+        self.capture_rgb()
     }
 }
 
