@@ -15,6 +15,7 @@ row() {
   printf '%s\t%.1f\t%.1f\t%.2f\n' "$name" "$before" "$after" "$(echo "$after / $before" | bc -l)"
 }
 row "render one 128x128 probe (the floor)" render --scene probe --width 128 --height 128 --out /tmp/repair-time-probe.png
+row "check one wrong file (04-no-ks, a verified repair)" check tests/exercises/mistakes/04-no-ks.wgsl
 row "check the seven reference solutions (all pass)" check tests/exercises
 row "check 28 usual mistakes (all fail)" check tests/exercises/mistakes
 row "check a class of 74 files (heldout-2: 54 fail)" check tests/exercises/heldout-2

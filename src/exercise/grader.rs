@@ -1,7 +1,9 @@
 //! The grader's engine: for one file, the probes of the student's function (run on the GPU,
 //! held to the CPU formula, turned into properties and a diagnosis) and the cases, each drawn
 //! once for all its views side by side — the course's formula, the student's file, the
-//! object's coverage and each term alone — then cut into the views and compared.
+//! object's coverage and each term alone — then cut into the views and compared. The views
+//! but the student's are the same for every file of an exercise: kept from its first file,
+//! the files after it draw their own view alone.
 //!
 //! It draws through a [`GraderApp`], a headless app with [`grader_scene`] in it (the command
 //! line's `check` worker builds one; `headless::HeadlessApp` implements the trait).
