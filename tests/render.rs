@@ -2264,6 +2264,7 @@ const HELDOUT_4_REPAIRED: (usize, usize) = (25, 24);
 const HELDOUT_5_REPAIRED: (usize, usize) = (24, 24);
 const HELDOUT_6_REPAIRED: (usize, usize) = (23, 20);
 const HELDOUT_7_REPAIRED: (usize, usize) = (25, 23);
+const HELDOUT_8_REPAIRED: (usize, usize) = (25, 25);
 
 /// Two more classes, written by people who never read the grader, after it was designed
 /// (`tests/exercises/heldout-1/` and `-2/`; their first runs are in BENCHMARKS.md).
@@ -2280,7 +2281,7 @@ fn held_out_classes_are_told_what_the_probes_find() {
 }
 
 /// Classes written by helpers who never read the grader, after the repair search was written
-/// (`tests/exercises/heldout-3/` to `-7/`, each wrong file naming its mistake's line; first
+/// (`tests/exercises/heldout-3/` to `-8/`, each wrong file naming its mistake's line; first
 /// runs in BENCHMARKS.md): right files pass, wrong ones fail, and the repairs are on the
 /// mistakes' own lines.
 #[test]
@@ -2291,6 +2292,7 @@ fn classes_written_after_the_repair_search_are_repaired_on_their_own_lines() {
         ("tests/exercises/heldout-5", (9, 27), HELDOUT_5_REPAIRED),
         ("tests/exercises/heldout-6", (9, 27), HELDOUT_6_REPAIRED),
         ("tests/exercises/heldout-7", (9, 27), HELDOUT_7_REPAIRED),
+        ("tests/exercises/heldout-8", (9, 27), HELDOUT_8_REPAIRED),
     ] {
         let graded = graded_with_lines(folder);
         assert_eq!((graded.right, graded.wrong), counts, "{folder}");

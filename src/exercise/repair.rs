@@ -1060,6 +1060,8 @@ pub(crate) enum Quantity {
     Shine,
     KdNDotL,
     KsShine,
+    /// A spot's cos θ, (−L)·D.
+    CosTheta,
     Cone,
 }
 
@@ -1074,8 +1076,17 @@ impl Quantity {
             Intensity | IntensityTimesC => "formula",
             C => "texture",
             Ambient | AmbientTimesC => "ambient",
-            Cone => "cone",
+            CosTheta | Cone => "cone",
         }
+    }
+
+    /// Whether it is one of the factors the terms are multiplied by (d, 1/d, the cone and its
+    /// cos θ), not a term or a vector.
+    fn is_a_factor(self) -> bool {
+        matches!(
+            self,
+            Quantity::D | Quantity::Attenuation | Quantity::CosTheta | Quantity::Cone
+        )
     }
 }
 
@@ -1123,6 +1134,9 @@ fn known_quantities(exercise: &Exercise, input: &ProbeInput) -> Vec<(Quantity, V
         .map(|(q, v)| (*q, v.to_array().to_vec()))
         .collect();
     out.extend(scalars.iter().map(|(q, s)| (*q, vec![*s])));
+    if exercise.spot {
+        out.push((CosTheta, vec![-t.l.dot(l.direction)]));
+    }
     out
 }
 
@@ -1338,19 +1352,23 @@ fn rank(source: &str, probes: &Probes, repairs: &mut Vec<Vec<Edit>>) {
 }
 
 /// The parts of the formula each of a repair's `edits` mends, the part its line holds once
-/// repaired first (when it is one it mends).
+/// repaired first (when it mends that part or the line holds a factor).
 fn mends(source: &str, probes: &Probes, original: &[Vec3], edits: &[Edit]) -> Vec<Vec<String>> {
-    let repaired_lets = known_lets(&apply(source, edits), probes);
+    let repaired_lets = known_locals(&apply(source, edits), probes);
     edits
         .iter()
         .map(|edit| {
             let mut parts = mended(source, edit, original, probes);
-            let line_part = repaired_lets.iter().find(|(line, _)| *line == edit.line);
-            if let Some((_, part)) = line_part
-                && let Some(at) = parts.iter().position(|p| p == part)
-            {
-                let part = parts.remove(at);
-                parts.insert(0, part);
+            // The part the repaired line computes comes first: where it mends that part, or
+            // where the line is one of the factors (a spot's cos θ written with L darkens the
+            // terms it feeds, which are measured wrong where the cone is not).
+            let line = repaired_lets.iter().find(|known| known.line == edit.line);
+            if let Some(quantity) = line.map(|known| known.quantity) {
+                let part = quantity.part();
+                if quantity.is_a_factor() || parts.iter().any(|p| p == part) {
+                    parts.retain(|p| p != part);
+                    parts.insert(0, part.to_string());
+                }
             }
             parts
         })

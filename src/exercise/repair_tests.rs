@@ -117,6 +117,31 @@ fn the_usual_mistakes_are_repaired_on_their_own_lines() {
     assert!(unrepaired.is_empty(), "{unrepaired:?}");
 }
 
+/// A repair on the line of a `let` that then holds one of the formula's quantities is told in
+/// that quantity's part: a spot's cos θ written with L is the cone's mistake, though the
+/// terms it darkens mend more properties.
+#[test]
+fn a_repair_is_told_in_the_part_its_line_computes() {
+    let reference = std::fs::read_to_string(folder("").join("07-spot.wgsl")).unwrap();
+    let wrong = "let cos_theta = dot(l, light.direction);";
+    let source = reference.replace("let cos_theta = dot(-l, light.direction);", wrong);
+    assert!(source.contains(wrong));
+    let repair = repairs_of(&EXERCISES[6], &source)
+        .into_iter()
+        .next()
+        .unwrap();
+    assert_eq!(repair.edits.len(), 1, "{repair:?}");
+    assert_eq!(
+        (repair.edits[0].from.as_str(), repair.edits[0].line),
+        ("l", 11)
+    );
+    assert_eq!(
+        repair.mends[0].first().map(String::as_str),
+        Some("cone"),
+        "{repair:?}"
+    );
+}
+
 /// On the classes written by people who never saw the grader: no right file is repaired, and
 /// at least as many wrong ones as when the search was written are (BENCHMARKS.md).
 #[test]

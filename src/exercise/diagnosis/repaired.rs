@@ -29,9 +29,10 @@ impl Diagnosis {
         let mut findings = Vec::new();
         for (edit, mends) in repair.edits.iter().zip(&repair.mends) {
             let part = mends.first().map_or("formula", String::as_str);
-            let measured = properties
-                .iter()
-                .find(|p| !p.pass && p.term == part)
+            // What was measured in that part, or else in the next part it mends (a cone that
+            // darkens the terms it multiplies shows in those terms).
+            let measured = (mends.iter())
+                .find_map(|part| properties.iter().find(|p| !p.pass && p.term == *part))
                 .map(|p| measurement(texts, exercise, p));
             let mut message = texts.fill(text_id!("repair.part"), &[&part_name(texts, part)]);
             if let Some(measured) = measured {
