@@ -156,8 +156,8 @@ pub struct Grader<A: GraderApp> {
     /// Each exercise's cases as drawn once: the views but the student's are the same for every
     /// file, so the files after the first draw the student's view alone.
     drawn: Vec<(u32, Case, CaseImages)>,
-    /// The views whose cameras are on.
-    active: Vec<usize>,
+    /// The one view whose camera is on, or `None` where every view's is.
+    alone: Option<usize>,
     /// Whether everything the next frame draws was drawn before (see [`GraderApp::redraw`]).
     settled: bool,
 }
@@ -180,7 +180,7 @@ impl<A: GraderApp> Grader<A> {
             meshes: Vec::new(),
             textures: Vec::new(),
             drawn: Vec::new(),
-            active: (0..VIEWS.len()).collect(),
+            alone: None,
             settled: false,
         }
     }
@@ -445,7 +445,7 @@ impl<A: GraderApp> Grader<A> {
         let view = if exercise.textured { 0 } else { YOURS };
         let formula = |index: usize| (index == view).then(|| slot(number, YOURS));
         self.set_case(exercise, case, &formula);
-        self.activate(&[view]);
+        self.activate(Some(view));
         let yours = cut(&self.frame()?, view);
         Ok(CaseImages {
             yours,
@@ -461,7 +461,7 @@ impl<A: GraderApp> Grader<A> {
             _ => Some(slot(number, index)),
         };
         self.set_case(exercise, case, &formula);
-        self.activate(&(0..VIEWS.len()).collect::<Vec<_>>());
+        self.activate(None);
         let rgb = self.frame()?;
         let at = |shows: Shows| cut(&rgb, VIEWS.iter().position(|v| *v == shows).unwrap_or(0));
         let mut yours = at(Shows::Yours);
@@ -470,7 +470,7 @@ impl<A: GraderApp> Grader<A> {
             // flip with the view's place on the target, so the two are compared in one place.
             let swapped = |index: usize| match index {
                 0 => Some(slot(number, YOURS)),
-                1 => None,
+                YOURS => None,
                 _ => formula(index),
             };
             self.set_case(exercise, case, &swapped);
@@ -484,17 +484,17 @@ impl<A: GraderApp> Grader<A> {
         })
     }
 
-    /// Turns on the cameras of `views` and off the others'.
-    fn activate(&mut self, views: &[usize]) {
-        if self.active == views {
+    /// Turns on the camera of view `alone` only, or with `None` every view's.
+    fn activate(&mut self, alone: Option<usize>) {
+        if self.alone == alone {
             return;
         }
         let world = self.app.world_mut();
         let mut cameras = world.query::<(&GraderCamera, &mut Camera)>();
         for (view, mut camera) in cameras.iter_mut(world) {
-            camera.is_active = views.contains(&view.0);
+            camera.is_active = alone.is_none_or(|alone| alone == view.0);
         }
-        self.active = views.to_vec();
+        self.alone = alone;
         self.settled = false;
     }
 
